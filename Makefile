@@ -1,0 +1,49 @@
+# The stable interface: make serve | site | verify | test.
+# Every target first installs what it needs from the locks (requirements.lock,
+# package-lock.json) when the local copy is missing or older than the lock.
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+PY_OK  := $(VENV)/.installed
+JS_OK  := node_modules/.installed
+FRESH  ?=
+
+export NO_MKDOCS_2_WARNING := 1
+
+.PHONY: setup serve site verify test lint clean
+
+setup: $(PY_OK) $(JS_OK)
+
+$(PY_OK): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	touch $@
+
+$(JS_OK): package.json package-lock.json
+	npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+## verify: check every claim, print the summary, write build/report.json
+verify: $(PY_OK)
+	$(BIN)/python -m litproof verify $(if $(FRESH),--fresh)
+
+## site: build site/ under --strict
+site: setup
+	$(BIN)/mkdocs build --strict
+
+## serve: verify, build and serve the site at http://127.0.0.1:8000
+serve: setup verify
+	$(BIN)/mkdocs serve --strict --dev-addr 127.0.0.1:8000
+
+## test: the whole suite: engine, every claim, the site build, a real browser
+test: setup
+	$(BIN)/python -m pytest
+
+lint: $(PY_OK)
+	$(BIN)/ruff check src derivations tests
+	$(BIN)/ruff format --check src derivations tests
+
+clean:
+	rm -rf build site

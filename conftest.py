@@ -1,0 +1,1 @@
+"""Root conftest: the litproof pytest plugin is loaded through its entry point."""

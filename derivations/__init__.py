@@ -1,0 +1,1 @@
+"""The paper's mathematics, one module per chapter; see each module's docstring."""

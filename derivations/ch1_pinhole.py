@@ -1,0 +1,297 @@
+"""The pinhole camera in homogeneous coordinates (the paper's first section).
+
+A camera ``f`` sits at ``t_f`` with a right-handed orthonormal frame
+``i_f, j_f, k_f`` (``k_f`` looking at the scene). A scene point ``s_p`` projects
+to the image plane by similar triangles; in dimensionless units this is (1),
+in homogeneous coordinates it becomes (5)-(7), and (9) splits the camera
+matrix into ``Q_f`` and ``q_f`` for the next chapter.
+
+Main definitions
+----------------
+* var-*      the vocabulary: scene point, camera centre, rotation parameters,
+             focal length, pixel sizes, image width, metric image coordinates
+* def-frame  i_f, j_f, k_f from a unit-free quaternion (covers every rotation)
+* def-u-metric, def-v-metric   similar triangles on the front image plane
+* def-g, def-u, def-v, def-alpha   the dimensionless quantities under (1), (2)
+* def-lambda (2), def-K (3), def-R (3), def-ubar (4), def-S (4),
+  def-P, def-M, def-Q, def-q (6)
+
+Main statements
+---------------
+* frame-orthonormal      rotation_mul_transpose_eq_one : R_f R_f^T = I
+* frame-right-handed     frame_cross_eq_k : i_f x j_f = k_f
+* rotation-det           det_rotation_eq_one : det R_f = 1
+* eq-1-u, eq-1-v         the projection (1), the second under square pixels
+* eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d) for any pixel shape
+* range-u-*, range-v-*   u, v lie in [-1/2, 1/2] on the sensor
+* range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
+* g-half-cot             g_f = 1/(2 tan(theta/2)), theta the horizontal field of view
+* eq-2-u, eq-2-v         (2); eq-2-v-as-printed REFUTED (aspect ratio inverted)
+* KR-rows                K_f R_f = (g i, alpha g j, k)^T, with derivation KR-product
+* eq-5                   lambda u = K R (s - t) = K (R | -R t) S
+* eq-6, shape-*          M = (Q | q) and the sizes; shape-Q-as-printed REFUTED
+* eq-7, eq-8, eq-9       the camera equation, its projective meaning, its split form
+* principal-point        the optical axis images to the origin
+
+Notation
+--------
+Bold letters are vectors and matrices; a bar marks a homogeneous vector;
+``d`` abbreviates ``s_p - t_f`` in words only, never in the formulas.
+
+References
+----------
+* [seed] "On the fundamental matrix", section "Equations for the pinhole camera", eqs. (1)-(9)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose
+
+from litproof import Chapter, Cross, Dot, HStack, VStack, Step, eq, ge, gt, le, matrix, ne, scalar, vector
+from litproof.algebra import Dims, Shape
+
+chapter = Chapter("pinhole")
+c = chapter
+
+# -- vocabulary ---------------------------------------------------------------
+
+s = c.variable("var-s", vector("s_p", r"\mathbf{s}_p"), name="scene_point")
+t = c.variable("var-t", vector("t_f", r"\mathbf{t}_f"), name="camera_centre")
+qw, qx, qy, qz = (c.variable(f"var-q{n}", scalar(f"q_{n}", rf"q_{{{n}}}"), name=f"rotation_parameter_{n}") for n in "wxyz")
+l = c.variable("var-l", scalar("l_f", "l_f", positive=True), name="focal_length")
+ue = c.variable("var-ue", scalar("ue_f", r"\tilde{u}^{e}_f", positive=True), name="pixel_width")
+ve = c.variable("var-ve", scalar("ve_f", r"\tilde{v}^{e}_f", positive=True), name="pixel_height")
+N = c.variable("var-N", scalar("N", "N", positive=True), name="image_width_in_pixels")
+H = c.variable("var-H", scalar("H", "H", positive=True), name="image_height_in_pixels")
+mu = c.variable("var-mu", scalar("mu", r"\mu"), name="ray_parameter")
+
+# -- the camera frame: a general rotation, rationally parameterised -----------
+
+qn = qw**2 + qx**2 + qy**2 + qz**2
+rotation_ok = ne(qn, 0)
+i = c.define(
+    "def-frame-i",
+    vector("i_f", r"\mathbf{i}_f"),
+    MatMul(1 / qn, ImmutableMatrix([qw**2 + qx**2 - qy**2 - qz**2, 2 * (qx * qy + qw * qz), 2 * (qx * qz - qw * qy)])),
+    name="frame_i_of_quaternion",
+    hypotheses=[rotation_ok],
+)
+j = c.define(
+    "def-frame-j",
+    vector("j_f", r"\mathbf{j}_f"),
+    MatMul(1 / qn, ImmutableMatrix([2 * (qx * qy - qw * qz), qw**2 - qx**2 + qy**2 - qz**2, 2 * (qy * qz + qw * qx)])),
+    name="frame_j_of_quaternion",
+    hypotheses=[rotation_ok],
+)
+k = c.define(
+    "def-frame-k",
+    vector("k_f", r"\mathbf{k}_f"),
+    MatMul(1 / qn, ImmutableMatrix([2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), qw**2 - qx**2 - qy**2 + qz**2])),
+    name="frame_k_of_quaternion",
+    hypotheses=[rotation_ok],
+)
+R = c.define("def-R", matrix("R_f", r"\mathbf{R}_f"), Transpose(HStack(i, j, k)), name="rotation_rows_are_frame", label="(3)")
+
+c.claim("frame-orthonormal", eq(MatMul(R, Transpose(R)), ImmutableMatrix.eye(3)), name="rotation_mul_transpose_eq_one")
+c.claim("frame-right-handed", eq(Cross(i, j), k), name="frame_cross_eq_k")
+c.claim("rotation-det", eq(Determinant(R), 1), name="det_rotation_eq_one")
+
+# -- similar triangles and the dimensionless quantities under (1) -------------
+
+d = s - t
+depth = Dot(k, d)
+in_front = ne(depth, 0)
+ut = c.define("def-u-metric", scalar("ut_fp", r"\tilde{u}_{fp}"), l * Dot(i, d) / depth, name="metric_u_by_similar_triangles", hypotheses=[in_front])
+vt = c.define("def-v-metric", scalar("vt_fp", r"\tilde{v}_{fp}"), l * Dot(j, d) / depth, name="metric_v_by_similar_triangles", hypotheses=[in_front])
+g = c.define("def-g", scalar("g_f", "g_f"), l / (ue * N), name="g_eq_focal_over_image_width", label="(1)")
+u = c.define("def-u", scalar("u_fp", "u_{fp}"), ut / (ue * N), name="u_eq_metric_over_image_width", label="(1)")
+v = c.define("def-v", scalar("v_fp", "v_{fp}"), vt / (ve * N), name="v_eq_metric_over_pixel_height_times_width", label="(1)")
+alpha = c.define("def-alpha", scalar("alpha", r"\alpha"), ue / ve, name="aspect_ratio_eq_pixel_width_over_height", label="(2)")
+
+c.claim("eq-1-u", eq(u, g * Dot(i, d) / depth), name="u_eq_g_mul_ratio_of_projections", label="(1)")
+c.claim("eq-1-v", eq(v, g * Dot(j, d) / depth), name="v_eq_g_mul_ratio_of_projections_of_square_pixels", label="(1)", where={ve: ue})
+c.claim("eq-1-v-general", eq(v, alpha * g * Dot(j, d) / depth), name="v_eq_alpha_g_mul_ratio_of_projections", label="(1)")
+
+c.claim("range-u-upper", le(u, Rational(1, 2)), name="u_le_half_of_on_sensor", hypotheses=[le(ut, ue * N / 2)], keep=[ut])
+c.claim("range-u-lower", ge(u, -Rational(1, 2)), name="u_ge_neg_half_of_on_sensor", hypotheses=[ge(ut, -ue * N / 2)], keep=[ut])
+c.claim("range-v-upper", le(v, Rational(1, 2)), name="v_le_half_of_on_sensor", hypotheses=[le(vt, ve * H / 2), le(H, N)], keep=[vt])
+c.claim("range-v-lower", ge(v, -Rational(1, 2)), name="v_ge_neg_half_of_on_sensor", hypotheses=[ge(vt, -ve * H / 2), le(H, N)], keep=[vt])
+c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", label="(1)", as_printed=True, corrects="g-half-cot")
+tau = c.define("def-tau", scalar("tau_f", r"\tan\frac{\theta_f}{2}"), ue * N / (2 * l), name="tan_half_fov_eq_half_width_over_focal")
+c.claim("g-half-cot", eq(g, 1 / (2 * tau)), name="g_eq_half_cot_half_fov")
+c.claim("g-positive", gt(g, 0), name="g_pos")
+c.claim("g-le-half-of-wide", le(g, Rational(1, 2)), name="g_le_half_of_fov_ge_right_angle", hypotheses=[ge(tau, 1)])
+
+# -- (2): the projection with the depth lambda --------------------------------
+
+lam = c.define("def-lambda", scalar("lambda_fp", r"\lambda_{fp}"), depth, name="lambda_eq_depth", label="(2)")
+c.claim("eq-2-u", eq(lam * u, g * Dot(i, d)), name="lambda_u_eq_g_i_dot", label="(2)")
+c.claim("eq-2-v", eq(lam * v, alpha * g * Dot(j, d)), name="lambda_v_eq_alpha_g_j_dot", label="(2)")
+c.claim(
+    "eq-2-v-as-printed",
+    eq(lam * vt / (ue * N), (ve / ue) * g * Dot(j, d)),
+    name="lambda_v_eq_alpha_g_j_dot_with_printed_alpha",
+    label="(2)",
+    as_printed=True,
+    corrects="eq-2-v",
+)
+
+# -- (3)-(4): matrices and homogeneous vectors --------------------------------
+
+K = c.define("def-K", matrix("K_f", r"\mathbf{K}_f"), ImmutableMatrix([[g, 0, 0], [0, alpha * g, 0], [0, 0, 1]]), name="calibration_is_diagonal", label="(3)")
+ubar = c.define("def-ubar", vector("ubar_fp", r"\bar{\mathbf{u}}_{fp}"), Transpose(ImmutableMatrix([[u, v, 1]])), name="homogeneous_image_point", label="(4)")
+S = c.define("def-S", vector("S_p", r"\mathbf{S}_p", 4), VStack(s, Integer(1)), name="homogeneous_scene_point", label="(4)")
+
+KR_rows = Transpose(HStack(g * i, alpha * g * j, k))
+c.claim("KR-rows", eq(MatMul(K, R), KR_rows), name="calibration_mul_rotation_eq_scaled_frame")
+c.derivation(
+    "KR-product",
+    MatMul(K, R),
+    [
+        Step(MatMul(K, Transpose(HStack(i, j, k))), by=("def-R",)),
+        Step(MatMul(K, VStack(Transpose(i), Transpose(j), Transpose(k))), rule="the transpose of a row of columns is a column of rows"),
+        Step(VStack(g * Transpose(i), alpha * g * Transpose(j), Transpose(k)), by=("def-K",), rule="a diagonal matrix scales the rows"),
+        Step(KR_rows, rule="undo the transpose"),
+    ],
+    name="calibration_mul_rotation_eq_scaled_frame_by_rows",
+)
+
+# -- (5)-(7): the camera equation ---------------------------------------------
+
+P = c.define("def-P", matrix("P_f", r"\mathbf{P}_f", 3, 4), HStack(R, -MatMul(R, t)), name="pose_matrix", label="(6)")
+M = c.define("def-M", matrix("M_f", r"\mathbf{M}_f", 3, 4), MatMul(K, P), name="camera_matrix", label="(6)")
+Q = c.define("def-Q", matrix("Q_f", r"\mathbf{Q}_f"), MatMul(K, R), name="camera_matrix_left_block", label="(6)")
+q = c.define("def-q", vector("q_f", r"\bar{\mathbf{q}}_f"), -MatMul(K, R, t), name="camera_matrix_last_column", label="(6)")
+
+c.derivation(
+    "eq-5",
+    lam * ubar,
+    [
+        Step(MatMul(K, R, d), by=("eq-2-u", "eq-2-v", "def-lambda", "KR-rows"), rule="the three lines of (2), stacked"),
+        Step(MatMul(K, HStack(R, -MatMul(R, t)), S), by=("def-S",), rule="block multiplication"),
+    ],
+    name="lambda_ubar_eq_calibration_mul_pose_mul_point",
+    label="(5)",
+)
+c.derivation(
+    "eq-6",
+    M,
+    [
+        Step(MatMul(K, P), by=("def-M",)),
+        Step(HStack(MatMul(K, R), -MatMul(K, R, t)), by=("def-P",), rule="block multiplication"),
+        Step(HStack(Q, q), by=("def-Q", "def-q")),
+    ],
+    name="camera_matrix_eq_left_block_and_column",
+    label="(6)",
+)
+c.claim("shape-P", eq(Shape(P), Dims(3, 4)), name="pose_matrix_is_three_by_four", label="(6)")
+c.claim("shape-M", eq(Shape(M), Dims(3, 4)), name="camera_matrix_is_three_by_four", label="(6)")
+c.claim("shape-Q", eq(Shape(Q), Dims(3, 3)), name="left_block_is_three_by_three", label="(6)")
+c.claim("shape-Q-as-printed", eq(Shape(Q), Dims(3, 4)), name="left_block_is_three_by_four", label="(6)", as_printed=True, corrects="shape-Q")
+c.claim("shape-q", eq(Shape(q), Dims(3, 1)), name="last_column_is_a_three_vector", label="(6)")
+c.claim("eq-7", eq(lam * ubar, MatMul(M, S)), name="lambda_ubar_eq_camera_matrix_mul_point", label="(7)")
+
+# -- (8): equality up to a factor ---------------------------------------------
+
+on_ray = VStack(t + mu * d, Integer(1))
+c.claim("eq-8", eq(MatMul(M, on_ray), mu * lam * ubar), name="camera_matrix_mul_ray_point_eq_multiple_of_ubar", label="(8)")
+c.claim("eq-8-factor", ne(mu * lam), name="ray_factor_ne_zero_of_off_centre", hypotheses=[ne(mu), ne(lam)], label="(8)")
+
+# -- (9): the split form ------------------------------------------------------
+
+c.derivation(
+    "eq-9",
+    lam * ubar,
+    [
+        Step(MatMul(M, S), by=("eq-7",)),
+        Step(MatMul(HStack(Q, q), S), by=("eq-6",)),
+        Step(MatMul(Q, s) + q, by=("def-S",), rule="block multiplication"),
+    ],
+    name="lambda_ubar_eq_left_block_mul_point_add_column",
+    label="(9)",
+)
+
+# -- the stated assumptions: the principal point ------------------------------
+
+c.claim(
+    "principal-point",
+    eq(ubar, Transpose(ImmutableMatrix([[0, 0, 1]]))),
+    name="optical_axis_images_to_origin",
+    where={s: t + mu * k},
+    hypotheses=[ne(mu)],
+)
+
+
+# -- Figure 1 -----------------------------------------------------------------
+
+FIGURE_POINT = {
+    "t_f": (Rational(4), Rational(-3), Rational(2)),
+    "s_p": (Rational(1, 2), Rational(1), Rational(1, 2)),
+    "q": (Rational(1), Rational(-1, 5), Rational(3, 5), Rational(-1, 2)),
+    "l_f": Rational(3, 2),
+}
+
+
+def figure_1_values():
+    """Return the concrete frame, centre, point and image of Figure 1, computed from the definitions."""
+    from litproof.items import Library
+    from litproof.numeric import NumericEvaluator
+
+    library = Library([chapter])
+    point = {qw: 0.0, qx: 0.0, qy: 0.0, qz: 0.0}
+    point.update(dict(zip((qw, qx, qy, qz), (float(x) for x in FIGURE_POINT["q"]), strict=True)))
+    comps = {}
+    from litproof.algebra import free_components
+
+    for leaf, key in ((t, "t_f"), (s, "s_p")):
+        for sym, val in zip(free_components(leaf), FIGURE_POINT[key], strict=True):
+            comps[sym] = float(val)
+    point.update(comps)
+    point.update({l: float(FIGURE_POINT["l_f"]), ue: 0.01, ve: 0.01, N: 240.0, H: 160.0})
+    ev = NumericEvaluator(library, point)
+    frame = [ev.value(x).ravel() for x in (i, j, k)]
+    centre, scene = ev.value(t).ravel(), ev.value(s).ravel()
+    image = centre + ev.value(l) * frame[2] + ev.value(ut) * frame[0] + ev.value(vt) * frame[1]
+    return frame, centre, scene, image, float(ev.value(l)), (float(ev.value(ue * N)), float(ev.value(ve * H)))
+
+
+def draw_figure_1(path: Path) -> None:
+    """Draw the world frame, the camera frame, the image plane, a scene point and its image."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    (fi, fj, fk), centre, scene, image, focal, (width, height) = figure_1_values()
+    fig = plt.figure(figsize=(7, 5.2))
+    ax = fig.add_subplot(projection="3d")
+    for axis, name in zip(np.eye(3), ("x", "y", "z"), strict=True):
+        ax.quiver(0, 0, 0, *axis, color="0.35", arrow_length_ratio=0.12)
+        ax.text(*(axis * 1.15), name, color="0.35")
+    for axis, name, colour in zip((fi, fj, fk), (r"$\mathbf{i}_f$", r"$\mathbf{j}_f$", r"$\mathbf{k}_f$"), ("tab:red", "tab:green", "tab:blue"), strict=True):
+        ax.quiver(*centre, *axis, color=colour, arrow_length_ratio=0.12)
+        ax.text(*(centre + axis * 1.2), name, color=colour)
+    middle = centre + focal * fk
+    corners = [middle + a * width / 2 * fi + b * height / 2 * fj for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1), (-1, -1))]
+    xs, ys, zs = zip(*corners, strict=True)
+    ax.plot(xs, ys, zs, color="tab:purple")
+    ax.plot(*zip(centre, scene, strict=True), color="0.2", linestyle="--", linewidth=1)
+    ax.scatter(*centre, color="black")
+    ax.scatter(*scene, color="tab:orange", s=30)
+    ax.scatter(*image, color="tab:purple", s=30)
+    ax.text(*centre, r"  $\mathbf{t}_f$")
+    ax.text(*scene, r"  $\mathbf{s}_p$")
+    ax.text(*image, r"  $(\tilde u_{fp}, \tilde v_{fp})$")
+    ax.text(*corners[2], "  image plane", color="tab:purple")
+    ax.set_box_aspect((1, 1, 0.7))
+    ax.view_init(elev=22, azim=-58)
+    ax.set_axis_off()
+    fig.tight_layout()
+    fig.savefig(path, format="svg", metadata={"Date": None})
+    plt.close(fig)
+
+
+c.figure("fig-1", draw_figure_1, name="pinhole_camera_setup", uses=("def-frame-i", "def-frame-j", "def-frame-k", "def-u-metric", "def-v-metric"))

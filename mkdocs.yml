@@ -1,0 +1,43 @@
+site_name: "On the fundamental matrix: a verified reading"
+site_description: "Course notes on the pinhole camera and the fundamental matrix, in which every displayed identity is a checked SymPy object."
+docs_dir: docs
+site_dir: site
+use_directory_urls: true
+strict: true
+exclude_docs: |
+  strings/
+theme:
+  name: material
+  font: false
+  features:
+    - navigation.sections
+    - navigation.footer
+    - content.code.copy
+  palette:
+    primary: indigo
+nav:
+  - Home: index.md
+  - "1. The pinhole camera": pinhole.md
+markdown_extensions:
+  - admonition
+  - attr_list
+  - md_in_html
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.arithmatex:
+      generic: true
+  - pymdownx.details
+  - pymdownx.superfences
+  - pymdownx.highlight:
+      use_pygments: true
+plugins:
+  - search
+  - litproof:
+      package: derivations
+      strings: docs/strings/en.yml
+      node_modules: node_modules
+      cache_dir: build/cache
+      report: build/report.json
+extra_css:
+  - assets/litproof.css

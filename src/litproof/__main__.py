@@ -1,0 +1,5 @@
+"""Allow ``python -m litproof``."""
+
+from .cli import main
+
+raise SystemExit(main())

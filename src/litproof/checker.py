@@ -1,0 +1,503 @@
+"""The checker: PROVED, REFUTED with a counterexample, or UNKNOWN.
+
+Explanation
+===========
+:func:`check_claim` decides a :class:`~litproof.items.Claim` in three stages.
+
+1. **Exact.** Both sides are expanded into explicit SymPy objects. For ``=``
+   every entry of ``lhs - rhs`` is put over one denominator; the claim holds
+   when each numerator expands to zero, and every denominator factor is
+   nonzero by a hypothesis or by the symbols' assumptions. For ``<=``-type
+   claims each inequality hypothesis is turned into a nonnegative slack
+   variable and the difference must be nonnegative by SymPy's assumptions.
+   For ``!=`` every factor of the difference must be nonzero by a hypothesis.
+   All of this runs under a time limit; running out is UNKNOWN.
+2. **Refutation.** Exact rational points that satisfy the hypotheses are
+   sampled; a point where the statement fails is a counterexample, reported
+   with both sides' exact values there.
+3. **Falsifier.** A PROVED claim is evaluated at ``samples`` further points by
+   the independent :mod:`~litproof.numeric` evaluator. A disagreement is an
+   engine error (verdict ERROR), never a pass.
+
+Nothing undecided is ever reported as PROVED.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import random
+import signal
+import threading
+import time
+from collections.abc import Iterator
+from dataclasses import asdict, dataclass, field
+from enum import Enum
+from typing import Any
+
+from sympy import (
+    Basic,
+    Dummy,
+    ImmutableMatrix,
+    Integer,
+    Rational,
+    Symbol,
+    Tuple,
+    cancel,
+    expand,
+    factor,
+    factor_list,
+    fraction,
+    nan,
+    oo,
+    simplify,
+    together,
+    zoo,
+)
+
+from .algebra import Dims
+from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+from .numeric import NumericEvaluator, close
+
+__all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict"]
+
+
+class Verdict(str, Enum):
+    """The outcome of checking an item."""
+
+    PROVED = "PROVED"
+    REFUTED = "REFUTED"
+    UNKNOWN = "UNKNOWN"
+    DEFINED = "DEFINED"
+    ERROR = "ERROR"
+
+
+@dataclass
+class Result:
+    """What the checker found about one item."""
+
+    id: str
+    verdict: Verdict
+    seconds: float = 0.0
+    residual: str | None = None
+    counterexample: dict[str, str] | None = None
+    lhs_value: str | None = None
+    rhs_value: str | None = None
+    message: str | None = None
+    points: int = 0
+    cached: bool = False
+    steps: list[str] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        """Return a JSON-ready dict."""
+        out = asdict(self)
+        out["verdict"] = self.verdict.value
+        return out
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> Result:
+        """Rebuild a result from :meth:`to_json` output."""
+        return cls(**{**data, "verdict": Verdict(data["verdict"])})
+
+
+class CheckTimeout(Exception):
+    """Raised inside a check when its time limit runs out."""
+
+
+@contextlib.contextmanager
+def time_limit(seconds: float | None) -> Iterator[None]:
+    """Raise :class:`CheckTimeout` in the block after ``seconds`` (main thread only)."""
+    if not seconds or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        raise CheckTimeout
+
+    previous = signal.signal(signal.SIGALRM, handler)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def expected_verdict(item: Item) -> Verdict:
+    """Return the verdict an item must get: REFUTED for an as-printed statement."""
+    if isinstance(item, (Definition, Figure)):
+        return Verdict.DEFINED
+    return Verdict.REFUTED if item.as_printed else Verdict.PROVED
+
+
+# -- preparing a claim ---------------------------------------------------------
+
+
+@dataclass
+class _Prepared:
+    lhs: Basic
+    rhs: Basic
+    op: str
+    hyps: list[tuple[Basic, str, Basic]]
+    subs: dict[Basic, Basic]
+    symbols: list[Symbol]
+
+
+def _where_map(library: Library, where, keep: frozenset) -> dict[Basic, Basic]:
+    mapping: dict[Basic, Basic] = {}
+    for target, value in where:
+        a, b = library.explicit(target, keep), library.explicit(value, keep)
+        if isinstance(a, ImmutableMatrix):
+            mapping.update({x: y for x, y in zip(a, b, strict=True)})
+        else:
+            mapping[a] = b
+    return mapping
+
+
+def _apply(e: Basic, subs: dict[Basic, Basic]) -> Basic:
+    return e.xreplace(subs) if subs else e
+
+
+def _prepare(library: Library, claim: Claim) -> _Prepared:
+    keep = frozenset(claim.keep)
+    subs = _where_map(library, claim.where, keep)
+    lhs = _apply(library.explicit(claim.statement.lhs, keep), subs)
+    rhs = _apply(library.explicit(claim.statement.rhs, keep), subs)
+    hyps = []
+    for h in claim.hypotheses + library.inherited_hypotheses(claim):
+        hyps.append((_apply(library.explicit(h.lhs, keep), subs), h.op, _apply(library.explicit(h.rhs, keep), subs)))
+    symbols: set[Symbol] = set()
+    for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]:
+        symbols |= {s for s in e.free_symbols if isinstance(s, Symbol)}
+    return _Prepared(lhs, rhs, claim.statement.op, hyps, subs, sorted(symbols, key=lambda s: s.name))
+
+
+def _entries(e: Basic) -> list[Basic]:
+    if isinstance(e, ImmutableMatrix):
+        return list(e)
+    if isinstance(e, (Tuple, Dims)):
+        return list(e.args)
+    return [e]
+
+
+def _shape(e: Basic) -> tuple:
+    if isinstance(e, ImmutableMatrix):
+        return tuple(e.shape)
+    if isinstance(e, (Tuple, Dims)):
+        return (len(e.args),)
+    return ()
+
+
+# -- exact decision ------------------------------------------------------------
+
+
+def _nonzero_factors(hyps) -> list[Basic]:
+    out = []
+    for lhs, op, rhs in hyps:
+        if op in {"!=", "<", ">"} and not isinstance(lhs, ImmutableMatrix):
+            num, _ = fraction(together(lhs - rhs))
+            out.extend(f for f, _ in factor_list(num)[1])
+    return out
+
+
+def _covered(f: Basic, known: list[Basic]) -> bool:
+    if f.is_number:
+        return f != 0
+    if f.is_nonzero or f.is_positive or f.is_negative:
+        return True
+    return any(cancel(f / g).is_number for g in known)
+
+
+def _uncovered_denominator(den: Basic, known: list[Basic]) -> Basic | None:
+    if den.is_number:
+        return None
+    for f, _ in factor_list(den)[1]:
+        if not _covered(f, known):
+            return f
+    return None
+
+
+def _decide_equal(p: _Prepared) -> tuple[bool | None, str | None]:
+    """Return (True, None), (False, residual) or (None, reason)."""
+    if _shape(p.lhs) != _shape(p.rhs):
+        return False, f"shapes differ: {_shape(p.lhs)} vs {_shape(p.rhs)}"
+    known = _nonzero_factors(p.hyps)
+    undecided = None
+    cols = _shape(p.lhs)[1] if len(_shape(p.lhs)) == 2 else 1
+    for n, (a, b) in enumerate(zip(_entries(p.lhs), _entries(p.rhs), strict=True)):
+        where = f"entry ({n // cols + 1}, {n % cols + 1}): " if _shape(p.lhs) and _shape(p.lhs) != (1, 1) else ""
+        e = a - b
+        num, den = fraction(together(e))
+        num = expand(num)
+        if num == 0:
+            bad = _uncovered_denominator(den, known)
+            if bad is not None:
+                undecided = f"denominator factor {bad} is not known to be nonzero; state a hypothesis"
+            continue
+        if num.is_polynomial(*p.symbols) and not num.atoms(Dummy):
+            shown = str(factor(num) / den) if len(str(num)) < 4000 else str(num)
+            return False, where + "lhs - rhs = " + (shown if len(shown) < 600 else shown[:600] + " ...")
+        if simplify(e) == 0:
+            continue
+        undecided = f"could not decide whether {e} is zero"
+    return (None, undecided) if undecided else (True, None)
+
+
+def _slack(d: Basic, hyps) -> Basic:
+    """Replace symbols by nonnegative slacks of the inequality hypotheses, one by one."""
+    pending = [h for h in hyps if h[1] in {"<=", "<", ">=", ">"}]
+    while pending:
+        lhs, op, rhs = pending.pop(0)
+        h = expand((rhs - lhs) if op in {"<=", "<"} else (lhs - rhs))
+        # Substituting an unconstrained symbol loses nothing; a positive one loses its sign.
+        order = sorted(h.free_symbols, key=lambda x: (bool(x.is_nonnegative), not h.coeff(x).is_number, str(x)))
+        for x in order:
+            coeff = h.coeff(x)
+            rest = expand(h - coeff * x)
+            if coeff != 0 and not coeff.has(x) and not rest.has(x) and (coeff.is_positive or coeff.is_negative):
+                sigma = Symbol(f"slack_{x.name}", nonnegative=True) if op in {"<=", ">="} else Symbol(f"slack_{x.name}", positive=True)
+                value = (sigma - rest) / coeff
+                d = d.xreplace({x: value})
+                pending = [(a.xreplace({x: value}), o, b.xreplace({x: value})) for a, o, b in pending]
+                break
+    return d
+
+
+def _decide_inequality(p: _Prepared) -> tuple[bool | None, str | None]:
+    strict = p.op in {"<", ">"}
+    d = (p.rhs - p.lhs) if p.op in {"<=", "<"} else (p.lhs - p.rhs)
+    d = _slack(d, p.hyps)
+    for form in (d, expand(d), factor(d), cancel(d)):
+        if (form.is_positive if strict else form.is_nonnegative) is True:
+            return True, None
+        if (form.is_nonpositive if strict else form.is_negative) is True:
+            return False, str(form)
+    return None, f"could not decide the sign of {d}"
+
+
+def _decide_nonzero(p: _Prepared) -> tuple[bool | None, str | None]:
+    known = _nonzero_factors(p.hyps)
+    for a, b in zip(_entries(p.lhs), _entries(p.rhs), strict=True):
+        num, _ = fraction(together(a - b))
+        num = expand(num)
+        if num == 0:
+            return False, "0"
+        if all(_covered(f, known) for f, _ in factor_list(num)[1]):
+            return True, None
+    return None, "no factorisation shows the difference is nonzero"
+
+
+def _decide(p: _Prepared) -> tuple[bool | None, str | None]:
+    if p.op == "=":
+        return _decide_equal(p)
+    if p.op == "!=":
+        return _decide_nonzero(p)
+    return _decide_inequality(p)
+
+
+# -- sampling ------------------------------------------------------------------
+
+
+def _random_rational(rng: random.Random, s: Symbol, small: bool = False) -> Rational:
+    if small:  # small integers first, so that counterexamples are easy to read
+        return Rational(rng.randint(1, 3)) if (s.is_positive or s.is_nonnegative) else Rational(rng.randint(-2, 3))
+    q = rng.randint(1, 7)
+    if s.is_positive or s.is_nonnegative:
+        return Rational(rng.randint(1, 40), q)
+    return Rational(rng.randint(-40, 40), q)
+
+
+def _is_finite(v: Basic) -> bool:
+    return not any(x in {zoo, nan, oo, -oo} for x in _entries(v)) and not v.has(zoo, nan)
+
+
+def _holds(lhs: Basic, op: str, rhs: Basic) -> bool:
+    if not (_is_finite(lhs) and _is_finite(rhs)):
+        return False
+    if op == "=":
+        return all(a == b for a, b in zip(_entries(lhs), _entries(rhs), strict=True))
+    if op == "!=":
+        return any(a != b for a, b in zip(_entries(lhs), _entries(rhs), strict=True))
+    d = lhs - rhs
+    return bool({"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0}[op])
+
+
+def _at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
+    out = e.xreplace(point)
+    if isinstance(out, ImmutableMatrix):
+        return out.applyfunc(lambda x: cancel(x) if not x.is_number else x)
+    return out if out.is_number else cancel(out)
+
+
+def _points(p: _Prepared, rng: random.Random, wanted: int, attempts: int) -> Iterator[dict[Symbol, Rational]]:
+    found = 0
+    for n in range(attempts):
+        point = {s: _random_rational(rng, s, small=n < attempts // 4) for s in p.symbols}
+        lhs, rhs = _at(p.lhs, point), _at(p.rhs, point)
+        if not (_is_finite(lhs) and _is_finite(rhs)):
+            continue
+        if all(_holds(_at(a, point), op, _at(b, point)) for a, op, b in p.hyps):
+            found += 1
+            yield point
+            if found >= wanted:
+                return
+
+
+def _zero_point(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
+    """For a ``!=`` claim: look for a point where the two sides coincide."""
+    e = p.lhs - p.rhs
+    num, _ = fraction(together(e))
+    num = expand(num)
+    if num == 0:  # the sides coincide everywhere: any admissible point will do
+        return next(_points(p, rng, wanted=1, attempts=400), None)
+    for x in p.symbols:
+        if num.has(x) and expand(num).as_poly(x) is not None and num.as_poly(x).degree() == 1:
+            c1, c0 = num.as_poly(x).all_coeffs()
+            for _ in range(200):
+                point = {s: _random_rational(rng, s) for s in p.symbols if s != x}
+                denom = c1.xreplace(point)
+                if denom == 0:
+                    continue
+                point[x] = -c0.xreplace(point) / denom
+                if all(_holds(_at(a, point), op, _at(b, point)) for a, op, b in p.hyps) and _is_finite(_at(e, point)):
+                    return point
+    return None
+
+
+def _refute(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
+    if p.op == "!=":
+        return _zero_point(p, rng)
+    for point in _points(p, rng, wanted=1, attempts=400):
+        if not _holds(_at(p.lhs, point), p.op, _at(p.rhs, point)):
+            return point
+    # a second, denser search near small integers
+    for point in _points(p, random.Random(rng.random()), wanted=1, attempts=400):
+        if not _holds(_at(p.lhs, point), p.op, _at(p.rhs, point)):
+            return point
+    return None
+
+
+def _falsify(library: Library, claim: Claim, p: _Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
+    """Evaluate ``claim`` numerically at fresh points; return (points, disagreement)."""
+    if not p.symbols:
+        points: list[dict] = [{}] * samples
+    else:
+        points = list(_points(p, rng, wanted=samples, attempts=samples * 60))
+    overrides = dict(claim.where)
+    for point in points:
+        floats = {s: float(v) for s, v in point.items()}
+        ev = NumericEvaluator(library, floats, overrides, rng=random.Random(rng.random()), free=frozenset(claim.keep))
+        lhs, rhs = ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
+        if p.op == "=" and not close(lhs, rhs):
+            return len(points), f"numeric evaluation differs at {point}: lhs={lhs!r}, rhs={rhs!r}"
+        if p.op == "!=" and close(lhs, rhs, rtol=1e-12):
+            return len(points), f"numeric evaluation finds lhs = rhs at {point}"
+        if p.op in {"<=", "<", ">=", ">"}:
+            d = float(lhs) - float(rhs)
+            ok = {"<=": d <= 1e-9, "<": d < 1e-9, ">=": d >= -1e-9, ">": d > -1e-9}[p.op]
+            if not ok:
+                return len(points), f"numeric evaluation violates the inequality at {point}"
+    return len(points), None
+
+
+def _show(point: dict[Symbol, Rational]) -> dict[str, str]:
+    return {s.name: str(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+
+
+def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None) -> Result:
+    """Check one claim; see the module docstring for the three stages.
+
+    Examples
+    ========
+    >>> from sympy import symbols
+    >>> from litproof.items import Chapter, Library, eq
+    >>> x, y = symbols("x y", real=True)
+    >>> ch = Chapter("demo")
+    >>> good = ch.claim("sq", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="sq_expand")
+    >>> bad = ch.claim("bad", eq((x + y) ** 2, x**2 + y**2), name="sq_wrong")
+    >>> lib = Library([ch])
+    >>> check_claim(lib, good).verdict.value, check_claim(lib, bad).verdict.value
+    ('PROVED', 'REFUTED')
+    """
+    start = time.perf_counter()
+    rng = random.Random(seed if seed is not None else claim.id)
+    result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
+    try:
+        with time_limit(timeout):
+            p = _prepare(library, claim)
+            decided, detail = _decide(p)
+    except CheckTimeout:
+        result.message = f"timed out after {timeout} s"
+        result.seconds = time.perf_counter() - start
+        return result
+    except Exception as exc:  # a malformed statement is loud, never a pass
+        result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
+        result.seconds = time.perf_counter() - start
+        return result
+    if decided is True:
+        try:
+            points, disagreement = _falsify(library, claim, p, rng, samples)
+        except Exception as exc:
+            points, disagreement = 0, f"the numeric evaluator failed: {type(exc).__name__}: {exc}"
+        result.points = points
+        if disagreement:
+            result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
+        elif points < samples and p.symbols:
+            result.verdict = Verdict.ERROR
+            result.message = f"falsifier found only {points} of {samples} points satisfying the hypotheses"
+        else:
+            result.verdict = Verdict.PROVED
+    else:
+        result.residual = detail
+        point = _refute(p, rng)
+        if point is not None:
+            result.verdict = Verdict.REFUTED
+            result.counterexample = _show(point)
+            result.lhs_value = str(_at(p.lhs, point))
+            result.rhs_value = str(_at(p.rhs, point))
+        else:
+            result.message = detail if decided is None else f"exact check failed ({detail}) but no counterexample was found"
+    result.seconds = time.perf_counter() - start
+    return result
+
+
+def aggregate(item: Derivation, results: list[Result]) -> Result:
+    """Combine the results of a derivation's steps: PROVED only when every step is."""
+    verdicts = {r.verdict for r in results}
+    if Verdict.ERROR in verdicts:
+        verdict = Verdict.ERROR
+    elif verdicts == {Verdict.PROVED}:
+        verdict = Verdict.PROVED
+    elif Verdict.REFUTED in verdicts:
+        verdict = Verdict.REFUTED
+    else:
+        verdict = Verdict.UNKNOWN
+    failed = next((r for r in results if r.verdict != Verdict.PROVED), None)
+    return Result(
+        id=item.id,
+        verdict=verdict,
+        seconds=sum(r.seconds for r in results),
+        residual=failed.residual if failed else None,
+        counterexample=failed.counterexample if failed else None,
+        lhs_value=failed.lhs_value if failed else None,
+        rhs_value=failed.rhs_value if failed else None,
+        message=f"{failed.id}: {failed.message or failed.verdict.value}" if failed else None,
+        points=sum(r.points for r in results),
+        steps=[r.verdict.value for r in results],
+        cached=all(r.cached for r in results),
+    )
+
+
+def check(library: Library, item: Item, **kwargs: Any) -> Result:
+    """Check any item: a claim, every step of a derivation, or a definition."""
+    if isinstance(item, Claim):
+        return check_claim(library, item, **kwargs)
+    if isinstance(item, Derivation):
+        return aggregate(item, [check_claim(library, c, **kwargs) for c in item.step_claims()])
+    return Result(id=item.id, verdict=Verdict.DEFINED)
+
+
+def as_relation(claim: Claim) -> Relation:
+    """Return the statement of a claim (for printers and reports)."""
+    return claim.statement
+
+

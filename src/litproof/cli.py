@@ -1,0 +1,50 @@
+"""Command line: ``python -m litproof verify`` checks every claim and writes the report."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+from .items import Library
+from .verify import Verifier, failures, progress_bar, summary_table, write_report
+
+__all__ = ["main"]
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="litproof", description="Check literate, verified derivations.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    verify = sub.add_parser("verify", help="check every claim and write build/report.json")
+    verify.add_argument("--package", default="derivations", help="the content package to import (default: derivations)")
+    verify.add_argument("--only", nargs="*", metavar="ID", help="check only these ids (a derivation id checks all its steps)")
+    verify.add_argument("--fresh", action="store_true", help="ignore the proof cache and re-check everything")
+    verify.add_argument("--report", type=Path, default=Path("build/report.json"), help="where to write the report")
+    verify.add_argument("--cache", type=Path, default=Path("build/cache/proofs"), help="the proof cache directory")
+    verify.add_argument("--timeout", type=float, default=20.0, help="time limit per claim, in seconds")
+    verify.add_argument("--quiet", action="store_true", help="no progress bar")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit status."""
+    args = _parser().parse_args(argv)
+    sys.path.insert(0, os.getcwd())
+    library = Library.from_package(args.package)
+    fresh = args.fresh or os.environ.get("LITPROOF_FRESH") == "1"
+    verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)
+    start = time.perf_counter()
+    results = verifier.run(ids=args.only, progress=None if args.quiet else progress_bar())
+    seconds = time.perf_counter() - start
+    if not args.only:
+        write_report(library, results, args.report, seconds)
+    print(summary_table(library, results, seconds))
+    if not args.only:
+        print(f"report: {args.report}")
+    return 1 if failures(library, results) else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,479 @@
+"""Definitions, claims, derivations and figures, and the library that holds them.
+
+Explanation
+===========
+A content module creates a :class:`Chapter` and registers items on it:
+
+* :meth:`Chapter.variable` -- a free symbol of the vocabulary;
+* :meth:`Chapter.define` -- a symbol and the expression that defines it;
+* :meth:`Chapter.claim` -- a statement ``lhs op rhs`` under explicit hypotheses;
+* :meth:`Chapter.derivation` -- a chain of expressions, each step with its reason;
+* :meth:`Chapter.figure` -- a picture drawn from the chapter's own definitions.
+
+Every item has a stable ``id`` tied to the paper (``eq-5``, ``a.9``, or a
+descriptive id), a ``name`` that states the conclusion, and the file and line
+where it was registered. A :class:`Library` gathers chapters, resolves a
+symbol to its definition, expands definitions into explicit SymPy objects and
+infers dependencies.
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+import hashlib
+import importlib
+import json
+import pkgutil
+import sys
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from sympy import Basic, MatrixSymbol, Symbol, srepr, sympify
+from sympy.matrices.expressions.matexpr import MatrixExpr
+
+from .algebra import free_components
+
+__all__ = [
+    "Chapter",
+    "Claim",
+    "Definition",
+    "Derivation",
+    "Figure",
+    "Item",
+    "Library",
+    "Relation",
+    "Source",
+    "Step",
+    "eq",
+    "ge",
+    "gt",
+    "le",
+    "lt",
+    "ne",
+]
+
+OPS = ("=", "!=", "<=", "<", ">=", ">")
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A statement or hypothesis ``lhs op rhs``."""
+
+    lhs: Basic
+    op: str
+    rhs: Basic
+
+    def __post_init__(self) -> None:
+        if self.op not in OPS:
+            raise ValueError(f"unknown relation {self.op!r}; use one of {OPS}")
+
+    def key(self) -> str:
+        """Return a canonical text form, for hashing."""
+        return f"{srepr(self.lhs)} {self.op} {srepr(self.rhs)}"
+
+
+def eq(lhs, rhs) -> Relation:
+    """Return the relation ``lhs = rhs``."""
+    return Relation(sympify(lhs), "=", sympify(rhs))
+
+
+def ne(lhs, rhs=0) -> Relation:
+    """Return the relation ``lhs != rhs``."""
+    return Relation(sympify(lhs), "!=", sympify(rhs))
+
+
+def le(lhs, rhs) -> Relation:
+    """Return the relation ``lhs <= rhs``."""
+    return Relation(sympify(lhs), "<=", sympify(rhs))
+
+
+def lt(lhs, rhs) -> Relation:
+    """Return the relation ``lhs < rhs``."""
+    return Relation(sympify(lhs), "<", sympify(rhs))
+
+
+def ge(lhs, rhs) -> Relation:
+    """Return the relation ``lhs >= rhs``."""
+    return Relation(sympify(lhs), ">=", sympify(rhs))
+
+
+def gt(lhs, rhs) -> Relation:
+    """Return the relation ``lhs > rhs``."""
+    return Relation(sympify(lhs), ">", sympify(rhs))
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where an item was registered: a file and a line."""
+
+    file: str
+    line: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}"
+
+    @property
+    def relative(self) -> str:
+        """Return the file path relative to the working directory when possible."""
+        try:
+            return str(Path(self.file).resolve().relative_to(Path.cwd().resolve()))
+        except ValueError:
+            return self.file
+
+    def text(self) -> str:
+        """Return the source lines of the statement that registered the item."""
+        return _statement_text(self.file, self.line)
+
+
+@functools.lru_cache(maxsize=64)
+def _statements(file: str) -> tuple[list[str], list[tuple[int, int]]]:
+    text = Path(file).read_text(encoding="utf-8")
+    spans = [(n.lineno, n.end_lineno or n.lineno) for n in ast.walk(ast.parse(text)) if isinstance(n, ast.stmt)]
+    return text.splitlines(), spans
+
+
+def _statement_text(file: str, line: int) -> str:
+    lines, spans = _statements(file)
+    inner = [s for s in spans if s[0] <= line <= s[1]]
+    start, end = min(inner, key=lambda s: s[1] - s[0]) if inner else (line, line)
+    block = lines[start - 1 : end]
+    indent = min((len(x) - len(x.lstrip()) for x in block if x.strip()), default=0)
+    return "\n".join(x[indent:] for x in block)
+
+
+def _caller(depth: int = 2) -> Source:
+    frame = sys._getframe(depth)
+    return Source(frame.f_code.co_filename, frame.f_lineno)
+
+
+@dataclass(frozen=True)
+class Item:
+    """What every item has: identity, provenance and errata status.
+
+    Parameters
+    ==========
+    id : the stable id, tied to the paper (``eq-5``, ``a.9``) or descriptive.
+    name : a snake_case name that states the conclusion.
+    label : the paper's equation label, such as ``(5)``, or ``None``.
+    as_printed : True for a statement kept exactly as the paper prints it,
+        expected to be REFUTED; ``corrects`` then names the corrected claim.
+    """
+
+    id: str
+    name: str
+    chapter: str
+    source: Source
+    label: str | None = None
+    as_printed: bool = False
+    corrects: str | None = None
+
+    kind = "item"
+
+
+@dataclass(frozen=True)
+class Definition(Item):
+    """A symbol and the expression that defines it (``expr is None``: a free variable)."""
+
+    symbol: Basic = None
+    expr: Basic | None = None
+    hypotheses: tuple[Relation, ...] = ()
+
+    @property
+    def kind(self) -> str:  # type: ignore[override]
+        return "variable" if self.expr is None else "definition"
+
+    def key(self) -> str:
+        """Return a canonical text form of what this definition says."""
+        hyps = [h.key() for h in self.hypotheses]
+        return json.dumps([srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str)
+
+
+@dataclass(frozen=True)
+class Claim(Item):
+    """A statement ``lhs op rhs`` under explicit hypotheses.
+
+    ``where`` substitutes symbols before checking: it states an equational
+    hypothesis solved for one of its symbols (``{p: lam2*u + lam1*n}``).
+    ``keep`` lists defined symbols that stay free, so the claim is proved for
+    every value they could take (a stronger statement than for the defined one).
+    """
+
+    statement: Relation = None
+    hypotheses: tuple[Relation, ...] = ()
+    where: tuple[tuple[Basic, Basic], ...] = ()
+    keep: tuple[Basic, ...] = ()
+    kind = "claim"
+
+    def key(self) -> str:
+        """Return a canonical text form of what this claim says."""
+        return json.dumps(
+            [self.statement.key(), [h.key() for h in self.hypotheses], [[srepr(a), srepr(b)] for a, b in self.where], [srepr(k) for k in self.keep]],
+            sort_keys=True,
+        )
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a derivation: ``previous op expr``, with its reason.
+
+    ``by`` names the item ids the step uses; ``rule`` is a short reason in
+    words (a translatable message). ``factor``, when given, says the step
+    multiplies the previous expression by that nonzero factor.
+    """
+
+    expr: Basic
+    by: tuple[str, ...] = ()
+    rule: str | None = None
+    op: str = "="
+    factor: Basic | None = None
+    source: Source | None = None
+
+    def __post_init__(self) -> None:
+        if self.source is None:
+            object.__setattr__(self, "source", _caller(3))
+
+
+@dataclass(frozen=True)
+class Derivation(Item):
+    """An ordered chain of expressions; PROVED only when every step is."""
+
+    start: Basic = None
+    steps: tuple[Step, ...] = ()
+    hypotheses: tuple[Relation, ...] = ()
+    where: tuple[tuple[Basic, Basic], ...] = ()
+    kind = "derivation"
+
+    def step_claims(self) -> list[Claim]:
+        """Return one claim per step, with ids ``<id>/step-<n>``."""
+        claims, previous = [], self.start
+        for n, step in enumerate(self.steps, start=1):
+            lhs = previous if step.factor is None else step.factor * previous
+            claims.append(
+                Claim(
+                    id=f"{self.id}/step-{n}",
+                    name=f"{self.name}_step_{n}",
+                    chapter=self.chapter,
+                    source=step.source or self.source,
+                    label=self.label,
+                    as_printed=self.as_printed,
+                    statement=Relation(lhs, step.op, step.expr),
+                    hypotheses=self.hypotheses + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
+                    where=self.where,
+                )
+            )
+            previous = step.expr
+        return claims
+
+
+@dataclass(frozen=True)
+class Figure(Item):
+    """A picture drawn at build time by ``draw(path)`` from the chapter's definitions."""
+
+    draw: Callable[[Path], None] = None
+    uses: tuple[str, ...] = ()
+    kind = "figure"
+
+
+class Chapter:
+    """The items of one content module, in the order they were registered."""
+
+    def __init__(self, id: str) -> None:
+        self.id = id
+        self.items: dict[str, Item] = {}
+
+    def _add(self, item: Item) -> Item:
+        if item.id in self.items:
+            raise ValueError(f"{item.source}: duplicate id {item.id!r} in chapter {self.id!r}")
+        self.items[item.id] = item
+        return item
+
+    def variable(self, id: str, symbol: Basic, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+        """Register a free symbol of the vocabulary and return it."""
+        self._add(Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, hypotheses=tuple(hypotheses), **kw))
+        return symbol
+
+    def define(self, id: str, symbol: Basic, expr, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+        """Register ``symbol := expr`` and return the symbol."""
+        item = Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, expr=sympify(expr), hypotheses=tuple(hypotheses), **kw)
+        self._add(item)
+        return symbol
+
+    def claim(
+        self, id: str, statement: Relation, *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, keep: Iterable[Basic] = (), **kw: Any
+    ) -> Claim:
+        """Register the claim ``statement`` under ``hypotheses`` and return it."""
+        item = Claim(
+            id=id,
+            name=name,
+            chapter=self.id,
+            source=_caller(),
+            statement=statement,
+            hypotheses=tuple(hypotheses),
+            where=tuple((where or {}).items()),
+            keep=tuple(keep),
+            **kw,
+        )
+        return self._add(item)
+
+    def derivation(self, id: str, start, steps: Iterable[Step], *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, **kw: Any) -> Derivation:
+        """Register a chain ``start = steps[0].expr = ...`` and return it."""
+        item = Derivation(id=id, name=name, chapter=self.id, source=_caller(), start=sympify(start), steps=tuple(steps), hypotheses=tuple(hypotheses), where=tuple((where or {}).items()), **kw)
+        return self._add(item)
+
+    def figure(self, id: str, draw: Callable[[Path], None], *, name: str, uses: Iterable[str] = (), **kw: Any) -> Figure:
+        """Register a figure drawn by ``draw(path)`` and return it."""
+        return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
+
+
+@dataclass
+class Library:
+    """All chapters of a book: lookup, expansion and dependencies."""
+
+    chapters: list[Chapter] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.items: dict[str, Item] = {}
+        self.definitions: dict[Basic, Definition] = {}
+        for chapter in self.chapters:
+            for item in chapter.items.values():
+                if item.id in self.items:
+                    raise ValueError(f"{item.source}: duplicate id {item.id!r} (also at {self.items[item.id].source})")
+                self.items[item.id] = item
+                if isinstance(item, Definition):
+                    if item.symbol in self.definitions:
+                        raise ValueError(f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})")
+                    self.definitions[item.symbol] = item
+        self._explicit: dict[Basic, Basic] = {}
+
+    @classmethod
+    def from_package(cls, package: str) -> Library:
+        """Import every module of ``package`` and gather its chapters."""
+        root = importlib.import_module(package)
+        modules = [root]
+        for info in sorted(pkgutil.iter_modules(root.__path__), key=lambda i: i.name):
+            modules.append(importlib.import_module(f"{package}.{info.name}"))
+        return cls.from_modules(modules)
+
+    @classmethod
+    def from_modules(cls, modules: Iterable[Any]) -> Library:
+        """Gather every :class:`Chapter` found at module level in ``modules``."""
+        chapters: list[Chapter] = []
+        for module in modules:
+            for value in vars(module).values():
+                if isinstance(value, Chapter) and value not in chapters:
+                    chapters.append(value)
+        return cls(chapters)
+
+    def __getitem__(self, id: str) -> Item:
+        return self.items[id]
+
+    def __iter__(self) -> Iterator[Item]:
+        return iter(self.items.values())
+
+    def with_item(self, item: Item) -> Library:
+        """Return a copy of the library in which ``item`` replaces the item of the same id."""
+        chapters = []
+        for chapter in self.chapters:
+            copy = Chapter(chapter.id)
+            copy.items = {k: (item if k == item.id else v) for k, v in chapter.items.items()}
+            chapters.append(copy)
+        return Library(chapters)
+
+    def with_definition(self, id: str, expr) -> Library:
+        """Return a copy of the library in which definition ``id`` says ``expr``."""
+        return self.with_item(replace(self.items[id], expr=sympify(expr)))
+
+    # -- expansion ---------------------------------------------------------
+
+    def explicit(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
+        """Return ``expr`` with every definition expanded, as an explicit SymPy object.
+
+        Leaves in ``keep`` stay free: a claim about them then holds for every value.
+        """
+        leaves = expr.atoms(Symbol, MatrixSymbol)
+        mapping = {leaf: (leaf if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
+        out = expr.xreplace({k: v for k, v in mapping.items() if k != v}).doit()
+        if isinstance(out, MatrixExpr):
+            out = out.as_explicit()
+        return out
+
+    def explicit_leaf(self, leaf: Basic, keep: frozenset = frozenset()) -> Basic:
+        """Return the explicit value of one leaf: its definition, or its free form."""
+        definition = self.definitions.get(leaf)
+        if keep and definition is not None and definition.expr is not None:
+            return self.explicit(definition.expr, keep)
+        if leaf not in self._explicit:
+            if definition is not None and definition.expr is not None:
+                self._explicit[leaf] = self.explicit(definition.expr)
+            elif isinstance(leaf, MatrixSymbol):
+                self._explicit[leaf] = free_components(leaf)
+            else:
+                self._explicit[leaf] = leaf
+        return self._explicit[leaf]
+
+    # -- dependencies ------------------------------------------------------
+
+    def direct_dependencies(self, item: Item) -> list[str]:
+        """Return the ids of the definitions and claims ``item`` uses directly."""
+        exprs: list[Basic] = []
+        ids: list[str] = []
+        if isinstance(item, Definition):
+            exprs = [item.expr] if item.expr is not None else []
+            exprs += [x for h in item.hypotheses for x in (h.lhs, h.rhs)]
+        elif isinstance(item, Claim):
+            exprs = [item.statement.lhs, item.statement.rhs]
+            exprs += [x for h in item.hypotheses for x in (h.lhs, h.rhs)] + [x for pair in item.where for x in pair]
+        elif isinstance(item, Derivation):
+            exprs = [item.start] + [s.expr for s in item.steps] + [s.factor for s in item.steps if s.factor is not None]
+            exprs += [x for h in item.hypotheses for x in (h.lhs, h.rhs)] + [x for pair in item.where for x in pair]
+            ids = [i for s in item.steps for i in s.by]
+        elif isinstance(item, Figure):
+            ids = list(item.uses)
+        for expr in exprs:
+            for leaf in sorted(expr.atoms(Symbol, MatrixSymbol), key=str):
+                definition = self.definitions.get(leaf)
+                if definition is not None and definition.id != item.id:
+                    ids.append(definition.id)
+        return list(dict.fromkeys(ids))
+
+    def all_dependencies(self, item: Item) -> list[str]:
+        """Return the ids ``item`` depends on, directly or through other items."""
+        seen: dict[str, None] = {}
+        stack = self.direct_dependencies(item)
+        while stack:
+            current = stack.pop()
+            if current in seen:
+                continue
+            if current not in self.items:
+                raise KeyError(f"{item.source}: {item.id} refers to unknown id {current!r}")
+            seen[current] = None
+            stack.extend(self.direct_dependencies(self.items[current]))
+        return sorted(seen)
+
+    def inherited_hypotheses(self, item: Item) -> tuple[Relation, ...]:
+        """Return the hypotheses carried by the definitions ``item`` depends on."""
+        out: list[Relation] = []
+        for id in self.all_dependencies(item):
+            dep = self.items[id]
+            if isinstance(dep, Definition):
+                out.extend(dep.hypotheses)
+        return tuple(dict.fromkeys(out))
+
+    def fingerprint(self, item: Item) -> str:
+        """Return a sha256 over what ``item`` says and what its dependencies say."""
+        parts = {"item": self._own_key(item), "deps": {d: self._own_key(self.items[d]) for d in self.all_dependencies(item)}}
+        return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
+
+    def _own_key(self, item: Item) -> str:
+        if isinstance(item, (Definition, Claim)):
+            return item.key()
+        if isinstance(item, Derivation):
+            return json.dumps([c.key() for c in item.step_claims()])
+        return item.id
+
+    def dependents(self, id: str) -> list[str]:
+        """Return the ids of every item that depends on ``id``."""
+        return [item.id for item in self if id in self.all_dependencies(item)]

@@ -1,0 +1,201 @@
+"""The MkDocs plugin: glue between MkDocs events and :mod:`litproof.render`.
+
+Each hook names its event and calls pure functions:
+
+* ``on_config``   -- import the content package, check every claim (cached);
+* ``on_files``    -- find which page shows which item;
+* ``on_page_markdown`` -- render claim, vocabulary and figure blocks and claim links;
+* ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
+* ``on_post_build``    -- copy figures, write the report, list items no page shows.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import inspect
+import logging
+import os
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import yaml
+from mkdocs.config import config_options as opt
+from mkdocs.config.base import Config
+from mkdocs.exceptions import PluginError
+from mkdocs.plugins import BasePlugin
+from mkdocs.utils import get_relative_url
+
+from .items import Claim, Derivation, Figure, Library
+from .mathjax import MathError, MathRenderer, replace_math
+from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
+from .verify import Verifier, failures, write_report
+
+__all__ = ["LitproofConfig", "LitproofPlugin"]
+
+log = logging.getLogger("mkdocs.plugins.litproof")
+
+
+class LitproofConfig(Config):
+    """Options of the ``litproof`` plugin."""
+
+    package = opt.Type(str, default="derivations")
+    """The content package whose modules define the chapters."""
+
+    strings = opt.File(exists=True)
+    """A YAML file with every reader-facing word the blocks use (badges, headings)."""
+
+    node_modules = opt.Type(str, default="node_modules")
+    """Where ``npm ci`` installed MathJax, relative to mkdocs.yml."""
+
+    cache_dir = opt.Type(str, default="build/cache")
+    """Where proof results and drawn figures are cached, relative to mkdocs.yml."""
+
+    report = opt.Type(str, default="build/report.json")
+    """Where to write the report, relative to mkdocs.yml."""
+
+    fresh = opt.Type(bool, default=False)
+    """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
+
+
+def load_strings(path: str) -> dict[str, str]:
+    """Load the reader-facing strings and check that none is missing."""
+    data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    missing = [k for k in STRING_KEYS if k not in data]
+    if missing:
+        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
+    return {k: str(v) for k, v in data.items()}
+
+
+def import_library(package: str) -> Library:
+    """Import (or re-import, for ``mkdocs serve``) the content package."""
+    for name in [m for m in sys.modules if m == package or m.startswith(package + ".")]:
+        del sys.modules[name]
+    importlib.invalidate_caches()
+    return Library.from_package(package)
+
+
+class LitproofPlugin(BasePlugin[LitproofConfig]):
+    """Show checked claims on MkDocs pages."""
+
+    def on_config(self, config):
+        """MkDocs ``config`` event: import the content and check every claim."""
+        self.root = Path(config.config_file_path).resolve().parent
+        sys.path.insert(0, str(self.root))
+        if not self.config.strings:
+            raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
+        self.strings = load_strings(self.config.strings)
+        try:
+            self.library = import_library(self.config.package)
+        except (ImportError, ValueError) as exc:
+            raise PluginError(f"litproof: cannot load {self.config.package!r}: {exc}") from exc
+        fresh = self.config.fresh or os.environ.get("LITPROOF_FRESH") == "1"
+        verifier = Verifier(self.library, cache_dir=self.root / self.config.cache_dir / "proofs", use_cache=not fresh)
+        start = time.perf_counter()
+        self.results = verifier.run()
+        self.verify_seconds = time.perf_counter() - start
+        self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules)
+        self.figures: dict[str, Path] = {}
+        return config
+
+    def on_files(self, files, config):
+        """MkDocs ``files`` event: map every shown id to the page that shows it."""
+        self.shown: dict[str, str] = {}
+        for file in files.documentation_pages():
+            text = Path(file.abs_src_path).read_text(encoding="utf-8")
+            for _, id, line in scan_blocks(text):
+                if id in self.shown:
+                    raise PluginError(f"litproof: {file.src_uri}:{line}: {id} is already shown on {self.shown[id]}")
+                self.shown[id] = file.src_uri
+                item = self.library.items.get(id)
+                if isinstance(item, Derivation):
+                    for step in item.step_claims():
+                        self.shown[step.id] = file.src_uri
+        self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
+        return files
+
+    def on_page_markdown(self, markdown, page, config, files):
+        """MkDocs ``page_markdown`` event: render blocks and claim links."""
+        here = page.file.url
+        anchors = {id: ("" if src == page.file.src_uri else get_relative_url(self.page_urls[src], here)) for id, src in self.shown.items()}
+        figure_url = {}
+        for _, id, _ in scan_blocks(markdown):
+            if isinstance(self.library.items.get(id), Figure):
+                figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
+        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url)
+        try:
+            out, _ = render_page(markdown, ctx)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
+        self._page_ctx = ctx
+        return out
+
+    def on_page_content(self, html, page, config, files):
+        """MkDocs ``page_content`` event: formulas become SVG."""
+        try:
+            return replace_math(html, self.renderer.render_many)
+        except MathError as exc:
+            raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
+
+    def on_post_build(self, config):
+        """MkDocs ``post_build`` event: copy figures, write the report, list unshown items."""
+        target = Path(config.site_dir) / "figures"
+        target.mkdir(parents=True, exist_ok=True)
+        for path in self.figures.values():
+            shutil.copy2(path, target / path.name)
+        write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
+        unshown = [i.id for i in self.library if isinstance(i, (Claim, Derivation)) and i.id not in self.shown]
+        if unshown:
+            log.info("litproof: %d claims are shown on no page: %s", len(unshown), ", ".join(unshown))
+        bad = failures(self.library, self.results)
+        if bad:
+            log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
+        self.renderer.close()
+
+    def on_shutdown(self):
+        """MkDocs ``shutdown`` event: stop the MathJax process."""
+        if getattr(self, "renderer", None) is not None:
+            self.renderer.close()
+
+    # -- helpers -------------------------------------------------------------
+
+    def _draw(self, id: str) -> Path:
+        """Draw figure ``id`` once per content change, into the cache."""
+        if id in self.figures:
+            return self.figures[id]
+        item = self.library[id]
+        code = inspect.getsource(item.draw)
+        digest = hashlib.sha256((self.library.fingerprint(item) + code).encode()).hexdigest()[:16]
+        path = self.root / self.config.cache_dir / "figures" / f"{id}-{digest}.svg"
+        if not path.exists():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            for old in path.parent.glob(f"{id}-*.svg"):
+                old.unlink()
+            item.draw(path)
+        self.figures[id] = path
+        return path
+
+    def _tex_line(self, page, tex: str) -> int:
+        """Return the source line that produced ``tex``, for error messages."""
+        source = Path(page.file.abs_src_path).read_text(encoding="utf-8")
+        spot = source.find(tex)
+        if spot >= 0:
+            return source.count("\n", 0, spot) + 1
+        for _, id, line in scan_blocks(source):
+            item = self.library.items.get(id)
+            if item is not None and tex in _all_tex(self, item, page):
+                return line
+        return 0
+
+
+def _all_tex(plugin: LitproofPlugin, item, page) -> str:
+    ctx = plugin._page_ctx
+    try:
+        html, _ = render_page(f"```claim\n{item.id}\n```\n", ctx)
+    except RenderError:
+        return ""
+    import html as html_lib
+
+    return html_lib.unescape(html)

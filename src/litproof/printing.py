@@ -1,0 +1,82 @@
+"""The one printer through which verified mathematics becomes LaTeX.
+
+Explanation
+===========
+:func:`paper_latex` is the only way a checked SymPy object reaches a page.
+Notation lives here: leaves print through :data:`litproof.algebra.NOTATION`,
+our own operation classes through their ``_latex`` methods, and a handful of
+SymPy classes through ``_print_<Class>`` overrides on :class:`PaperLatexPrinter`.
+Terms print in the order the content wrote them (``order="none"``), so an
+expression built with ``evaluate=False`` reads like the paper.
+
+Examples
+========
+>>> from litproof.algebra import vector, Cross
+>>> a, b = vector("a", r"\\mathbf{a}"), vector("b", r"\\mathbf{b}")
+>>> paper_latex(Cross(a, b))
+'\\\\mathbf{a} \\\\times \\\\mathbf{b}'
+"""
+
+from __future__ import annotations
+
+from sympy import Basic, Rel
+from sympy.printing.latex import LatexPrinter
+from sympy.printing.precedence import PRECEDENCE
+
+from .algebra import NOTATION, Dims, Shape
+
+__all__ = ["PaperLatexPrinter", "paper_latex", "relation_latex"]
+
+
+class PaperLatexPrinter(LatexPrinter):
+    """A LaTeX printer for the paper's notation."""
+
+    _default_settings = {**LatexPrinter._default_settings, "order": "none", "mat_delim": "("}
+
+    def _print_Symbol(self, expr, style="plain"):
+        if expr.name in NOTATION:
+            return NOTATION[expr.name]
+        return super()._print_Symbol(expr, style=style)
+
+    def _print_MatrixSymbol(self, expr):
+        return NOTATION.get(expr.name, expr.name)
+
+    def _operand(self, expr) -> str:
+        """Print an operand of det, transpose or inverse, in parentheses only when needed."""
+        return self.parenthesize(expr, PRECEDENCE["Pow"], strict=True)
+
+    def _print_Determinant(self, expr):
+        return rf"\det {self._operand(expr.arg)}"
+
+    def _print_Transpose(self, expr):
+        return rf"{self._operand(expr.arg)}^{{T}}"
+
+    def _print_Inverse(self, expr):
+        return rf"{self._operand(expr.arg)}^{{-1}}"
+
+    def _print_LeviCivita(self, expr, exp=None):
+        indices = "".join(self._print(i) for i in expr.args)
+        tex = rf"e_{{{indices}}}"
+        return rf"{tex}^{{{exp}}}" if exp else tex
+
+    def _print_KroneckerDelta(self, expr, exp=None):
+        indices = "".join(self._print(i) for i in expr.args)
+        tex = rf"\delta_{{{indices}}}"
+        return rf"{tex}^{{{exp}}}" if exp else tex
+
+
+_RELATIONS = {"in": r"\in", "notin": r"\notin", "=": "=", "!=": r"\neq", "<=": r"\le", "<": "<", ">=": r"\ge", ">": ">"}
+
+
+def paper_latex(expr: Basic, **settings) -> str:
+    """Return the paper-style LaTeX for a SymPy object."""
+    if isinstance(expr, Rel):
+        return relation_latex(expr.lhs, expr.rel_op if expr.rel_op != "==" else "=", expr.rhs, **settings)
+    return PaperLatexPrinter(settings).doprint(expr)
+
+
+def relation_latex(lhs: Basic, op: str, rhs: Basic, **settings) -> str:
+    """Return ``lhs op rhs`` in LaTeX, with ``op`` one of ``= != <= < >= >``."""
+    if isinstance(lhs, Shape) and isinstance(rhs, Dims):
+        op = {"=": "in", "!=": "notin"}[op]
+    return f"{paper_latex(lhs, **settings)} {_RELATIONS[op]} {paper_latex(rhs, **settings)}"

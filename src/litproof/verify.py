@@ -1,0 +1,264 @@
+"""Run the checker over a library, with a cache, and write the report.
+
+Explanation
+===========
+:class:`Verifier` checks every claim and every derivation step of a
+:class:`~litproof.items.Library`. A result is cached under the sha256 of
+canonical JSON over the claim, everything it depends on, the engine version
+and the SymPy version, so an unchanged claim is never proved twice and a
+changed definition re-checks exactly its dependents. ``use_cache=False`` is
+the one switch that forces a full re-check. After a full run, cache entries
+that no item used are pruned.
+
+:func:`write_report` writes ``build/report.json``; :func:`summary_table`
+formats the counts per verdict, the total time and the slowest items.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+import time
+from collections import Counter
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import sympy
+
+from . import __version__
+from .checker import Result, Verdict, aggregate, check_claim, expected_verdict
+from .items import Claim, Derivation, Item, Library
+
+__all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table", "write_report"]
+
+
+def cache_key(library: Library, claim: Claim) -> str:
+    """Return the cache key of a claim: its content, dependencies and versions."""
+    payload = {"engine": __version__, "sympy": sympy.__version__, "claim": library.fingerprint(claim)}
+    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
+
+
+@dataclass
+class ProofCache:
+    """Results on disk, one JSON file per cache key."""
+
+    directory: Path
+    used: set[str] = field(default_factory=set)
+
+    def get(self, key: str) -> Result | None:
+        """Return the cached result for ``key``, if any."""
+        path = self.directory / f"{key}.json"
+        self.used.add(key)
+        if not path.exists():
+            return None
+        try:
+            result = Result.from_json(json.loads(path.read_text()))
+        except (ValueError, TypeError, KeyError):
+            return None
+        result.cached = True
+        return result
+
+    def put(self, key: str, result: Result) -> None:
+        """Store ``result`` under ``key``."""
+        self.directory.mkdir(parents=True, exist_ok=True)
+        self.used.add(key)
+        (self.directory / f"{key}.json").write_text(json.dumps(result.to_json(), sort_keys=True))
+
+    def prune(self) -> int:
+        """Delete entries that this run did not use; return how many."""
+        removed = 0
+        for path in self.directory.glob("*.json") if self.directory.exists() else []:
+            if path.stem not in self.used:
+                path.unlink()
+                removed += 1
+        return removed
+
+
+ProgressFn = Callable[[int, int, str], None]
+
+
+def progress_bar(stream=sys.stderr, width: int = 30) -> ProgressFn:
+    """Return a callback that draws a one-line progress bar on ``stream``."""
+
+    tty = stream.isatty()
+    shown = {"last": -1}
+
+    def draw(done: int, total: int, label: str) -> None:
+        filled = int(width * done / max(total, 1))
+        if not tty and filled == shown["last"] and done != total:
+            return
+        shown["last"] = filled
+        start, end = ("\r", "") if tty else ("", "\n")
+        stream.write(f"{start}[{'#' * filled}{'.' * (width - filled)}] {done:>3}/{total} {label[:40]:<40}{end}")
+        if done == total and tty:
+            stream.write("\n")
+        stream.flush()
+
+    return draw
+
+
+@dataclass
+class Verifier:
+    """Check a library's claims and derivations, using a proof cache."""
+
+    library: Library
+    cache_dir: Path = Path("build/cache/proofs")
+    use_cache: bool = True
+    timeout: float | None = 20.0
+    samples: int = 24
+
+    def units(self, ids: Iterable[str] | None = None) -> list[tuple[Item, list[Claim]]]:
+        """Return the items to check, each with the claims that decide it."""
+        wanted = set(ids) if ids is not None else None
+        out: list[tuple[Item, list[Claim]]] = []
+        for item in self.library:
+            if wanted is not None and item.id not in wanted:
+                continue
+            if isinstance(item, Claim):
+                out.append((item, [item]))
+            elif isinstance(item, Derivation):
+                out.append((item, item.step_claims()))
+            else:
+                out.append((item, []))
+        return out
+
+    def check_one(self, claim: Claim, cache: ProofCache | None = None) -> Result:
+        """Check one claim (or derivation step), from the cache when unchanged."""
+        cache = cache if cache is not None else ProofCache(self.cache_dir)
+        key = cache_key(self.library, claim)
+        result = cache.get(key) if self.use_cache else None
+        if result is None:
+            result = check_claim(self.library, claim, timeout=self.timeout, samples=self.samples)
+            if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
+                cache.put(key, result)
+        result.id = claim.id
+        return result
+
+    def check_item(self, item: Item, cache: ProofCache | None = None) -> Result:
+        """Check a claim, or every step of a derivation; a definition is DEFINED."""
+        if isinstance(item, Claim):
+            return self.check_one(item, cache)
+        if isinstance(item, Derivation):
+            return aggregate(item, [self.check_one(c, cache) for c in item.step_claims()])
+        return Result(id=item.id, verdict=Verdict.DEFINED)
+
+    def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:
+        """Check the items (all, or ``ids``); return results by id, steps included."""
+        cache = ProofCache(self.cache_dir)
+        units = self.units(ids)
+        total = sum(max(len(c), 1) for _, c in units)
+        results: dict[str, Result] = {}
+        done = 0
+        for item, claims in units:
+            if not claims:
+                results[item.id] = Result(id=item.id, verdict=Verdict.DEFINED)
+                done += 1
+                if progress:
+                    progress(done, total, item.id)
+                continue
+            step_results = []
+            for claim in claims:
+                step_results.append(self.check_one(claim, cache))
+                done += 1
+                if progress:
+                    progress(done, total, claim.id)
+            if isinstance(item, Derivation):
+                for r in step_results:
+                    results[r.id] = r
+                results[item.id] = aggregate(item, step_results)
+            else:
+                results[item.id] = step_results[0]
+        if ids is None and self.use_cache:
+            cache.prune()
+        return results
+
+
+def expected_for(library: Library, id: str) -> Verdict:
+    """Return the verdict item ``id`` (or derivation step ``id``) must get."""
+    owner = library.items.get(id) or library.items[id.split("/step-")[0]]
+    return expected_verdict(owner)
+
+
+def failures(library: Library, results: dict[str, Result]) -> list[Result]:
+    """Return the results whose verdict is not the one their item must get."""
+    return [r for id, r in results.items() if r.verdict != expected_for(library, id)]
+
+
+def _entry(library: Library, item: Item, result: Result) -> dict[str, Any]:
+    return {
+        "id": item.id,
+        "name": item.name,
+        "label": item.label,
+        "chapter": item.chapter,
+        "kind": item.kind,
+        "verdict": result.verdict.value,
+        "expected": expected_verdict(item).value,
+        "seconds": round(result.seconds, 4),
+        "cached": result.cached,
+        "depends_on": library.direct_dependencies(item),
+        "as_printed": item.as_printed,
+        "corrects": item.corrects,
+        "counterexample": result.counterexample,
+        "lhs_value": result.lhs_value,
+        "rhs_value": result.rhs_value,
+        "residual": result.residual,
+        "message": result.message,
+        "falsifier_points": result.points,
+        "source": f"{item.source.relative}:{item.source.line}",
+    }
+
+
+def write_report(library: Library, results: dict[str, Result], path: Path, seconds: float, shown: dict[str, str] | None = None) -> dict[str, Any]:
+    """Write ``build/report.json`` (one entry per item, steps included) and return it."""
+    entries = []
+    for item in library:
+        if item.id not in results:
+            continue
+        entry = _entry(library, item, results[item.id])
+        if shown is not None:
+            entry["shown_on"] = shown.get(item.id)
+        entries.append(entry)
+        if isinstance(item, Derivation):
+            for claim in item.step_claims():
+                if claim.id in results:
+                    step = _entry(library, claim, results[claim.id])
+                    step["kind"] = "step"
+                    entries.append(step)
+    counts = Counter(e["verdict"] for e in entries)
+    report = {
+        "engine_version": __version__,
+        "sympy_version": sympy.__version__,
+        "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "seconds": round(seconds, 3),
+        "counts": dict(sorted(counts.items())),
+        "failures": [r.id for r in failures(library, results)],
+        "items": entries,
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(report, indent=2, ensure_ascii=False) + "\n")
+    return report
+
+
+def summary_table(library: Library, results: dict[str, Result], seconds: float, slowest: int = 5) -> str:
+    """Return a plain-text summary: counts per verdict, total time, slowest items."""
+    counts = Counter(r.verdict.value for id, r in results.items() if "/step-" not in id)
+    steps = Counter(r.verdict.value for id, r in results.items() if "/step-" in id)
+    lines = ["verdict     items  steps", "----------  -----  -----"]
+    for verdict in Verdict:
+        if counts[verdict.value] or steps[verdict.value]:
+            lines.append(f"{verdict.value:<10}  {counts[verdict.value]:>5}  {steps[verdict.value]:>5}")
+    cached = sum(1 for r in results.values() if r.cached)
+    proof_seconds = sum(r.seconds for id, r in results.items() if not isinstance(library.items.get(id), Derivation))
+    lines.append(f"total {seconds:.2f} s wall, {proof_seconds:.2f} s in proofs; {cached} results from cache")
+    ranked = sorted(((r.seconds, id) for id, r in results.items() if not r.cached and not isinstance(library.items.get(id), Derivation)), reverse=True)
+    if ranked and ranked[0][0] > 0:
+        lines.append("slowest: " + ", ".join(f"{id} {s:.2f} s" for s, id in ranked[:slowest]))
+    bad = failures(library, results)
+    for r in bad:
+        lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {r.message or r.residual or ''}")
+    return "\n".join(lines)
+
+

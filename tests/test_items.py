@@ -1,0 +1,67 @@
+"""Items: ids, sources, dependencies, fingerprints."""
+
+from __future__ import annotations
+
+import pytest
+from sympy import symbols
+
+from litproof import Chapter, Library, Step, eq, scalar
+
+x, y = symbols("x y", real=True)
+
+
+def small():
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("ia"), x + y, name="a_def")
+    b = ch.define("def-b", scalar("ib"), 2 * a, name="b_def")
+    ch.claim("c-b", eq(b, 2 * x + 2 * y), name="b_eq")
+    ch.claim("c-free", eq(x, x), name="x_eq_x")
+    ch.derivation(
+        "d",
+        b,
+        [
+            Step(2 * a, by=("def-b",)),
+            Step(2 * x + 2 * y, by=("def-a",)),
+        ],
+        name="b_chain",
+    )
+    return ch, Library([ch])
+
+
+def test_dependencies_are_inferred_transitively():
+    _, lib = small()
+    assert lib.direct_dependencies(lib["c-b"]) == ["def-b"]
+    assert lib.all_dependencies(lib["c-b"]) == ["def-a", "def-b"]
+    assert lib.dependents("def-a") == ["def-b", "c-b", "d"]
+
+
+def test_fingerprint_changes_with_a_dependency():
+    _, lib = small()
+    changed = lib.with_definition("def-a", x - y)
+    assert lib.fingerprint(lib["c-b"]) != changed.fingerprint(changed["c-b"])
+    assert lib.fingerprint(lib["c-free"]) == changed.fingerprint(changed["c-free"])
+
+
+def test_duplicate_ids_are_rejected():
+    ch = Chapter("t")
+    ch.claim("same", eq(x, x), name="one")
+    with pytest.raises(ValueError, match="duplicate id 'same'"):
+        ch.claim("same", eq(y, y), name="two")
+    other = Chapter("u")
+    other.claim("same", eq(y, y), name="three")
+    with pytest.raises(ValueError, match="duplicate id 'same'"):
+        Library([ch, other])
+
+
+def test_source_points_at_the_registering_line():
+    ch, lib = small()
+    item = lib["c-b"]
+    assert item.source.file == __file__
+    assert 'ch.claim("c-b"' in item.source.text()
+
+
+def test_steps_become_claims_with_their_own_lines():
+    _, lib = small()
+    steps = lib["d"].step_claims()
+    assert [s.id for s in steps] == ["d/step-1", "d/step-2"]
+    assert steps[0].source.line != steps[1].source.line

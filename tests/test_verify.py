@@ -1,0 +1,81 @@
+"""The verifier: cache keys, invalidation, the fresh switch, pruning, the report."""
+
+from __future__ import annotations
+
+import json
+
+from sympy import symbols
+
+from litproof import Chapter, Library, Verdict, eq, scalar
+from litproof.verify import Verifier, failures, summary_table, write_report
+
+x, y = symbols("x y", real=True)
+
+
+def library():
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("va"), x + y, name="a_def")
+    ch.claim("uses-a", eq(2 * a, 2 * x + 2 * y), name="two_a")
+    ch.claim("no-a", eq(x * y, y * x), name="commute")
+    ch.claim("printed", eq(x + x, 3 * x), name="wrong", as_printed=True, corrects="no-a")
+    return Library([ch])
+
+
+def test_unchanged_claims_come_from_the_cache(tmp_path):
+    lib = library()
+    first = Verifier(lib, cache_dir=tmp_path).run()
+    assert not any(r.cached for r in first.values() if r.verdict != Verdict.DEFINED)
+    second = Verifier(lib, cache_dir=tmp_path).run()
+    assert all(second[i].cached for i in ("uses-a", "no-a", "printed"))
+
+
+def test_changing_a_definition_rechecks_exactly_its_dependents(tmp_path):
+    lib = library()
+    Verifier(lib, cache_dir=tmp_path).run()
+    changed = lib.with_definition("def-a", x - y)
+    results = Verifier(changed, cache_dir=tmp_path).run()
+    assert not results["uses-a"].cached
+    assert results["uses-a"].verdict is Verdict.REFUTED
+    assert results["no-a"].cached
+    assert [r.id for r in failures(changed, results)] == ["uses-a"]
+
+
+def test_fresh_ignores_the_cache(tmp_path):
+    lib = library()
+    Verifier(lib, cache_dir=tmp_path).run()
+    results = Verifier(lib, cache_dir=tmp_path, use_cache=False).run()
+    assert not any(r.cached for r in results.values())
+
+
+def test_stale_entries_are_pruned(tmp_path):
+    lib = library()
+    Verifier(lib, cache_dir=tmp_path).run()
+    before = set(tmp_path.glob("*.json"))
+    changed = lib.with_definition("def-a", x - y)
+    Verifier(changed, cache_dir=tmp_path).run()
+    after = set(tmp_path.glob("*.json"))
+    assert len(after) == len(before)
+    assert before != after
+
+
+def test_as_printed_must_be_refuted(tmp_path):
+    lib = library()
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    assert results["printed"].verdict is Verdict.REFUTED
+    assert failures(lib, results) == []
+
+
+def test_report_has_one_entry_per_item(tmp_path):
+    lib = library()
+    results = Verifier(lib, cache_dir=tmp_path / "c").run()
+    report = write_report(lib, results, tmp_path / "report.json", 0.5)
+    data = json.loads((tmp_path / "report.json").read_text())
+    assert data == report
+    ids = [e["id"] for e in data["items"]]
+    assert ids == ["def-a", "uses-a", "no-a", "printed"]
+    entry = data["items"][3]
+    assert entry["verdict"] == "REFUTED" and entry["counterexample"] and entry["as_printed"]
+    assert data["items"][1]["depends_on"] == ["def-a"]
+    for key in ("id", "name", "label", "chapter", "kind", "verdict", "seconds", "depends_on", "counterexample"):
+        assert key in entry
+    assert "PROVED" in summary_table(lib, results, 0.5)
