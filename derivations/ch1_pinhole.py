@@ -49,7 +49,7 @@ from pathlib import Path
 
 from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose
 
-from litproof import Chapter, Cross, Dot, HStack, VStack, Step, eq, ge, gt, le, matrix, ne, scalar, vector
+from litproof import Chapter, Cross, Dot, HStack, Step, VStack, eq, ge, gt, le, matrix, ne, scalar, vector
 from litproof.algebra import Dims, Shape
 
 chapter = Chapter("pinhole")
@@ -229,7 +229,7 @@ c.claim(
 FIGURE_POINT = {
     "t_f": (Rational(4), Rational(-3), Rational(2)),
     "s_p": (Rational(1, 2), Rational(1), Rational(1, 2)),
-    "q": (Rational(1), Rational(-1, 5), Rational(3, 5), Rational(-1, 2)),
+    "q": (Rational(1), Rational(-1), Rational(-7, 8), Rational(1, 10)),
     "l_f": Rational(3, 2),
 }
 
@@ -249,7 +249,7 @@ def figure_1_values():
         for sym, val in zip(free_components(leaf), FIGURE_POINT[key], strict=True):
             comps[sym] = float(val)
     point.update(comps)
-    point.update({l: float(FIGURE_POINT["l_f"]), ue: 0.01, ve: 0.01, N: 240.0, H: 160.0})
+    point.update({l: float(FIGURE_POINT["l_f"]), ue: 0.01, ve: 0.01, N: 160.0, H: 120.0})
     ev = NumericEvaluator(library, point)
     frame = [ev.value(x).ravel() for x in (i, j, k)]
     centre, scene = ev.value(t).ravel(), ev.value(s).ravel()
@@ -266,7 +266,7 @@ def draw_figure_1(path: Path) -> None:
     import numpy as np
 
     (fi, fj, fk), centre, scene, image, focal, (width, height) = figure_1_values()
-    fig = plt.figure(figsize=(7, 5.2))
+    fig = plt.figure(figsize=(7, 7))
     ax = fig.add_subplot(projection="3d")
     for axis, name in zip(np.eye(3), ("x", "y", "z"), strict=True):
         ax.quiver(0, 0, 0, *axis, color="0.35", arrow_length_ratio=0.12)
@@ -286,11 +286,15 @@ def draw_figure_1(path: Path) -> None:
     ax.text(*scene, r"  $\mathbf{s}_p$")
     ax.text(*image, r"  $(\tilde u_{fp}, \tilde v_{fp})$")
     ax.text(*corners[2], "  image plane", color="tab:purple")
-    ax.set_box_aspect((1, 1, 0.7))
-    ax.view_init(elev=22, azim=-58)
+    cloud = np.array([np.zeros(3), centre, scene, *corners, centre + 1.2 * fk])
+    low, high = cloud.min(axis=0) - 0.3, cloud.max(axis=0) + 0.3
+    half = (high - low).max() / 2
+    for setter, mid in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), (low + high) / 2, strict=True):
+        setter(mid - half, mid + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=24, azim=40)
     ax.set_axis_off()
-    fig.tight_layout()
-    fig.savefig(path, format="svg", metadata={"Date": None})
+    fig.savefig(path, format="svg", bbox_inches="tight", pad_inches=0.05, metadata={"Date": None})
     plt.close(fig)
 
 

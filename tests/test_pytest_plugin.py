@@ -4,7 +4,7 @@ from __future__ import annotations
 
 pytest_plugins = ["pytester"]
 
-CONTENT = '''
+CONTENT = """
 from sympy import symbols
 from litproof import Chapter, eq
 
@@ -13,7 +13,7 @@ chapter = Chapter("demo")
 chapter.claim("good", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square_of_sum")
 chapter.claim("bad", eq((x + y) ** 2, x**2 + y**2), name="square_of_sum_wrong")
 chapter.claim("printed", eq(x + x, 3 * x), name="double_wrong", as_printed=True, corrects="good")
-'''
+"""
 
 
 def make_project(pytester):

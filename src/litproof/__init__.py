@@ -9,7 +9,7 @@ MkDocs plugin shows them and the pytest plugin runs them as tests.
 
 __version__ = "0.1.0"
 
-from .algebra import Cross, Dot, Skew, HStack, VStack, matrix, scalar, vector  # noqa: E402
+from .algebra import Cross, Dot, HStack, Skew, VStack, matrix, scalar, vector  # noqa: E402
 from .checker import Result, Verdict, check, check_claim  # noqa: E402
 from .items import (  # noqa: E402
     Chapter,

@@ -38,7 +38,6 @@ from sympy import (
     Basic,
     Dummy,
     ImmutableMatrix,
-    Integer,
     Rational,
     Symbol,
     Tuple,
@@ -499,5 +498,3 @@ def check(library: Library, item: Item, **kwargs: Any) -> Result:
 def as_relation(claim: Claim) -> Relation:
     """Return the statement of a claim (for printers and reports)."""
     return claim.statement
-
-

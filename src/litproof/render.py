@@ -151,13 +151,13 @@ def _conditions(ctx: PageContext, item: Item) -> str:
     parts = []
     hyps = getattr(item, "hypotheses", ())
     if hyps:
-        parts.append(f'{ctx.s("provided")} ' + ", ".join(_math(_relation(h)) for h in hyps))
+        parts.append(f"{ctx.s('provided')} " + ", ".join(_math(_relation(h)) for h in hyps))
     where = getattr(item, "where", ())
     if where:
-        parts.append(f'{ctx.s("where")} ' + ", ".join(_math(f"{paper_latex(a)} = {paper_latex(b)}") for a, b in where))
+        parts.append(f"{ctx.s('where')} " + ", ".join(_math(f"{paper_latex(a)} = {paper_latex(b)}") for a, b in where))
     keep = getattr(item, "keep", ())
     if keep:
-        parts.append(f'{ctx.s("for_every")} ' + ", ".join(_math(paper_latex(k)) for k in keep))
+        parts.append(f"{ctx.s('for_every')} " + ", ".join(_math(paper_latex(k)) for k in keep))
     return f'<p class="lp-conditions">{"; ".join(parts)}</p>' if parts else ""
 
 
@@ -173,21 +173,25 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
     rows = []
     if result.verdict == Verdict.PROVED:
         rows.append(f"<p>{ctx.s('checked').format(seconds=f'{result.seconds:.2f}')} {ctx.s('falsifier').format(points=result.points)}</p>")
-    if result.counterexample is not None:
-        cells = "".join(f"<tr><td>{_math(_symbol_tex(ctx, k))}</td><td>{_math(v)}</td></tr>" for k, v in result.counterexample.items())
-        rows.append(
-            f'<p>{ctx.s("counterexample")}</p><table class="lp-counterexample">{cells}</table>'
-            f"<p>{ctx.s('lhs_at')} <code>{html.escape(result.lhs_value or '')}</code>; "
-            f"{ctx.s('rhs_at')} <code>{html.escape(result.rhs_value or '')}</code></p>"
-        )
     carried = ctx.library.inherited_hypotheses(item)
     if carried:
         rows.append(f"<p>{ctx.s('carried')} " + ", ".join(_math(_relation(h)) for h in carried) + "</p>")
     code = html.escape(item.source.text())
-    rows.append(f'<p>{ctx.s("source")} <code>{html.escape(item.source.relative)}:{item.source.line}</code></p>')
+    rows.append(f"<p>{ctx.s('source')} <code>{html.escape(item.source.relative)}:{item.source.line}</code></p>")
     rows.append(f'<pre class="lp-source"><code class="language-python">{code}</code></pre>')
     rows.append(f'<p>{ctx.s("rerun")}</p><pre class="lp-rerun"><code>{html.escape(ctx.rerun.format(id=item.id))}</code></pre>')
     return f'<details class="lp-proof"><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
+
+
+def _counterexample(ctx: PageContext, result: Result) -> str:
+    if result.counterexample is None:
+        return ""
+    cells = "".join(f"<tr><td>{_math(_symbol_tex(ctx, k))}</td><td>{_math(v)}</td></tr>" for k, v in result.counterexample.items())
+    return (
+        f'<div class="lp-refutation"><p>{ctx.s("counterexample")}</p><table class="lp-counterexample">{cells}</table>'
+        f"<p>{ctx.s('lhs_at')} <code>{html.escape(result.lhs_value or '')}</code>; "
+        f"{ctx.s('rhs_at')} <code>{html.escape(result.rhs_value or '')}</code></p></div>"
+    )
 
 
 def _symbol_tex(ctx: PageContext, name: str) -> str:
@@ -215,7 +219,7 @@ def _head(ctx: PageContext, item: Item, result: Result) -> str:
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
     body = _math(_relation(item.statement) + _tag(item), display=True)
-    return body + _conditions(ctx, item) + _errata(ctx, item) + _proof(ctx, item, result)
+    return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
 def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
@@ -242,7 +246,7 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         )
     label = f'<span class="lp-label">{html.escape(item.label)}</span>' if item.label else ""
     table = f'<div class="lp-steps-wrap"><table class="lp-steps">{"".join(rows)}</table>{label}</div>'
-    return table + _conditions(ctx, item) + _errata(ctx, item) + _proof(ctx, item, result)
+    return table + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
@@ -279,7 +283,7 @@ def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str]]) -> str:
             assumptions = _math(rf"{paper_latex(sym)} > 0")
         out.append(
             f'<tr id="{anchor(item.id)}"><td>{_math(paper_latex(sym))}</td><td>{_inline_markdown(words)} {assumptions}</td>'
-            f'<td><code>{html.escape(item.name)}</code></td></tr>'
+            f"<td><code>{html.escape(item.name)}</code></td></tr>"
         )
     head = f"<tr><th>{ctx.s('symbol')}</th><th>{ctx.s('meaning')}</th><th>{ctx.s('code')}</th></tr>"
     return f'<table class="lp-vocabulary" markdown="0"><thead>{head}</thead><tbody>{"".join(out)}</tbody></table>'

@@ -260,5 +260,3 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
     for r in bad:
         lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {r.message or r.residual or ''}")
     return "\n".join(lines)
-
-

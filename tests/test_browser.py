@@ -1,0 +1,85 @@
+"""A real browser: Debian's chromium, driven by playwright, loads every page from 127.0.0.1."""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import os
+import shutil
+import threading
+from pathlib import Path
+from urllib.parse import urlparse
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SHOTS = ROOT / "build" / "screenshots"
+CHROMIUM = os.environ.get("LITPROOF_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+RAW_TEX = ("\\(", "\\[", "$$", "\\begin{", "\\mathbf", "\\frac")
+
+
+class Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="module")
+def server(built_site):
+    handler = functools.partial(Quiet, directory=str(built_site))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}/"
+    httpd.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    assert Path(CHROMIUM).exists(), f"chromium not found at {CHROMIUM}; install it with `apt-get install -y chromium`"
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        yield b
+        b.close()
+
+
+def site_pages(site: Path) -> list[str]:
+    out = []
+    for page in sorted(site.rglob("index.html")):
+        rel = page.parent.relative_to(site).as_posix()
+        out.append("" if rel == "." else rel + "/")
+    return out
+
+
+def test_every_page_renders_its_math_offline(built_site, server, browser):
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    for rel in site_pages(built_site):
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        requests: list[str] = []
+        page.on("request", lambda r, log=requests: log.append(r.url))
+        page.goto(server + rel, wait_until="networkidle")
+        errors = page.locator("mjx-merror, [data-mjx-error], .MathJax_Error").count()
+        assert errors == 0, f"{rel}: {errors} math errors"
+        text = page.evaluate("document.body.innerText")
+        left = [t for t in RAW_TEX if t in text]
+        assert not left, f"{rel}: raw TeX left in the page: {left}"
+        outside = [u for u in requests if urlparse(u).scheme not in {"data", "blob", "about"} and urlparse(u).hostname != "127.0.0.1"]
+        assert not outside, f"{rel}: requests left 127.0.0.1: {outside}"
+        name = rel.strip("/").replace("/", "_") or "index"
+        page.screenshot(path=str(SHOTS / f"{name}.png"), full_page=True)
+        page.close()
+
+
+def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, browser):
+    page = browser.new_page()
+    page.goto(server + "pinhole/#eq-7", wait_until="networkidle")
+    block = page.locator("#eq-7")
+    assert block.locator("svg").count() >= 1
+    assert block.locator(".lp-badge-proved").inner_text().strip() == "PROVED"
+    block.locator("summary").click()
+    assert "verify --only eq-7" in block.locator(".lp-proof").inner_text()
+    link = page.locator('a[href="#eq-2-u"]').first
+    assert link.count() == 1
+    page.close()
