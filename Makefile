@@ -18,6 +18,7 @@ setup: $(PY_OK) $(JS_OK)
 $(PY_OK): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	# the lock pins the build backend too (setuptools, wheel), so no isolated build env is fetched
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $@
 
