@@ -365,11 +365,7 @@ def _zero_point(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | No
 def _refute(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
     if p.op == "!=":
         return _zero_point(p, rng)
-    for point in _points(p, rng, wanted=1, attempts=400):
-        if not _holds(_at(p.lhs, point), p.op, _at(p.rhs, point)):
-            return point
-    # a second, denser search near small integers
-    for point in _points(p, random.Random(rng.random()), wanted=1, attempts=400):
+    for point in _points(p, rng, wanted=400, attempts=800):
         if not _holds(_at(p.lhs, point), p.op, _at(p.rhs, point)):
             return point
     return None

@@ -16,6 +16,7 @@ formats the counts per verdict, the total time and the slowest items.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import sys
@@ -35,9 +36,17 @@ from .items import Claim, Derivation, Item, Library
 __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table", "write_report"]
 
 
+@functools.lru_cache(maxsize=1)
+def engine_digest() -> str:
+    """Return the engine version and a hash of the modules that decide claims."""
+    here = Path(__file__).parent
+    code = b"".join((here / name).read_bytes() for name in ("algebra.py", "checker.py", "items.py", "numeric.py"))
+    return f"{__version__}+{hashlib.sha256(code).hexdigest()[:12]}"
+
+
 def cache_key(library: Library, claim: Claim) -> str:
-    """Return the cache key of a claim: its content, dependencies and versions."""
-    payload = {"engine": __version__, "sympy": sympy.__version__, "claim": library.fingerprint(claim)}
+    """Return the cache key of a claim: its content, dependencies, the engine and SymPy versions."""
+    payload = {"engine": engine_digest(), "sympy": sympy.__version__, "claim": library.fingerprint(claim)}
     return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
 
 
@@ -229,7 +238,7 @@ def write_report(library: Library, results: dict[str, Result], path: Path, secon
                     entries.append(step)
     counts = Counter(e["verdict"] for e in entries)
     report = {
-        "engine_version": __version__,
+        "engine_version": engine_digest(),
         "sympy_version": sympy.__version__,
         "generated": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "seconds": round(seconds, 3),
