@@ -243,10 +243,9 @@ class Shape(Expr):
         return Expr.__new__(cls, sympify(m))
 
     def doit(self, **hints):
-        m = self.args[0].doit(**hints)
-        if isinstance(m, MatrixExpr):
-            m = m.as_explicit()
-        return Dims(*m.shape)
+        # SymPy checks shapes when it builds a matrix expression, so the
+        # structural shape of the expanded definition is the shape of its value.
+        return Dims(*self.args[0].shape)
 
     def _latex(self, printer):
         return printer._print(self.args[0])

@@ -36,8 +36,17 @@ from typing import Any
 
 from sympy import (
     Basic,
+    Determinant,
+    Inverse,
+    MatAdd,
+    MatMul,
+    MatrixSymbol,
+    Pow,
+    ZeroMatrix,
+    preorder_traversal,
     Dummy,
     ImmutableMatrix,
+    Integer,
     Rational,
     Symbol,
     Tuple,
@@ -53,7 +62,7 @@ from sympy import (
     zoo,
 )
 
-from .algebra import Dims
+from .algebra import NOTATION, Dims
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
 from .numeric import NumericEvaluator, close
 
@@ -141,33 +150,102 @@ class _Prepared:
     symbols: list[Symbol]
 
 
-def _where_map(library: Library, where, keep: frozenset) -> dict[Basic, Basic]:
-    mapping: dict[Basic, Basic] = {}
-    for target, value in where:
-        a, b = library.explicit(target, keep), library.explicit(value, keep)
-        if isinstance(a, ImmutableMatrix):
-            mapping.update({x: y for x, y in zip(a, b, strict=True)})
-        else:
-            mapping[a] = b
-    return mapping
+def _symbolic_forms(library: Library, claim: Claim):
+    """Return lhs, rhs and hypotheses with definitions expanded but matrices kept whole."""
+    keep = frozenset(claim.keep)
+    where = {target: library.symbolic(value, keep) for target, value in claim.where}
+
+    def sym(e: Basic) -> Basic:
+        out = library.symbolic(e, keep)
+        return out.xreplace(where) if where else out
+
+    hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + library.inherited_hypotheses(claim)]
+    return sym(claim.statement.lhs), sym(claim.statement.rhs), hyps
 
 
-def _apply(e: Basic, subs: dict[Basic, Basic]) -> Basic:
-    return e.xreplace(subs) if subs else e
+def _matrix_simplify(e: Basic) -> Basic:
+    """Distribute products and let SymPy's matrix algebra cancel (``Q^{-1} Q = I``, scalars)."""
+    return e.expand().doit()
+
+
+def _zero_by_matrix_algebra(lhs: Basic, rhs: Basic) -> bool:
+    """Return True when ``lhs - rhs`` simplifies to zero without writing out entries."""
+    if hasattr(lhs, "shape") != hasattr(rhs, "shape"):
+        return False
+    if hasattr(lhs, "shape"):
+        if tuple(lhs.shape) != tuple(rhs.shape):
+            return False
+        d = _matrix_simplify(MatAdd(lhs, MatMul(Integer(-1), rhs)))
+        return bool(getattr(d, "is_ZeroMatrix", False)) or (isinstance(d, ImmutableMatrix) and all(x == 0 for x in d))
+    return _matrix_simplify(lhs - rhs) == 0
+
+
+def _divisors(exprs) -> list[Basic]:
+    """Return what must be nonzero for ``exprs`` to make sense: denominators, determinants of inverses."""
+    out: list[Basic] = []
+    for e in exprs:
+        for node in preorder_traversal(e):
+            if isinstance(node, Pow) and node.exp.is_negative:
+                out.append(node.base)
+            elif isinstance(node, Inverse):
+                out.append(Determinant(node.arg))
+    return list(dict.fromkeys(out))
+
+
+def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
+    """Map ``Inverse(Q)`` to a free matrix wherever the free matrix ``Q`` occurs only inverted.
+
+    An identity that holds for every matrix ``W`` holds for ``W = Q^{-1}``, so the
+    entries of ``Q^{-1}`` may be fresh symbols instead of ``adj(Q)/det(Q)``. The
+    hypothesis ``det Q != 0`` becomes ``det W != 0``.
+    """
+    inverses = {n for e in exprs for n in preorder_traversal(e) if isinstance(n, Inverse) and isinstance(n.arg, MatrixSymbol)}
+    out: dict[Basic, Basic] = {}
+    for inv in inverses:
+        q = inv.arg
+        hidden = [e.xreplace({inv: ZeroMatrix(*q.shape)}) for e in exprs]
+        det_hyps = [h for h in hyps if h[1] == "!=" and h[0] == Determinant(q) and h[2] == 0]
+        others = [x for h in hyps if h not in det_hyps for x in (h[0], h[2])]
+        if any(q in e.atoms(MatrixSymbol) for e in hidden + others):
+            continue
+        name = f"{q.name}^-1"
+        NOTATION.setdefault(name, rf"{NOTATION.get(q.name, q.name)}^{{-1}}")
+        out[inv] = MatrixSymbol(name, *q.shape)
+        out[Determinant(q)] = Determinant(out[inv])
+    return out
 
 
 def _prepare(library: Library, claim: Claim) -> _Prepared:
     keep = frozenset(claim.keep)
-    subs = _where_map(library, claim.where, keep)
-    lhs = _apply(library.explicit(claim.statement.lhs, keep), subs)
-    rhs = _apply(library.explicit(claim.statement.rhs, keep), subs)
-    hyps = []
-    for h in claim.hypotheses + library.inherited_hypotheses(claim):
-        hyps.append((_apply(library.explicit(h.lhs, keep), subs), h.op, _apply(library.explicit(h.rhs, keep), subs)))
+    slhs, srhs, shyps = _symbolic_forms(library, claim)
+    slhs, srhs = _matrix_simplify(slhs), _matrix_simplify(srhs)
+    opaque = _opaque_inverses([slhs, srhs], shyps)
+    if opaque:
+        slhs, srhs = slhs.xreplace(opaque), srhs.xreplace(opaque)
+        shyps = [(a.xreplace(opaque), op, b.xreplace(opaque)) for a, op, b in shyps]
+    lhs, rhs = library.explicit(slhs, keep), library.explicit(srhs, keep)
+    hyps = [(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps]
     symbols: set[Symbol] = set()
     for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]:
         symbols |= {s for s in e.free_symbols if isinstance(s, Symbol)}
-    return _Prepared(lhs, rhs, claim.statement.op, hyps, subs, sorted(symbols, key=lambda s: s.name))
+    return _Prepared(lhs, rhs, claim.statement.op, hyps, {}, sorted(symbols, key=lambda s: s.name))
+
+
+def _decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str | None]:
+    """Try to prove an equality before writing out entries; return (proved, missing hypothesis)."""
+    if claim.statement.op != "=":
+        return False, None
+    slhs, srhs, shyps = _symbolic_forms(library, claim)
+    if not _zero_by_matrix_algebra(slhs, srhs):
+        return False, None
+    keep = frozenset(claim.keep)
+    known = _nonzero_factors([(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps])
+    for divisor in _divisors([slhs, srhs]):
+        num, _ = fraction(together(library.explicit(divisor, keep)))
+        bad = _uncovered_denominator(num, known)
+        if bad is not None:
+            return False, f"{bad} is not known to be nonzero; state a hypothesis"
+    return True, None
 
 
 def _entries(e: Basic) -> list[Basic]:
@@ -418,8 +496,9 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
     try:
         with time_limit(timeout):
+            by_algebra, missing = _decide_by_matrix_algebra(library, claim)
             p = _prepare(library, claim)
-            decided, detail = _decide(p)
+            decided, detail = (True, None) if by_algebra else (None, missing) if missing else _decide(p)
     except CheckTimeout:
         result.message = f"timed out after {timeout} s"
         result.seconds = time.perf_counter() - start

@@ -31,10 +31,10 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from sympy import Basic, MatrixSymbol, Symbol, srepr, sympify
+from sympy import Add, Basic, ImmutableMatrix, MatAdd, MatMul, MatrixSymbol, Mul, Symbol, srepr, sympify
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
-from .algebra import free_components
+from .algebra import Dot, Shape, free_components
 
 __all__ = [
     "Chapter",
@@ -342,6 +342,27 @@ class Chapter:
         return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
 
 
+def _written_out(e: Basic) -> Basic:
+    """Evaluate bottom-up every matrix expression whose entries are all known."""
+    if not e.args or not e.has(MatrixExpr, Dot, Shape):
+        return e
+    if isinstance(e, ImmutableMatrix):
+        return e.applyfunc(_written_out) if any(x.has(MatrixExpr) for x in e) else e
+    args = [_written_out(a) for a in e.args]
+    explicit = [isinstance(a, ImmutableMatrix) for a in args]
+    if any(explicit) and isinstance(e, (Add, MatAdd)) and all(explicit):
+        return ImmutableMatrix(sum(args[1:], args[0]))
+    if any(explicit) and isinstance(e, (Mul, MatMul)) and all(x or not isinstance(a, MatrixExpr) for a, x in zip(args, explicit, strict=True)):
+        out = args[0]
+        for a in args[1:]:
+            out = out * a
+        return ImmutableMatrix(out)
+    rebuilt = e.func(*args)
+    if isinstance(rebuilt, MatrixExpr) and not rebuilt.atoms(MatrixSymbol):
+        return ImmutableMatrix(rebuilt.doit().as_explicit())
+    return rebuilt.doit()
+
+
 @dataclass
 class Library:
     """All chapters of a book: lookup, expansion and dependencies."""
@@ -409,10 +430,27 @@ class Library:
         """
         leaves = expr.atoms(Symbol, MatrixSymbol)
         mapping = {leaf: (leaf if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
-        out = expr.xreplace({k: v for k, v in mapping.items() if k != v}).doit()
-        if isinstance(out, MatrixExpr):
-            out = out.as_explicit()
+        out = _written_out(expr.xreplace({k: v for k, v in mapping.items() if k != v}))
+        if isinstance(out, MatrixExpr) and not isinstance(out, ImmutableMatrix):
+            out = ImmutableMatrix(out.as_explicit())
         return out
+
+    def symbolic(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
+        """Return ``expr`` with definitions expanded at the level of symbols, not components.
+
+        Matrix symbols of free variables stay whole, so that matrix algebra
+        (``Q^{-1} Q = I``, distributing products) can act before any entry is written out.
+        """
+        for _ in range(100):
+            leaves = {}
+            for leaf in expr.atoms(Symbol, MatrixSymbol):
+                definition = self.definitions.get(leaf)
+                if leaf not in keep and definition is not None and definition.expr is not None:
+                    leaves[leaf] = definition.expr
+            if not leaves:
+                return expr
+            expr = expr.xreplace(leaves)
+        raise RecursionError("definitions refer to each other in a cycle")
 
     def explicit_leaf(self, leaf: Basic, keep: frozenset = frozenset()) -> Basic:
         """Return the explicit value of one leaf: its definition, or its free form."""
