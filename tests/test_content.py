@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 
 import pytest
-from sympy import ImmutableMatrix, Integer
+from sympy import Add, ImmutableMatrix, Integer, MatAdd
 
 from litproof import Library, Verdict
 from litproof.algebra import Dims, Shape
@@ -27,12 +27,19 @@ FLIP_OP = {"<=": ">", "<": ">=", ">=": "<", ">": "<=", "!=": "=", "=": "!="}
 
 
 def flip(expr):
-    """Return ``expr`` with one sign flipped: the first nonzero matrix entry, or the whole."""
+    """Return ``expr`` with one sign flipped: a matrix entry, one term of a sum, or the whole.
+
+    Flipping a single entry or term changes what is defined even where only the
+    direction matters (an epipole, a homogeneous point), which a global sign would not.
+    """
     if isinstance(expr, ImmutableMatrix):
         entries = list(expr)
         n = next(k for k, e in enumerate(entries) if e != 0)
         entries[n] = -entries[n]
         return ImmutableMatrix(expr.rows, expr.cols, entries)
+    if isinstance(expr, (Add, MatAdd)):
+        first, *rest = expr.args
+        return expr.func(-first, *rest)
     return -expr
 
 

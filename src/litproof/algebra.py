@@ -27,17 +27,27 @@ from sympy import (
     Basic,
     Expr,
     ImmutableMatrix,
+    IndexedBase,
     Integer,
     MatrixSymbol,
     Symbol,
+    Tuple,
     sympify,
 )
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
 __all__ = [
     "NOTATION",
+    "COMPONENT",
+    "INDEXED",
+    "Adj",
     "Cross",
     "Dims",
+    "JacobianRank",
+    "Rank",
+    "Triple",
+    "component_latex",
+    "components",
     "Dot",
     "Shape",
     "HStack",
@@ -61,16 +71,55 @@ def scalar(name: str, latex: str | None = None, **assumptions: bool) -> Symbol:
     return Symbol(name, **assumptions)
 
 
-def vector(name: str, latex: str, n: int = 3) -> MatrixSymbol:
-    """Return an ``n``-by-1 column vector symbol that prints as ``latex``."""
+#: LaTeX for the entries of a vector or matrix: ``u`` gives ``u_{1}``, ``p_{21}`` gives ``(p_{21})_{1}``.
+COMPONENT: dict[str, str] = {}
+#: The vector or matrix that each :func:`components` base stands for.
+INDEXED: dict[IndexedBase, Basic] = {}
+
+
+def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> MatrixSymbol:
+    """Return an ``n``-by-1 column vector symbol that prints as ``latex``.
+
+    ``component`` is the LaTeX of its entries' base letter (``u`` for ``u_1``).
+    """
     NOTATION[name] = latex
+    if component is not None:
+        COMPONENT[name] = component
     return MatrixSymbol(name, n, 1)
 
 
-def matrix(name: str, latex: str, n: int = 3, m: int = 3) -> MatrixSymbol:
+def matrix(name: str, latex: str, n: int = 3, m: int = 3, component: str | None = None) -> MatrixSymbol:
     """Return an ``n``-by-``m`` matrix symbol that prints as ``latex``."""
     NOTATION[name] = latex
+    if component is not None:
+        COMPONENT[name] = component
     return MatrixSymbol(name, n, m)
+
+
+def component_latex(name: str, index: str) -> str:
+    """Return the LaTeX of entry ``index`` of the leaf called ``name``."""
+    base = COMPONENT.get(name)
+    if base is None:
+        return rf"\left({NOTATION.get(name, name)}\right)_{{{index}}}"
+    simple = "_" not in base and "^" not in base
+    return rf"{base}_{{{index}}}" if simple else rf"\left({base}\right)_{{{index}}}"
+
+
+def components(m: Basic) -> IndexedBase:
+    """Return an indexed base whose entry ``[i]`` (or ``[i, j]``) is entry i (i, j) of ``m``, from 1.
+
+    ``m`` is a vector or matrix symbol, or any matrix expression. Use it inside
+    ``Sum`` to write the paper's component formulas, such as
+    ``Sum(LeviCivita(i, j, k) * components(p)[i] ..., (i, 1, 3), ...)``.
+    """
+    import hashlib
+
+    from sympy import srepr
+
+    name = m.name if isinstance(m, MatrixSymbol) else "x" + hashlib.sha256(srepr(m).encode()).hexdigest()[:10]
+    base = IndexedBase(f"{name}__c")
+    INDEXED[base] = m
+    return base
 
 
 _FREE: dict[MatrixSymbol, ImmutableMatrix] = {}
@@ -79,13 +128,13 @@ _FREE: dict[MatrixSymbol, ImmutableMatrix] = {}
 def free_components(leaf: MatrixSymbol) -> ImmutableMatrix:
     """Return the explicit matrix of scalar symbols that stands for a free leaf."""
     if leaf not in _FREE:
-        name, latex = leaf.name, NOTATION.get(leaf.name, leaf.name)
+        name = leaf.name
         rows, cols = leaf.shape
         entries = []
         for i in range(rows):
             for j in range(cols):
                 index = f"{i + 1}" if cols == 1 else f"{i + 1}{j + 1}"
-                entries.append(scalar(f"{name}[{index}]", rf"\left({latex}\right)_{{{index}}}"))
+                entries.append(scalar(f"{name}[{index}]", component_latex(name, index)))
         _FREE[leaf] = ImmutableMatrix(rows, cols, entries)
     return _FREE[leaf]
 
@@ -260,3 +309,92 @@ class Dims(Expr):
     def _latex(self, printer):
         inner = r" \times ".join(printer._print(d) for d in self.args)
         return rf"\mathbb{{R}}^{{{inner}}}"
+
+
+class Triple(Expr):
+    """The triple product ``(a, b, c) = a . (b x c)``, kept unevaluated."""
+
+    is_commutative = True
+
+    def __new__(cls, a, b, c):
+        return Expr.__new__(cls, sympify(a), sympify(b), sympify(c))
+
+    def doit(self, **hints):
+        a, b, c = (x.doit(**hints) for x in self.args)
+        if all(is_explicit(x) for x in (a, b, c)):
+            return Dot(a, Cross(b, c).doit()).doit()
+        return Triple(a, b, c)
+
+    def _latex(self, printer):
+        return r"\left(" + ", ".join(printer._print(x) for x in self.args) + r"\right)"
+
+
+class Adj(MatrixExpr):
+    """The adjugate (classical adjoint) of a square matrix: ``adj(M) M = det(M) I``."""
+
+    def __new__(cls, m):
+        return Basic.__new__(cls, sympify(m))
+
+    @property
+    def shape(self):
+        return self.args[0].shape
+
+    def _entry(self, i, j, **kwargs):
+        return self.doit().as_explicit()[i, j]
+
+    def doit(self, **hints):
+        m = self.args[0].doit(**hints)
+        if isinstance(m, MatrixExpr) and not isinstance(m, ImmutableMatrix) and not m.atoms(MatrixSymbol):
+            m = ImmutableMatrix(m.as_explicit())
+        return ImmutableMatrix(m.adjugate()) if is_explicit(m) else Adj(m)
+
+    def _latex(self, printer):
+        return rf"\operatorname{{adj}} {_wrap(printer, self.args[0])}"
+
+
+class Rank(Expr):
+    """The rank of a matrix with numeric entries (stays unevaluated while entries are symbols)."""
+
+    def __new__(cls, m):
+        return Expr.__new__(cls, sympify(m))
+
+    def doit(self, **hints):
+        m = self.args[0].doit(**hints)
+        if isinstance(m, MatrixExpr) and not isinstance(m, ImmutableMatrix) and not m.atoms(MatrixSymbol):
+            m = ImmutableMatrix(m.as_explicit())
+        if is_explicit(m) and not m.free_symbols:
+            return Integer(m.rank())
+        return Rank(m)
+
+    def _latex(self, printer):
+        return rf"\operatorname{{rank}} {_wrap(printer, self.args[0])}"
+
+
+class JacobianRank(Expr):
+    """The rank of the Jacobian of ``f`` with respect to ``wrt`` at the point ``at``.
+
+    ``theta`` is only a name for the parameter vector, used when printing.
+    """
+
+    def __new__(cls, f, wrt, at, theta):
+        return Expr.__new__(cls, sympify(f), Tuple(*wrt), Tuple(*at), sympify(theta))
+
+    def doit(self, **hints):
+        f = self.args[0].doit(**hints)
+        if isinstance(f, MatrixExpr) and not isinstance(f, ImmutableMatrix) and not f.atoms(MatrixSymbol):
+            f = ImmutableMatrix(f.as_explicit())
+        if not is_explicit(f):
+            return self
+        wrt, at = list(self.args[1]), list(self.args[2])
+        point = dict(zip(wrt, at))
+        columns = []
+        for x in wrt:  # one column at a time: every other parameter at its value first
+            others = {y: v for y, v in point.items() if y != x}
+            column = ImmutableMatrix(f).xreplace(others).applyfunc(lambda e: e.diff(x).xreplace({x: point[x]}))
+            columns.append(list(column))
+        jac = ImmutableMatrix(columns).T
+        return Integer(jac.rank())
+
+    def _latex(self, printer):
+        f, theta = printer._print(self.args[0]), printer._print(self.args[3])
+        return rf"\operatorname{{rank}} \left.\frac{{\partial\, {f}}}{{\partial {theta}}}\right|_{{{theta}_0}}"

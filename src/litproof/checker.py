@@ -25,6 +25,7 @@ Nothing undecided is ever reported as PROVED.
 from __future__ import annotations
 
 import contextlib
+import itertools
 import random
 import signal
 import threading
@@ -39,6 +40,7 @@ from sympy import (
     Determinant,
     Dummy,
     ImmutableMatrix,
+    IndexedBase,
     Integer,
     Inverse,
     MatAdd,
@@ -47,6 +49,7 @@ from sympy import (
     Pow,
     Rational,
     Symbol,
+    Transpose,
     Tuple,
     ZeroMatrix,
     cancel,
@@ -62,8 +65,10 @@ from sympy import (
     zoo,
 )
 
-from .algebra import NOTATION, Dims
+from .algebra import INDEXED, NOTATION, Dims, JacobianRank, Skew, components, free_components
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+import numpy as np
+
 from .numeric import NumericEvaluator, close
 
 __all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict"]
@@ -122,7 +127,8 @@ def time_limit(seconds: float | None) -> Iterator[None]:
         raise CheckTimeout
 
     previous = signal.signal(signal.SIGALRM, handler)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    # keep firing every 50 ms: a signal that lands in a finaliser is swallowed, the next one is not
+    signal.setitimer(signal.ITIMER_REAL, seconds, 0.05)
     try:
         yield
     finally:
@@ -134,6 +140,8 @@ def expected_verdict(item: Item) -> Verdict:
     """Return the verdict an item must get: REFUTED for an as-printed statement."""
     if isinstance(item, (Definition, Figure)):
         return Verdict.DEFINED
+    if item.expect is not None:
+        return Verdict(item.expect)
     return Verdict.REFUTED if item.as_printed else Verdict.PROVED
 
 
@@ -148,10 +156,22 @@ class _Prepared:
     hyps: list[tuple[Basic, str, Basic]]
     subs: dict[Basic, Basic]
     symbols: list[Symbol]
+    constant_sides: bool = False
+
+
+_FORMS: dict[tuple[int, str], tuple] = {}
 
 
 def _symbolic_forms(library: Library, claim: Claim):
-    """Return lhs, rhs and hypotheses with definitions expanded but matrices kept whole."""
+    """Return lhs, rhs and hypotheses with definitions expanded but matrices kept whole (memoised per check)."""
+    key = (id(library), claim.key())
+    if key not in _FORMS:
+        _FORMS.clear()
+        _FORMS[key] = _symbolic_forms_uncached(library, claim)
+    return _FORMS[key]
+
+
+def _symbolic_forms_uncached(library: Library, claim: Claim):
     keep = frozenset(claim.keep)
     where = {target: library.symbolic(value, keep) for target, value in claim.where}
 
@@ -160,18 +180,74 @@ def _symbolic_forms(library: Library, claim: Claim):
         return out.xreplace(where) if where else out
 
     hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + library.inherited_hypotheses(claim)]
-    return sym(claim.statement.lhs), sym(claim.statement.rhs), hyps
+    lhs, rhs = sym(gridded(claim.statement.lhs, claim.ranges)), sym(gridded(claim.statement.rhs, claim.ranges))
+    used = set().union(*(e.free_symbols for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]))
+    entries: dict[Basic, Basic] = {}
+    for target, value in where.items():  # entries written out elsewhere follow their vector
+        if isinstance(target, MatrixSymbol) and used & set(free_components(target)):
+            entries.update(dict(zip(free_components(target), library.explicit(value, keep), strict=True)))
+    if entries:
+        lhs, rhs = lhs.xreplace(entries), rhs.xreplace(entries)
+        hyps = [(a.xreplace(entries), op, b.xreplace(entries)) for a, op, b in hyps]
+    return lhs, rhs, hyps
+
+
+def gridded(e: Basic, ranges) -> Basic:
+    """Return ``e`` for every value of the index ranges, as one column (or ``e`` itself)."""
+    if not ranges:
+        return e
+    combos = itertools.product(*(range(lo, hi + 1) for _, lo, hi in ranges))
+    values = [e.xreplace({v: Integer(n) for (v, _, _), n in zip(ranges, combo, strict=True)}) for combo in combos]
+    return ImmutableMatrix(len(values), 1, values)
 
 
 def _matrix_simplify(e: Basic) -> Basic:
-    """Distribute products and let SymPy's matrix algebra cancel (``Q^{-1} Q = I``, scalars)."""
-    return e.expand().doit()
+    """Distribute products and let SymPy's matrix algebra cancel (``Q^{-1} Q = I``, scalars).
+
+    Two facts about the cross-product matrix are applied too: ``[a]_x a = 0``
+    and ``a^T [a]_x = 0`` (a vector is orthogonal to its cross product with anything).
+    """
+    out = e.doit()
+    if out.has(Skew):
+        out = _skew_rules(out).doit()
+    out = out.expand().doit()
+    return _skew_rules(out).doit() if out.has(Skew) else out
+
+
+_SIMPLE: dict[Basic, Basic] = {}
+
+
+def _simplified(e: Basic) -> Basic:
+    """:func:`_matrix_simplify`, remembered for the expressions of the claim being checked."""
+    if e not in _SIMPLE:
+        if len(_SIMPLE) > 64:
+            _SIMPLE.clear()
+        _SIMPLE[e] = _matrix_simplify(e)
+    return _SIMPLE[e]
+
+
+def _skew_rules(e: Basic) -> Basic:
+    if not e.args:
+        return e
+    e = e.func(*[_skew_rules(a) for a in e.args]) if any(a.args for a in e.args) else e
+    if isinstance(e, MatMul):
+        args = list(e.args)
+        for n in range(len(args) - 1):
+            left, right = args[n], args[n + 1]
+            skew_left = left.args[0] if isinstance(left, Skew) else left.arg.args[0] if isinstance(left, Transpose) and isinstance(left.arg, Skew) else None
+            if skew_left is not None and skew_left == right:
+                return ZeroMatrix(*e.shape)
+            if isinstance(left, Transpose) and isinstance(right, Skew) and left.arg == right.args[0]:
+                return ZeroMatrix(*e.shape)
+    return e
 
 
 def _zero_by_matrix_algebra(lhs: Basic, rhs: Basic) -> bool:
     """Return True when ``lhs - rhs`` simplifies to zero without writing out entries."""
     if hasattr(lhs, "shape") != hasattr(rhs, "shape"):
         return False
+    if _simplified(lhs) == _simplified(rhs):
+        return True
     if hasattr(lhs, "shape"):
         if tuple(lhs.shape) != tuple(rhs.shape):
             return False
@@ -199,6 +275,8 @@ def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
     entries of ``Q^{-1}`` may be fresh symbols instead of ``adj(Q)/det(Q)``. The
     hypothesis ``det Q != 0`` becomes ``det W != 0``.
     """
+    if any(e.has(JacobianRank) for e in exprs):
+        return {}  # a Jacobian is taken with respect to named entries: keep them
     inverses = {n for e in exprs for n in preorder_traversal(e) if isinstance(n, Inverse) and isinstance(n.arg, MatrixSymbol)}
     out: dict[Basic, Basic] = {}
     for inv in inverses:
@@ -215,11 +293,16 @@ def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
     return out
 
 
-def _prepare(library: Library, claim: Claim) -> _Prepared:
+def _prepare(library: Library, claim: Claim, opaque_inverses: bool = True) -> _Prepared:
     keep = frozenset(claim.keep)
     slhs, srhs, shyps = _symbolic_forms(library, claim)
-    slhs, srhs = _matrix_simplify(slhs), _matrix_simplify(srhs)
-    opaque = _opaque_inverses([slhs, srhs], shyps)
+    slhs, srhs = _simplified(slhs), _simplified(srhs)
+    # entries taken through components(...) come from their own expanded definitions
+    targets = {b: _matrix_simplify(library.symbolic(INDEXED[b], keep)) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED}
+    opaque = _opaque_inverses([slhs, srhs, *targets.values()], shyps) if opaque_inverses else {}
+    if targets:
+        rebased = {b: components(t.xreplace(opaque)) for b, t in targets.items()}
+        slhs, srhs = slhs.xreplace(rebased), srhs.xreplace(rebased)
     if opaque:
         slhs, srhs = slhs.xreplace(opaque), srhs.xreplace(opaque)
         shyps = [(a.xreplace(opaque), op, b.xreplace(opaque)) for a, op, b in shyps]
@@ -228,7 +311,25 @@ def _prepare(library: Library, claim: Claim) -> _Prepared:
     symbols: set[Symbol] = set()
     for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]:
         symbols |= {s for s in e.free_symbols if isinstance(s, Symbol)}
-    return _Prepared(lhs, rhs, claim.statement.op, hyps, {}, sorted(symbols, key=lambda s: s.name))
+    return _Prepared(lhs, rhs, claim.statement.op, hyps, opaque, sorted(symbols, key=lambda s: s.name))
+
+
+def _prepare_for_sampling(library: Library, claim: Claim) -> _Prepared:
+    """What the falsifier needs once matrix algebra has decided: the symbols and the hypotheses."""
+    keep = frozenset(claim.keep)
+    slhs, srhs, shyps = _symbolic_forms(library, claim)
+    hyps = [(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps]
+    symbols: set[Symbol] = set()
+    exprs = [slhs, srhs] + [library.symbolic(INDEXED[b], keep) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED]
+    for e in exprs:
+        symbols |= {x for x in e.free_symbols if isinstance(x, Symbol) and not str(x).endswith("__c")}
+        for leaf in e.atoms(MatrixSymbol):
+            symbols |= set(free_components(leaf))
+    constant = not symbols
+    for a, _, b in hyps:
+        symbols |= {x for x in (a.free_symbols | b.free_symbols) if isinstance(x, Symbol)}
+    zero = Integer(0)
+    return _Prepared(zero, zero, claim.statement.op, hyps, {}, sorted(symbols, key=lambda x: x.name), constant)
 
 
 def _decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str | None]:
@@ -239,8 +340,12 @@ def _decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str
     if not _zero_by_matrix_algebra(slhs, srhs):
         return False, None
     keep = frozenset(claim.keep)
+    stated = {a for a, op, b in shyps if op == "!=" and b == 0}
+    pending = [d for d in _divisors([slhs, srhs]) if d not in stated]  # a divisor stated nonzero as it stands
+    if not pending:
+        return True, None
     known = _nonzero_factors([(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps])
-    for divisor in _divisors([slhs, srhs]):
+    for divisor in pending:
         num, _ = fraction(together(library.explicit(divisor, keep)))
         bad = _uncovered_denominator(num, known)
         if bad is not None:
@@ -281,7 +386,9 @@ def _covered(f: Basic, known: list[Basic]) -> bool:
         return f != 0
     if f.is_nonzero or f.is_positive or f.is_negative:
         return True
-    return any(cancel(f / g).is_number for g in known)
+    if any(f == g or f == -g for g in known):
+        return True
+    return any(cancel(f / g).is_number for g in known if g.free_symbols == f.free_symbols)
 
 
 def _uncovered_denominator(den: Basic, known: list[Basic]) -> Basic | None:
@@ -451,15 +558,15 @@ def _refute(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
 
 def _falsify(library: Library, claim: Claim, p: _Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
     """Evaluate ``claim`` numerically at fresh points; return (points, disagreement)."""
-    if not p.symbols:
-        points: list[dict] = [{}] * samples
+    if not p.symbols or p.constant_sides or not (p.lhs.free_symbols | p.rhs.free_symbols) and p.lhs != 0:
+        points: list[dict] = [{}]  # nothing to vary: one evaluation decides
     else:
         points = list(_points(p, rng, wanted=samples, attempts=samples * 60))
     overrides = dict(claim.where)
     for point in points:
         floats = {s: float(v) for s, v in point.items()}
         ev = NumericEvaluator(library, floats, overrides, rng=random.Random(rng.random()), free=frozenset(claim.keep))
-        lhs, rhs = ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
+        lhs, rhs = ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges))
         if p.op == "=" and not close(lhs, rhs):
             return len(points), f"numeric evaluation differs at {point}: lhs={lhs!r}, rhs={rhs!r}"
         if p.op == "!=" and close(lhs, rhs, rtol=1e-12):
@@ -470,6 +577,22 @@ def _falsify(library: Library, claim: Claim, p: _Prepared, rng: random.Random, s
             if not ok:
                 return len(points), f"numeric evaluation violates the inequality at {point}"
     return len(points), None
+
+
+def _numeric_confirms(library: Library, claim: Claim, p: _Prepared, point: dict[Symbol, Rational]) -> bool:
+    """Return True when the numeric evaluator also sees the statement fail at ``point``."""
+    floats = {s: float(v) for s, v in point.items()}
+    ev = NumericEvaluator(library, floats, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
+    try:
+        lhs, rhs = ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges))
+    except (TypeError, ValueError, ZeroDivisionError, np.linalg.LinAlgError):
+        return True  # the evaluator cannot judge; the exact values stand on their own
+    if p.op == "=":
+        return not close(lhs, rhs, rtol=1e-12)
+    if p.op == "!=":
+        return close(lhs, rhs, rtol=1e-9)
+    d = float(lhs) - float(rhs)
+    return not {"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0}[p.op]
 
 
 def _show(point: dict[Symbol, Rational]) -> dict[str, str]:
@@ -497,8 +620,11 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     try:
         with time_limit(timeout):
             by_algebra, missing = _decide_by_matrix_algebra(library, claim)
-            p = _prepare(library, claim)
-            decided, detail = (True, None) if by_algebra else (None, missing) if missing else _decide(p)
+            if by_algebra:
+                p, decided, detail = _prepare_for_sampling(library, claim), True, None
+            else:
+                p = _prepare(library, claim)
+                decided, detail = (None, missing) if missing else _decide(p)
     except CheckTimeout:
         result.message = f"timed out after {timeout} s"
         result.seconds = time.perf_counter() - start
@@ -515,15 +641,28 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
         result.points = points
         if disagreement:
             result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
-        elif points < samples and p.symbols:
+        elif points < samples and p.symbols and points != 1:
             result.verdict = Verdict.ERROR
             result.message = f"falsifier found only {points} of {samples} points satisfying the hypotheses"
         else:
             result.verdict = Verdict.PROVED
     else:
+        if p.subs:  # look for a counterexample in the faithful form, entries of Q^{-1} from Q
+            try:
+                with time_limit(timeout):
+                    p = _prepare(library, claim, opaque_inverses=False)
+                    decided, detail = _decide(p)
+            except CheckTimeout:
+                result.message = f"timed out after {timeout} s"
+                result.seconds = time.perf_counter() - start
+                return result
         result.residual = detail
-        point = _refute(p, rng)
-        if point is not None:
+        point = _refute(p, rng) if decided is not True else None
+        agrees = point is not None and _numeric_confirms(library, claim, p, point)
+        if point is not None and not agrees:
+            result.verdict = Verdict.ERROR
+            result.message = f"engines disagree: exact finds a counterexample at {_show(point)}, the numeric evaluator finds the sides equal there"
+        elif point is not None:
             result.verdict = Verdict.REFUTED
             result.counterexample = _show(point)
             result.lhs_value = str(_at(p.lhs, point))

@@ -31,10 +31,10 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from sympy import Add, Basic, ImmutableMatrix, MatAdd, MatMul, MatrixSymbol, Mul, Symbol, srepr, sympify
+from sympy import Add, Basic, Determinant, ImmutableMatrix, Inverse, Transpose, Indexed, IndexedBase, MatAdd, MatMul, MatrixSymbol, Mul, Sum, Symbol, srepr, sympify
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
-from .algebra import Dot, Shape, free_components
+from .algebra import INDEXED, Dot, JacobianRank, Rank, Shape, Triple, free_components
 
 __all__ = [
     "Chapter",
@@ -160,6 +160,8 @@ class Item:
     label : the paper's equation label, such as ``(5)``, or ``None``.
     as_printed : True for a statement kept exactly as the paper prints it,
         expected to be REFUTED; ``corrects`` then names the corrected claim.
+    expect : ``"REFUTED"`` for a witness: a statement shown false on purpose,
+        to prove that a hypothesis elsewhere is needed.
     """
 
     id: str
@@ -169,6 +171,7 @@ class Item:
     label: str | None = None
     as_printed: bool = False
     corrects: str | None = None
+    expect: str | None = None
 
     kind = "item"
 
@@ -201,18 +204,28 @@ class Claim(Item):
     hypothesis solved for one of its symbols (``{p: lam2*u + lam1*n}``).
     ``keep`` lists defined symbols that stay free, so the claim is proved for
     every value they could take (a stronger statement than for the defined one).
+    ``ranges`` gives free index symbols and their integer ranges, ``(j, 1, 3)``:
+    the claim is checked for every value of each.
     """
 
     statement: Relation = None
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
     keep: tuple[Basic, ...] = ()
+    ranges: tuple[tuple[Symbol, int, int], ...] = ()
     kind = "claim"
 
     def key(self) -> str:
         """Return a canonical text form of what this claim says."""
         return json.dumps(
-            [self.statement.key(), [h.key() for h in self.hypotheses], [[srepr(a), srepr(b)] for a, b in self.where], [srepr(k) for k in self.keep]],
+            [
+                self.statement.key(),
+                [h.key() for h in self.hypotheses],
+                [[srepr(a), srepr(b)] for a, b in self.where],
+                [srepr(k) for k in self.keep],
+                [[srepr(v), lo, hi] for v, lo, hi in self.ranges],
+                self.expect,
+            ],
             sort_keys=True,
         )
 
@@ -234,6 +247,9 @@ class Step:
     source: Source | None = None
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "expr", sympify(self.expr))
+        if self.factor is not None:
+            object.__setattr__(self, "factor", sympify(self.factor))
         if self.source is None:
             object.__setattr__(self, "source", _caller(3))
 
@@ -304,7 +320,16 @@ class Chapter:
         return symbol
 
     def claim(
-        self, id: str, statement: Relation, *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, keep: Iterable[Basic] = (), **kw: Any
+        self,
+        id: str,
+        statement: Relation,
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        where: dict | None = None,
+        keep: Iterable[Basic] = (),
+        ranges: Iterable[tuple[Symbol, int, int]] = (),
+        **kw: Any,
     ) -> Claim:
         """Register the claim ``statement`` under ``hypotheses`` and return it."""
         item = Claim(
@@ -316,6 +341,7 @@ class Chapter:
             hypotheses=tuple(hypotheses),
             where=tuple((where or {}).items()),
             keep=tuple(keep),
+            ranges=tuple(ranges),
             **kw,
         )
         return self._add(item)
@@ -344,7 +370,7 @@ class Chapter:
 
 def _written_out(e: Basic) -> Basic:
     """Evaluate bottom-up every matrix expression whose entries are all known."""
-    if not e.args or not e.has(MatrixExpr, Dot, Shape):
+    if not e.args or not e.has(MatrixExpr, Dot, Shape, Sum, Triple, Rank, JacobianRank):
         return e
     if isinstance(e, ImmutableMatrix):
         return e.applyfunc(_written_out) if any(x.has(MatrixExpr) for x in e) else e
@@ -357,6 +383,13 @@ def _written_out(e: Basic) -> Basic:
         for a in args[1:]:
             out = out * a
         return ImmutableMatrix(out)
+    if isinstance(e, Inverse) and explicit[0]:
+        m = args[0]  # adj/det keeps the entries polynomial over one denominator
+        return ImmutableMatrix(m.adjugate(method="berkowitz")) / m.det(method="berkowitz")
+    if isinstance(e, Transpose) and explicit[0]:
+        return args[0].T
+    if isinstance(e, Determinant) and explicit[0]:
+        return args[0].det(method="berkowitz")
     rebuilt = e.func(*args)
     if isinstance(rebuilt, MatrixExpr) and not rebuilt.atoms(MatrixSymbol):
         return ImmutableMatrix(rebuilt.doit().as_explicit())
@@ -429,11 +462,31 @@ class Library:
         Leaves in ``keep`` stay free: a claim about them then holds for every value.
         """
         leaves = expr.atoms(Symbol, MatrixSymbol)
-        mapping = {leaf: (leaf if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
+        mapping = {leaf: (self._kept(leaf) if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
         out = _written_out(expr.xreplace({k: v for k, v in mapping.items() if k != v}))
         if isinstance(out, MatrixExpr) and not isinstance(out, ImmutableMatrix):
             out = ImmutableMatrix(out.as_explicit())
-        return out
+        return self._resolve_indexed(out, keep)
+
+    @staticmethod
+    def _kept(leaf: Basic) -> Basic:
+        """A kept leaf stays free: a matrix symbol becomes its matrix of entries."""
+        return free_components(leaf) if isinstance(leaf, MatrixSymbol) else leaf
+
+    def _resolve_indexed(self, e: Basic, keep: frozenset) -> Basic:
+        """Replace ``components(v)[i]`` with integer indices by the entry of ``v``."""
+        if not e.has(Indexed):
+            return e
+
+        def entry(x: Indexed) -> Basic:
+            leaf = INDEXED.get(x.base)
+            if leaf is None or not all(i.is_Integer for i in x.indices):
+                return x
+            m = self.explicit(leaf, keep)
+            rows = [int(i) - 1 for i in x.indices]
+            return m[rows[0], rows[1] if len(rows) > 1 else 0]
+
+        return e.replace(lambda x: isinstance(x, Indexed), entry)
 
     def symbolic(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
         """Return ``expr`` with definitions expanded at the level of symbols, not components.
@@ -485,7 +538,12 @@ class Library:
         elif isinstance(item, Figure):
             ids = list(item.uses)
         for expr in exprs:
-            for leaf in sorted(expr.atoms(Symbol, MatrixSymbol), key=str):
+            leaves = set(expr.atoms(Symbol, MatrixSymbol))
+            for base in expr.atoms(IndexedBase):
+                target = INDEXED.get(base)
+                if target is not None:
+                    leaves |= {target} if isinstance(target, MatrixSymbol) else target.atoms(Symbol, MatrixSymbol)
+            for leaf in sorted(leaves, key=str):
                 definition = self.definitions.get(leaf)
                 if definition is not None and definition.id != item.id:
                     ids.append(definition.id)

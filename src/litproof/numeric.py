@@ -25,6 +25,7 @@ from sympy import (
     Function,
     Identity,
     ImmutableMatrix,
+    Indexed,
     Inverse,
     KroneckerDelta,
     LeviCivita,
@@ -37,6 +38,7 @@ from sympy import (
     Pow,
     Sum,
     Symbol,
+    Trace,
     Transpose,
     Tuple,
     ZeroMatrix,
@@ -44,9 +46,20 @@ from sympy import (
 )
 from sympy.matrices.expressions.matexpr import MatrixElement
 
-from .algebra import Cross, Dims, Dot, Shape, Skew, _Stack, free_components
+from .algebra import INDEXED, Adj, Cross, Dims, Dot, JacobianRank, Rank, Shape, Skew, Triple, _Stack, free_components
 
 __all__ = ["NumericEvaluator", "close"]
+
+
+def _adjugate(m: np.ndarray) -> np.ndarray:
+    """Return the adjugate by cofactors (defined for singular matrices too)."""
+    n = m.shape[0]
+    out = np.empty_like(m)
+    for i in range(n):
+        for j in range(n):
+            minor = np.delete(np.delete(m, i, axis=0), j, axis=1)
+            out[j, i] = (-1) ** (i + j) * (np.linalg.det(minor) if minor.size else 1.0)
+    return out
 
 
 def _levi_civita(indices: list[int]) -> float:
@@ -63,10 +76,17 @@ class NumericEvaluator:
     def __init__(self, library, point: dict[Symbol, float], overrides: dict[Basic, Basic] | None = None, rng=None, free: frozenset = frozenset()) -> None:
         self.library = library
         self.free = free
-        self.point = dict(point)
+        self.point = point  # shared: values drawn on demand stay the same everywhere
         self.overrides = overrides or {}
         self.rng = rng
         self.memo: dict[Basic, Any] = {}
+        # entries of a substituted vector follow the vector
+        self.entry_of: dict[Symbol, tuple[Basic, int, int]] = {}
+        for target in self.overrides:
+            if isinstance(target, MatrixSymbol):
+                cols = int(target.shape[1])
+                for n, comp in enumerate(free_components(target)):
+                    self.entry_of[comp] = (target, n // cols, n % cols)
 
     def leaf(self, leaf: Basic) -> Any:
         """Return the value of a symbol or matrix symbol at the point."""
@@ -74,6 +94,9 @@ class NumericEvaluator:
             return self.memo[leaf]
         if leaf in self.overrides:
             value = self.value(self.overrides[leaf])
+        elif leaf in self.entry_of:
+            target, r, col = self.entry_of[leaf]
+            value = float(np.atleast_2d(np.asarray(self.leaf(target), dtype=float))[r, col])
         elif leaf in self.free and isinstance(leaf, Symbol):
             value = self.point[leaf]
         elif leaf in self.free:
@@ -144,6 +167,20 @@ class NumericEvaluator:
         if isinstance(e, _Stack):
             blocks = [np.atleast_2d(np.asarray(self.value(b), dtype=float)) for b in e.blocks]
             return np.hstack(blocks) if e.axis == 1 else np.vstack(blocks)
+        if isinstance(e, Indexed):
+            m = np.atleast_2d(np.asarray(self.value(INDEXED[e.base]), dtype=float))
+            rows = [int(round(self.value(i))) - 1 for i in e.indices]
+            return float(m[rows[0], rows[1] if len(rows) > 1 else 0])
+        if isinstance(e, Triple):
+            return float(np.linalg.det(np.hstack([np.asarray(self.value(x), dtype=float).reshape(3, 1) for x in e.args])))
+        if isinstance(e, Adj):
+            return _adjugate(np.asarray(self.value(e.args[0]), dtype=float))
+        if isinstance(e, Trace):
+            return float(np.trace(self.value(e.arg)))
+        if isinstance(e, Rank):
+            return float(np.linalg.matrix_rank(self.value(e.args[0])))
+        if isinstance(e, JacobianRank):
+            return self._jacobian_rank(e)
         if isinstance(e, Shape):
             return tuple(float(x) for x in np.atleast_2d(self.value(e.args[0])).shape)
         if isinstance(e, Dims):
@@ -169,17 +206,41 @@ class NumericEvaluator:
             return float(e)
         raise TypeError(f"numeric evaluator has no rule for {type(e).__name__}")
 
+    def _jacobian_rank(self, e: JacobianRank) -> float:
+        """Estimate the rank by central differences: independent of SymPy's exact Jacobian."""
+        f, wrt, at = e.args[0], list(e.args[1]), [float(x) for x in e.args[2]]
+        base = {**self.point, **dict(zip(wrt, at, strict=True))}
+
+        def value_at(point):
+            ev = NumericEvaluator(self.library, point, self.overrides, self.rng, self.free)
+            return np.asarray(ev.value(f), dtype=float).ravel()
+
+        h, columns = 1e-5, []
+        for k, x in enumerate(wrt):
+            up, down = dict(base), dict(base)
+            up[x], down[x] = at[k] + h, at[k] - h
+            columns.append((value_at(up) - value_at(down)) / (2 * h))
+        jac = np.column_stack(columns)
+        return float(np.linalg.matrix_rank(jac, tol=1e-6 * max(1.0, np.abs(jac).max())))
+
     def _sum(self, e: Sum) -> float:
+        """Add up the terms, with the index symbols bound one value at a time."""
         ranges = []
         for var, lo, hi in e.limits:
             ranges.append((var, range(int(self.value(lo)), int(self.value(hi)) + 1)))
+        saved = {var: self.memo.get(var) for var, _ in ranges}
         total = 0.0
-        for values in itertools.product(*(r for _, r in ranges)):
-            sub = NumericEvaluator(self.library, self.point, self.overrides, self.rng, self.free)
-            sub.memo = dict(self.memo)
-            for (var, _), v in zip(ranges, values, strict=True):
-                sub.memo[var] = float(v)
-            total += sub.value(e.function)
+        try:
+            for values in itertools.product(*(r for _, r in ranges)):
+                for (var, _), v in zip(ranges, values, strict=True):
+                    self.memo[var] = float(v)
+                total += self.value(e.function)
+        finally:
+            for var, old in saved.items():
+                if old is None:
+                    self.memo.pop(var, None)
+                else:
+                    self.memo[var] = old
         return total
 
 

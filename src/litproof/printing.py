@@ -19,11 +19,11 @@ Examples
 
 from __future__ import annotations
 
-from sympy import Basic, Rel
+from sympy import Basic, ImmutableMatrix, MatrixSymbol, Rel
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from .algebra import NOTATION, Dims, Shape
+from .algebra import INDEXED, NOTATION, Dims, Shape, component_latex
 
 __all__ = ["PaperLatexPrinter", "paper_latex", "relation_latex"]
 
@@ -46,7 +46,29 @@ class PaperLatexPrinter(LatexPrinter):
         return self.parenthesize(expr, PRECEDENCE["Pow"], strict=True)
 
     def _print_Determinant(self, expr):
+        if isinstance(expr.arg, ImmutableMatrix):
+            rows = r" \\ ".join(" & ".join(self._print(x) for x in row) for row in expr.arg.tolist())
+            return rf"\begin{{vmatrix}} {rows} \end{{vmatrix}}"
         return rf"\det {self._operand(expr.arg)}"
+
+    def _print_Indexed(self, expr):
+        target = INDEXED.get(expr.base)
+        index = "".join(self._print(i) for i in expr.indices)
+        if target is not None and not isinstance(target, MatrixSymbol):
+            return rf"\left({self._print(target)}\right)_{{{index}}}"
+        name = target.name if target is not None else str(expr.base.label)
+        return component_latex(name, index)
+
+    def _print_ZeroMatrix(self, expr):
+        return "0"
+
+    def _print_Sum(self, expr):
+        variables = [limit[0] for limit in expr.limits]
+        under = "".join(self._print(v) for v in variables)
+        body = self._print(expr.function)
+        if expr.function.is_Add:
+            body = rf"\left({body}\right)"
+        return rf"\sum_{{{under}}} {body}"
 
     def _print_Transpose(self, expr):
         return rf"{self._operand(expr.arg)}^{{T}}"

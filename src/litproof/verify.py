@@ -19,6 +19,8 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
+import multiprocessing
+import os
 import sys
 import time
 from collections import Counter
@@ -118,6 +120,7 @@ class Verifier:
     use_cache: bool = True
     timeout: float | None = 20.0
     samples: int = 24
+    jobs: int | None = None
 
     def units(self, ids: Iterable[str] | None = None) -> list[tuple[Item, list[Claim]]]:
         """Return the items to check, each with the claims that decide it."""
@@ -155,34 +158,76 @@ class Verifier:
         return Result(id=item.id, verdict=Verdict.DEFINED)
 
     def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:
-        """Check the items (all, or ``ids``); return results by id, steps included."""
+        """Check the items (all, or ``ids``); return results by id, steps included.
+
+        Claims the cache cannot serve are checked on ``jobs`` worker processes.
+        """
         cache = ProofCache(self.cache_dir)
         units = self.units(ids)
-        total = sum(max(len(c), 1) for _, c in units)
-        results: dict[str, Result] = {}
+        claims = [claim for _, group in units for claim in group]
+        total = len(claims) + sum(1 for _, group in units if not group)
         done = 0
-        for item, claims in units:
-            if not claims:
+        checked: dict[str, Result] = {}
+        todo: list[tuple[Claim, str]] = []
+        for claim in claims:
+            key = cache_key(self.library, claim)
+            hit = cache.get(key) if self.use_cache else None
+            if hit is not None:
+                hit.id = claim.id
+                checked[claim.id] = hit
+                done += 1
+                if progress:
+                    progress(done, total, claim.id)
+            else:
+                cache.used.add(key)
+                todo.append((claim, key))
+        for claim, key, result in self._check_all(todo):
+            result.id = claim.id
+            if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
+                cache.put(key, result)
+            checked[claim.id] = result
+            done += 1
+            if progress:
+                progress(done, total, claim.id)
+        results: dict[str, Result] = {}
+        for item, group in units:
+            if not group:
                 results[item.id] = Result(id=item.id, verdict=Verdict.DEFINED)
                 done += 1
                 if progress:
                     progress(done, total, item.id)
-                continue
-            step_results = []
-            for claim in claims:
-                step_results.append(self.check_one(claim, cache))
-                done += 1
-                if progress:
-                    progress(done, total, claim.id)
-            if isinstance(item, Derivation):
-                for r in step_results:
-                    results[r.id] = r
-                results[item.id] = aggregate(item, step_results)
+            elif isinstance(item, Derivation):
+                steps = [checked[c.id] for c in group]
+                results.update({r.id: r for r in steps})
+                results[item.id] = aggregate(item, steps)
             else:
-                results[item.id] = step_results[0]
+                results[item.id] = checked[group[0].id]
         if ids is None and self.use_cache:
             cache.prune()
         return results
+
+    def _check_all(self, todo: list[tuple[Claim, str]]):
+        """Yield ``(claim, key, result)`` for each claim, on worker processes when it pays."""
+        jobs = self.jobs if self.jobs is not None else min(2, os.cpu_count() or 1)
+        if jobs <= 1 or len(todo) < 4 or "fork" not in multiprocessing.get_all_start_methods():
+            for claim, key in todo:
+                yield claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples)
+            return
+        global _WORKER
+        _WORKER = (self.library, [c for c, _ in todo], self.timeout, self.samples)
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            for n, result in pool.imap_unordered(_check_in_worker, range(len(todo))):
+                yield todo[n][0], todo[n][1], result
+        _WORKER = None
+
+
+_WORKER: tuple | None = None
+
+
+def _check_in_worker(n: int) -> tuple[int, Result]:
+    """Check claim ``n`` of the batch the parent set up before forking."""
+    library, claims, timeout, samples = _WORKER
+    return n, check_claim(library, claims[n], timeout=timeout, samples=samples)
 
 
 def expected_for(library: Library, id: str) -> Verdict:

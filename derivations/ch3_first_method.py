@@ -1,0 +1,123 @@
+"""The first method: Cramer's rule on two of the three equations (the section "First method").
+
+Solve the first two component equations of (15) for the depths by Cramer's
+rule, substitute into the third, clear the denominator and recognise the
+result as a sum over the Levi-Civita symbol, a determinant and a triple
+product. The chain shows, step by step, where the epipolar constraint comes
+from; each step is checked on its own.
+
+Main statements
+---------------
+* eq-15-components         the system (15), written out by components
+* cramer-lambda-2, cramer-lambda-1   Cramer's formulas, where u_1 n_2 - u_2 n_1 != 0
+* first-method             the chain from the third equation to the triple product (p, n, u)
+* first-method-zero        the third equation holds: the chain's start is zero
+* first-method-det-as-printed   REFUTED: the printed determinant repeats p_1 in every row
+
+References
+----------
+* [seed] section "First method", eqs. (15)-(16)
+"""
+
+from __future__ import annotations
+
+from sympy import Add, Determinant, ImmutableMatrix, LeviCivita, Mul, Sum, symbols
+
+from litproof import Chapter, Cross, Dot, Step, eq, ne, scalar
+from litproof.algebra import Triple, components, free_components
+
+from .ch2_fundamental import n, p, u
+
+chapter = Chapter("first-method")
+c = chapter
+
+l1 = c.variable("var-l1", scalar("lambda_1", r"\lambda_1"), name="first_unknown")
+l2 = c.variable("var-l2", scalar("lambda_2", r"\lambda_2"), name="second_unknown")
+u1, u2, u3 = free_components(u)
+n1, n2, n3 = free_components(n)
+p1, p2, p3 = free_components(p)
+
+#: (15): the right side is what the unknowns produce.
+SYSTEM = {p: l2 * u + l1 * n}
+D = u1 * n2 - u2 * n1
+solvable = ne(D)
+
+
+def m(*factors):
+    """Return a product that keeps the order in which the paper writes its factors."""
+    return Mul(*factors, evaluate=False)
+
+
+def a(*terms):
+    """Return a sum that keeps the order in which the paper writes its terms."""
+    return Add(*terms, evaluate=False)
+
+
+c.claim(
+    "eq-15-components",
+    eq(l2 * u + l1 * n, ImmutableMatrix([a(l2 * u1, l1 * n1), a(l2 * u2, l1 * n2), a(l2 * u3, l1 * n3)])),
+    name="system_by_components",
+    label="(15)",
+)
+
+det_pn = Determinant(ImmutableMatrix([[p1, n1], [p2, n2]]))
+det_up = Determinant(ImmutableMatrix([[u1, p1], [u2, p2]]))
+det_un = Determinant(ImmutableMatrix([[u1, n1], [u2, n2]]))
+A = a(m(p1, n2), -m(p2, n1))
+B = a(m(u1, p2), -m(u2, p1))
+Dp = a(m(u1, n2), -m(u2, n1))
+
+c.derivation(
+    "cramer-lambda-2",
+    l2,
+    [Step(det_pn / det_un, rule="Cramer's rule on the first two equations"), Step(A / Dp, rule="expand the determinants")],
+    name="lambda_2_eq_cramer_ratio",
+    where=SYSTEM,
+    hypotheses=[solvable],
+)
+c.derivation(
+    "cramer-lambda-1",
+    l1,
+    [Step(det_up / det_un, rule="Cramer's rule on the first two equations"), Step(B / Dp, rule="expand the determinants")],
+    name="lambda_1_eq_cramer_ratio",
+    where=SYSTEM,
+    hypotheses=[solvable],
+)
+
+third = a(m(A / Dp, u3), m(B / Dp, n3), -p3)
+i, j, k = symbols("i j k", integer=True)
+P, N, U = components(p), components(n), components(u)
+levi_civita_sum = Sum(m(LeviCivita(i, j, k), P[i], N[j], U[k]), (i, 1, 3), (j, 1, 3), (k, 1, 3))
+pnu = ImmutableMatrix([[p1, n1, u1], [p2, n2, u2], [p3, n3, u3]])
+
+c.derivation(
+    "first-method",
+    third,
+    [
+        Step(a(m(A, u3), m(B, n3), -m(p3, Dp)), factor=Dp, rule="multiply by the common denominator"),
+        Step(
+            a(m(p1, n2, u3), -m(p2, n1, u3), m(p2, n3, u1), -m(p1, n3, u2), -m(p3, n2, u1), m(p3, n1, u2)),
+            rule="expand the products",
+        ),
+        Step(
+            a(m(p1, n2, u3), m(p2, n3, u1), m(p3, n1, u2), -m(p1, n3, u2), -m(p2, n1, u3), -m(p3, n2, u1)),
+            rule="collect the three positive and the three negative terms",
+        ),
+        Step(levi_civita_sum, rule="the six terms are the nonzero terms of the sum"),
+        Step(Determinant(pnu), rule="the full expansion of a 3 x 3 determinant"),
+        Step(Dot(p, Cross(n, u)), rule="a determinant of columns is their triple product"),
+        Step(Triple(p, n, u), rule="notation for the triple product"),
+    ],
+    name="third_equation_eq_triple_product",
+    label="(16)",
+    hypotheses=[solvable],
+)
+c.claim("first-method-zero", eq(third, 0), name="third_equation_holds_of_solvable", where=SYSTEM, hypotheses=[solvable], label="(16)")
+c.claim(
+    "first-method-det-as-printed",
+    eq(levi_civita_sum, Determinant(ImmutableMatrix([[p1, n1, u1], [p1, n2, u2], [p1, n3, u3]]))),
+    name="levi_civita_sum_eq_det_with_repeated_p1",
+    label="(16)",
+    as_printed=True,
+    corrects="first-method",
+)

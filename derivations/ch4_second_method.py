@@ -1,0 +1,136 @@
+"""The second method: the triple product, and the fundamental matrix (the section "Second method").
+
+Dotting (15) with ``u x n`` kills its left side at once and leaves (16)
+without a single division. Going back to the two-camera notation gives (18),
+(19); writing (19) in components gives (20), and the matrix in the middle is
+the fundamental matrix (22), which (23) writes as ``[p_21]_x H_12``.
+
+Main definitions
+----------------
+* def-F   F = [p_21]_x H_12, the fundamental matrix (23)
+
+Main statements
+---------------
+* second-method            (lambda_2 u + lambda_1 n) . (u x n) = 0, step by step
+* eq-16                    p . (u x n) = 0 whenever (15) holds
+* eq-16-triple             p . (u x n) = -(p, n, u) = det(p u n); eq-16-as-printed REFUTED (sign)
+* triple-eq-det            (p, n, u) = det(p n u)
+* eq-17                    u_2 x n_2 = -u_2 x H_12 u_1 = -u_2 x Q_2 Q_1^-1 u_1
+* collinear-image-is-epipole   u_2 x p_21 = lambda_1 (u_2 x n_2): when (17) fails, u_2 is the epipole
+* eq-18, eq-19             the constraint in the two-camera notation
+* eq-20                    its component form, derivation
+* eq-21, eq-21-shape       u_2^T F u_1 = 0; eq-21-as-printed REFUTED (a row is needed)
+* eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
+* eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
+* det-F-eq-zero            det F = 0
+
+References
+----------
+* [seed] section "Second method", eqs. (15)-(23)
+"""
+
+from __future__ import annotations
+
+from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Mul, Sum, Transpose, ZeroMatrix, symbols
+
+from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix
+from litproof.algebra import Dims, Shape, Triple, components
+
+from .ch2_fundamental import SEEN, H, Q1, Q2, invertible, lam1, n, n2, p, p21, u, u1, u2
+from .ch3_first_method import SYSTEM, l1, l2
+
+chapter = Chapter("second-method")
+c = chapter
+
+
+def m(*factors):
+    """Return a product that keeps the order in which the paper writes its factors."""
+    return Mul(*factors, evaluate=False)
+
+
+# -- (15)-(16) by the triple product ------------------------------------------
+
+normal = Cross(u, n)
+c.derivation(
+    "second-method",
+    Dot(l2 * u + l1 * n, normal),
+    [
+        Step(l2 * Dot(u, normal) + l1 * Dot(n, normal), rule="the scalar product is linear"),
+        Step(0, rule="u x n is orthogonal to u and to n"),
+    ],
+    name="left_side_dot_normal_eq_zero",
+    label="(16)",
+)
+c.claim("eq-16", eq(Dot(p, normal), 0), name="triple_product_eq_zero_of_system", where=SYSTEM, label="(16)")
+c.derivation(
+    "eq-16-triple",
+    Dot(p, normal),
+    [Step(-Triple(p, n, u), rule="swapping two factors of a triple product changes its sign"), Step(Determinant(HStack(p, u, n)))],
+    name="dot_normal_eq_neg_triple",
+    label="(16)",
+)
+c.claim("eq-16-as-printed", eq(Dot(p, normal), Triple(p, n, u)), name="dot_normal_eq_triple", label="(16)", as_printed=True, corrects="eq-16-triple")
+c.claim("triple-eq-det", eq(Triple(p, n, u), Determinant(HStack(p, n, u))), name="triple_eq_det", label="(16)")
+
+# -- (17): when the method fails -----------------------------------------------
+
+Hu1 = MatMul(H, u1)
+c.derivation(
+    "eq-17",
+    Cross(u2, n2),
+    [Step(-Cross(u2, Hu1), by=("def-n",)), Step(-Cross(u2, MatMul(Q2, Q1.inv(), u1)), by=("def-H",))],
+    name="image_cross_n_eq_neg_image_cross_homography",
+    label="(17)",
+    hypotheses=invertible,
+)
+c.claim(
+    "collinear-image-is-epipole",
+    eq(Cross(u2, p21), lam1 * Cross(u2, n2)),
+    name="image_cross_p21_eq_depth_mul_image_cross_n",
+    where=SEEN,
+    hypotheses=invertible,
+)
+
+# -- (18)-(19) ------------------------------------------------------------------
+
+c.claim("eq-18", eq(Dot(p21, Cross(u2, n2)), 0), name="p21_dot_image_cross_n_eq_zero", label="(18)", where=SEEN, hypotheses=invertible)
+c.claim("eq-19", eq(-Dot(p21, Cross(u2, Hu1)), 0), name="neg_p21_dot_image_cross_homography_eq_zero", label="(19)", where=SEEN, hypotheses=invertible)
+
+# -- (20)-(23): components and the fundamental matrix ------------------------------
+
+F = c.define("def-F", matrix("F", r"\mathbf{F}", component="F"), MatMul(Skew(p21), H), name="fundamental_eq_skew_mul_homography", label="(23)")
+
+i, j, k, l = symbols("i j k l", integer=True)
+P, U1, U2, Hc, Fc = components(p21), components(u1), components(u2), components(H), components(F)
+four = Sum(m(LeviCivita(i, j, k), P[i], U2[j], Hc[k, l], U1[l]), (i, 1, 3), (j, 1, 3), (k, 1, 3), (l, 1, 3))
+F_entry = -Sum(m(LeviCivita(i, j, k), P[i], Hc[k, l]), (i, 1, 3), (k, 1, 3))
+
+c.derivation(
+    "eq-20",
+    -Dot(p21, Cross(u2, Hu1)),
+    [
+        Step(-four, rule="(a x b)_i = e_ijk a_j b_k and (H u)_k = H_kl u_l"),
+        Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over i and k"),
+        Step(Sum(m(U2[j], Fc[j, l], U1[l]), (j, 1, 3), (l, 1, 3)), by=("eq-22",)),
+    ],
+    name="constraint_in_components_eq_bilinear_form",
+    label="(20)",
+)
+c.claim("eq-21", eq(MatMul(Transpose(u2), F, u1), ZeroMatrix(1, 1)), name="epipolar_constraint", label="(21)", where=SEEN, hypotheses=invertible)
+c.claim("eq-21-shape", eq(Shape(MatMul(Transpose(u2), F, u1)), Dims(1, 1)), name="epipolar_form_is_a_number", label="(21)")
+c.claim("eq-21-as-printed", eq(Shape(u2), Dims(1, 3)), name="image_is_a_row", label="(21)", as_printed=True, corrects="eq-21-shape")
+c.claim("eq-22", eq(Fc[j, l], F_entry), name="fundamental_entry_eq_levi_civita_sum", label="(22)", ranges=[(j, 1, 3), (l, 1, 3)])
+c.claim(
+    "eq-23-skew",
+    eq(components(Skew(p21))[j, k], -Sum(m(LeviCivita(i, j, k), P[i]), (i, 1, 3))),
+    name="skew_entry_eq_neg_levi_civita_sum",
+    label="(23)",
+    ranges=[(j, 1, 3), (k, 1, 3)],
+)
+c.claim(
+    "eq-23",
+    eq(F, MatMul(ImmutableMatrix([[0, -P[3], P[2]], [P[3], 0, -P[1]], [-P[2], P[1], 0]]), H)),
+    name="fundamental_written_out",
+    label="(23)",
+)
+c.claim("det-F-eq-zero", eq(Determinant(F), 0), name="det_fundamental_eq_zero", label="(23)")

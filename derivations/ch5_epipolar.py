@@ -1,0 +1,179 @@
+"""Epipolar geometry and the fundamental matrix (the section of that name, eq. (24)).
+
+The constraint (24) ties the two images of every scene point. This chapter
+checks what the paper says about it: F is defined up to a factor, it has seven
+independent parameters of its nine entries, and ``F u_1`` is a line that the
+second image must lie on. It then adds what implementers need: the epipoles,
+the rank of F, the degenerate configurations, and the exact relation, scale
+included, to the two forms found in Hartley and Zisserman.
+
+Main definitions
+----------------
+* def-e1, def-e2       the epipoles: each camera's image of the other's centre
+* def-M1, def-M2, def-C1, def-X   the 3x4 camera matrices, camera 1's centre, a right inverse
+
+Main statements
+---------------
+* eq-24, eq-24-det               the constraint and det F = 0
+* F-up-to-scale                   u_2^T (c F) u_1 = c u_2^T F u_1
+* F-eight-before-scale, F-seven-parameters   Jacobian ranks 8 and 7 at a rational camera pair
+* ray-image-is-line, epipolar-line-contains-ray-image   every point of the ray of u_1 images onto F u_1
+* fundamental-transpose-mul-epipole-eq-zero, fundamental-mul-epipole-eq-zero
+* epipolar-line-through-epipole   every line F u_1 passes through e_2
+* adj-skew-mul, det-adj, trace-outer   the rank-two argument; rank-F-example, rank-F-coincident
+* coincident-centres-F-zero, coincident-centres-homography
+* hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
+* skew-mul-matrix, hz-essential   F = det(K_2) K_2^-T [t]x R K_1^-1
+
+References
+----------
+* [seed] section "Epipolar geometry and the fundamental matrix", eq. (24)
+* [HZ] R. Hartley, A. Zisserman, Multiple View Geometry, 2nd ed., sec. 9.2, eqs. (9.1), (9.2); result 9.9
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatMul, Rational, Trace, Transpose, ZeroMatrix
+
+from litproof import Chapter, Dot, HStack, Skew, VStack, eq, matrix, ne, scalar, vector
+from litproof.algebra import Adj, JacobianRank, Rank, free_components
+
+from .ch2_fundamental import SEEN, H, Q1, Q2, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
+from .ch4_second_method import F
+
+chapter = Chapter("epipolar")
+c = chapter
+
+form = MatMul(Transpose(u2), F, u1)
+c.claim("eq-24", eq(form, ZeroMatrix(1, 1)), name="epipolar_constraint_restated", label="(24)", where=SEEN)
+c.claim("eq-24-det", eq(Determinant(F), 0), name="det_fundamental_eq_zero_restated", label="(24)")
+
+# -- defined up to a factor; seven parameters -------------------------------------
+
+k = c.variable("var-k", scalar("k_scale", "k"), name="scale_factor")
+c.claim("F-up-to-scale", eq(MatMul(Transpose(u2), k * F, u1), k * form), name="constraint_scales_with_fundamental")
+
+#: a generic rational camera pair, for the Jacobian
+CAMERA_PAIR = {
+    Q1: ImmutableMatrix([[2, 1, 0], [0, 3, 1], [1, 0, 2]]),
+    Q2: ImmutableMatrix([[1, 0, 2], [1, 2, 0], [0, 1, 3]]),
+    t1: ImmutableMatrix([1, 2, 3]),
+    t2: ImmutableMatrix([3, -1, 2]),
+}
+theta = c.variable("var-theta", scalar("theta_cam", r"\theta"), name="camera_parameters")
+# Parameterise camera 1 by W = Q_1^{-1}: inversion is a local diffeomorphism of the invertible
+# matrices, so the rank is the same, and F becomes a polynomial in the parameters.
+W = c.variable("var-W", matrix("W_1", r"\mathbf{W}_1", component="W_1"), name="inverse_of_camera_1_block")
+BY_INVERSE = {Q1: Inverse(W)}
+params = [x for leaf in (W, Q2, t1, t2) for x in free_components(leaf)]
+values = [x for leaf in (W, Q2, t1, t2) for x in (CAMERA_PAIR[Q1].inv() if leaf is W else CAMERA_PAIR[leaf])]
+F_flat = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3)))
+c.claim(
+    "F-eight-before-scale",
+    eq(JacobianRank(F_flat, params, values, theta), 8),
+    name="jacobian_rank_of_fundamental_eq_eight",
+    where=BY_INVERSE,
+    hypotheses=[ne(Determinant(W))],
+)
+F33 = MatMul(Transpose(ImmutableMatrix.eye(3)[:, 2]), F, ImmutableMatrix.eye(3)[:, 2])
+F_ratios = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3) if (r, col) != (2, 2)))
+c.claim(
+    "F-seven-parameters",
+    eq(JacobianRank(MatMul(Inverse(F33), F_ratios.T).T, params, values, theta), 7),
+    name="jacobian_rank_of_fundamental_up_to_scale_eq_seven",
+    where=BY_INVERSE,
+    hypotheses=[ne(Determinant(W))],
+)
+
+# -- the epipolar line ------------------------------------------------------------------
+
+mu = c.variable("var-mu2", scalar("mu_ray", r"\mu"), name="depth_along_ray")
+ray_image = MatMul(Q2, t1 + mu * MatMul(Inverse(Q1), u1)) + q2
+c.claim("ray-image-is-line", eq(ray_image, p21 + mu * MatMul(H, u1)), name="image_of_ray_eq_epipole_add_multiple")
+c.claim("epipolar-line-contains-ray-image", eq(Dot(ray_image, MatMul(F, u1)), 0), name="ray_image_on_epipolar_line")
+
+# -- epipoles ----------------------------------------------------------------------------
+
+e2 = c.define("def-e2", vector("e_2", r"\bar{\mathbf{e}}_2"), MatMul(Q2, t1) + q2, name="epipole_2_eq_image_of_centre_1")
+e1 = c.define("def-e1", vector("e_1", r"\bar{\mathbf{e}}_1"), MatMul(Q1, t2) + q1, name="epipole_1_eq_image_of_centre_2")
+c.claim("epipole-2-eq-p21", eq(e2, p21), name="epipole_2_eq_p21")
+c.claim("fundamental-transpose-mul-epipole-eq-zero", eq(MatMul(Transpose(F), e2), ZeroMatrix(3, 1)), name="fundamental_transpose_mul_epipole_eq_zero")
+c.claim("fundamental-mul-epipole-eq-zero", eq(MatMul(F, e1), ZeroMatrix(3, 1)), name="fundamental_mul_epipole_eq_zero")
+c.claim("epipolar-line-through-epipole", eq(Dot(e2, MatMul(F, u1)), 0), name="epipolar_line_through_epipole")
+
+# -- rank two ------------------------------------------------------------------------------
+
+G = c.variable("var-G", matrix("G", r"\mathbf{G}", component="G"), name="any_matrix")
+c.claim("adj-skew-mul", eq(Adj(MatMul(Skew(p), G)), MatMul(Adj(G), p, Transpose(p))), name="adj_skew_mul_eq_adj_mul_outer")
+c.claim("det-adj", eq(Determinant(Adj(G)), Determinant(G) ** 2), name="det_adj_eq_det_sq")
+c.claim("trace-outer", eq(Trace(MatMul(p, Transpose(p))), Dot(p, p)), name="trace_outer_eq_norm_sq")
+c.claim("rank-F-example", eq(Rank(F), 2), name="rank_fundamental_eq_two_of_example", where=CAMERA_PAIR)
+c.claim("rank-F-coincident", eq(Rank(F), 0), name="rank_fundamental_eq_zero_of_coincident_example", where={**CAMERA_PAIR, t2: CAMERA_PAIR[t1]})
+
+# -- degenerate configurations --------------------------------------------------------------
+
+c.claim("coincident-centres-F-zero", eq(F, ZeroMatrix(3, 3)), name="fundamental_eq_zero_of_coincident_centres", where={t2: t1})
+c.claim(
+    "coincident-centres-homography",
+    eq(MatMul(Q2, s) + q2, MatMul(H, MatMul(Q1, s) + q1)),
+    name="images_related_by_homography_of_coincident_centres",
+    where={t2: t1},
+)
+
+# -- Hartley and Zisserman: F = [e']x P' P^+ ---------------------------------------------------
+
+M1 = c.define("def-M1", matrix("M_1", r"\mathbf{M}_1", 3, 4), HStack(Q1, q1), name="camera_matrix_1", label="(6)")
+M2 = c.define("def-M2", matrix("M_2", r"\mathbf{M}_2", 3, 4), HStack(Q2, q2), name="camera_matrix_2", label="(6)")
+C1 = c.define("def-C1", vector("C_1", r"\mathbf{C}_1", 4), VStack(t1, Integer(1)), name="homogeneous_centre_1")
+y = c.variable("var-y", vector("y", r"\mathbf{y}", component="y"), name="free_row")
+X = c.define("def-X", matrix("X", r"\mathbf{X}", 4, 3), VStack(Inverse(Q1) + MatMul(t1, Transpose(y)), Transpose(y)), name="right_inverse_of_camera_1")
+A = c.variable("var-A", matrix("A", r"\mathbf{A}", component="A"), name="top_block")
+b = c.variable("var-b", vector("b", r"\mathbf{b}", component="b"), name="bottom_row")
+
+c.claim("hz-centre", eq(MatMul(M1, C1), ZeroMatrix(3, 1)), name="camera_1_annihilates_its_centre")
+c.claim("hz-epipole", eq(MatMul(M2, C1), p21), name="camera_2_image_of_centre_1_eq_p21")
+c.claim("hz-right-inverse", eq(MatMul(M1, X), Identity(3)), name="camera_1_mul_right_inverse_eq_one")
+c.claim(
+    "hz-right-inverse-form",
+    eq(A - (Inverse(Q1) + MatMul(t1, Transpose(b))), MatMul(Inverse(Q1), MatMul(M1, VStack(A, Transpose(b))) - Identity(3))),
+    name="every_right_inverse_has_the_form",
+)
+M1_pinv = MatMul(Transpose(M1), Inverse(MatMul(M1, Transpose(M1))))
+c.claim("hz-pinv", eq(MatMul(M1, M1_pinv), Identity(3)), name="pseudo_inverse_is_a_right_inverse", hypotheses=[ne(Determinant(MatMul(M1, Transpose(M1))))])
+c.claim("hz-F", eq(MatMul(Skew(MatMul(M2, C1)), M2, X), F), name="skew_epipole_mul_camera_2_mul_right_inverse_eq_fundamental")
+
+# -- Hartley and Zisserman: F = K2^-T [t]x R K1^-1 ----------------------------------------------
+
+
+_K1, _K2 = matrix("K_1", r"\mathbf{K}_1", component="K_1"), matrix("K_2", r"\mathbf{K}_2", component="K_2")
+K1 = c.variable("var-K1", _K1, name="calibration_1", hypotheses=[ne(Determinant(_K1))])
+K2 = c.variable("var-K2", _K2, name="calibration_2", hypotheses=[ne(Determinant(_K2))])
+_R1 = matrix("R_1", r"\mathbf{R}_1", component="R_1")
+R1 = c.variable("var-R1", _R1, name="rotation_1", hypotheses=[ne(Determinant(_R1))])
+R2 = c.variable("var-R2", matrix("R_2", r"\mathbf{R}_2", component="R_2"), name="rotation_2")
+Rrel = c.define("def-Rrel", matrix("R_21", r"\mathbf{R}"), MatMul(R2, Inverse(R1)), name="relative_rotation")
+trel = c.define("def-trel", vector("t_21", r"\mathbf{t}"), MatMul(R2, t1 - t2), name="relative_translation")
+a_vec = c.variable("var-a", vector("a_any", r"\mathbf{a}", component="a"), name="any_vector")
+KK = c.variable("var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))])
+c.claim(
+    "skew-mul-matrix",
+    eq(MatMul(Skew(MatMul(KK, a_vec)), KK), Determinant(KK) * MatMul(Transpose(Inverse(KK)), Skew(a_vec))),
+    name="skew_of_product_mul_matrix_eq_det_mul_inverse_transpose_skew",
+)
+KR = {Q1: MatMul(K1, R1), Q2: MatMul(K2, R2)}
+c.claim(
+    "hz-essential-1",
+    eq(F, MatMul(Skew(MatMul(K2, trel)), K2, Rrel, Inverse(K1))),
+    name="fundamental_eq_skew_calibrated_translation_mul_calibrated_rotation",
+    where=KR,
+)
+c.claim(
+    "hz-essential",
+    eq(MatMul(Skew(MatMul(K2, trel)), K2, Rrel, Inverse(K1)), Determinant(K2) * MatMul(Transpose(Inverse(K2)), Skew(trel), Rrel, Inverse(K1))),
+    name="fundamental_eq_det_calibration_mul_hartley_zisserman",
+    keep=[trel, Rrel],
+)
+
+_ = (Rational, Path, invertible)
