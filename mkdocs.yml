@@ -18,6 +18,10 @@ theme:
 nav:
   - Home: index.md
   - "1. The pinhole camera": pinhole.md
+  - "2. Two cameras": fundamental.md
+  - "3. The first method": first-method.md
+  - "4. The second method": second-method.md
+  - "5. Epipolar geometry": epipolar.md
 markdown_extensions:
   - admonition
   - attr_list

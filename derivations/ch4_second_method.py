@@ -36,7 +36,7 @@ from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Mul, Sum, Tr
 from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix
 from litproof.algebra import Dims, Shape, Triple, components
 
-from .ch2_fundamental import SEEN, H, Q1, Q2, invertible, lam1, n, n2, p, p21, u, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, n, n2, p, p21, u, u1, u2
 from .ch3_first_method import SYSTEM, l1, l2
 
 chapter = Chapter("second-method")

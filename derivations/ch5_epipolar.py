@@ -40,7 +40,7 @@ from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatM
 from litproof import Chapter, Dot, HStack, Skew, VStack, eq, matrix, ne, scalar, vector
 from litproof.algebra import Adj, JacobianRank, Rank, free_components
 
-from .ch2_fundamental import SEEN, H, Q1, Q2, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
 from .ch4_second_method import F
 
 chapter = Chapter("epipolar")
@@ -78,7 +78,9 @@ c.claim(
     hypotheses=[ne(Determinant(W))],
 )
 F33 = MatMul(Transpose(ImmutableMatrix.eye(3)[:, 2]), F, ImmutableMatrix.eye(3)[:, 2])
-F_ratios = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3) if (r, col) != (2, 2)))
+F_ratios = VStack(
+    *(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3) if (r, col) != (2, 2))
+)
 c.claim(
     "F-seven-parameters",
     eq(JacobianRank(MatMul(Inverse(F33), F_ratios.T).T, params, values, theta), 7),
@@ -156,7 +158,9 @@ R2 = c.variable("var-R2", matrix("R_2", r"\mathbf{R}_2", component="R_2"), name=
 Rrel = c.define("def-Rrel", matrix("R_21", r"\mathbf{R}"), MatMul(R2, Inverse(R1)), name="relative_rotation")
 trel = c.define("def-trel", vector("t_21", r"\mathbf{t}"), MatMul(R2, t1 - t2), name="relative_translation")
 a_vec = c.variable("var-a", vector("a_any", r"\mathbf{a}", component="a"), name="any_vector")
-KK = c.variable("var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))])
+KK = c.variable(
+    "var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))]
+)
 c.claim(
     "skew-mul-matrix",
     eq(MatMul(Skew(MatMul(KK, a_vec)), KK), Determinant(KK) * MatMul(Transpose(Inverse(KK)), Skew(a_vec))),
@@ -177,3 +181,68 @@ c.claim(
 )
 
 _ = (Rational, Path, invertible)
+
+
+# -- Figure 2 ----------------------------------------------------------------------------------
+
+
+def figure_2_values():
+    """Return both images of a few scene points, their epipolar lines and the epipoles, from (23)."""
+    import numpy as np
+
+    from litproof.items import Library
+    from litproof.numeric import NumericEvaluator
+
+    from . import ch1_pinhole as pinhole
+    from . import ch2_fundamental as fundamental
+    from . import ch3_first_method as first
+    from . import ch4_second_method as second
+
+    library = Library([pinhole.chapter, fundamental.chapter, first.chapter, second.chapter, chapter])
+    blocks, centres = [], [np.array([-1.5, 0.2, -6.0]), np.array([1.5, -0.2, -6.0])]
+    for quaternion in ((1.0, 0.0, 0.12, 0.0), (1.0, 0.02, -0.12, 0.01)):
+        point = dict(zip((pinhole.qw, pinhole.qx, pinhole.qy, pinhole.qz), quaternion, strict=True))
+        point.update({pinhole.l: 1.0, pinhole.ue: 1 / 640, pinhole.ve: 1 / 640, pinhole.N: 640.0})
+        blocks.append(NumericEvaluator(library, point).value(pinhole.Q))
+    point = {}
+    for leaf, value in ((Q1, blocks[0]), (Q2, blocks[1]), (t1, centres[0]), (t2, centres[1])):
+        point.update(dict(zip(free_components(leaf), np.ravel(value), strict=True)))
+    ev = NumericEvaluator(library, point)
+    fundamental_matrix, epipole_2, epipole_1 = ev.value(F), ev.value(e2).ravel(), ev.value(e1).ravel()
+    scene = [np.array(x) for x in ((0, 0, 0), (0.8, 0.5, 0.3), (-0.7, 0.6, -0.4), (0.5, -0.7, 0.6), (-0.4, -0.5, 0.2))]
+    images = [[b @ (x - c) for x in scene] for b, c in zip(blocks, centres, strict=True)]
+    return fundamental_matrix, images, (epipole_1, epipole_2)
+
+
+def draw_figure_2(path: Path) -> None:
+    """Draw the two images side by side, each point with its epipolar line in the other image."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fundamental_matrix, (first, second), epipoles = figure_2_values()
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4.2))
+    colours = plt.cm.tab10(np.arange(len(first)))
+    xs = np.linspace(-0.5, 0.5, 2)
+    for n, (ax, own, other, transpose) in enumerate(((axes[0], first, second, True), (axes[1], second, first, False))):
+        for colour, x_own, x_other in zip(colours, own, other, strict=True):
+            line = fundamental_matrix.T @ x_other if transpose else fundamental_matrix @ x_other
+            ax.plot(xs, -(line[0] * xs + line[2]) / line[1], color=colour, linewidth=1)
+            ax.scatter(x_own[0] / x_own[2], x_own[1] / x_own[2], color=colour, s=25, zorder=3)
+        e = epipoles[n]
+        if abs(e[0] / e[2]) < 0.5 and abs(e[1] / e[2]) < 0.4:
+            ax.scatter(e[0] / e[2], e[1] / e[2], marker="x", color="black")
+        ax.set_xlim(-0.5, 0.5)
+        ax.set_ylim(-0.4, 0.4)
+        ax.set_aspect("equal")
+        ax.set_title(f"image {n + 1}")
+        ax.set_xticks([])
+        ax.set_yticks([])
+    fig.tight_layout()
+    fig.savefig(path, format="svg", metadata={"Date": None})
+    plt.close(fig)
+
+
+c.figure("fig-2", draw_figure_2, name="epipolar_lines_of_two_views", uses=("def-F", "def-e1", "def-e2"))

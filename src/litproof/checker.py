@@ -35,6 +35,7 @@ from dataclasses import asdict, dataclass, field
 from enum import Enum
 from typing import Any
 
+import numpy as np
 from sympy import (
     Basic,
     Determinant,
@@ -67,8 +68,6 @@ from sympy import (
 
 from .algebra import INDEXED, NOTATION, Dims, JacobianRank, Skew, components, free_components
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
-import numpy as np
-
 from .numeric import NumericEvaluator, close
 
 __all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict"]
@@ -123,8 +122,11 @@ def time_limit(seconds: float | None) -> Iterator[None]:
         yield
         return
 
+    state = {"done": False}
+
     def handler(signum, frame):
-        raise CheckTimeout
+        if not state["done"]:
+            raise CheckTimeout
 
     previous = signal.signal(signal.SIGALRM, handler)
     # keep firing every 50 ms: a signal that lands in a finaliser is swallowed, the next one is not
@@ -132,6 +134,7 @@ def time_limit(seconds: float | None) -> Iterator[None]:
     try:
         yield
     finally:
+        state["done"] = True  # first, so that a late signal cannot interrupt the clean-up
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
 

@@ -31,7 +31,24 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from sympy import Add, Basic, Determinant, ImmutableMatrix, Inverse, Transpose, Indexed, IndexedBase, MatAdd, MatMul, MatrixSymbol, Mul, Sum, Symbol, srepr, sympify
+from sympy import (
+    Add,
+    Basic,
+    Determinant,
+    ImmutableMatrix,
+    Indexed,
+    IndexedBase,
+    Inverse,
+    MatAdd,
+    MatMul,
+    MatrixSymbol,
+    Mul,
+    Sum,
+    Symbol,
+    Transpose,
+    srepr,
+    sympify,
+)
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
 from .algebra import INDEXED, Dot, JacobianRank, Rank, Shape, Triple, free_components

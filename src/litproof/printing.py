@@ -19,7 +19,7 @@ Examples
 
 from __future__ import annotations
 
-from sympy import Basic, ImmutableMatrix, MatrixSymbol, Rel
+from sympy import Basic, ImmutableMatrix, Inverse, MatPow, MatrixSymbol, Pow, Rel, Transpose
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 
@@ -71,10 +71,20 @@ class PaperLatexPrinter(LatexPrinter):
         return rf"\sum_{{{under}}} {body}"
 
     def _print_Transpose(self, expr):
-        return rf"{self._operand(expr.arg)}^{{T}}"
+        if isinstance(expr.arg, Inverse):
+            return rf"{self._operand(expr.arg.arg)}^{{-T}}"
+        return rf"{self._scripted(expr.arg)}^{{T}}"
 
     def _print_Inverse(self, expr):
-        return rf"{self._operand(expr.arg)}^{{-1}}"
+        if isinstance(expr.arg, Transpose):
+            return rf"{self._operand(expr.arg.arg)}^{{-T}}"
+        return rf"{self._scripted(expr.arg)}^{{-1}}"
+
+    def _scripted(self, expr) -> str:
+        """Print an operand that will carry a superscript, in parentheses if it has one already."""
+        if isinstance(expr, (Transpose, Inverse, MatPow, Pow)):
+            return rf"\left({self._print(expr)}\right)"
+        return self._operand(expr)
 
     def _print_LeviCivita(self, expr, exp=None):
         indices = "".join(self._print(i) for i in expr.args)
