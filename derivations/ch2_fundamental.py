@@ -100,12 +100,8 @@ c.claim(
 
 # -- the notation (13) and the equation (14) -----------------------------------
 
-H = c.define(
-    "def-H", matrix("H_12", r"\mathbf{H}_{12}", component="H_{12}"), MatMul(Q2, Inverse(Q1)), name="homography_eq_block_2_mul_inv_block_1", label="(13)"
-)
-p21 = c.define(
-    "def-p21", vector("p_21", r"\mathbf{p}_{21}", component="p_{21}"), q2 - MatMul(H, q1), name="p21_eq_column_2_sub_homography_column_1", label="(13)"
-)
+H = c.define("def-H", matrix("H_12", r"\mathbf{H}_{12}", component="H_{12}"), MatMul(Q2, Inverse(Q1)), name="homography_eq_block_2_mul_inv_block_1", label="(13)")
+p21 = c.define("def-p21", vector("p_21", r"\mathbf{p}_{21}", component="p_{21}"), q2 - MatMul(H, q1), name="p21_eq_column_2_sub_homography_column_1", label="(13)")
 n2 = c.define("def-n", vector("n_2p", r"\bar{\mathbf{n}}_{2p}", component="n_{2p}"), -MatMul(H, u1), name="n_eq_neg_homography_mul_image_1", label="(13)")
 
 c.claim("eq-14", eq(lam2 * u2 + lam1 * n2, p21), name="depths_solve_vector_equation", label="(14)", where=SEEN, hypotheses=invertible)

@@ -78,9 +78,7 @@ c.claim(
     hypotheses=[ne(Determinant(W))],
 )
 F33 = MatMul(Transpose(ImmutableMatrix.eye(3)[:, 2]), F, ImmutableMatrix.eye(3)[:, 2])
-F_ratios = VStack(
-    *(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3) if (r, col) != (2, 2))
-)
+F_ratios = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3) if (r, col) != (2, 2)))
 c.claim(
     "F-seven-parameters",
     eq(JacobianRank(MatMul(Inverse(F33), F_ratios.T).T, params, values, theta), 7),
@@ -158,9 +156,7 @@ R2 = c.variable("var-R2", matrix("R_2", r"\mathbf{R}_2", component="R_2"), name=
 Rrel = c.define("def-Rrel", matrix("R_21", r"\mathbf{R}"), MatMul(R2, Inverse(R1)), name="relative_rotation")
 trel = c.define("def-trel", vector("t_21", r"\mathbf{t}"), MatMul(R2, t1 - t2), name="relative_translation")
 a_vec = c.variable("var-a", vector("a_any", r"\mathbf{a}", component="a"), name="any_vector")
-KK = c.variable(
-    "var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))]
-)
+KK = c.variable("var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))])
 c.claim(
     "skew-mul-matrix",
     eq(MatMul(Skew(MatMul(KK, a_vec)), KK), Determinant(KK) * MatMul(Transpose(Inverse(KK)), Skew(a_vec))),

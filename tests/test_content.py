@@ -51,6 +51,8 @@ def mutate_claim(claim: Claim) -> Claim:
     if rel.op != "=":
         return Claim(**{**claim.__dict__, "statement": Relation(rel.lhs, FLIP_OP[rel.op], rel.rhs)})
     rhs = rel.rhs
+    if getattr(rhs, "is_ZeroMatrix", False):
+        rhs = ImmutableMatrix.ones(*rhs.shape) * 0
     zero = rhs == 0 or (isinstance(rhs, ImmutableMatrix) and all(e == 0 for e in rhs))
     if zero:
         rhs = rhs + Integer(1) if not isinstance(rhs, ImmutableMatrix) else rhs.applyfunc(lambda e: e + 1)

@@ -386,12 +386,12 @@ class JacobianRank(Expr):
         if not is_explicit(f):
             return self
         wrt, at = list(self.args[1]), list(self.args[2])
-        point = dict(zip(wrt, at))
+        point = dict(zip(wrt, at, strict=True))
         columns = []
         for x in wrt:  # one column at a time: every other parameter at its value first
             others = {y: v for y, v in point.items() if y != x}
-            column = ImmutableMatrix(f).xreplace(others).applyfunc(lambda e: e.diff(x).xreplace({x: point[x]}))
-            columns.append(list(column))
+            column = ImmutableMatrix(f).xreplace(others)
+            columns.append([e.diff(x).xreplace({x: point[x]}) for e in column])
         jac = ImmutableMatrix(columns).T
         return Integer(jac.rank())
 

@@ -208,9 +208,7 @@ class Definition(Item):
     def key(self) -> str:
         """Return a canonical text form of what this definition says."""
         hyps = [h.key() for h in self.hypotheses]
-        return json.dumps(
-            [srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str
-        )
+        return json.dumps([srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str)
 
 
 @dataclass(frozen=True)
@@ -363,9 +361,7 @@ class Chapter:
         )
         return self._add(item)
 
-    def derivation(
-        self, id: str, start, steps: Iterable[Step], *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, **kw: Any
-    ) -> Derivation:
+    def derivation(self, id: str, start, steps: Iterable[Step], *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, **kw: Any) -> Derivation:
         """Register a chain ``start = steps[0].expr = ...`` and return it."""
         item = Derivation(
             id=id,

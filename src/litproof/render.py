@@ -294,10 +294,7 @@ def _figure_html(ctx: PageContext, item: Figure, caption: str, line: int) -> str
     if url is None:
         raise RenderError(ctx.page, line, f"figure {item.id} was not drawn")
     alt = html.escape(re.sub(r"\$", "", caption), quote=True)
-    return (
-        f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}">'
-        f"<figcaption>{_inline_markdown(caption)}</figcaption></figure>"
-    )
+    return f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}"><figcaption>{_inline_markdown(caption)}</figcaption></figure>'
 
 
 def _lookup(ctx: PageContext, id: str, line: int) -> Item:

@@ -307,6 +307,13 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
     cached = sum(1 for r in results.values() if r.cached)
     proof_seconds = sum(r.seconds for id, r in results.items() if not isinstance(library.items.get(id), Derivation))
     lines.append(f"total {seconds:.2f} s wall, {proof_seconds:.2f} s in proofs; {cached} results from cache")
+    per_chapter: dict[str, float] = {}
+    for id, r in results.items():
+        owner = library.items.get(id) or library.items.get(id.split("/step-")[0])
+        if owner is not None and not isinstance(library.items.get(id), Derivation) and not r.cached:
+            per_chapter[owner.chapter] = per_chapter.get(owner.chapter, 0.0) + r.seconds
+    if per_chapter:
+        lines.append("proof seconds by chapter: " + ", ".join(f"{ch} {sec:.2f}" for ch, sec in per_chapter.items()))
     ranked = sorted(((r.seconds, id) for id, r in results.items() if not r.cached and not isinstance(library.items.get(id), Derivation)), reverse=True)
     if ranked and ranked[0][0] > 0:
         lines.append("slowest: " + ", ".join(f"{id} {s:.2f} s" for s, id in ranked[:slowest]))

@@ -1,0 +1,61 @@
+"""Benchmark the checker: cold and cached `litproof verify`, per chapter, and `mkdocs build`.
+
+Run with ``.venv/bin/python benchmarks/verify_times.py [--runs 3]``. Each cold
+run uses a fresh cache directory; medians are reported. Nothing here is a test:
+timings vary with the machine, so no number is asserted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
+    start = time.perf_counter()
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, env={**os.environ, **(env or {})})
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--runs", type=int, default=3)
+    args = parser.parse_args()
+    py = sys.executable
+    cold, cached, per_chapter, site = [], [], defaultdict(list), []
+    for _ in range(args.runs):
+        with tempfile.TemporaryDirectory() as tmp:
+            cache, report = Path(tmp) / "cache", Path(tmp) / "report.json"
+            verify = [py, "-m", "litproof", "verify", "--quiet", "--cache", str(cache), "--report", str(report)]
+            cold.append(timed(verify))
+            data = json.loads(report.read_text())
+            sums = defaultdict(float)
+            for entry in data["items"]:
+                if entry["kind"] != "derivation":
+                    sums[entry["chapter"]] += entry["seconds"]
+            for chapter, seconds in sums.items():
+                per_chapter[chapter].append(seconds)
+            cached.append(timed(verify))
+        with tempfile.TemporaryDirectory() as tmp:
+            site.append(timed([py, "-m", "mkdocs", "build", "--strict", "--site-dir", tmp], {"NO_MKDOCS_2_WARNING": "1"}))
+    print(f"runs: {args.runs}, cores: {os.cpu_count()}")
+    print(f"make verify, cold (wall):   median {statistics.median(cold):6.2f} s  {[round(x, 2) for x in cold]}")
+    print(f"make verify, cached (wall): median {statistics.median(cached):6.2f} s  {[round(x, 2) for x in cached]}")
+    print(f"make site (cached proofs):  median {statistics.median(site):6.2f} s  {[round(x, 2) for x in site]}")
+    print("proof seconds per chapter (sum over claims, cold, median):")
+    for chapter, values in per_chapter.items():
+        print(f"  {chapter:<15} {statistics.median(values):6.2f} s")
+
+
+if __name__ == "__main__":
+    main()
