@@ -31,21 +31,16 @@ References
 
 from __future__ import annotations
 
-from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Mul, Sum, Transpose, ZeroMatrix, symbols
+from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Sum, Transpose, ZeroMatrix, symbols
 
 from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix
 from litproof.algebra import Dims, Shape, Triple, components
 
 from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, n, n2, p, p21, u, u1, u2
-from .ch3_first_method import SYSTEM, l1, l2
+from .ch3_first_method import SYSTEM, l1, l2, m
 
 chapter = Chapter("second-method")
 c = chapter
-
-
-def m(*factors):
-    """Return a product that keeps the order in which the paper writes its factors."""
-    return Mul(*factors, evaluate=False)
 
 
 # -- (15)-(16) by the triple product ------------------------------------------

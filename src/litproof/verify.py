@@ -312,7 +312,7 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
         owner = library.items.get(id) or library.items.get(id.split("/step-")[0])
         if owner is not None and not isinstance(library.items.get(id), Derivation) and not r.cached:
             per_chapter[owner.chapter] = per_chapter.get(owner.chapter, 0.0) + r.seconds
-    if per_chapter:
+    if any(v > 0 for v in per_chapter.values()):
         lines.append("proof seconds by chapter: " + ", ".join(f"{ch} {sec:.2f}" for ch, sec in per_chapter.items()))
     ranked = sorted(((r.seconds, id) for id, r in results.items() if not r.cached and not isinstance(library.items.get(id), Derivation)), reverse=True)
     if ranked and ranked[0][0] > 0:
