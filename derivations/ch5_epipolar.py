@@ -35,12 +35,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatMul, Rational, Trace, Transpose, ZeroMatrix
+from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatMul, Trace, Transpose, ZeroMatrix
 
 from litproof import Chapter, Dot, HStack, Skew, VStack, eq, matrix, ne, scalar, vector
 from litproof.algebra import Adj, JacobianRank, Rank, free_components
 
-from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, p, p21, q1, q2, s, t1, t2, u1, u2
 from .ch4_second_method import F
 
 chapter = Chapter("epipolar")
@@ -176,7 +176,6 @@ c.claim(
     keep=[trel, Rrel],
 )
 
-_ = (Rational, Path, invertible)
 
 
 # -- Figure 2 ----------------------------------------------------------------------------------
