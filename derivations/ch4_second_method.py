@@ -51,7 +51,7 @@ c.derivation(
     Dot(l2 * u + l1 * n, normal),
     [
         Step(l2 * Dot(u, normal) + l1 * Dot(n, normal), rule="the scalar product is linear"),
-        Step(0, rule="u x n is orthogonal to u and to n"),
+        Step(0, rule="a cross product is orthogonal to both of its factors"),
     ],
     name="left_side_dot_normal_eq_zero",
     label="(16)",
@@ -104,7 +104,7 @@ c.derivation(
     "eq-20",
     -Dot(p21, Cross(u2, Hu1)),
     [
-        Step(-four, rule="(a x b)_i = e_ijk a_j b_k and (H u)_k = H_kl u_l"),
+        Step(-four, rule="write the cross product and the matrix-vector product in components"),
         Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over i and k"),
         Step(Sum(m(U2[j], Fc[j, l], U1[l]), (j, 1, 3), (l, 1, 3)), by=("eq-22",)),
     ],

@@ -139,6 +139,13 @@ def free_components(leaf: MatrixSymbol) -> ImmutableMatrix:
     return _FREE[leaf]
 
 
+def written_out(m: Basic) -> Basic:
+    """Return ``m`` as an explicit matrix when every entry is known, else ``m`` unchanged."""
+    if isinstance(m, MatrixExpr) and not isinstance(m, ImmutableMatrix) and not m.atoms(MatrixSymbol):
+        return ImmutableMatrix(m.as_explicit())
+    return m
+
+
 def is_explicit(m: Basic) -> bool:
     """Return True when ``m`` is an explicit matrix (entries known)."""
     return isinstance(m, ImmutableMatrix) or getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr)
@@ -343,9 +350,7 @@ class Adj(MatrixExpr):
         return self.doit().as_explicit()[i, j]
 
     def doit(self, **hints):
-        m = self.args[0].doit(**hints)
-        if isinstance(m, MatrixExpr) and not isinstance(m, ImmutableMatrix) and not m.atoms(MatrixSymbol):
-            m = ImmutableMatrix(m.as_explicit())
+        m = written_out(self.args[0].doit(**hints))
         return ImmutableMatrix(m.adjugate()) if is_explicit(m) else Adj(m)
 
     def _latex(self, printer):
@@ -359,9 +364,7 @@ class Rank(Expr):
         return Expr.__new__(cls, sympify(m))
 
     def doit(self, **hints):
-        m = self.args[0].doit(**hints)
-        if isinstance(m, MatrixExpr) and not isinstance(m, ImmutableMatrix) and not m.atoms(MatrixSymbol):
-            m = ImmutableMatrix(m.as_explicit())
+        m = written_out(self.args[0].doit(**hints))
         if is_explicit(m) and not m.free_symbols:
             return Integer(m.rank())
         return Rank(m)
@@ -380,9 +383,7 @@ class JacobianRank(Expr):
         return Expr.__new__(cls, sympify(f), Tuple(*wrt), Tuple(*at), sympify(theta))
 
     def doit(self, **hints):
-        f = self.args[0].doit(**hints)
-        if isinstance(f, MatrixExpr) and not isinstance(f, ImmutableMatrix) and not f.atoms(MatrixSymbol):
-            f = ImmutableMatrix(f.as_explicit())
+        f = written_out(self.args[0].doit(**hints))
         if not is_explicit(f):
             return self
         wrt, at = list(self.args[1]), list(self.args[2])

@@ -67,7 +67,7 @@ from sympy import (
 )
 
 from .algebra import INDEXED, NOTATION, Dims, JacobianRank, Skew, components, free_components
-from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+from .items import Claim, Definition, Derivation, Figure, Item, Library
 from .numeric import NumericEvaluator, close
 
 __all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict"]
@@ -157,7 +157,7 @@ class _Prepared:
     rhs: Basic
     op: str
     hyps: list[tuple[Basic, str, Basic]]
-    subs: dict[Basic, Basic]
+    opaque: dict[Basic, Basic]
     symbols: list[Symbol]
     constant_sides: bool = False
 
@@ -650,7 +650,7 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
         else:
             result.verdict = Verdict.PROVED
     else:
-        if p.subs:  # look for a counterexample in the faithful form, entries of Q^{-1} from Q
+        if p.opaque:  # look for a counterexample in the faithful form, entries of Q^{-1} from Q
             try:
                 with time_limit(timeout):
                     p = _prepare(library, claim, opaque_inverses=False)
@@ -710,8 +710,3 @@ def check(library: Library, item: Item, **kwargs: Any) -> Result:
     if isinstance(item, Derivation):
         return aggregate(item, [check_claim(library, c, **kwargs) for c in item.step_claims()])
     return Result(id=item.id, verdict=Verdict.DEFINED)
-
-
-def as_relation(claim: Claim) -> Relation:
-    """Return the statement of a claim (for printers and reports)."""
-    return claim.statement

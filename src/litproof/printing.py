@@ -25,7 +25,7 @@ from sympy.printing.precedence import PRECEDENCE
 
 from .algebra import INDEXED, NOTATION, Dims, Shape, component_latex
 
-__all__ = ["PaperLatexPrinter", "paper_latex", "relation_latex"]
+__all__ = ["RELATIONS", "PaperLatexPrinter", "paper_latex", "relation_latex"]
 
 
 class PaperLatexPrinter(LatexPrinter):
@@ -97,7 +97,7 @@ class PaperLatexPrinter(LatexPrinter):
         return rf"{tex}^{{{exp}}}" if exp else tex
 
 
-_RELATIONS = {"in": r"\in", "notin": r"\notin", "=": "=", "!=": r"\neq", "<=": r"\le", "<": "<", ">=": r"\ge", ">": ">"}
+RELATIONS = {"in": r"\in", "notin": r"\notin", "=": "=", "!=": r"\neq", "<=": r"\le", "<": "<", ">=": r"\ge", ">": ">"}
 
 
 def paper_latex(expr: Basic, **settings) -> str:
@@ -111,4 +111,4 @@ def relation_latex(lhs: Basic, op: str, rhs: Basic, **settings) -> str:
     """Return ``lhs op rhs`` in LaTeX, with ``op`` one of ``= != <= < >= >``."""
     if isinstance(lhs, Shape) and isinstance(rhs, Dims):
         op = {"=": "in", "!=": "notin"}[op]
-    return f"{paper_latex(lhs, **settings)} {_RELATIONS[op]} {paper_latex(rhs, **settings)}"
+    return f"{paper_latex(lhs, **settings)} {RELATIONS[op]} {paper_latex(rhs, **settings)}"

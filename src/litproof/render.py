@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
-from .printing import paper_latex, relation_latex
+from .printing import RELATIONS, paper_latex, relation_latex
 
 __all__ = ["BLOCK", "LINK", "PageContext", "RenderError", "render_page", "scan_blocks"]
 
@@ -231,7 +231,7 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
             left = rf"\times\, {paper_latex(step.factor)}"
         verdict = ctx.results.get(claim.id)
         mark = f'<span class="lp-step-badge lp-badge-{verdict.verdict.value.lower()}">{ctx.s(verdict.verdict.value.lower())}</span>' if verdict else ""
-        op = {"=": "=", "!=": r"\neq", "<=": r"\le", "<": "<", ">=": r"\ge", ">": ">"}[step.op]
+        op = RELATIONS[step.op]
         why = []
         if step.by:
             why.append(f"{ctx.s('by')} {_links(ctx, step.by)}")

@@ -137,17 +137,29 @@ class Verifier:
                 out.append((item, []))
         return out
 
+    def _lookup(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None]:
+        """Return the claim's cache key and its cached result, if the cache may serve it."""
+        key = cache_key(self.library, claim)
+        hit = cache.get(key) if self.use_cache else None
+        cache.used.add(key)
+        return key, hit
+
+    @staticmethod
+    def _store(claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
+        """Keep a decided result (PROVED or REFUTED) in the cache; UNKNOWN is tried again next time."""
+        result.id = claim.id
+        if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
+            cache.put(key, result)
+        return result
+
     def check_one(self, claim: Claim, cache: ProofCache | None = None) -> Result:
         """Check one claim (or derivation step), from the cache when unchanged."""
         cache = cache if cache is not None else ProofCache(self.cache_dir)
-        key = cache_key(self.library, claim)
-        result = cache.get(key) if self.use_cache else None
-        if result is None:
-            result = check_claim(self.library, claim, timeout=self.timeout, samples=self.samples)
-            if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
-                cache.put(key, result)
-        result.id = claim.id
-        return result
+        key, hit = self._lookup(claim, cache)
+        if hit is not None:
+            hit.id = claim.id
+            return hit
+        return self._store(claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples), cache)
 
     def check_item(self, item: Item, cache: ProofCache | None = None) -> Result:
         """Check a claim, or every step of a derivation; a definition is DEFINED."""
@@ -170,8 +182,7 @@ class Verifier:
         checked: dict[str, Result] = {}
         todo: list[tuple[Claim, str]] = []
         for claim in claims:
-            key = cache_key(self.library, claim)
-            hit = cache.get(key) if self.use_cache else None
+            key, hit = self._lookup(claim, cache)
             if hit is not None:
                 hit.id = claim.id
                 checked[claim.id] = hit
@@ -179,13 +190,9 @@ class Verifier:
                 if progress:
                     progress(done, total, claim.id)
             else:
-                cache.used.add(key)
                 todo.append((claim, key))
         for claim, key, result in self._check_all(todo):
-            result.id = claim.id
-            if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
-                cache.put(key, result)
-            checked[claim.id] = result
+            checked[claim.id] = self._store(claim, key, result, cache)
             done += 1
             if progress:
                 progress(done, total, claim.id)
