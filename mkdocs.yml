@@ -22,6 +22,7 @@ nav:
   - "3. The first method": first-method.md
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
+  - "Appendix A. The Levi-Civita symbol": appendix-a.md
 markdown_extensions:
   - admonition
   - attr_list

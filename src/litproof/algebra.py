@@ -24,8 +24,10 @@ Examples
 from __future__ import annotations
 
 from sympy import (
+    Add,
     Basic,
     Expr,
+    Function,
     ImmutableMatrix,
     IndexedBase,
     Integer,
@@ -34,6 +36,7 @@ from sympy import (
     Tuple,
     sympify,
 )
+from sympy.combinatorics import Permutation
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
 __all__ = [
@@ -43,6 +46,10 @@ __all__ = [
     "Adj",
     "Cross",
     "Dims",
+    "IndexMatrix",
+    "Inversions",
+    "InversionsBy",
+    "PermutationSum",
     "JacobianRank",
     "Rank",
     "Triple",
@@ -361,7 +368,10 @@ class Rank(Expr):
     """The rank of a matrix with numeric entries (stays unevaluated while entries are symbols)."""
 
     def __new__(cls, m):
-        return Expr.__new__(cls, sympify(m))
+        m = sympify(m)
+        if isinstance(m, ImmutableMatrix) and not m.free_symbols:
+            return Integer(m.rank())
+        return Expr.__new__(cls, m)
 
     def doit(self, **hints):
         m = written_out(self.args[0].doit(**hints))
@@ -399,3 +409,120 @@ class JacobianRank(Expr):
     def _latex(self, printer):
         f, theta = printer._print(self.args[0]), printer._print(self.args[3])
         return rf"\operatorname{{rank}} \left.\frac{{\partial\, {f}}}{{\partial {theta}}}\right|_{{{theta}_0}}"
+
+
+# -- permutations and index notation -----------------------------------------------
+
+
+def _permutation_of(args) -> list[int] | None:
+    """Return the 0-based array form when ``args`` are the integers 1..n in some order."""
+    if not all(getattr(a, "is_Integer", False) or isinstance(a, int) for a in args):
+        return None
+    values = [int(a) for a in args]
+    return [v - 1 for v in values] if sorted(values) == list(range(1, len(values) + 1)) else None
+
+
+class Inversions(Function):
+    """``N(i_1, ..., i_n)``: the number of pairs that stand out of order in a permutation.
+
+    Evaluated by SymPy's :meth:`sympy.combinatorics.Permutation.inversions` once
+    every argument is a number and the arguments are ``1 .. n`` in some order.
+
+    >>> Inversions(2, 4, 3, 1)
+    4
+    """
+
+    @classmethod
+    def eval(cls, *args):
+        form = _permutation_of(args)
+        if form is not None:
+            return Integer(Permutation(form).inversions())
+        return None
+
+    def _latex(self, printer):
+        return "N(" + ", ".join(printer._print(a) for a in self.args) + ")"
+
+
+class InversionsBy(Function):
+    """The number of smaller entries standing to the right of entry ``x`` of a permutation.
+
+    Evaluated by SymPy's :meth:`~sympy.combinatorics.Permutation.inversion_vector`.
+
+    >>> [InversionsBy(x, 2, 4, 3, 1) for x in (1, 2, 3, 4)]
+    [0, 1, 1, 2]
+    """
+
+    @classmethod
+    def eval(cls, x, *perm):
+        form = _permutation_of(perm)
+        if form is None or not getattr(x, "is_Integer", isinstance(x, int)):
+            return None
+        position = form.index(int(x) - 1)
+        vector = Permutation(form).inversion_vector()
+        return Integer(vector[position]) if position < len(vector) else Integer(0)
+
+    def _latex(self, printer):
+        x, *perm = self.args
+        return rf"N_{{{printer._print(x)}}}(" + ", ".join(printer._print(a) for a in perm) + ")"
+
+
+class PermutationSum(Expr):
+    """The sum of ``f`` over every permutation ``(i_1, ..., i_n)`` of ``1 .. n``.
+
+    >>> from sympy import symbols
+    >>> i, j = symbols("i j", integer=True)
+    >>> PermutationSum(i * 10 + j, (i, j)).doit()
+    33
+    """
+
+    def __new__(cls, f, variables):
+        return Expr.__new__(cls, sympify(f), Tuple(*variables))
+
+    @property
+    def function(self):
+        return self.args[0]
+
+    @property
+    def variables(self):
+        return tuple(self.args[1])
+
+    @property
+    def free_symbols(self):
+        return self.function.free_symbols - set(self.variables)
+
+    def doit(self, **hints):
+        import itertools
+
+        f, names = self.function, self.variables
+        terms = [f.xreplace({v: Integer(x) for v, x in zip(names, perm, strict=True)}) for perm in itertools.permutations(range(1, len(names) + 1))]
+        return Add(*terms)
+
+    def _latex(self, printer):
+        under = " ".join(printer._print(v) for v in self.variables)
+        body = printer._print(self.function)
+        if self.function.is_Add:
+            body = rf"\left({body}\right)"
+        return rf"\sum_{{({under})}} {body}"
+
+
+class IndexMatrix(Expr):
+    """The matrix whose entry ``(r, c)`` is ``f`` with row index ``r`` and column index ``c``, from 1.
+
+    Printed as the paper writes it, ``(e_{ijk} a_j)_{ik}``.
+    """
+
+    def __new__(cls, f, row, col, n=3, m=3):
+        return Expr.__new__(cls, sympify(f), sympify(row), sympify(col), Integer(n), Integer(m))
+
+    @property
+    def free_symbols(self):
+        return self.args[0].free_symbols - {self.args[1], self.args[2]}
+
+    def doit(self, **hints):
+        f, r, c, n, m = self.args
+        f = f.doit(**hints) if hints.get("deep", True) else f
+        return ImmutableMatrix(int(n), int(m), lambda a, b: f.xreplace({r: Integer(a + 1), c: Integer(b + 1)}))
+
+    def _latex(self, printer):
+        f, r, c = self.args[:3]
+        return rf"\left({printer._print(f)}\right)_{{{printer._print(r)}{printer._print(c)}}}"

@@ -49,6 +49,7 @@ from sympy import (
     MatrixSymbol,
     Pow,
     Rational,
+    Sum,
     Symbol,
     Transpose,
     Tuple,
@@ -65,8 +66,11 @@ from sympy import (
     together,
     zoo,
 )
+from sympy.matrices.expressions.matexpr import MatrixExpr
+from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, NOTATION, Dims, JacobianRank, Skew, components, free_components
+from .algebra import INDEXED, NOTATION, Dims, IndexMatrix, JacobianRank, PermutationSum, Skew, components, free_components
+from .indices import Domain, grid_size, leaf_value, split_terms, walk
 from .items import Claim, Definition, Derivation, Figure, Item, Library
 from .numeric import NumericEvaluator, close
 
@@ -183,7 +187,8 @@ def _symbolic_forms_uncached(library: Library, claim: Claim):
         return out.xreplace(where) if where else out
 
     hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + library.inherited_hypotheses(claim)]
-    lhs, rhs = sym(gridded(claim.statement.lhs, claim.ranges)), sym(gridded(claim.statement.rhs, claim.ranges))
+    ranges = () if walks(claim) else claim.ranges
+    lhs, rhs = sym(gridded(claim.statement.lhs, ranges)), sym(gridded(claim.statement.rhs, ranges))
     used = set().union(*(e.free_symbols for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]))
     entries: dict[Basic, Basic] = {}
     for target, value in where.items():  # entries written out elsewhere follow their vector
@@ -195,6 +200,17 @@ def _symbolic_forms_uncached(library: Library, claim: Claim):
     return lhs, rhs, hyps
 
 
+#: A claim over more index values than this is walked (see :mod:`litproof.indices`), not written out as one column.
+WALK_ABOVE = 64
+
+
+def walks(claim: Claim) -> bool:
+    """Return True when a claim's index ranges are checked by walking them one index at a time."""
+    if claim.permutations:
+        return True
+    return bool(claim.ranges) and (grid_size(claim.ranges) > WALK_ABOVE or claim.statement.op not in {"=", "!="})
+
+
 def gridded(e: Basic, ranges) -> Basic:
     """Return ``e`` for every value of the index ranges, as one column (or ``e`` itself)."""
     if not ranges:
@@ -204,12 +220,20 @@ def gridded(e: Basic, ranges) -> Basic:
     return ImmutableMatrix(len(values), 1, values)
 
 
+def _walked_sums(e: Basic) -> bool:
+    """Return True when ``e`` has an index sum: SymPy's ``doit`` on those is slow; :mod:`litproof.indices` writes them out."""
+    return isinstance(e, Basic) and e.has(Sum, PermutationSum, IndexMatrix)
+
+
 def _matrix_simplify(e: Basic) -> Basic:
     """Distribute products and let SymPy's matrix algebra cancel (``Q^{-1} Q = I``, scalars).
 
     Two facts about the cross-product matrix are applied too: ``[a]_x a = 0``
     and ``a^T [a]_x = 0`` (a vector is orthogonal to its cross product with anything).
+    Index sums are left alone: they are written out by :mod:`litproof.indices`.
     """
+    if isinstance(e, NDimArray) or _walked_sums(e):
+        return e
     out = e.doit()
     if out.has(Skew):
         out = _skew_rules(out).doit()
@@ -245,13 +269,20 @@ def _skew_rules(e: Basic) -> Basic:
     return e
 
 
+def _is_matrix(e: Basic) -> bool:
+    """Return True for a matrix (an ``Indexed`` entry has a ``shape`` that raises, so test types)."""
+    return isinstance(e, (MatrixExpr, ImmutableMatrix))
+
+
 def _zero_by_matrix_algebra(lhs: Basic, rhs: Basic) -> bool:
     """Return True when ``lhs - rhs`` simplifies to zero without writing out entries."""
-    if hasattr(lhs, "shape") != hasattr(rhs, "shape"):
+    if any(_walked_sums(e) for e in (lhs, rhs)):
+        return False
+    if _is_matrix(lhs) != _is_matrix(rhs):
         return False
     if _simplified(lhs) == _simplified(rhs):
         return True
-    if hasattr(lhs, "shape"):
+    if _is_matrix(lhs):
         if tuple(lhs.shape) != tuple(rhs.shape):
             return False
         d = _matrix_simplify(MatAdd(lhs, MatMul(Integer(-1), rhs)))
@@ -413,7 +444,7 @@ def _decide_equal(p: _Prepared) -> tuple[bool | None, str | None]:
     for n, (a, b) in enumerate(zip(_entries(p.lhs), _entries(p.rhs), strict=True)):
         where = f"entry ({n // cols + 1}, {n % cols + 1}): " if _shape(p.lhs) and _shape(p.lhs) != (1, 1) else ""
         e = a - b
-        num, den = fraction(together(e))
+        num, den = (expand(e), Integer(1)) if not _divides(e) else fraction(together(e))
         num = expand(num)
         if num == 0:
             bad = _uncovered_denominator(den, known)
@@ -515,13 +546,20 @@ def _at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
     return out if out.is_number else cancel(out)
 
 
+def _divides(e: Basic) -> bool:
+    """Return True when ``e`` divides by something (so it may be undefined somewhere)."""
+    return any((isinstance(n, Pow) and n.exp.is_negative) or isinstance(n, Inverse) for n in preorder_traversal(e))
+
+
 def _points(p: _Prepared, rng: random.Random, wanted: int, attempts: int) -> Iterator[dict[Symbol, Rational]]:
     found = 0
+    polynomial = not (_divides(p.lhs) or _divides(p.rhs))  # defined everywhere: no need to evaluate
     for n in range(attempts):
         point = {s: _random_rational(rng, s, small=n < attempts // 4) for s in p.symbols}
-        lhs, rhs = _at(p.lhs, point), _at(p.rhs, point)
-        if not (_is_finite(lhs) and _is_finite(rhs)):
-            continue
+        if not polynomial:
+            lhs, rhs = _at(p.lhs, point), _at(p.rhs, point)
+            if not (_is_finite(lhs) and _is_finite(rhs)):
+                continue
         if all(_holds(_at(a, point), op, _at(b, point)) for a, op, b in p.hyps):
             found += 1
             yield point
@@ -602,6 +640,132 @@ def _show(point: dict[Symbol, Rational]) -> dict[str, str]:
     return {s.name: str(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
 
 
+# -- claims over index ranges, walked -----------------------------------------
+
+
+def _index_domain(claim: Claim) -> Domain:
+    return Domain(tuple(claim.ranges), tuple(claim.permutations))
+
+
+def _walk_claim(library: Library, claim: Claim, rng: random.Random):
+    """Decide a claim for every index value; return (decided, detail, counterexample, lhs, rhs, symbols).
+
+    ``=`` is decided entry by entry on ``lhs - rhs``, skipping the index
+    prefixes where every term vanishes; other relations are checked at every
+    assignment. The first failing assignment is the counterexample.
+    """
+    keep = frozenset(claim.keep)
+    slhs, srhs, shyps = _symbolic_forms(library, claim)
+    lhs, rhs = library.explicit(slhs, keep), library.explicit(srhs, keep)
+    domain = _index_domain(claim)
+    indices = set(domain.variables)
+    hyps = [(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps]
+    if any(not (a.free_symbols | b.free_symbols) <= indices for a, _, b in hyps):
+        return None, "a claim over index ranges may only assume conditions on its indices", None, None, None, []
+    symbols = sorted({x for e in (lhs, rhs) for x in e.free_symbols if isinstance(x, Symbol) and x not in indices}, key=lambda x: x.name)
+    if _shape(lhs) != _shape(rhs):
+        return False, f"shapes differ: {_shape(lhs)} vs {_shape(rhs)}", None, None, None, symbols
+
+    def at(e: Basic, assignment: dict) -> Basic:
+        return library._resolve_indexed(e.xreplace(assignment), keep)
+
+    def admissible(assignment: dict) -> bool:
+        return all(_holds(at(a, assignment), op, at(b, assignment)) for a, op, b in hyps)
+
+    def failure(assignment: dict):
+        point = dict(assignment)
+        l, r = at(lhs, point), at(rhs, point)
+        if symbols:  # a nonzero polynomial: find a rational point where it shows
+            for n in range(200):
+                values = {x: _random_rational(rng, x, small=n < 50) for x in symbols}
+                if not _holds(_at(l, values), claim.statement.op, _at(r, values)):
+                    point.update(values)
+                    l, r = _at(l, values), _at(r, values)
+                    break
+        return False, None, point, l, r, symbols
+
+    if claim.statement.op == "=":
+        for a, b in zip(_entries(lhs), _entries(rhs), strict=True):
+            terms = split_terms(a - b, domain.variables)
+            for assignment, alive in walk(terms, domain):
+                residual = library._resolve_indexed(leaf_value(alive, assignment), keep)
+                if expand(residual) != 0 and admissible(assignment):
+                    if symbols or not residual.is_number:
+                        num, _ = fraction(together(residual))
+                        if expand(num) == 0:
+                            continue
+                    decided, _, point, l, r, _ = failure(assignment)
+                    return decided, "lhs - rhs = " + str(residual)[:600], point, l, r, symbols
+        return True, None, None, None, None, symbols
+    if symbols:
+        return None, f"{claim.statement.op} over index ranges is decided only for numbers", None, None, None, symbols
+    for assignment, _ in walk(split_terms(Integer(1), domain.variables), domain):
+        if admissible(assignment) and not _holds(at(lhs, assignment), claim.statement.op, at(rhs, assignment)):
+            decided, _, point, l, r, _ = failure(assignment)
+            return decided, f"fails at {_show(assignment)}", point, l, r, symbols
+    return True, None, None, None, None, symbols
+
+
+def _falsify_walked(library: Library, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int) -> tuple[int, str | None]:
+    """Evaluate both sides at every index value at once, with NumPy, at fresh points."""
+    domain = _index_domain(claim)
+    count = samples if symbols else 1
+    for _ in range(count):
+        point = {x: float(_random_rational(rng, x)) for x in symbols}
+        ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep))
+        sides = [claim.statement.lhs, claim.statement.rhs]
+        pairs = zip(*(list(x) if isinstance(x, ImmutableMatrix) else [x] for x in sides), strict=True)
+        for a, b in pairs:  # entry by entry: each is an array over the index values, broadcast lazily
+            lhs, rhs = ev.over(a, domain.ranges, domain.permutations), ev.over(b, domain.ranges, domain.permutations)
+            if claim.statement.op == "=" and not close(lhs, rhs):
+                return count, f"numeric evaluation differs at {point}"
+            if claim.statement.op in {"<=", "<", ">=", ">"}:
+                d = np.asarray(lhs, dtype=float) - np.asarray(rhs, dtype=float)
+                ok = {"<=": d <= 1e-9, "<": d < -1e-9, ">=": d >= -1e-9, ">": d > 1e-9}[claim.statement.op]
+                if not np.all(ok):
+                    return count, "numeric evaluation violates the inequality somewhere in the index ranges"
+    return count, None
+
+
+def _numeric_confirms_walked(library: Library, claim: Claim, point: dict) -> bool:
+    floats = {s: float(v) for s, v in point.items()}
+    ev = NumericEvaluator(library, floats, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
+    lhs, rhs = ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
+    if claim.statement.op == "=":
+        return not close(lhs, rhs, rtol=1e-12)
+    d = float(np.asarray(lhs) - np.asarray(rhs))
+    return not {"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0, "!=": d != 0}[claim.statement.op]
+
+
+def _check_walked(library: Library, claim: Claim, timeout: float | None, samples: int, rng: random.Random, result: Result, start: float) -> Result:
+    try:
+        with time_limit(timeout):
+            decided, detail, point, lhs, rhs, symbols = _walk_claim(library, claim, rng)
+    except CheckTimeout:
+        result.message = f"timed out after {timeout} s"
+    except Exception as exc:
+        result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
+    else:
+        if decided is True:
+            try:
+                result.points, disagreement = _falsify_walked(library, claim, symbols, rng, samples)
+            except Exception as exc:
+                disagreement = f"the numeric evaluator failed: {type(exc).__name__}: {exc}"
+            result.verdict = Verdict.ERROR if disagreement else Verdict.PROVED
+            result.message = f"engines disagree: exact says PROVED, {disagreement}" if disagreement else None
+        elif point is not None:
+            if _numeric_confirms_walked(library, claim, point):
+                result.verdict, result.residual = Verdict.REFUTED, detail
+                result.counterexample, result.lhs_value, result.rhs_value = _show(point), str(lhs), str(rhs)
+            else:
+                result.verdict = Verdict.ERROR
+                result.message = f"engines disagree: exact finds a counterexample at {_show(point)}, the numeric evaluator finds the sides equal there"
+        else:
+            result.message = detail
+    result.seconds = time.perf_counter() - start
+    return result
+
+
 def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None) -> Result:
     """Check one claim; see the module docstring for the three stages.
 
@@ -620,6 +784,8 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     start = time.perf_counter()
     rng = random.Random(seed if seed is not None else claim.id)
     result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
+    if walks(claim):
+        return _check_walked(library, claim, timeout, samples, rng, result, start)
     try:
         with time_limit(timeout):
             by_algebra, missing = _decide_by_matrix_algebra(library, claim)

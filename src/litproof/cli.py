@@ -20,6 +20,7 @@ def _parser() -> argparse.ArgumentParser:
     verify = sub.add_parser("verify", help="check every claim and write build/report.json")
     verify.add_argument("--package", default="derivations", help="the content package to import (default: derivations)")
     verify.add_argument("--only", nargs="*", metavar="ID", help="check only these ids (a derivation id checks all its steps)")
+    verify.add_argument("--chapter", help="check only the items of this chapter (its id, such as appendix-a)")
     verify.add_argument("--fresh", action="store_true", help="ignore the proof cache and re-check everything")
     verify.add_argument("--report", type=Path, default=Path("build/report.json"), help="where to write the report")
     verify.add_argument("--cache", type=Path, default=Path("build/cache/proofs"), help="the proof cache directory")
@@ -36,12 +37,18 @@ def main(argv: list[str] | None = None) -> int:
     fresh = args.fresh or os.environ.get("LITPROOF_FRESH") == "1"
     verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)
     start = time.perf_counter()
-    results = verifier.run(ids=args.only, progress=None if args.quiet else progress_bar())
+    only = args.only
+    if args.chapter:
+        only = [i.id for i in library if i.chapter == args.chapter]
+        if not only:
+            print(f"no chapter {args.chapter!r}; chapters: {', '.join(ch.id for ch in library.chapters)}", file=sys.stderr)
+            return 2
+    results = verifier.run(ids=only, progress=None if args.quiet else progress_bar())
     seconds = time.perf_counter() - start
-    if not args.only:
+    if not only:
         write_report(library, results, args.report, seconds)
     print(summary_table(library, results, seconds))
-    if not args.only:
+    if not only:
         print(f"report: {args.report}")
     return 1 if failures(library, results) else 0
 

@@ -35,6 +35,7 @@ from sympy import (
     Add,
     Basic,
     Determinant,
+    Function,
     ImmutableMatrix,
     Indexed,
     IndexedBase,
@@ -50,8 +51,10 @@ from sympy import (
     sympify,
 )
 from sympy.matrices.expressions.matexpr import MatrixExpr
+from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, Dot, JacobianRank, Rank, Shape, Triple, free_components
+from .algebra import INDEXED, Dot, IndexMatrix, JacobianRank, PermutationSum, Rank, Shape, Triple, free_components
+from .indices import enumerate_sum
 
 __all__ = [
     "Chapter",
@@ -220,7 +223,8 @@ class Claim(Item):
     ``keep`` lists defined symbols that stay free, so the claim is proved for
     every value they could take (a stronger statement than for the defined one).
     ``ranges`` gives free index symbols and their integer ranges, ``(j, 1, 3)``:
-    the claim is checked for every value of each.
+    the claim is checked for every value of each. ``permutations`` names index
+    symbols that run together over every permutation of ``1 .. n``.
     """
 
     statement: Relation = None
@@ -228,6 +232,7 @@ class Claim(Item):
     where: tuple[tuple[Basic, Basic], ...] = ()
     keep: tuple[Basic, ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
+    permutations: tuple[Symbol, ...] = ()
     kind = "claim"
 
     def key(self) -> str:
@@ -239,6 +244,7 @@ class Claim(Item):
                 [[srepr(a), srepr(b)] for a, b in self.where],
                 [srepr(k) for k in self.keep],
                 [[srepr(v), lo, hi] for v, lo, hi in self.ranges],
+                [srepr(v) for v in self.permutations],
                 self.expect,
             ],
             sort_keys=True,
@@ -277,6 +283,7 @@ class Derivation(Item):
     steps: tuple[Step, ...] = ()
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
+    ranges: tuple[tuple[Symbol, int, int], ...] = ()
     kind = "derivation"
 
     def step_claims(self) -> list[Claim]:
@@ -295,6 +302,7 @@ class Derivation(Item):
                     statement=Relation(lhs, step.op, step.expr),
                     hypotheses=self.hypotheses + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
                     where=self.where,
+                    ranges=self.ranges,
                 )
             )
             previous = step.expr
@@ -344,6 +352,7 @@ class Chapter:
         where: dict | None = None,
         keep: Iterable[Basic] = (),
         ranges: Iterable[tuple[Symbol, int, int]] = (),
+        permutations: Iterable[Symbol] = (),
         **kw: Any,
     ) -> Claim:
         """Register the claim ``statement`` under ``hypotheses`` and return it."""
@@ -357,6 +366,7 @@ class Chapter:
             where=tuple((where or {}).items()),
             keep=tuple(keep),
             ranges=tuple(ranges),
+            permutations=tuple(permutations),
             **kw,
         )
         return self._add(item)
@@ -381,12 +391,15 @@ class Chapter:
         return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
 
 
+_WRITABLE = (MatrixExpr, Dot, Shape, Sum, Triple, Rank, JacobianRank, PermutationSum, IndexMatrix)
+
+
 def _written_out(e: Basic) -> Basic:
     """Evaluate bottom-up every matrix expression whose entries are all known."""
-    if not e.args or not e.has(MatrixExpr, Dot, Shape, Sum, Triple, Rank, JacobianRank):
+    if not e.args or not e.has(*_WRITABLE):
         return e
     if isinstance(e, ImmutableMatrix):
-        return e.applyfunc(_written_out) if any(x.has(MatrixExpr) for x in e) else e
+        return e.applyfunc(_written_out) if any(x.has(*_WRITABLE) for x in e) else e
     args = [_written_out(a) for a in e.args]
     explicit = [isinstance(a, ImmutableMatrix) for a in args]
     if any(explicit) and isinstance(e, (Add, MatAdd)) and all(explicit):
@@ -402,11 +415,33 @@ def _written_out(e: Basic) -> Basic:
     if isinstance(e, Transpose) and explicit[0]:
         return args[0].T
     if isinstance(e, Determinant) and explicit[0]:
-        return args[0].det(method="berkowitz")
+        return _determinant(args[0])
     rebuilt = e.func(*args)
+    if isinstance(rebuilt, Sum):
+        return enumerate_sum(rebuilt)
     if isinstance(rebuilt, MatrixExpr) and not rebuilt.atoms(MatrixSymbol):
         return ImmutableMatrix(rebuilt.doit().as_explicit())
     return rebuilt.doit()
+
+
+def _evaluated(e: Basic) -> Basic:
+    """Evaluate functions written with ``evaluate=False`` once all their arguments are numbers."""
+    if not isinstance(e, Basic) or not e.has(Function):
+        return e
+    ready = {f: f.func(*f.args) for f in e.atoms(Function) if f.args and all(a.is_number for a in f.args)}
+    return e.xreplace(ready) if ready else e
+
+
+_DETERMINANTS: dict[ImmutableMatrix, Basic] = {}
+
+
+def _determinant(m: ImmutableMatrix) -> Basic:
+    """SymPy's determinant: cofactor expansion up to 6 x 6 (fast on symbols), Berkowitz above; remembered."""
+    if m not in _DETERMINANTS:
+        if len(_DETERMINANTS) > 32:
+            _DETERMINANTS.clear()
+        _DETERMINANTS[m] = m.det(method="laplace" if m.rows <= 6 else "berkowitz")
+    return _DETERMINANTS[m]
 
 
 @dataclass
@@ -479,7 +514,7 @@ class Library:
         out = _written_out(expr.xreplace({k: v for k, v in mapping.items() if k != v}))
         if isinstance(out, MatrixExpr) and not isinstance(out, ImmutableMatrix):
             out = ImmutableMatrix(out.as_explicit())
-        return self._resolve_indexed(out, keep)
+        return _evaluated(self._resolve_indexed(out, keep))
 
     @staticmethod
     def _kept(leaf: Basic) -> Basic:
@@ -490,16 +525,18 @@ class Library:
         """Replace ``components(v)[i]`` with integer indices by the entry of ``v``."""
         if not e.has(Indexed):
             return e
-
-        def entry(x: Indexed) -> Basic:
+        matrices: dict[Basic, Basic] = {}
+        mapping = {}
+        for x in e.atoms(Indexed):
             leaf = INDEXED.get(x.base)
             if leaf is None or not all(i.is_Integer for i in x.indices):
-                return x
-            m = self.explicit(leaf, keep)
+                continue
+            if leaf not in matrices:
+                matrices[leaf] = self.explicit(leaf, keep)
             rows = [int(i) - 1 for i in x.indices]
-            return m[rows[0], rows[1] if len(rows) > 1 else 0]
-
-        return e.replace(lambda x: isinstance(x, Indexed), entry)
+            m = matrices[leaf]
+            mapping[x] = m[tuple(rows)] if isinstance(m, NDimArray) else m[rows[0], rows[1] if len(rows) > 1 else 0]
+        return e.xreplace(mapping) if mapping else e
 
     def symbolic(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
         """Return ``expr`` with definitions expanded at the level of symbols, not components.

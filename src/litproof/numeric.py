@@ -45,8 +45,26 @@ from sympy import (
     factorial,
 )
 from sympy.matrices.expressions.matexpr import MatrixElement
+from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, Adj, Cross, Dims, Dot, JacobianRank, Rank, Shape, Skew, Triple, _Stack, free_components
+from .algebra import (
+    INDEXED,
+    Adj,
+    Cross,
+    Dims,
+    Dot,
+    IndexMatrix,
+    Inversions,
+    InversionsBy,
+    JacobianRank,
+    PermutationSum,
+    Rank,
+    Shape,
+    Skew,
+    Triple,
+    _Stack,
+    free_components,
+)
 
 __all__ = ["NumericEvaluator", "close"]
 
@@ -62,12 +80,36 @@ def _adjugate(m: np.ndarray) -> np.ndarray:
     return out
 
 
-def _levi_civita(indices: list[int]) -> float:
-    n = len(indices)
-    if len(set(indices)) < n:
-        return 0.0
-    inversions = sum(1 for a, b in itertools.combinations(indices, 2) if a > b)
-    return -1.0 if inversions % 2 else 1.0
+def _levi_civita(indices: list[Any]) -> Any:
+    """Zero with a repeated index, else (-1) to the number of inversions; works on arrays of indices."""
+    if all(np.ndim(x) == 0 for x in indices):
+        n = len(indices)
+        if len(set(int(x) for x in indices)) < n:
+            return 0.0
+        inversions = sum(1 for a, b in itertools.combinations(indices, 2) if a > b)
+        return -1.0 if inversions % 2 else 1.0
+    arrays = np.broadcast_arrays(*[np.asarray(x) for x in indices])
+    repeated = np.zeros(arrays[0].shape, dtype=bool)
+    inversions = np.zeros(arrays[0].shape, dtype=np.int64)
+    for a, b in itertools.combinations(arrays, 2):
+        repeated |= a == b
+        inversions += a > b
+    return np.where(repeated, 0.0, np.where(inversions % 2 == 1, -1.0, 1.0))
+
+
+def _inversions(values: list[Any], of: Any = None) -> Any:
+    """Count the pairs that stand out of order (those led by ``of`` only, when given)."""
+    arrays = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in values])
+    total = np.zeros(arrays[0].shape)
+    for n, a in enumerate(arrays):
+        for b in arrays[n + 1 :]:
+            hit = a > b
+            total = total + (hit & (a == of) if of is not None else hit)
+    return float(total) if total.ndim == 0 else total
+
+
+#: Index variables bound to whole arrays of values occupy one axis each, out of this many.
+SLOTS = 24
 
 
 class NumericEvaluator:
@@ -122,7 +164,14 @@ class NumericEvaluator:
         if isinstance(e, Number):
             return float(e)
         if isinstance(e, ImmutableMatrix):
-            return np.array([[self.value(x) for x in row] for row in e.tolist()], dtype=float)
+            entries = [[self.value(x) for x in row] for row in e.tolist()]
+            if all(np.ndim(x) == 0 for row in entries for x in row):
+                return np.array(entries, dtype=float)
+            # entries that vary over index arrays: a batch of matrices, the batch axes first
+            flat = np.broadcast_arrays(*[np.asarray(x, dtype=float) for row in entries for x in row])
+            return np.stack(flat, axis=-1).reshape(flat[0].shape + (e.rows, e.cols))
+        if isinstance(e, NDimArray):
+            return np.array([self.value(x) for x in e], dtype=float).reshape(e.shape)
         if isinstance(e, Tuple):
             return tuple(self.value(x) for x in e)
         if isinstance(e, MatAdd):
@@ -146,9 +195,10 @@ class NumericEvaluator:
         if isinstance(e, Inverse):
             return np.linalg.inv(self.value(e.arg))
         if isinstance(e, Transpose):
-            return self.value(e.arg).T
+            return np.swapaxes(self.value(e.arg), -1, -2)
         if isinstance(e, Determinant):
-            return float(np.linalg.det(self.value(e.arg)))
+            out = np.linalg.det(self.value(e.arg))
+            return out if np.ndim(out) else float(out)
         if isinstance(e, ZeroMatrix):
             return np.zeros(tuple(int(s) for s in e.shape))
         if isinstance(e, Identity):
@@ -168,9 +218,19 @@ class NumericEvaluator:
             blocks = [np.atleast_2d(np.asarray(self.value(b), dtype=float)) for b in e.blocks]
             return np.hstack(blocks) if e.axis == 1 else np.vstack(blocks)
         if isinstance(e, Indexed):
-            m = np.atleast_2d(np.asarray(self.value(INDEXED[e.base]), dtype=float))
-            rows = [int(round(self.value(i))) - 1 for i in e.indices]
-            return float(m[rows[0], rows[1] if len(rows) > 1 else 0])
+            target = INDEXED[e.base]
+            m = np.asarray(self.value(target), dtype=float)
+            if isinstance(target, NDimArray):
+                out = m[tuple(np.rint(self.value(i)).astype(int) - 1 for i in e.indices)]
+                return out if np.ndim(out) else float(out)
+            m = np.atleast_2d(m)
+            if m.ndim == 2 and m.shape[1] == 1 and len(e.indices) == 1:
+                m = m.ravel()
+            rows = [np.rint(self.value(i)).astype(int) - 1 for i in e.indices]
+            if m.ndim == 1:
+                return m[rows[0]] if np.ndim(rows[0]) else float(m[rows[0]])
+            out = m[tuple(rows)] if len(rows) == m.ndim else m[rows[0], 0]
+            return out if np.ndim(out) else float(out)
         if isinstance(e, Triple):
             return float(np.linalg.det(np.hstack([np.asarray(self.value(x), dtype=float).reshape(3, 1) for x in e.args])))
         if isinstance(e, Adj):
@@ -186,12 +246,27 @@ class NumericEvaluator:
         if isinstance(e, Dims):
             return tuple(float(x) for x in e.args)
         if isinstance(e, LeviCivita):
-            return _levi_civita([int(round(self.value(a))) for a in e.args])
+            if len(set(e.args)) < len(e.args):  # the same index twice: zero wherever it points
+                return 0.0
+            return _levi_civita([np.rint(self.value(a)) for a in e.args])
         if isinstance(e, KroneckerDelta):
-            i, j = (self.value(a) for a in e.args)
-            return 1.0 if i == j else 0.0
+            i, j = (self.value(a) for a in e.args[:2])
+            out = np.where(np.asarray(i) == np.asarray(j), 1.0, 0.0)
+            return out if out.ndim else float(out)
+        if isinstance(e, Inversions):
+            return _inversions([self.value(a) for a in e.args])
+        if isinstance(e, InversionsBy):
+            return _inversions([self.value(a) for a in e.args[1:]], of=self.value(e.args[0]))
+        if isinstance(e, PermutationSum):
+            return self._permutation_sum(e)
+        if isinstance(e, IndexMatrix):
+            f, r, c, n, m = e.args
+            return np.asarray(self.over(f, ((r, 1, int(n)), (c, 1, int(m))))).reshape(int(n), int(m))
         if isinstance(e, factorial):
-            return float(math.factorial(int(round(self.value(e.args[0])))))
+            n = self.value(e.args[0])
+            if np.ndim(n):
+                return np.vectorize(lambda x: float(math.factorial(int(round(x)))))(n)
+            return float(math.factorial(int(round(n))))
         if isinstance(e, Abs):
             return abs(self.value(e.args[0]))
         if isinstance(e, Sum):
@@ -201,7 +276,8 @@ class NumericEvaluator:
             fn = getattr(np, e.func.__name__.lower(), None)
             if fn is None:
                 raise TypeError(f"numeric evaluator has no rule for {e.func.__name__}")
-            return float(fn(*args))
+            out = fn(*args)
+            return out if np.ndim(out) else float(out)
         if e.is_number:
             return float(e)
         raise TypeError(f"numeric evaluator has no rule for {type(e).__name__}")
@@ -223,7 +299,91 @@ class NumericEvaluator:
         jac = np.column_stack(columns)
         return float(np.linalg.matrix_rank(jac, tol=1e-6 * max(1.0, np.abs(jac).max())))
 
-    def _sum(self, e: Sum) -> float:
+    def bind(self, ranges, permutations=()) -> tuple[tuple[int, ...], dict]:
+        """Bind index symbols to arrays, one axis each (a permutation block shares one axis).
+
+        Return the axes used and the previous memo entries, for :meth:`unbind`.
+        """
+        saved = {v: self.memo.get(v) for v, _, _ in ranges}
+        saved.update({v: self.memo.get(v) for v in permutations})
+        axes = []
+        for var, lo, hi in ranges:
+            slot = self._next_slot()
+            shape = [1] * SLOTS
+            shape[slot] = int(hi) - int(lo) + 1
+            self.memo[var] = np.arange(int(lo), int(hi) + 1, dtype=float).reshape(shape)
+            axes.append(slot)
+        if permutations:
+            slot = self._next_slot()
+            table = np.array(list(itertools.permutations(range(1, len(permutations) + 1))), dtype=float)
+            shape = [1] * SLOTS
+            shape[slot] = table.shape[0]
+            for n, var in enumerate(permutations):
+                self.memo[var] = table[:, n].reshape(shape)
+            axes.append(slot)
+        return tuple(axes), saved
+
+    def _next_slot(self) -> int:
+        used = {int(np.argmax(np.shape(v))) for v in self.memo.values() if isinstance(v, np.ndarray) and v.ndim == SLOTS and max(v.shape) > 1}
+        return next(n for n in range(SLOTS) if n not in used)
+
+    def unbind(self, saved: dict) -> None:
+        """Undo :meth:`bind`."""
+        for var, old in saved.items():
+            if old is None:
+                self.memo.pop(var, None)
+            else:
+                self.memo[var] = old
+
+    def over(self, e: Basic, ranges, permutations=()) -> np.ndarray:
+        """Return the value of ``e`` at every assignment of the index symbols, one axis each."""
+        if isinstance(e, ImmutableMatrix):
+            return np.stack([self.over(x, ranges, permutations) for x in e])
+        axes, saved = self.bind(ranges, permutations)
+        try:
+            value = np.asarray(self.value(e), dtype=float)
+        finally:
+            self.unbind(saved)
+        value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if 0 < value.ndim < SLOTS else value
+        full = [1] * SLOTS
+        for (_, lo, hi), axis in zip(ranges, axes, strict=False):
+            full[axis] = int(hi) - int(lo) + 1
+        if permutations:
+            full[axes[-1]] = math.factorial(len(permutations))
+        return np.broadcast_to(value if value.ndim else value.reshape([1] * SLOTS), full)
+
+    def _permutation_sum(self, e: PermutationSum) -> Any:
+        axes, saved = self.bind((), tuple(e.variables))
+        try:
+            value = np.asarray(self.value(e.function), dtype=float)
+        finally:
+            self.unbind(saved)
+        if value.ndim == 0:
+            return float(value) * math.factorial(len(e.variables))
+        out = np.sum(value, axis=axes, keepdims=True)
+        return out if any(d > 1 for d in out.shape) else float(out.ravel()[0])
+
+    def _sum(self, e: Sum) -> Any:
+        """Add up the terms: the index symbols bound to arrays, one axis each."""
+        try:
+            ranges = [(var, int(self.value(lo)), int(self.value(hi))) for var, lo, hi in e.limits]
+        except TypeError:
+            return self._sum_by_loop(e)
+        axes, saved = self.bind(ranges)
+        try:
+            value = np.asarray(self.value(e.function), dtype=float)
+        finally:
+            self.unbind(saved)
+        if value.ndim == 0:
+            return float(value) * math.prod(hi - lo + 1 for _, lo, hi in ranges)
+        value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if value.ndim < SLOTS else value
+        shape = list(value.shape)
+        for (_, lo, hi), axis in zip(ranges, axes, strict=True):
+            shape[axis] = hi - lo + 1
+        out = np.sum(np.broadcast_to(value, shape), axis=axes, keepdims=True)
+        return out if any(d > 1 for d in out.shape) else float(out.ravel()[0])
+
+    def _sum_by_loop(self, e: Sum) -> float:
         """Add up the terms, with the index symbols bound one value at a time."""
         ranges = []
         for var, lo, hi in e.limits:

@@ -19,9 +19,12 @@ Examples
 
 from __future__ import annotations
 
-from sympy import Basic, ImmutableMatrix, Inverse, MatPow, MatrixSymbol, Pow, Rel, Transpose
+import re
+
+from sympy import Basic, ImmutableMatrix, Inverse, KroneckerDelta, LeviCivita, MatPow, MatrixSymbol, Mul, Pow, Rel, Transpose
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
+from sympy.tensor.array import NDimArray
 
 from .algebra import INDEXED, NOTATION, Dims, Shape, component_latex
 
@@ -54,17 +57,30 @@ class PaperLatexPrinter(LatexPrinter):
     def _print_Indexed(self, expr):
         target = INDEXED.get(expr.base)
         index = "".join(self._print(i) for i in expr.indices)
+        if isinstance(target, NDimArray):  # an array of symbols: its name, as NOTATION gives it
+            return rf"{NOTATION.get(str(expr.base.label), str(expr.base.label))}_{{{index}}}"
         if target is not None and not isinstance(target, MatrixSymbol):
             return rf"\left({self._print(target)}\right)_{{{index}}}"
         name = target.name if target is not None else str(expr.base.label)
         return component_latex(name, index)
+
+    def _needs_mul_brackets(self, expr, first=False, last=False) -> bool:
+        # SymPy brackets any factor that contains a Mod; a Mod inside a subscript is unambiguous
+        if isinstance(expr, (KroneckerDelta, LeviCivita)):
+            return False
+        return super()._needs_mul_brackets(expr, first=first, last=last)
+
+    def _needs_add_brackets(self, expr) -> bool:
+        if isinstance(expr, Mul) and all(isinstance(a, (KroneckerDelta, LeviCivita)) or a.is_Number for a in expr.args):
+            return False
+        return super()._needs_add_brackets(expr)
 
     def _print_ZeroMatrix(self, expr):
         return "0"
 
     def _print_Sum(self, expr):
         variables = [limit[0] for limit in expr.limits]
-        under = "".join(self._print(v) for v in variables)
+        under = _indices(self, variables)
         body = self._print(expr.function)
         if expr.function.is_Add:
             body = rf"\left({body}\right)"
@@ -87,14 +103,27 @@ class PaperLatexPrinter(LatexPrinter):
         return self._operand(expr)
 
     def _print_LeviCivita(self, expr, exp=None):
-        indices = "".join(self._print(i) for i in expr.args)
+        indices = _indices(self, expr.args)
         tex = rf"e_{{{indices}}}"
         return rf"{tex}^{{{exp}}}" if exp else tex
 
     def _print_KroneckerDelta(self, expr, exp=None):
-        indices = "".join(self._print(i) for i in expr.args)
+        indices = _indices(self, expr.args)
         tex = rf"\delta_{{{indices}}}"
         return rf"{tex}^{{{exp}}}" if exp else tex
+
+
+def _indices(printer, args) -> str:
+    """Print a run of indices: ``ijk``, ``\\gamma k`` (a space after a command), or with commas when one is compound."""
+    if not all(a.is_Symbol or a.is_Integer for a in args):
+        return ", ".join(printer._print(a) for a in args)
+    out: list[str] = []
+    for a in args:
+        tex = printer._print(a)
+        if out and re.fullmatch(r"\\[A-Za-z]+", out[-1]) and tex[:1].isalpha():
+            out.append(" ")
+        out.append(tex)
+    return "".join(out)
 
 
 RELATIONS = {"in": r"\in", "notin": r"\notin", "=": "=", "!=": r"\neq", "<=": r"\le", "<": "<", ">=": r"\ge", ">": ">"}

@@ -35,7 +35,8 @@ from .printing import RELATIONS, paper_latex, relation_latex
 
 __all__ = ["BLOCK", "LINK", "PageContext", "RenderError", "render_page", "scan_blocks"]
 
-BLOCK = re.compile(r"^```(claim|vocabulary|figure)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
+BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
+BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 INLINE = re.compile(r"(?<!\\)\$([^$\n]+)\$")
 
@@ -65,6 +66,13 @@ STRING_KEYS = (
     "meaning",
     "code",
     "step",
+    "for_indices",
+    "for_permutations",
+    "item",
+    "statement",
+    "verdict",
+    "seconds",
+    "at",
 )
 
 
@@ -102,14 +110,26 @@ def anchor(id: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]", "-", id)
 
 
+def expand_ids(text: str) -> list[str]:
+    """Expand ``lc-count-k{1..7}`` into the seven ids it names (no braces: the id itself)."""
+    m = BRACES.search(text)
+    if not m:
+        return [text]
+    lo, hi = int(m.group(1)), int(m.group(2))
+    return [x for n in range(lo, hi + 1) for x in expand_ids(text[: m.start()] + str(n) + text[m.end() :])]
+
+
 def scan_blocks(markdown: str) -> list[tuple[str, str, int]]:
     """Return ``(kind, id, line)`` for every item a page shows."""
     out = []
     for m in BLOCK.finditer(markdown):
+        if m.group(1) == "timing":  # it links to rows shown elsewhere
+            continue
         first = markdown.count("\n", 0, m.start(2)) + 1
         for offset, line in enumerate(m.group(2).splitlines()):
             if line.strip():
-                out.append((m.group(1), line.split("|", 1)[0].strip(), first + offset))
+                for id in expand_ids(line.split("|", 1)[0].strip()):
+                    out.append((m.group(1), id, first + offset))
     return out
 
 
@@ -158,7 +178,25 @@ def _conditions(ctx: PageContext, item: Item) -> str:
     keep = getattr(item, "keep", ())
     if keep:
         parts.append(f"{ctx.s('for_every')} " + ", ".join(_math(paper_latex(k)) for k in keep))
+    parts.extend(_index_conditions(ctx, item))
     return f'<p class="lp-conditions">{"; ".join(parts)}</p>' if parts else ""
+
+
+def _index_conditions(ctx: PageContext, item: Item) -> list[str]:
+    """Say which index values a claim is checked for: ranges, then permutations."""
+    parts = []
+    groups: dict[tuple[int, int], list] = {}
+    for var, lo, hi in getattr(item, "ranges", ()):
+        groups.setdefault((lo, hi), []).append(var)
+    for (lo, hi), names in groups.items():
+        span = f"{lo}, \\dots, {hi}" if hi - lo > 2 else ", ".join(str(n) for n in range(lo, hi + 1))
+        parts.append(f"{ctx.s('for_indices')} " + _math(", ".join(paper_latex(v) for v in names) + f" = {span}"))
+    perm = getattr(item, "permutations", ())
+    if perm:
+        n = len(perm)
+        tex = "(" + ", ".join(paper_latex(v) for v in perm) + ")"
+        parts.append(ctx.s("for_permutations").format(indices=_math(tex), n=_math(f"1, \\dots, {n}" if n > 3 else ", ".join(str(x) for x in range(1, n + 1)))))
+    return parts
 
 
 def _links(ctx: PageContext, ids: Iterable[str]) -> str:
@@ -197,8 +235,14 @@ def _counterexample(ctx: PageContext, result: Result) -> str:
 def _symbol_tex(ctx: PageContext, name: str) -> str:
     from .algebra import NOTATION
 
+    if name in NOTATION:
+        return NOTATION[name]
+    if re.fullmatch(r"[A-Za-z]+(_\d+)?", name):  # an index such as i_1 or beta: SymPy's own name printing
+        from sympy import Symbol, latex
+
+        return latex(Symbol(name))
     escaped = name.replace("_", r"\_")
-    return NOTATION.get(name, rf"\mathtt{{{escaped}}}")
+    return rf"\mathtt{{{escaped}}}"
 
 
 def _errata(ctx: PageContext, item: Item) -> str:
@@ -255,13 +299,7 @@ def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
-    result = ctx.results.get(item.id)
-    if result is None:
-        raise RenderError(ctx.page, line, f"{item.id} has not been checked")
-    want = expected_verdict(item)
-    if result.verdict != want:
-        reason = result.message or result.residual or ""
-        raise RenderError(ctx.page, line, f"{item.id} is {result.verdict.value}, not {want.value}; it may not be shown ({reason})")
+    result = _checked(ctx, item, line)
     if isinstance(item, Claim):
         inner = _claim_html(ctx, item, result)
     elif isinstance(item, Derivation):
@@ -297,6 +335,69 @@ def _figure_html(ctx: PageContext, item: Figure, caption: str, line: int) -> str
     return f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}"><figcaption>{_inline_markdown(caption)}</figcaption></figure>'
 
 
+def _checked(ctx: PageContext, item: Item, line: int) -> Result:
+    """Return the item's result, refusing one whose verdict is not the expected one."""
+    result = ctx.results.get(item.id)
+    if result is None:
+        raise RenderError(ctx.page, line, f"{item.id} has not been checked")
+    want = expected_verdict(item)
+    if result.verdict != want:
+        reason = result.message or result.residual or ""
+        raise RenderError(ctx.page, line, f"{item.id} is {result.verdict.value}, not {want.value}; it may not be shown ({reason})")
+    return result
+
+
+def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
+    """One row per claim: the statement, the index values it covers, the verdict and the time."""
+    rows = []
+    for id, _, line in entries:
+        item = _lookup(ctx, id, line)
+        if not isinstance(item, (Claim, Derivation)):
+            raise RenderError(ctx.page, line, f"{id} is a {item.kind}; a table shows claims")
+        result = _checked(ctx, item, line)
+        if isinstance(item, Claim):
+            statement = _math(_relation(item.statement))
+        else:  # a short chain, on one line
+            statement = _math(paper_latex(item.start) + "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps))
+        notes = "; ".join(_index_conditions(ctx, item))
+        if result.counterexample is not None:
+            at = ", ".join(f"{_math(_symbol_tex(ctx, k))} = {html.escape(v)}" for k, v in result.counterexample.items())
+            sides = f"{ctx.s('lhs_at')} <code>{html.escape(result.lhs_value or '')}</code>, {ctx.s('rhs_at')} <code>{html.escape(result.rhs_value or '')}</code>"
+            notes += f"<br>{ctx.s('at')} {at}: {sides}"
+        errata = _errata(ctx, item)
+        status = "printed" if item.as_printed else result.verdict.value.lower()
+        rows.append(
+            f'<tr id="{anchor(item.id)}" class="lp-status-{status}"><td><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a></td>'
+            f'<td class="lp-table-statement">{statement}<div class="lp-table-notes">{notes}</div>{errata}</td>'
+            f"<td>{_badge(ctx, item, result)}</td><td>{result.seconds:.2f}</td></tr>"
+        )
+    head = f"<tr><th>{ctx.s('item')}</th><th>{ctx.s('statement')}</th><th>{ctx.s('verdict')}</th><th>{ctx.s('seconds')}</th></tr>"
+    return f'<div class="lp-table-wrap" markdown="0"><table class="lp-table"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table></div>'
+
+
+def _timing_html(ctx: PageContext, body: str, first_line: int) -> str:
+    """Seconds to check each family of claims, one column per rank or size."""
+    families = []
+    for offset, raw in enumerate(body.splitlines()):
+        if raw.strip():
+            pattern, _, words = raw.partition("|")
+            m = BRACES.search(pattern)
+            if not m:
+                raise RenderError(ctx.page, first_line + offset, "a timing row needs a {lo..hi} range in its id")
+            values = list(range(int(m.group(1)), int(m.group(2)) + 1))
+            ids = {n: pattern.strip()[: m.start()] + str(n) + pattern.strip()[m.end() :] for n in values}
+            for id in ids.values():
+                _checked(ctx, _lookup(ctx, id, first_line + offset), first_line + offset)
+            families.append((words.strip(), ids))
+    columns = sorted({n for _, ids in families for n in ids})
+    head = f"<tr><th></th>{''.join(f'<th>{n}</th>' for n in columns)}</tr>"
+    rows = []
+    for words, ids in families:
+        cells = "".join(f'<td><a href="{ctx.href(ids[n])}">{ctx.results[ids[n]].seconds:.2f}</a></td>' if n in ids else "<td></td>" for n in columns)
+        rows.append(f"<tr><th>{_inline_markdown(words)}</th>{cells}</tr>")
+    return f'<table class="lp-timing" markdown="0"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table>'
+
+
 def _lookup(ctx: PageContext, id: str, line: int) -> Item:
     try:
         return ctx.library[id]
@@ -305,11 +406,15 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
 
 
 def _render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+    if kind == "timing":
+        return _timing_html(ctx, body, first_line)
     entries = []
     for offset, raw in enumerate(body.splitlines()):
         if raw.strip():
             id, _, words = raw.partition("|")
-            entries.append((id.strip(), words.strip(), first_line + offset))
+            entries.extend((x, words.strip(), first_line + offset) for x in expand_ids(id.strip()))
+    if kind == "table":
+        return _table_html(ctx, entries)
     if kind == "claim":
         return "\n\n".join(_item_html(ctx, _lookup(ctx, id, line), line) for id, _, line in entries)
     if kind == "vocabulary":

@@ -42,7 +42,7 @@ __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table"
 def engine_digest() -> str:
     """Return the engine version and a hash of the modules that decide claims."""
     here = Path(__file__).parent
-    code = b"".join((here / name).read_bytes() for name in ("algebra.py", "checker.py", "items.py", "numeric.py"))
+    code = b"".join((here / name).read_bytes() for name in ("algebra.py", "checker.py", "indices.py", "items.py", "numeric.py"))
     return f"{__version__}+{hashlib.sha256(code).hexdigest()[:12]}"
 
 

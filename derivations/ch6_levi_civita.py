@@ -1,0 +1,470 @@
+"""Appendix A: the Levi-Civita symbol, eqs. (a.1)-(a.15).
+
+The appendix introduces the unit antisymmetric symbol ``e_{i_1 ... i_k}`` and
+uses it for determinants, cross and triple products, the contraction of two
+symbols, and the cross-product matrix ``[a]_x``. The symbol is SymPy's own
+``LeviCivita``; this module checks that it has the properties the text gives it,
+for every rank the text speaks of, and then checks each formula.
+
+Statements about a general rank ``k`` are registered once per rank: ids end in
+``-k<k>`` (or ``-n<n>`` for the size of a determinant). The ranks are those the
+issue asks for: 1 to 7 for the counting and cyclic-rule statements, 1 to 6 for
+the determinant formulas. Antisymmetry under every swap of a pair is checked up
+to rank 5, where it is cheap (ten pairs of 3125 components); the sign rule
+``e = (-1)^N``, from which it follows, is checked up to rank 7.
+
+Main statements
+---------------
+* lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
+* lc-values-2, lc-values-3                  the tables for ranks 2 and 3
+* lc-count-k*, lc-fewer                      k! nonzero components of k^k; lc-fewer-as-printed REFUTED at k = 1
+* cyclic-rule-k*                             the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
+* sum-convention                             a repeated index is summed (SymPy's tensor contraction)
+* inv-example, inv-example-by, lc-sign-k*    inversions, and e = (-1)^N
+* a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
+* a2-3x3-*, cross-components, triple-*       (a.2) for 3x3, cross and triple products
+* a4-*, a5, a6, a7, a8, a7-a8-c, a9-*        the contraction, the constant c = 1
+* a10, a10-as-printed                        the double cross product; a sign slip in one printed line
+* a12-*, a13-*, a14, a15-*                   [a]_x from the symbol; a15-rank-one-as-printed REFUTED
+
+References
+----------
+* [seed] Appendix A, eqs. (a.1)-(a.15)
+* [LL] L. D. Landau, E. M. Lifshitz, The Classical Theory of Fields, sec. 6
+"""
+
+from __future__ import annotations
+
+import itertools
+
+from sympy import (
+    Add,
+    Array,
+    Determinant,
+    ImmutableMatrix,
+    IndexedBase,
+    Integer,
+    KroneckerDelta,
+    LeviCivita,
+    Mod,
+    Mul,
+    Pow,
+    Sum,
+    Symbol,
+    Trace,
+    Transpose,
+    factorial,
+    symbols,
+    tensorcontraction,
+    tensorproduct,
+)
+
+from litproof import Chapter, Cross, Dot, HStack, Skew, Step, VStack, eq, le, lt, matrix, ne, scalar, vector
+from litproof.algebra import INDEXED, NOTATION, Adj, IndexMatrix, Inversions, InversionsBy, PermutationSum, Rank, Triple, components
+
+chapter = Chapter("appendix-a")
+c = chapter
+
+RANKS = range(1, 8)  # the counting and cyclic-rule statements
+SWAP_RANKS = range(2, 6)  # antisymmetry under every pair of positions
+SIZES = range(1, 7)  # the determinant formulas
+
+
+def indices(k: int) -> tuple[Symbol, ...]:
+    """The index symbols ``i_1 ... i_k``."""
+    return symbols(f"i_1:{k + 1}", integer=True)
+
+
+def e(*args) -> LeviCivita:
+    """The Levi-Civita symbol as written: it stays unevaluated until the checker evaluates it."""
+    return LeviCivita(*args, evaluate=False)
+
+
+def times(*factors):
+    """A product kept in the order written (``e_{ijk} e_{ijk}`` stays a product, not a square)."""
+    return Mul(*factors, evaluate=False)
+
+
+def box(ix, k: int):
+    return [(x, 1, k) for x in ix]
+
+
+# -- the definition, rank by rank -------------------------------------------------
+
+for k in RANKS:
+    c.claim(f"lc-unit-k{k}", eq(e(*range(1, k + 1)), 1), name=f"levi_civita_{k}_of_identity_eq_one")
+
+for k in SWAP_RANKS:
+    ix = indices(k)
+    pairs = list(itertools.combinations(range(k), 2))
+    swapped = []
+    for a, b in pairs:
+        t = list(ix)
+        t[a], t[b] = t[b], t[a]
+        swapped.append(e(*t))
+    c.claim(
+        f"lc-swap-k{k}",
+        eq(ImmutableMatrix(swapped), ImmutableMatrix([-e(*ix)] * len(pairs))),
+        name=f"levi_civita_{k}_swap_any_pair_eq_neg",
+        ranges=box(ix, k),
+    )
+
+for k in range(2, 8):
+    ix = indices(k)
+    tied = []
+    for a, b in itertools.combinations(range(k), 2):
+        t = list(ix)
+        t[b] = t[a]
+        tied.append(e(*t))
+    used = sorted({x for x in ix if any(x in t.args for t in tied)}, key=str)
+    c.claim(
+        f"lc-repeat-k{k}",
+        eq(ImmutableMatrix(tied), ImmutableMatrix([0] * len(tied))),
+        name=f"levi_civita_{k}_of_repeated_index_eq_zero",
+        ranges=box(used, k),
+    )
+
+c.claim(
+    "lc-values-2",
+    eq(ImmutableMatrix(2, 2, [e(1, 1), e(1, 2), e(2, 1), e(2, 2)]), ImmutableMatrix([[0, 1], [-1, 0]])),
+    name="levi_civita_2_table",
+)
+RANK_3_LISTED = [(1, 2, 3), (2, 1, 3), (2, 3, 1), (3, 2, 1), (3, 1, 2), (1, 3, 2)]
+c.claim(
+    "lc-values-3",
+    eq(ImmutableMatrix([e(*t) for t in RANK_3_LISTED]), ImmutableMatrix([1, -1, 1, -1, 1, -1])),
+    name="levi_civita_3_nonzero_components",
+)
+
+# -- counting the nonzero components -----------------------------------------------
+
+for k in RANKS:
+    ix = indices(k)
+    c.claim(
+        f"lc-count-k{k}",
+        eq(Sum(times(e(*ix), e(*ix)), *box(ix, k)), factorial(k)),
+        name=f"levi_civita_{k}_nonzero_count_eq_factorial",
+    )
+
+rank = Symbol("k", integer=True, positive=True)
+c.claim(
+    "lc-fewer",
+    lt(factorial(rank), rank**rank),
+    name="factorial_lt_power_of_rank_ge_2",
+    ranges=[(rank, 2, max(RANKS))],
+)
+c.claim(
+    "lc-fewer-as-printed",
+    lt(factorial(rank), rank**rank),
+    name="factorial_lt_power_as_printed",
+    ranges=[(rank, 1, max(RANKS))],
+    as_printed=True,
+    corrects="lc-fewer",
+)
+c.claim("lc-fewer-k1", eq(factorial(1, evaluate=False), Pow(1, 1, evaluate=False)), name="factorial_one_eq_one_pow_one")
+
+
+# -- the cyclic rule ------------------------------------------------------------
+
+
+def cyclic_rule(ix) -> Add:
+    """The text's rule on permutations: +1 for a cyclic shift of (1 ... k), -1 otherwise.
+
+    A permutation is a cyclic shift when each entry is followed by the next
+    value round the circle: ``i_{m+1} = (i_m mod k) + 1``.
+    """
+    k = len(ix)
+    follows = [KroneckerDelta(ix[m + 1], Add(Mod(ix[m], k), 1, evaluate=False), evaluate=False) for m in range(k - 1)]
+    return Add(times(2, *follows), -1, evaluate=False)
+
+
+for k in RANKS:
+    ix = indices(k)
+    holds = k in (1, 3)
+    extra = {} if holds else {"expect": "REFUTED"}
+    if k == 2:  # the text limits the rule's failure to ranks above 3
+        extra = {"as_printed": True, "corrects": "lc-sign-k2"}
+    c.claim(
+        f"cyclic-rule-k{k}",
+        eq(e(*ix), cyclic_rule(ix)),
+        name=f"cyclic_rule_{'gives' if holds else 'fails_for'}_levi_civita_{k}",
+        permutations=ix,
+        **extra,
+    )
+
+# -- the summation convention -----------------------------------------------------------
+
+i, j, k_, l = symbols("i j k l", integer=True)
+T3 = Array([[[Symbol(f"a_{p}{q}{r}", real=True) for r in range(1, 4)] for q in range(1, 4)] for p in range(1, 4)])
+T2 = Array([[Symbol(f"b_{p}{q}", real=True) for q in range(1, 4)] for p in range(1, 4)])
+contracted = tensorcontraction(tensorproduct(T3, T2), (0, 4), (2, 3))  # a_{ijk} b_{ki}: i with i, k with k
+ta, tb, tc = IndexedBase("tensor_a"), IndexedBase("tensor_b"), IndexedBase("tensor_ab")
+INDEXED.update({ta: T3, tb: T2, tc: contracted})
+NOTATION.update({"tensor_a": "a", "tensor_b": "b", "tensor_ab": r"\operatorname{contract}(a \otimes b)"})
+for p_, q_, r_ in itertools.product(range(1, 4), repeat=3):
+    NOTATION[f"a_{p_}{q_}{r_}"] = f"a_{{{p_}{q_}{r_}}}"
+for p_, q_ in itertools.product(range(1, 4), repeat=2):
+    NOTATION[f"b_{p_}{q_}"] = f"b_{{{p_}{q_}}}"
+c.claim(
+    "sum-convention",
+    eq(Sum(times(ta[i, j, k_], tb[k_, i]), (k_, 1, 3), (i, 1, 3)), tc[j]),
+    name="repeated_index_sum_eq_tensor_contraction",
+    ranges=[(j, 1, 3)],
+)
+
+# -- inversions and the sign of a permutation --------------------------------------------
+
+EXAMPLE = (2, 4, 3, 1)
+c.claim("inv-example", eq(Inversions(*EXAMPLE, evaluate=False), 4), name="inversions_2431_eq_4")
+c.claim(
+    "inv-example-by",
+    eq(ImmutableMatrix([InversionsBy(x, *EXAMPLE, evaluate=False) for x in (2, 3, 4, 1)]), ImmutableMatrix([1, 1, 2, 0])),
+    name="inversions_2431_by_entry",
+)
+c.claim("inv-example-sign", eq(e(*EXAMPLE), (-1) ** Inversions(*EXAMPLE, evaluate=False)), name="levi_civita_2431_eq_sign")
+
+for k in RANKS:
+    ix = indices(k)
+    c.claim(f"lc-sign-k{k}", eq(e(*ix), (-1) ** Inversions(*ix)), name=f"levi_civita_{k}_eq_neg_one_pow_inversions", permutations=ix)
+
+# -- 1. the determinant: (a.1) and (a.2) for n = 1 ... 6 ----------------------------------
+
+for n in SIZES:
+    A = matrix(f"A_det{n}", "A", n, n, component="a")
+    c.variable(f"var-A{n}", A, name=f"matrix_{n}x{n}")
+    a_ = components(A)
+    ix = indices(n)
+    rows = times(*[a_[q + 1, ix[q]] for q in range(n)])
+    cols = times(*[a_[ix[q], q + 1] for q in range(n)])
+    sign = (-1) ** Inversions(*ix)
+    c.claim(f"a1-rows-n{n}", eq(PermutationSum(times(sign, rows), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_rows", label="(a.1)")
+    c.claim(f"a1-cols-n{n}", eq(PermutationSum(times(sign, cols), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_columns", label="(a.1)")
+    c.claim(f"a2-rows-n{n}", eq(Sum(times(e(*ix), rows), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_rows", label="(a.2)")
+    c.claim(f"a2-cols-n{n}", eq(Sum(times(e(*ix), cols), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_columns", label="(a.2)")
+
+va = c.variable("var-va", vector("va", r"\vec{a}", component="a"), name="vector_a")
+vb = c.variable("var-vb", vector("vb", r"\vec{b}", component="b"), name="vector_b")
+vc = c.variable("var-vc", vector("vc", r"\vec{c}", component="c"), name="vector_c")
+A_, B_, C_ = components(va), components(vb), components(vc)
+beta, gamma = symbols("beta gamma", integer=True)
+triple_sum = Sum(times(e(i, j, k_), A_[i], B_[j], C_[k_]), (i, 1, 3), (j, 1, 3), (k_, 1, 3))
+
+columns = HStack(va, vb, vc)
+rows_3 = VStack(Transpose(va), Transpose(vb), Transpose(vc))
+c.claim("a2-3x3-cols", eq(Determinant(columns), triple_sum), name="det_columns_eq_levi_civita_sum", label="(a.2)")
+c.claim("a2-3x3-transpose", eq(rows_3, Transpose(columns)), name="rows_matrix_eq_transpose_of_columns")
+c.claim("a2-3x3-rows", eq(Determinant(rows_3), triple_sum), name="det_rows_eq_levi_civita_sum", label="(a.2)")
+
+# -- 2., 3. cross and triple products ------------------------------------------------------
+
+c.claim(
+    "cross-components",
+    eq(components(Cross(va, vb))[i], Sum(times(e(i, j, k_), A_[j], B_[k_]), (j, 1, 3), (k_, 1, 3))),
+    name="cross_component_eq_levi_civita_sum",
+    ranges=[(i, 1, 3)],
+)
+c.claim("triple-dot", eq(Triple(va, vb, vc), Dot(va, Cross(vb, vc))), name="triple_eq_dot_cross")
+c.claim("triple-sum", eq(Dot(va, Cross(vb, vc)), triple_sum), name="dot_cross_eq_levi_civita_sum")
+
+# -- 4. the contraction of two symbols: (a.3)-(a.9) ------------------------------------------
+
+alpha = Symbol("alpha", integer=True)
+c_lc = scalar("c_lc", "c")
+
+
+def D(r, s) -> Determinant:
+    """The determinant of Kronecker deltas in (a.4): row indices ``r``, column indices ``s``."""
+    return Determinant(ImmutableMatrix(3, 3, [KroneckerDelta(x, y, evaluate=False) for x in r for y in s]))
+
+
+six = [(x, 1, 3) for x in (i, j, k_, alpha, beta, gamma)]
+c.claim(
+    "a3-swap",
+    eq(times(e(j, i, k_), e(alpha, beta, gamma)), -times(e(i, j, k_), e(alpha, beta, gamma))),
+    name="levi_civita_product_swap_eq_neg",
+    label="(a.3)",
+    ranges=six,
+)
+c.claim("a4-swap-rows", eq(D((j, i, k_), (alpha, beta, gamma)), -D((i, j, k_), (alpha, beta, gamma))), name="delta_det_swap_rows_eq_neg", ranges=six, label="(a.4)")
+c.claim("a4-swap-cols", eq(D((i, j, k_), (beta, alpha, gamma)), -D((i, j, k_), (alpha, beta, gamma))), name="delta_det_swap_columns_eq_neg", ranges=six, label="(a.4)")
+c.claim(
+    "a4-repeat",
+    eq(D((i, i, k_), (alpha, beta, gamma)), 0),
+    name="delta_det_of_repeated_index_eq_zero",
+    ranges=[(x, 1, 3) for x in (i, k_, alpha, beta, gamma)],
+)
+
+
+def delta(p, q):
+    return KroneckerDelta(p, q, evaluate=False)
+
+
+def dd(p, q, r, s):
+    return KroneckerDelta(p, q, evaluate=False) * KroneckerDelta(r, s, evaluate=False)
+
+
+pair = dd(j, beta, k_, gamma) - dd(j, gamma, k_, beta)
+four = [(x, 1, 3) for x in (j, k_, beta, gamma)]
+c.derivation(
+    "a5",
+    Sum(times(c_lc, D((i, j, k_), (i, beta, gamma))), (i, 1, 3)),
+    [
+        Step(
+            c_lc * (3 * pair - (dd(j, beta, k_, gamma) - dd(k_, beta, j, gamma)) + (dd(j, gamma, k_, beta) - dd(j, beta, k_, gamma))),
+            rule="expand along the first row, then sum over i each of the three terms",
+        ),
+        Step(c_lc * pair, rule="collect the terms"),
+    ],
+    name="contract_first_pair_of_delta_det",
+    label="(a.5)",
+    ranges=tuple(four),
+)
+printed_middle = Determinant(
+    ImmutableMatrix(
+        [
+            [1, KroneckerDelta(i, beta, evaluate=False), KroneckerDelta(i, gamma, evaluate=False)],
+            [0, KroneckerDelta(j, beta, evaluate=False), KroneckerDelta(j, gamma, evaluate=False)],
+            [0, KroneckerDelta(k_, beta, evaluate=False), KroneckerDelta(k_, gamma, evaluate=False)],
+        ]
+    )
+)
+c.claim("a5-printed-middle", eq(times(c_lc, printed_middle), times(c_lc, pair)), name="printed_middle_det_has_the_right_value", ranges=[(i, 1, 3), *four], label="(a.5)")
+c.derivation(
+    "a6",
+    Sum(c_lc * (dd(j, j, k_, gamma) - dd(j, gamma, k_, j)), (j, 1, 3)),
+    [
+        Step(
+            times(c_lc, Add(times(Sum(KroneckerDelta(j, j, evaluate=False), (j, 1, 3)), delta(k_, gamma)), -Sum(dd(j, gamma, k_, j), (j, 1, 3)), evaluate=False)),
+            rule="sum each term over j",
+        ),
+        Step(times(c_lc, Add(times(3, delta(k_, gamma)), -delta(k_, gamma), evaluate=False)), rule="the sum of the deltas on the diagonal is 3"),
+        Step(times(2, c_lc, delta(k_, gamma))),
+    ],
+    name="contract_second_pair_eq_two_c_delta",
+    label="(a.6)",
+    ranges=((k_, 1, 3), (gamma, 1, 3)),
+)
+c.derivation(
+    "a7",
+    Sum(times(2, c_lc, delta(k_, k_)), (k_, 1, 3)),
+    [Step(6 * c_lc, rule="the sum of the deltas on the diagonal is 3")],
+    name="contract_third_pair_eq_six_c",
+    label="(a.7)",
+)
+full = Sum(times(e(i, j, k_), e(i, j, k_)), (i, 1, 3), (j, 1, 3), (k_, 1, 3))
+c.claim("a8", eq(full, factorial(3)), name="levi_civita_3_contracted_with_itself_eq_six", label="(a.8)")
+c.claim(
+    "a7-a8-c",
+    eq(Add(Sum(times(c_lc, D((i, j, k_), (i, j, k_))), (i, 1, 3), (j, 1, 3), (k_, 1, 3)), -full, evaluate=False), times(6, c_lc - 1)),
+    name="ansatz_minus_count_eq_six_times_c_minus_one",
+    label="(a.7)",
+)
+c.claim("a9-1", eq(times(e(i, j, k_), e(alpha, beta, gamma)), D((i, j, k_), (alpha, beta, gamma))), name="levi_civita_product_eq_delta_det", label="(a.9)", ranges=six)
+c.claim("a9-2", eq(Sum(times(e(i, j, k_), e(i, beta, gamma)), (i, 1, 3)), pair), name="levi_civita_contract_one_eq_delta_pairs", label="(a.9)", ranges=four)
+c.claim(
+    "a9-3",
+    eq(Sum(times(e(i, j, k_), e(i, j, gamma)), (i, 1, 3), (j, 1, 3)), times(2, delta(k_, gamma))),
+    name="levi_civita_contract_two_eq_two_delta",
+    label="(a.9)",
+    ranges=[(k_, 1, 3), (gamma, 1, 3)],
+)
+c.claim("a9-4", eq(full, 6), name="levi_civita_contract_three_eq_six", label="(a.9)")
+
+# -- (a.10) the double cross product ------------------------------------------------------
+
+c.claim("lc-cyclic-shift", eq(e(i, j, k_), e(k_, i, j)), name="levi_civita_cyclic_shift_eq", ranges=[(i, 1, 3), (j, 1, 3), (k_, 1, 3)])
+abc = (A_[j], B_[beta], C_[gamma])
+inner = Sum(times(e(k_, beta, gamma), B_[beta], C_[gamma]), (beta, 1, 3), (gamma, 1, 3))  # (b x c)_k
+by_deltas = Sum(times(dd(i, beta, j, gamma) - dd(i, gamma, j, beta), *abc), (j, 1, 3), (beta, 1, 3), (gamma, 1, 3))
+c.derivation(
+    "a10",
+    components(Cross(va, Cross(vb, vc)))[i],
+    [
+        Step(Sum(times(e(i, j, k_), A_[j], inner), (j, 1, 3), (k_, 1, 3)), by=("cross-components",)),
+        Step(Sum(times(e(i, j, k_), e(k_, beta, gamma), *abc), (j, 1, 3), (k_, 1, 3), (beta, 1, 3), (gamma, 1, 3)), rule="collect the sums"),
+        Step(Sum(times(e(k_, i, j), e(k_, beta, gamma), *abc), (j, 1, 3), (k_, 1, 3), (beta, 1, 3), (gamma, 1, 3)), by=("lc-cyclic-shift",)),
+        Step(by_deltas, by=("a9-2",)),
+        Step(Sum(Add(times(A_[j], B_[i], C_[j]), -times(A_[j], B_[j], C_[i]), evaluate=False), (j, 1, 3)), rule="each delta picks one term of its sum"),
+        Step(Add(times(B_[i], Dot(va, vc)), -times(C_[i], Dot(va, vb)), evaluate=False), rule="the definition of the scalar product"),
+        Step(components(vb * Dot(va, vc) - vc * Dot(va, vb))[i]),
+    ],
+    name="double_cross_component_eq_b_ac_minus_c_ab",
+    label="(a.10)",
+    ranges=((i, 1, 3),),
+)
+c.claim(
+    "a10-as-printed",
+    eq(by_deltas, Sum(Add(times(A_[j], B_[j], C_[i]), -times(A_[j], B_[i], C_[j]), evaluate=False), (j, 1, 3))),
+    name="delta_contraction_as_printed",
+    label="(a.10)",
+    ranges=[(i, 1, 3)],
+    as_printed=True,
+    corrects="a10",
+)
+c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), vb * Dot(va, vc) - vc * Dot(va, vb)), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10)")
+
+# -- 5. the antisymmetric matrix: (a.11)-(a.15) -----------------------------------------------
+
+M_j = IndexMatrix(Sum(times(e(i, j, k_), A_[j]), (j, 1, 3)), i, k_)  # (e_ijk a_j)_ik
+M_k = IndexMatrix(Sum(times(e(i, j, k_), A_[k_]), (k_, 1, 3)), i, j)  # (e_ijk a_k)_ij
+M_i = IndexMatrix(Sum(times(e(i, j, k_), A_[i]), (i, 1, 3)), j, k_)  # (e_ijk a_i)_jk
+SKEW = Skew(ImmutableMatrix([A_[1], A_[2], A_[3]])).doit()  # the engine's [a]_x written out: what (a.12) and (a.13) show
+
+c.claim("a12-antisymmetric", eq(M_j, IndexMatrix(-Sum(times(e(k_, j, i), A_[j]), (j, 1, 3)), i, k_)), name="e_ijk_a_j_entry_eq_neg_e_kji_a_j", label="(a.11)")
+c.claim("a12-matrix", eq(M_j, SKEW), name="e_ijk_a_j_eq_written_out", label="(a.12)")
+c.claim("a13-k-antisymmetric", eq(M_k, IndexMatrix(-Sum(times(e(j, i, k_), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_entry_eq_neg_e_jik_a_k", label="(a.13)")
+c.claim("a13-i-antisymmetric", eq(M_i, IndexMatrix(-Sum(times(e(i, k_, j), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_entry_eq_neg_e_ikj_a_i", label="(a.13)")
+c.claim("a13-k-matrix", eq(M_k, -SKEW), name="e_ijk_a_k_eq_written_out", label="(a.13)")
+c.claim("a13-k-swap", eq(M_k, -IndexMatrix(Sum(times(e(i, k_, j), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_eq_neg_e_ikj_a_k", label="(a.13)")
+c.claim("a13-i-matrix", eq(M_i, -SKEW), name="e_ijk_a_i_eq_written_out", label="(a.13)")
+c.claim("a13-i-swap", eq(M_i, -IndexMatrix(Sum(times(e(j, i, k_), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_eq_neg_e_jik_a_i", label="(a.13)")
+
+
+def component_lines(M, free: tuple, summed, table: str) -> list[str]:
+    """One derivation per entry the paper lists: where e = +1, the entry is one component of a.
+
+    The entries are found by computing: for each position, the value of the
+    summed index that leaves a nonzero symbol.
+    """
+    ids = []
+    row, col = free
+    for r, s in itertools.product(range(1, 4), repeat=2):
+        for v in range(1, 4):
+            at = {row: Integer(r), col: Integer(s), summed: Integer(v)}
+            value = LeviCivita(i, j, k_).xreplace(at)
+            if value == 1:
+                id = f"{table}-{r}{s}"
+                term = times(e(*(x.xreplace(at) for x in (i, j, k_))), A_[v])
+                steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v])]
+                c.derivation(id, components(M)[r, s], steps, name=f"entry_{r}{s}_eq_a_{v}", label=table_labels[table])
+                ids.append(id)
+    return ids
+
+
+table_labels = {"a12-entry": "(a.12)", "a13-k-entry": "(a.13)", "a13-i-entry": "(a.13)"}
+component_lines(M_j, (i, k_), j, "a12-entry")
+component_lines(M_k, (i, j), k_, "a13-k-entry")
+component_lines(M_i, (j, k_), i, "a13-i-entry")
+
+a1_, a2_, a3_ = (A_[n] for n in (1, 2, 3))
+c.claim("a14", eq(Skew(va), ImmutableMatrix([[0, -a3_, a2_], [a3_, 0, -a1_], [-a2_, a1_, 0]])), name="skew_eq_paper_matrix", label="(a.14)")
+c.claim("a15-j", eq(Skew(va), M_j), name="skew_eq_e_ijk_a_j", label="(a.15)")
+c.claim("a15-i", eq(Skew(va), -M_i), name="skew_eq_neg_e_ijk_a_i", label="(a.15)")
+c.claim("a15-k", eq(Skew(va), -M_k), name="skew_eq_neg_e_ijk_a_k", label="(a.15)")
+c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label="(a.15)")
+c.claim("a15-transpose", eq(Transpose(Skew(va)), -Skew(va)), name="skew_transpose_eq_neg")
+c.claim("a15-adj", eq(Adj(Skew(va)), va * Transpose(va)), name="adj_skew_eq_outer")
+c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_skew_eq_norm_squared")
+a_lone = scalar("a_lone", "a_1")
+lone = ImmutableMatrix([a_lone, 0, 0])
+c.claim(
+    "a15-rank-one-as-printed",
+    eq(Rank(Skew(lone)), 1),
+    name="rank_skew_of_one_component_as_printed",
+    hypotheses=[ne(a_lone, 0)],
+    as_printed=True,
+    corrects="a15-trace-adj",
+)
+c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
+c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
+c.claim("a15-rank-bound", le(Rank(Skew(ImmutableMatrix([2, -1, 3]))), 2), name="rank_skew_of_example_le_two", label="(a.15)")
