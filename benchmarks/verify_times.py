@@ -30,9 +30,11 @@ def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--chapter", nargs="*", default=["appendix-a"], help="chapters to also time on their own, cold")
     args = parser.parse_args()
     py = sys.executable
     cold, cached, per_chapter, site = [], [], defaultdict(list), []
+    alone: dict[str, list[float]] = defaultdict(list)  # one chapter checked on its own, cold: wall seconds
     for _ in range(args.runs):
         with tempfile.TemporaryDirectory() as tmp:
             cache, report = Path(tmp) / "cache", Path(tmp) / "report.json"
@@ -46,6 +48,9 @@ def main() -> None:
             for chapter, seconds in sums.items():
                 per_chapter[chapter].append(seconds)
             cached.append(timed(verify))
+        for chapter in args.chapter:
+            with tempfile.TemporaryDirectory() as tmp:
+                alone[chapter].append(timed([py, "-m", "litproof", "verify", "--quiet", "--chapter", chapter, "--cache", str(Path(tmp) / "cache")]))
         with tempfile.TemporaryDirectory() as tmp:
             site.append(timed([py, "-m", "mkdocs", "build", "--strict", "--site-dir", tmp], {"NO_MKDOCS_2_WARNING": "1"}))
     print(f"runs: {args.runs}, cores: {os.cpu_count()}")
@@ -55,6 +60,8 @@ def main() -> None:
     print("proof seconds per chapter (sum over claims, cold, median):")
     for chapter, values in per_chapter.items():
         print(f"  {chapter:<15} {statistics.median(values):6.2f} s")
+    for chapter, values in alone.items():
+        print(f"{chapter} alone, cold (wall, incl. start-up): median {statistics.median(values):6.2f} s  {[round(x, 2) for x in values]}")
 
 
 if __name__ == "__main__":

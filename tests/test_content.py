@@ -12,11 +12,12 @@ import json
 from pathlib import Path
 
 import pytest
-from sympy import Add, ImmutableMatrix, Integer, MatAdd
+from sympy import Add, ImmutableMatrix, Indexed, Integer, KroneckerDelta, LeviCivita, MatAdd, Symbol
 
 from litproof import Library, Verdict
-from litproof.algebra import Dims, Shape
-from litproof.items import Claim, Definition, Relation
+from litproof.algebra import Dims, Inversions, InversionsBy, Shape
+from litproof.checker import check
+from litproof.items import Claim, Definition, Derivation, Relation
 from litproof.verify import Verifier
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -96,3 +97,124 @@ def test_the_report_matches_the_library(built_site):
     assert {i.id for i in LIBRARY} <= ids
     for entry in report["items"]:
         assert entry["verdict"] == entry["expected"], entry["id"]
+
+
+# -- Appendix A: every claim and every derivation step, a sign flipped or an index swapped ----------
+
+APPENDIX = [i for i in LIBRARY if i.chapter == "appendix-a" and not i.as_printed and isinstance(i, (Claim, Derivation))]
+APPENDIX_CLAIMS = [c for i in APPENDIX for c in ([i] if isinstance(i, Claim) else i.step_claims())]
+INDEXED_NODES = (LeviCivita, KroneckerDelta, Indexed, Inversions, InversionsBy)
+
+
+def _index_args(node):
+    return list(node.indices) if isinstance(node, Indexed) else list(node.args[1:] if isinstance(node, InversionsBy) else node.args)
+
+
+def _rebuilt(node, args):
+    if isinstance(node, Indexed):
+        return node.base[tuple(args)]
+    if isinstance(node, InversionsBy):
+        return InversionsBy(node.args[0], *args, evaluate=False)
+    return node.func(*args, evaluate=False)
+
+
+def _swapped(node, claim):
+    """Swap one index of ``node``: exchange its first two different indices or, where that changes
+    nothing (a Kronecker delta is symmetric, a repeated index stays repeated), change one index to another.
+    """
+    args = _index_args(node)
+    if isinstance(node, InversionsBy):  # the entry asked about changes place with the last entry
+        args[0], args[-1] = args[-1], args[0]
+        return _rebuilt(node, args), ()
+    if len(args) >= 2 and args[0] != args[1] and not isinstance(node, KroneckerDelta):
+        args[0], args[1] = args[1], args[0]
+        return _rebuilt(node, args), ()
+    spot = 1 if len(args) >= 2 else 0
+    old = args[spot]
+    if old.is_Integer:  # another value in range: 1 .. rank for a symbol, 1 .. 3 for a component
+        top = len(args) if isinstance(node, (LeviCivita, Inversions, InversionsBy)) else 3
+        args[spot] = Integer(int(old) % top + 1)
+        return _rebuilt(node, args), ()
+    names = [v for v, _, _ in claim.ranges] + list(claim.permutations)
+    names += sorted((s for s in (claim.statement.lhs.atoms(Symbol) | claim.statement.rhs.atoms(Symbol)) if s.is_integer), key=str)
+    other = next((v for v in names if v not in args), None)
+    extra = ()
+    if other is None:  # no other index in the claim: a fresh one over the same values
+        other = Symbol(f"{old}_swapped", integer=True)
+        lo, hi = next(((a, b) for v, a, b in claim.ranges if v == old), (1, 3))
+        extra = ((other, lo, hi),)
+    args[spot] = other
+    return _rebuilt(node, args), extra
+
+
+def _replace_first(expr, claim):
+    """Return ``expr`` with the first index-carrying node swapped (one occurrence only), or None."""
+    if isinstance(expr, INDEXED_NODES) and len(_index_args(expr)) >= 1 and not (isinstance(expr, Indexed) and not _index_args(expr)):
+        return _swapped(expr, claim)
+    if isinstance(expr, ImmutableMatrix):
+        entries = list(expr)
+        for n, entry in enumerate(entries):
+            out = _replace_first(entry, claim)
+            if out is not None:
+                entries[n] = out[0]
+                return ImmutableMatrix(expr.rows, expr.cols, entries), out[1]
+        return None
+    for n, arg in enumerate(expr.args):
+        out = _replace_first(arg, claim)
+        if out is not None:
+            args = list(expr.args)
+            args[n] = out[0]
+            try:
+                return expr.func(*args, evaluate=False), out[1]
+            except TypeError:
+                return expr.func(*args), out[1]
+    return None
+
+
+#: Claims where the first index of the left side cannot matter, and why; their right side is mutated instead.
+RHS_FIRST = {
+    "a5-printed-middle": "the first row of the printed determinant is multiplied by zero minors, so its deltas may be anything",
+}
+
+
+def swap_index(claim: Claim) -> Claim | None:
+    """The claim with one index swapped, or None when it has no index to swap."""
+    rel = claim.statement
+    for side in ("rhs", "lhs") if claim.id in RHS_FIRST else ("lhs", "rhs"):
+        out = _replace_first(getattr(rel, side), claim)
+        if out is not None:
+            new, extra = out
+            statement = Relation(new, rel.op, rel.rhs) if side == "lhs" else Relation(rel.lhs, rel.op, new)
+            return Claim(**{**claim.__dict__, "statement": statement, "ranges": claim.ranges + extra})
+    return None
+
+
+@pytest.mark.parametrize("claim", APPENDIX_CLAIMS, ids=lambda c: c.id)
+def test_appendix_sign_flip_is_caught(claim, tmp_path):
+    mutated = mutate_claim(claim)
+    result = check(LIBRARY, mutated, timeout=20.0)
+    assert result.verdict is not Verdict.PROVED, f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
+
+
+@pytest.mark.parametrize("claim", APPENDIX_CLAIMS, ids=lambda c: c.id)
+def test_appendix_index_swap_is_caught(claim):
+    if claim.id.split("/")[0].endswith(("-k1", "-n1")):
+        pytest.skip("rank 1 or size 1: each index takes one value, so there is nothing to swap")
+    mutated = swap_index(claim)
+    if mutated is None:
+        assert not any(claim.statement.lhs.has(t) or claim.statement.rhs.has(t) for t in INDEXED_NODES)
+        pytest.skip(f"{claim.id} has no index to swap")
+    result = check(LIBRARY, mutated, timeout=20.0)
+    assert result.verdict is not Verdict.PROVED, f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
+
+
+def test_every_numbered_equation_of_appendix_a_is_covered():
+    labels = {i.label for i in LIBRARY if i.chapter == "appendix-a" and i.label}
+    assert {f"(a.{n})" for n in range(1, 16)} <= labels
+
+
+def test_every_rank_the_issue_names_is_checked():
+    for family, ranks in [("lc-count-k", range(1, 8)), ("cyclic-rule-k", range(1, 8)), ("lc-sign-k", range(1, 8))]:
+        assert all(f"{family}{r}" in LIBRARY.items for r in ranks)
+    for family in ("a1-rows-n", "a1-cols-n", "a2-rows-n", "a2-cols-n"):
+        assert all(f"{family}{n}" in LIBRARY.items for n in range(1, 7))

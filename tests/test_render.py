@@ -80,3 +80,49 @@ def test_vocabulary_block(ctx):
 def test_scan_blocks_reports_lines():
     text = "intro\n\n```claim\na\nb\n```\n\n```figure\nf | caption\n```\n"
     assert scan_blocks(text) == [("claim", "a", 4), ("claim", "b", 5), ("figure", "f", 9)]
+
+
+@pytest.fixture
+def family(tmp_path):
+    from sympy import LeviCivita, Symbol
+
+    ch = Chapter("f")
+    n = Symbol("n", integer=True, positive=True)
+    for k in (1, 2, 3):
+        ix = symbols(f"i_1:{k + 1}", integer=True)
+        ch.claim(f"unit-k{k}", eq(LeviCivita(*range(1, k + 1), evaluate=False), 1), name=f"unit_{k}", ranges=[])
+        ch.claim(f"sign-k{k}", eq(LeviCivita(*ix, evaluate=False), 1), name=f"sign_{k}", permutations=ix, expect="REFUTED" if k > 1 else None)
+    ch.claim("fewer", eq(n, n), name="n_eq_n", ranges=[(n, 1, 7)])
+    lib = Library([ch])
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    return PageContext(lib, results, STRINGS, "page.md")
+
+
+def test_brace_ranges_expand_in_every_block():
+    assert scan_blocks("```table\nunit-k{1..3}\n```\n") == [("table", f"unit-k{k}", 2) for k in (1, 2, 3)]
+    assert scan_blocks("```timing\nunit-k{1..3} | rows\n```\n") == []  # it links to rows shown elsewhere
+
+
+def test_table_block_has_one_row_per_rank_with_verdict_time_and_counterexample(family):
+    out, shown = render_page("```table\nsign-k{1..3}\nfewer\n```\n", family)
+    assert shown == ["sign-k1", "sign-k2", "sign-k3", "fewer"]
+    assert out.count('<tr id="sign-k') == 3
+    assert "for every permutation" in out and "lp-badge-refuted" in out and "lp-badge-proved" in out
+    assert STRINGS["at"] in out  # the refuted rows give their counterexample
+    assert "n = 1, \\dots, 7" in out
+
+
+def test_timing_block_gives_seconds_per_rank(family):
+    out, _ = render_page("```timing\nunit-k{1..3} | unit\nsign-k{1..3} | sign\n```\n", family)
+    assert out.count("<tr>") == 3 and 'href="#sign-k2"' in out
+    with pytest.raises(RenderError, match="needs a"):
+        render_page("```timing\nunit-k1 | no range\n```\n", family)
+
+
+def test_a_table_refuses_a_row_with_the_wrong_verdict(tmp_path):
+    ch = Chapter("f")
+    ch.claim("wrong", eq(x, x + 1), name="wrong")
+    lib = Library([ch])
+    ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+    with pytest.raises(RenderError, match="page.md:2: wrong is REFUTED"):
+        render_page("```table\nwrong\n```\n", ctx)
