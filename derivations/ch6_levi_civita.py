@@ -46,6 +46,8 @@ from sympy import (
     Integer,
     KroneckerDelta,
     LeviCivita,
+    MatAdd,
+    MatMul,
     Mod,
     Mul,
     Pow,
@@ -310,7 +312,15 @@ c.derivation(
     Sum(times(c_lc, D((i, j, k_), (i, beta, gamma))), (i, 1, 3)),
     [
         Step(
-            c_lc * (3 * pair - (dd(j, beta, k_, gamma) - dd(k_, beta, j, gamma)) + (dd(j, gamma, k_, beta) - dd(j, beta, k_, gamma))),
+            times(
+                c_lc,
+                Add(
+                    times(3, Add(dd(j, beta, k_, gamma), -dd(j, gamma, k_, beta), evaluate=False)),
+                    Mul(-1, Add(dd(j, beta, k_, gamma), -dd(k_, beta, j, gamma), evaluate=False), evaluate=False),
+                    Add(dd(j, gamma, k_, beta), -dd(j, beta, k_, gamma), evaluate=False),
+                    evaluate=False,
+                ),
+            ),
             rule="expand along the first row, then sum over i each of the three terms",
         ),
         Step(c_lc * pair, rule="collect the terms"),
@@ -372,6 +382,7 @@ c.claim("a9-4", eq(full, 6), name="levi_civita_contract_three_eq_six", label="(a
 
 # -- (a.10) the double cross product ------------------------------------------------------
 
+bac_cab = MatAdd(MatMul(Dot(va, vc), vb), MatMul(-1, Dot(va, vb), vc), evaluate=False)  # b (a.c) - c (a.b)
 c.claim("lc-cyclic-shift", eq(e(i, j, k_), e(k_, i, j)), name="levi_civita_cyclic_shift_eq", ranges=[(i, 1, 3), (j, 1, 3), (k_, 1, 3)])
 abc = (A_[j], B_[beta], C_[gamma])
 inner = Sum(times(e(k_, beta, gamma), B_[beta], C_[gamma]), (beta, 1, 3), (gamma, 1, 3))  # (b x c)_k
@@ -386,7 +397,7 @@ c.derivation(
         Step(by_deltas, by=("a9-2",)),
         Step(Sum(Add(times(A_[j], B_[i], C_[j]), -times(A_[j], B_[j], C_[i]), evaluate=False), (j, 1, 3)), rule="each delta picks one term of its sum"),
         Step(Add(times(B_[i], Dot(va, vc)), -times(C_[i], Dot(va, vb)), evaluate=False), rule="the definition of the scalar product"),
-        Step(components(vb * Dot(va, vc) - vc * Dot(va, vb))[i]),
+        Step(components(bac_cab)[i]),
     ],
     name="double_cross_component_eq_b_ac_minus_c_ab",
     label="(a.10)",
@@ -401,7 +412,7 @@ c.claim(
     as_printed=True,
     corrects="a10",
 )
-c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), vb * Dot(va, vc) - vc * Dot(va, vb)), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10)")
+c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10)")
 
 # -- 5. the antisymmetric matrix: (a.11)-(a.15) -----------------------------------------------
 

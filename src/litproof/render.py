@@ -73,6 +73,7 @@ STRING_KEYS = (
     "verdict",
     "seconds",
     "at",
+    "rank_or_size",
 )
 
 
@@ -237,6 +238,11 @@ def _symbol_tex(ctx: PageContext, name: str) -> str:
 
     if name in NOTATION:
         return NOTATION[name]
+    entry = re.fullmatch(r"(\w+)\[(\d+)\]", name)  # an entry of a free vector or matrix: v[2], Q_1[13]
+    if entry and entry.group(1) in NOTATION:
+        from .algebra import component_latex
+
+        return component_latex(entry.group(1), entry.group(2))
     if re.fullmatch(r"[A-Za-z]+(_\d+)?", name):  # an index such as i_1 or beta: SymPy's own name printing
         from sympy import Symbol, latex
 
@@ -390,7 +396,7 @@ def _timing_html(ctx: PageContext, body: str, first_line: int) -> str:
                 _checked(ctx, _lookup(ctx, id, first_line + offset), first_line + offset)
             families.append((words.strip(), ids))
     columns = sorted({n for _, ids in families for n in ids})
-    head = f"<tr><th></th>{''.join(f'<th>{n}</th>' for n in columns)}</tr>"
+    head = f"<tr><th>{ctx.s('rank_or_size')}</th>{''.join(f'<th>{n}</th>' for n in columns)}</tr>"
     rows = []
     for words, ids in families:
         cells = "".join(f'<td><a href="{ctx.href(ids[n])}">{ctx.results[ids[n]].seconds:.2f}</a></td>' if n in ids else "<td></td>" for n in columns)
