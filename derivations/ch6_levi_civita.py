@@ -18,7 +18,7 @@ Main statements
 * lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
 * lc-count-k*, lc-fewer                      k! nonzero components of k^k; lc-fewer-as-printed REFUTED at k = 1
-* cyclic-rule-k*                             the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
+* cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
 * sum-convention                             a repeated index is summed (SymPy's tensor contraction)
 * inv-example, inv-example-by, lc-sign-k*    inversions, and e = (-1)^N
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
@@ -173,26 +173,36 @@ def cyclic_rule(ix) -> Add:
     """The text's rule on permutations: +1 for a cyclic shift of (1 ... k), -1 otherwise.
 
     A permutation is a cyclic shift when each entry is followed by the next
-    value round the circle: ``i_{m+1} = (i_m mod k) + 1``.
+    value round the circle: ``i_{m+1} = (i_m mod k) + 1``. On a permutation of
+    numbers the next values are computed, so the deltas print as numbers.
     """
     k = len(ix)
-    follows = [KroneckerDelta(ix[m + 1], Add(Mod(ix[m], k), 1, evaluate=False), evaluate=False) for m in range(k - 1)]
+
+    def after(x):
+        return Integer(x % k + 1) if isinstance(x, int) else Add(Mod(x, k), 1, evaluate=False)
+
+    follows = [KroneckerDelta(ix[m + 1], after(ix[m]), evaluate=False) for m in range(k - 1)]
+    if not follows:  # rank 1: the one permutation is a shift of itself
+        return Integer(1)
     return Add(times(2, *follows), -1, evaluate=False)
+
+
+def first_failure(k: int) -> tuple[int, ...] | None:
+    """The first permutation, in lexicographic order, where SymPy's symbol and the rule differ."""
+    for perm in itertools.permutations(range(1, k + 1)):
+        if LeviCivita(*perm) != cyclic_rule(perm).doit():
+            return perm
+    return None
 
 
 for k in RANKS:
     ix = indices(k)
-    holds = k in (1, 3)
-    extra = {} if holds else {"expect": "REFUTED"}
-    if k == 2:  # the text limits the rule's failure to ranks above 3
-        extra = {"as_printed": True, "corrects": "lc-sign-k2"}
-    c.claim(
-        f"cyclic-rule-k{k}",
-        eq(e(*ix), cyclic_rule(ix)),
-        name=f"cyclic_rule_{'gives' if holds else 'fails_for'}_levi_civita_{k}",
-        permutations=ix,
-        **extra,
-    )
+    if k in (1, 3) or k == 2:  # rank 2: the text limits the rule's failure to ranks above 3
+        printed = {"as_printed": True, "corrects": "cyclic-rule-fails-k2"} if k == 2 else {}
+        c.claim(f"cyclic-rule-k{k}", eq(e(*ix), cyclic_rule(ix)), name=f"cyclic_rule_gives_levi_civita_{k}", permutations=ix, **printed)
+    bad = first_failure(k)
+    if bad is not None:  # the rule fails at this rank: here is where, found by computing
+        c.claim(f"cyclic-rule-fails-k{k}", ne(e(*bad), cyclic_rule(bad)), name=f"cyclic_rule_fails_for_levi_civita_{k}")
 
 # -- the summation convention -----------------------------------------------------------
 

@@ -214,7 +214,9 @@ def test_every_numbered_equation_of_appendix_a_is_covered():
 
 
 def test_every_rank_the_issue_names_is_checked():
-    for family, ranks in [("lc-count-k", range(1, 8)), ("cyclic-rule-k", range(1, 8)), ("lc-sign-k", range(1, 8))]:
+    for family, ranks in [("lc-count-k", range(1, 8)), ("lc-sign-k", range(1, 8))]:
         assert all(f"{family}{r}" in LIBRARY.items for r in ranks)
+    # the cyclic rule: proved where it holds, a proved failure where it does not
+    assert all(f"cyclic-rule-k{r}" in LIBRARY.items or f"cyclic-rule-fails-k{r}" in LIBRARY.items for r in range(1, 8))
     for family in ("a1-rows-n", "a1-cols-n", "a2-rows-n", "a2-cols-n"):
         assert all(f"{family}{n}" in LIBRARY.items for n in range(1, 7))

@@ -109,7 +109,7 @@ def test_table_block_has_one_row_per_rank_with_verdict_time_and_counterexample(f
     assert out.count('<tr id="sign-k') == 3
     assert "for every permutation" in out and "lp-badge-refuted" in out and "lp-badge-proved" in out
     assert STRINGS["at"] in out  # the refuted rows give their counterexample
-    assert "n = 1, \\dots, 7" in out
+    assert "= 1, \\dots, 7" in out
 
 
 def test_timing_block_gives_seconds_per_rank(family):

@@ -19,6 +19,13 @@ Explanation
    the independent :mod:`~litproof.numeric` evaluator. A disagreement is an
    engine error (verdict ERROR), never a pass.
 
+A claim over many index values (``ranges`` with more than :data:`WALK_ABOVE`
+points, or ``permutations``) is decided by walking the indices instead
+(:mod:`litproof.indices`): entry by entry, ``lhs - rhs`` must vanish at every
+assignment, branches where SymPy evaluates a factor to zero are skipped, and
+the first failing assignment is the counterexample. The numeric evaluator then
+evaluates both sides at every index value at once, as NumPy arrays.
+
 Nothing undecided is ever reported as PROVED.
 """
 

@@ -8,6 +8,13 @@ tree and evaluates each node with NumPy floats (``numpy.linalg`` for inverses
 and determinants), computing every definition from its own defining
 expression at the sampled point. If the exact checker says PROVED and this
 evaluator sees the two sides differ, the engines disagree and the run fails.
+
+Index sums and claims over index ranges are evaluated with every index bound
+to a NumPy array along an axis of its own (:meth:`NumericEvaluator.over`), so
+rank 7 costs one pass over arrays of ``7^7`` entries, not ``7^7`` tree walks.
+The Levi-Civita symbol here is computed from its definition, zero on a repeated
+index and otherwise ``(-1)`` to the number of inversions; it shares no code with
+SymPy's ``LeviCivita``.
 """
 
 from __future__ import annotations
