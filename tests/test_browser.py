@@ -83,3 +83,17 @@ def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, bro
     link = page.locator('a[href="#eq-2-u"]').first
     assert link.count() == 1
     page.close()
+
+
+def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, server, browser):
+    page = browser.new_page()
+    page.goto(server + "appendix-a/", wait_until="networkidle")
+    row = page.locator("tr#lc-count-k7")
+    assert row.locator("svg").count() >= 1 and row.locator(".lp-badge-proved").count() == 1
+    printed = page.locator("tr#cyclic-rule-k2")
+    assert "as printed" in printed.locator(".lp-badge-refuted").inner_text()
+    assert printed.locator(".lp-table-notes").inner_text().strip() != ""  # the counterexample, in the row
+    page.locator('table.lp-timing a[href="#lc-count-k7"]').click()
+    assert page.evaluate("location.hash") == "#lc-count-k7"
+    assert page.locator("tr#lc-count-k7").is_visible()
+    page.close()
