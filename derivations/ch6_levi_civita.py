@@ -206,7 +206,7 @@ for k in RANKS:
 
 # -- the summation convention -----------------------------------------------------------
 
-i, j, k_, l = symbols("i j k l", integer=True)
+i, j, k_ = symbols("i j k", integer=True)
 T3 = Array([[[Symbol(f"a_{p}{q}{r}", real=True) for r in range(1, 4)] for q in range(1, 4)] for p in range(1, 4)])
 T2 = Array([[Symbol(f"b_{p}{q}", real=True) for q in range(1, 4)] for p in range(1, 4)])
 contracted = tensorcontraction(tensorproduct(T3, T2), (0, 4), (2, 3))  # a_{ijk} b_{ki}: i with i, k with k

@@ -9,14 +9,13 @@ with a counterexample naming the index values.
 from __future__ import annotations
 
 import pytest
-from sympy import Determinant, IndexedBase, KroneckerDelta, LeviCivita, Mod, Mul, Sum, Symbol, factorial, symbols
+from sympy import Determinant, KroneckerDelta, LeviCivita, Mod, Mul, Sum, Symbol, factorial, symbols
 
 from litproof import Chapter, Library, Verdict, check_claim, eq, lt, matrix
-from litproof.algebra import INDEXED, IndexMatrix, Inversions, InversionsBy, PermutationSum, components
+from litproof.algebra import IndexMatrix, Inversions, InversionsBy, PermutationSum, components
 from litproof.indices import Domain, enumerate_sum, split_terms, walk
 
 i, j, k, l = symbols("i j k l", integer=True)
-x = Symbol("x", real=True)
 
 
 def check(statement, **kw):
@@ -85,7 +84,8 @@ def test_permutation_claims_and_inversions():
 def test_inversions_come_from_sympy_permutations():
     assert Inversions(2, 4, 3, 1) == 4
     assert [InversionsBy(v, 2, 4, 3, 1) for v in (2, 3, 4, 1)] == [1, 1, 2, 0]
-    assert Inversions(i, 2) == Inversions(i, 2)  # stays unevaluated with a symbol
+    assert isinstance(Inversions(i, 2), Inversions)  # stays unevaluated with a symbol
+    assert isinstance(Inversions(1, 3), Inversions)  # and on numbers that are not a permutation
 
 
 def test_ranged_inequality_fails_at_its_first_bad_value():
@@ -96,15 +96,13 @@ def test_ranged_inequality_fails_at_its_first_bad_value():
 
 
 def test_a_walked_claim_with_free_symbols_is_refuted_at_a_point():
-    a = IndexedBase("free_vector")
     v = matrix("walk_v", "v", 3, 1)
     ac = components(v)
-    INDEXED.setdefault(a, v)
     ch = Chapter("t")
     ch.variable("var-v", v, name="v")
     # the cross product of v with itself vanishes, for every component and every v
     good = ch.claim("good", eq(Sum(e(i, j, k) * ac[j] * ac[k], (j, 1, 3), (k, 1, 3)), 0), name="g", ranges=[(i, 1, 3)])
-    bad = ch.claim("bad", eq(Sum(e(i, j, k) * ac[j] * ac[j], (j, 1, 3), (k, 1, 3)), x - x), name="b", ranges=[(i, 1, 3)])
+    bad = ch.claim("bad", eq(Sum(e(i, j, k) * ac[j] * ac[j], (j, 1, 3), (k, 1, 3)), 0), name="b", ranges=[(i, 1, 3)])
     lib = Library([ch])
     assert check_claim(lib, good).verdict is Verdict.PROVED
     assert check_claim(lib, bad).verdict is Verdict.REFUTED
