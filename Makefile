@@ -1,4 +1,4 @@
-# The stable interface: make serve | site | verify | test.
+# The stable interface: make serve | site | verify | test | check.
 # Every target first installs what it needs from the locks (requirements.lock,
 # package-lock.json) when the local copy is missing or older than the lock.
 
@@ -11,7 +11,7 @@ FRESH  ?=
 
 export NO_MKDOCS_2_WARNING := 1
 
-.PHONY: setup serve site verify test lint clean
+.PHONY: setup serve site verify test check lint clean
 
 setup: $(PY_OK) $(JS_OK)
 
@@ -41,6 +41,10 @@ serve: setup verify
 ## test: the whole suite: engine, every claim, the site build, a real browser
 test: setup
 	$(BIN)/python -m pytest
+
+## check: lint and the fast tier (no mutation tests, no site build, no browser)
+check: lint
+	$(BIN)/python -m pytest -q -m "not slow and not site and not browser"
 
 lint: $(PY_OK)
 	$(BIN)/ruff check src derivations tests

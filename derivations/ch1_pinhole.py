@@ -169,7 +169,7 @@ c.derivation(
     "eq-5",
     lam * ubar,
     [
-        Step(MatMul(K, R, d), by=("eq-2-u", "eq-2-v", "def-lambda", "KR-rows"), rule="the three lines of (2), stacked"),
+        Step(MatMul(K, R, d), by=("def-ubar", "eq-2-u", "eq-2-v", "def-lambda", "KR-rows"), rule="the three lines of (2), stacked"),
         Step(MatMul(K, HStack(R, -MatMul(R, t)), S), by=("def-S",), rule="block multiplication"),
     ],
     name="lambda_ubar_eq_calibration_mul_pose_mul_point",

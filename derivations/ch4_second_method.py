@@ -60,7 +60,14 @@ c.claim("eq-16", eq(Dot(p, normal), 0), name="triple_product_eq_zero_of_system",
 c.derivation(
     "eq-16-triple",
     Dot(p, normal),
-    [Step(-Triple(p, n, u), rule="swapping two factors of a triple product changes its sign"), Step(Determinant(HStack(p, u, n)))],
+    [
+        Step(-Triple(p, n, u), rule="swapping two factors of a triple product changes its sign"),
+        Step(
+            Determinant(HStack(p, u, n)),
+            by=("triple-eq-det",),
+            rule="a triple product is the determinant of its columns; a swap of two columns changes the sign",
+        ),
+    ],
     name="dot_normal_eq_neg_triple",
     label="(16)",
 )

@@ -89,7 +89,7 @@ c.claim(
 
 # -- the epipolar line ------------------------------------------------------------------
 
-mu = c.variable("var-mu2", scalar("mu_ray", r"\mu"), name="depth_along_ray")
+mu = c.variable("var-mu2", scalar("mu_ray", r"\mu_{1}"), name="depth_along_ray")
 ray_image = MatMul(Q2, t1 + mu * MatMul(Inverse(Q1), u1)) + q2
 c.claim("ray-image-is-line", eq(ray_image, p21 + mu * MatMul(H, u1)), name="image_of_ray_eq_epipole_add_multiple")
 c.claim("epipolar-line-contains-ray-image", eq(Dot(ray_image, MatMul(F, u1)), 0), name="ray_image_on_epipolar_line")

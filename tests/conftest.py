@@ -27,3 +27,15 @@ def built_site(tmp_path_factory) -> Path:
     )
     assert run.returncode == 0, f"mkdocs build --strict failed:\n{run.stdout}\n{run.stderr}"
     return out
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark the tiers by what a test needs: a built site, a browser; the mutation tests are slow."""
+    for item in items:
+        fixtures = set(getattr(item, "fixturenames", ()))
+        if "browser" in fixtures or "page" in fixtures:
+            item.add_marker(pytest.mark.browser)
+        if "built_site" in fixtures or "server" in fixtures:
+            item.add_marker(pytest.mark.site)
+        if item.path.name == "test_content.py" and any(k in item.name for k in ("sign_flip", "index_swap")):
+            item.add_marker(pytest.mark.slow)

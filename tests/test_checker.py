@@ -107,7 +107,7 @@ def test_engines_that_disagree_are_an_error(monkeypatch):
 def test_unsatisfiable_hypotheses_give_no_falsifier_points():
     _, _, r = decide(eq(x, x), hypotheses=[ge(x, 1), le(x, 0)])
     assert r.verdict is Verdict.ERROR
-    assert "falsifier" in r.message
+    assert "exclude every point" in r.message
 
 
 def test_sampling_is_reproducible():

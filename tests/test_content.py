@@ -16,9 +16,8 @@ from sympy import Add, ImmutableMatrix, Indexed, Integer, KroneckerDelta, LeviCi
 
 from litproof import Library, Verdict
 from litproof.algebra import Dims, Inversions, InversionsBy, Shape
-from litproof.checker import check
+from litproof.checker import check, numeric_counterexample
 from litproof.items import Claim, Definition, Derivation, Relation
-from litproof.verify import Verifier
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = Library.from_package("derivations")
@@ -62,21 +61,28 @@ def mutate_claim(claim: Claim) -> Claim:
     return Claim(**{**claim.__dict__, "statement": Relation(rel.lhs, rel.op, rhs)})
 
 
+def caught(library: Library, item) -> bool:
+    """Return True when the mutated ``item`` is not PROVED: by the numeric evaluator alone when it
+    sees the mutant false (milliseconds), else by the full check."""
+    claims = [item] if isinstance(item, Claim) else item.step_claims()
+    if any(numeric_counterexample(library, c) is not None for c in claims):
+        return True
+    return check(library, item, timeout=20.0).verdict is not Verdict.PROVED
+
+
 @pytest.mark.parametrize("id", DEFINITIONS)
-def test_a_sign_flip_in_a_definition_is_caught(id, tmp_path):
+def test_a_sign_flip_in_a_definition_is_caught(id):
     changed = LIBRARY.with_definition(id, flip(LIBRARY[id].expr))
     dependents = [d for d in changed.dependents(id) if not changed[d].as_printed and changed[d].kind in {"claim", "derivation"}]
     assert dependents, f"{id}: no claim depends on it, so nothing checks it"
-    results = Verifier(changed, cache_dir=tmp_path).run(ids=dependents)
-    caught = [d for d in dependents if results[d].verdict is not Verdict.PROVED]
-    assert caught, f"{id}: flipping a sign broke none of {dependents}"
+    # one caught dependent proves the point: stop there
+    assert any(caught(changed, changed[d]) for d in dependents), f"{id}: flipping a sign broke none of {dependents}"
 
 
 @pytest.mark.parametrize("id", CLAIMS)
-def test_a_sign_flip_in_a_claim_is_caught(id, tmp_path):
+def test_a_sign_flip_in_a_claim_is_caught(id):
     changed = LIBRARY.with_item(mutate_claim(LIBRARY[id]))
-    result = Verifier(changed, cache_dir=tmp_path).run(ids=[id])[id]
-    assert result.verdict is not Verdict.PROVED, f"{id}: the mutated claim {changed[id].statement} is still PROVED"
+    assert caught(changed, changed[id]), f"{id}: the mutated claim {changed[id].statement} is still PROVED"
 
 
 def test_every_numbered_equation_of_chapter_1_is_covered():
@@ -190,10 +196,9 @@ def swap_index(claim: Claim) -> Claim | None:
 
 
 @pytest.mark.parametrize("claim", APPENDIX_CLAIMS, ids=lambda c: c.id)
-def test_appendix_sign_flip_is_caught(claim, tmp_path):
+def test_appendix_sign_flip_is_caught(claim):
     mutated = mutate_claim(claim)
-    result = check(LIBRARY, mutated, timeout=20.0)
-    assert result.verdict is not Verdict.PROVED, f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
+    assert caught(LIBRARY, mutated), f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
 
 
 @pytest.mark.parametrize("claim", APPENDIX_CLAIMS, ids=lambda c: c.id)
@@ -204,8 +209,7 @@ def test_appendix_index_swap_is_caught(claim):
     if mutated is None:
         assert not any(claim.statement.lhs.has(t) or claim.statement.rhs.has(t) for t in INDEXED_NODES)
         pytest.skip(f"{claim.id} has no index to swap")
-    result = check(LIBRARY, mutated, timeout=20.0)
-    assert result.verdict is not Verdict.PROVED, f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
+    assert caught(LIBRARY, mutated), f"{claim.id} ({claim.source}): {mutated.statement} is still PROVED"
 
 
 def test_every_numbered_equation_of_appendix_a_is_covered():

@@ -24,13 +24,13 @@ def make_project(pytester):
 
 def test_items_are_named_by_claim_id(pytester):
     make_project(pytester)
-    result = pytester.runpytest("content", "--collect-only", "-q")
+    result = pytester.runpytest_subprocess("content", "--collect-only", "-q")
     result.stdout.fnmatch_lines(["content/ch.py::good", "content/ch.py::bad", "content/ch.py::printed"])
 
 
 def test_a_false_claim_fails_located_with_counterexample(pytester):
     make_project(pytester)
-    result = pytester.runpytest("content", "-q")
+    result = pytester.runpytest_subprocess("content", "-q")
     result.assert_outcomes(passed=2, failed=1)
     out = result.stdout.str()
     assert "claim bad (square_of_sum_wrong) is REFUTED, expected PROVED" in out
@@ -42,5 +42,5 @@ def test_a_false_claim_fails_located_with_counterexample(pytester):
 
 def test_one_proof_can_be_selected(pytester):
     make_project(pytester)
-    result = pytester.runpytest("content", "-q", "-k", "good")
+    result = pytester.runpytest_subprocess("content", "-q", "-k", "good")
     result.assert_outcomes(passed=1, deselected=2)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import markdown
 import pytest
 import yaml
@@ -12,7 +14,7 @@ from litproof.render import STRING_KEYS, PageContext, RenderError, render_page, 
 from litproof.verify import Verifier
 
 x, y = symbols("x y", real=True)
-STRINGS = yaml.safe_load(open("docs/strings/en.yml", encoding="utf-8"))
+STRINGS = yaml.safe_load(Path("docs/strings/en.yml").read_text(encoding="utf-8"))
 
 
 @pytest.fixture

@@ -33,15 +33,17 @@ from __future__ import annotations
 
 import contextlib
 import itertools
+import math
 import random
 import signal
 import threading
 import time
-from collections.abc import Iterator
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable, Iterator
+from dataclasses import asdict, dataclass, field, replace
 from enum import Enum
 from typing import Any
 
+import mpmath
 import numpy as np
 from sympy import (
     Basic,
@@ -53,6 +55,7 @@ from sympy import (
     Inverse,
     MatAdd,
     MatMul,
+    MatPow,
     MatrixSymbol,
     Pow,
     Rational,
@@ -79,9 +82,9 @@ from sympy.tensor.array import NDimArray
 from .algebra import INDEXED, NOTATION, Dims, IndexMatrix, JacobianRank, PermutationSum, Skew, components, free_components
 from .indices import Domain, grid_size, leaf_value, split_terms, walk
 from .items import Claim, Definition, Derivation, Figure, Item, Library
-from .numeric import NumericEvaluator, close
+from .numeric import NumericEvaluator, judge_each
 
-__all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict"]
+__all__ = ["CheckTimeout", "Result", "Verdict", "aggregate", "check", "check_claim", "expected_verdict", "numeric_counterexample", "reconfirm"]
 
 
 class Verdict(str, Enum):
@@ -109,6 +112,13 @@ class Result:
     points: int = 0
     cached: bool = False
     steps: list[str] = field(default_factory=list)
+    method: str | None = None
+    walked: int = 0
+    counterexample_latex: dict[str, str] | None = None
+    lhs_latex: str | None = None
+    rhs_latex: str | None = None
+    warnings: list[str] = field(default_factory=list)
+    reconfirmed: int = 0
 
     def to_json(self) -> dict[str, Any]:
         """Return a JSON-ready dict."""
@@ -118,8 +128,12 @@ class Result:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Result:
-        """Rebuild a result from :meth:`to_json` output."""
+        """Rebuild a result from :meth:`to_json` output (unknown fields are an error)."""
         return cls(**{**data, "verdict": Verdict(data["verdict"])})
+
+
+#: The fewest numeric points a PROVED claim with free symbols may be confirmed at.
+MIN_SAMPLES = 8
 
 
 class CheckTimeout(Exception):
@@ -128,7 +142,7 @@ class CheckTimeout(Exception):
 
 @contextlib.contextmanager
 def time_limit(seconds: float | None) -> Iterator[None]:
-    """Raise :class:`CheckTimeout` in the block after ``seconds`` (main thread only)."""
+    """Raise :class:`CheckTimeout` in the block after ``seconds`` of CPU time (main thread only)."""
     if not seconds or threading.current_thread() is not threading.main_thread():
         yield
         return
@@ -139,15 +153,16 @@ def time_limit(seconds: float | None) -> Iterator[None]:
         if not state["done"]:
             raise CheckTimeout
 
-    previous = signal.signal(signal.SIGALRM, handler)
+    # CPU time of this process, not wall time: a loaded machine must not turn a proof into UNKNOWN
+    previous = signal.signal(signal.SIGPROF, handler)
     # keep firing every 50 ms: a signal that lands in a finaliser is swallowed, the next one is not
-    signal.setitimer(signal.ITIMER_REAL, seconds, 0.05)
+    signal.setitimer(signal.ITIMER_PROF, seconds, 0.05)
     try:
         yield
     finally:
         state["done"] = True  # first, so that a late signal cannot interrupt the clean-up
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+        signal.setitimer(signal.ITIMER_PROF, 0)
+        signal.signal(signal.SIGPROF, previous)
 
 
 def expected_verdict(item: Item) -> Verdict:
@@ -212,10 +227,18 @@ WALK_ABOVE = 64
 
 
 def walks(claim: Claim) -> bool:
-    """Return True when a claim's index ranges are checked by walking them one index at a time."""
+    """Return True when a claim's index ranges are checked by walking them one index at a time.
+
+    A claim whose hypotheses speak of its indices is always walked: only the
+    walker honours a hypothesis at each index value.
+    """
     if claim.permutations:
         return True
-    return bool(claim.ranges) and (grid_size(claim.ranges) > WALK_ABOVE or claim.statement.op not in {"=", "!="})
+    if not claim.ranges:
+        return False
+    indices = {v for v, _, _ in claim.ranges}
+    on_indices = any((h.lhs.free_symbols | h.rhs.free_symbols) & indices for h in claim.hypotheses)
+    return on_indices or grid_size(claim.ranges) > WALK_ABOVE or claim.statement.op not in {"=", "!="}
 
 
 def gridded(e: Basic, ranges) -> Basic:
@@ -304,8 +327,8 @@ def _divisors(exprs) -> list[Basic]:
         for node in preorder_traversal(e):
             if isinstance(node, Pow) and node.exp.is_negative:
                 out.append(node.base)
-            elif isinstance(node, Inverse):
-                out.append(Determinant(node.arg))
+            elif isinstance(node, Inverse) or (isinstance(node, MatPow) and node.exp.is_negative):
+                out.append(Determinant(node.args[0]))
     return list(dict.fromkeys(out))
 
 
@@ -392,6 +415,59 @@ def _decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str
         if bad is not None:
             return False, f"{bad} is not known to be nonzero; state a hypothesis"
     return True, None
+
+
+def _uncovered_divisor(library: Library, claim: Claim) -> str | None:
+    """Name the first denominator or inverted matrix that no hypothesis or assumption shows nonzero.
+
+    The divisors are collected from the claim and from every definition it
+    expands *as written*, before any substitution lets SymPy cancel a factor:
+    ``w := l/(k (s - t))`` needs ``k (s - t) != 0`` wherever ``w`` is used,
+    even in a claim such as ``k (s - t) w = l`` whose two sides cancel it.
+    """
+    keep = frozenset(claim.keep)
+    sources = [(e, claim.id) for e in (claim.statement.lhs, claim.statement.rhs)] + [(v, claim.id) for _, v in claim.where]
+    sources += [(d.expr, d.id) for d in library.expanded_definitions(claim, keep)]
+    divisors = list(dict.fromkeys((d, origin) for e, origin in sources for d in _divisors([e])))
+    if not divisors:
+        return None
+    _, _, shyps = _symbolic_forms(library, claim)
+    stated = {a for a, op, b in shyps if op == "!=" and b == 0}
+    where = {target: library.symbolic(value, keep) for target, value in claim.where}
+    # a Jacobian rank is a statement at one point: what it divides by must be nonzero there
+    at = {x: v for j in claim.statement.lhs.atoms(JacobianRank) | claim.statement.rhs.atoms(JacobianRank) for x, v in zip(j.args[1], j.args[2], strict=True)}
+    known: list[Basic] | None = None
+    for divisor, origin in divisors:
+        symbolic = library.symbolic(divisor, keep)
+        symbolic = symbolic.xreplace(where) if where else symbolic
+        if divisor.is_number or divisor in stated or symbolic in stated:
+            continue
+        if at:  # put the point's numbers in first: writing out numbers is cheap, polynomials are not
+            value = library.explicit(symbolic.xreplace(_numeric_leaves(symbolic, at)), keep).xreplace(at)
+            if value.is_number:
+                if value == 0:
+                    return f"the divisor {divisor} (written in {origin}) is zero at the point where the rank is taken"
+                continue
+        if known is None:
+            known = _nonzero_factors([(library.explicit(a, keep), op, library.explicit(b, keep)) for a, op, b in shyps])
+        num, _ = fraction(together(library.explicit(symbolic, keep)))
+        bad = _uncovered_denominator(expand(num), known) if num != 0 else num
+        if bad is not None:
+            return f"the divisor {divisor} (written in {origin}) is not known to be nonzero: no hypothesis or assumption rules out {bad} = 0; state it"
+    return None
+
+
+def _numeric_leaves(e: Basic, at: dict[Basic, Basic]) -> dict[Basic, Basic]:
+    """Map each leaf of ``e`` whose entries all have values in ``at`` to the matrix (or number) of those values."""
+    out: dict[Basic, Basic] = {}
+    for leaf in e.atoms(Symbol, MatrixSymbol):
+        if isinstance(leaf, MatrixSymbol):
+            entries = list(free_components(leaf))
+            if all(x in at for x in entries):
+                out[leaf] = ImmutableMatrix(*leaf.shape, [at[x] for x in entries])
+        elif leaf in at:
+            out[leaf] = at[leaf]
+    return out
 
 
 def _entries(e: Basic) -> list[Basic]:
@@ -558,11 +634,62 @@ def _divides(e: Basic) -> bool:
     return any((isinstance(n, Pow) and n.exp.is_negative) or isinstance(n, Inverse) for n in preorder_traversal(e))
 
 
+def _linear_bounds(p: _Prepared) -> list[tuple[Basic, str]]:
+    """Return the inequality hypotheses that are linear in the symbols, as ``(lhs - rhs, op)``."""
+    out = []
+    for a, op, b in p.hyps:
+        if op in {"<=", "<", ">=", ">"} and not isinstance(a, ImmutableMatrix):
+            d = expand(a - b)
+            poly = d.as_poly(*p.symbols) if p.symbols and d.free_symbols else None
+            if poly is not None and poly.total_degree() == 1:
+                out.append((d, op))
+    return out
+
+
+def _bounded_rational(rng: random.Random, s: Symbol, lo: Rational | None, hi: Rational | None, small: bool) -> Rational:
+    """A random rational in ``(lo, hi)`` (either end may be open), within the symbol's sign."""
+    if s.is_positive or s.is_nonnegative:
+        lo = max(lo, Integer(0)) if lo is not None else Integer(0)
+    if lo is None and hi is None:
+        return _random_rational(rng, s, small)
+    q = rng.randint(1, 7)
+    if lo is not None and hi is not None:
+        return lo + (hi - lo) * Rational(rng.randint(1, 8 * q - 1), 8 * q) if hi > lo else lo
+    step = Rational(rng.randint(1, 3 if small else 40), 1 if small else q)
+    return lo + step if lo is not None else hi - step
+
+
+def _sample(p: _Prepared, rng: random.Random, linear: list[tuple[Basic, str]], small: bool) -> dict[Symbol, Rational]:
+    """A random rational point; each symbol is drawn inside the bounds the linear hypotheses put on it,
+    given the symbols drawn before it, so that a satisfiable ``N >= 1000`` or ``x + y > 50`` is met."""
+    point: dict[Symbol, Rational] = {}
+    for s in p.symbols:
+        lo = hi = None
+        for d, op in linear:
+            rest = d.xreplace(point)
+            if rest.free_symbols != {s}:
+                continue
+            c1 = rest.coeff(s)
+            c0 = expand(rest - c1 * s)
+            if not (c1.is_number and c0.is_number) or c1 == 0:
+                continue
+            bound = -c0 / c1  # c1 s + c0 op 0
+            upper = (op in {"<=", "<"}) == (c1 > 0)
+            if upper:
+                hi = bound if hi is None else min(hi, bound)
+            else:
+                lo = bound if lo is None else max(lo, bound)
+        point[s] = _bounded_rational(rng, s, lo, hi, small) if (lo is not None or hi is not None) else _random_rational(rng, s, small)
+    return point
+
+
 def _points(p: _Prepared, rng: random.Random, wanted: int, attempts: int) -> Iterator[dict[Symbol, Rational]]:
     found = 0
     polynomial = not (_divides(p.lhs) or _divides(p.rhs))  # defined everywhere: no need to evaluate
+    linear = _linear_bounds(p)
     for n in range(attempts):
-        point = {s: _random_rational(rng, s, small=n < attempts // 4) for s in p.symbols}
+        small = n < attempts // 4
+        point = _sample(p, rng, linear, small) if linear and n % 2 == 0 else {s: _random_rational(rng, s, small=small) for s in p.symbols}
         if not polynomial:
             lhs, rhs = _at(p.lhs, point), _at(p.rhs, point)
             if not (_is_finite(lhs) and _is_finite(rhs)):
@@ -604,43 +731,82 @@ def _refute(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
     return None
 
 
+def _one_point(p: _Prepared) -> bool:
+    """Return True when nothing varies: the sides are constants, so one evaluation decides."""
+    return not p.symbols or p.constant_sides or (not (p.lhs.free_symbols | p.rhs.free_symbols) and p.lhs != 0)
+
+
 def _falsify(library: Library, claim: Claim, p: _Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
     """Evaluate ``claim`` numerically at fresh points; return (points, disagreement)."""
-    if not p.symbols or p.constant_sides or not (p.lhs.free_symbols | p.rhs.free_symbols) and p.lhs != 0:
-        points: list[dict] = [{}]  # nothing to vary: one evaluation decides
+    if _one_point(p):
+        # nothing to vary: one evaluation decides, but only if some point satisfies the hypotheses
+        points: list[dict] = [{}] if not p.hyps else [{} for _ in _points(p, rng, wanted=1, attempts=200)]
     else:
         points = list(_points(p, rng, wanted=samples, attempts=samples * 60))
-    overrides = dict(claim.where)
     for point in points:
-        floats = {s: float(v) for s, v in point.items()}
-        ev = NumericEvaluator(library, floats, overrides, rng=random.Random(rng.random()), free=frozenset(claim.keep))
-        lhs, rhs = ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges))
-        if p.op == "=" and not close(lhs, rhs):
-            return len(points), f"numeric evaluation differs at {point}: lhs={lhs!r}, rhs={rhs!r}"
-        if p.op == "!=" and close(lhs, rhs, rtol=1e-12):
-            return len(points), f"numeric evaluation finds lhs = rhs at {point}"
-        if p.op in {"<=", "<", ">=", ">"}:
-            d = float(lhs) - float(rhs)
-            ok = {"<=": d <= 1e-9, "<": d < 1e-9, ">=": d >= -1e-9, ">": d > -1e-9}[p.op]
-            if not ok:
-                return len(points), f"numeric evaluation violates the inequality at {point}"
+        sides = _sides_at(library, claim, point, random.Random(rng.random()))
+        if not _numeric_holds(claim.statement.op, sides):
+            return len(points), f"numeric evaluation finds {p.op} false at {_show(point)}: lhs = {sides(False)[0]!r}, rhs = {sides(False)[1]!r}"
     return len(points), None
+
+
+def _sides_at(library: Library, claim: Claim, point: dict[Symbol, Any], rng: random.Random) -> Callable[[bool], tuple[Any, Any]]:
+    """Return ``evaluate(precise)``: both sides of the claim at ``point``, in float64 or at PRECISE_DIGITS digits."""
+    memo: dict[bool, tuple[Any, Any]] = {}
+    drawn: dict[Symbol, Any] = {}  # values the evaluator draws on demand: the same in both precisions
+
+    def evaluate(precise: bool) -> tuple[Any, Any]:
+        if precise not in memo:
+            values = {**drawn, **point} if precise else {s: float(v) for s, v in point.items()}
+            ev = NumericEvaluator(library, values, dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep), precise=precise)
+            memo[precise] = (ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges)))
+            if not precise:
+                drawn.update({k: v for k, v in ev.point.items() if k not in point})
+        return memo[precise]
+
+    return evaluate
+
+
+def _numeric_holds(op: str, evaluate: Callable[[bool], tuple[Any, Any]]) -> bool:
+    """Decide ``lhs op rhs`` numerically: in float64, and at PRECISE_DIGITS digits where float64 cannot tell."""
+    verdict = _judge(op, *evaluate(False))
+    if verdict is None:
+        verdict = _judge(op, *evaluate(True), precise=True)
+    return bool(verdict)
+
+
+def _judge(op: str, lhs: Any, rhs: Any, precise: bool = False) -> bool | None:
+    """True, False, or None when float64 rounding could explain what it sees (see :func:`judge_each`)."""
+    if isinstance(lhs, list):
+        verdicts = [_judge(op, a, b, precise) for a, b in zip(lhs, rhs, strict=True)]
+        if op == "!=":
+            return True if True in verdicts else None if None in verdicts else False
+        return False if False in verdicts else None if None in verdicts else True
+    if isinstance(lhs, tuple) or isinstance(rhs, tuple):  # shapes and dimensions: whole numbers
+        same = isinstance(lhs, tuple) and isinstance(rhs, tuple) and lhs == rhs
+        return same if op == "=" else not same
+    if np.shape(lhs) != np.shape(rhs) and np.ndim(lhs) and np.ndim(rhs):
+        return op == "!="
+    each = judge_each(op, lhs, rhs, precise)
+    if op == "!=":  # two matrices differ when one entry does
+        return True if np.any(each == 1) else None if np.any(each == -1) else False
+    return False if np.any(each == 0) else None if np.any(each == -1) else True
 
 
 def _numeric_confirms(library: Library, claim: Claim, p: _Prepared, point: dict[Symbol, Rational]) -> bool:
     """Return True when the numeric evaluator also sees the statement fail at ``point``."""
-    floats = {s: float(v) for s, v in point.items()}
-    ev = NumericEvaluator(library, floats, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
     try:
-        lhs, rhs = ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges))
-    except (TypeError, ValueError, ZeroDivisionError, np.linalg.LinAlgError):
+        return not _numeric_holds(p.op, _sides_at(library, claim, point, random.Random(0)))
+    except (TypeError, ValueError, ZeroDivisionError, np.linalg.LinAlgError, mpmath.libmp.NoConvergence):
         return True  # the evaluator cannot judge; the exact values stand on their own
-    if p.op == "=":
-        return not close(lhs, rhs, rtol=1e-12)
-    if p.op == "!=":
-        return close(lhs, rhs, rtol=1e-9)
-    d = float(lhs) - float(rhs)
-    return not {"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0}[p.op]
+
+
+def _latex_counterexample(result: Result, point: dict[Symbol, Rational], lhs: Basic, rhs: Basic) -> None:
+    """Record the counterexample and both sides there as LaTeX, printed by the one printer."""
+    from .printing import paper_latex
+
+    result.counterexample_latex = {paper_latex(s): paper_latex(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+    result.lhs_latex, result.rhs_latex = paper_latex(lhs), paper_latex(rhs)
 
 
 def _show(point: dict[Symbol, Rational]) -> dict[str, str]:
@@ -679,6 +845,9 @@ def _walk_claim(library: Library, claim: Claim, rng: random.Random):
     def admissible(assignment: dict) -> bool:
         return all(_holds(at(a, assignment), op, at(b, assignment)) for a, op, b in hyps)
 
+    if hyps and not any(admissible(a) for a, _ in walk(split_terms(Integer(1), domain.variables), domain)):
+        return None, "the hypotheses exclude every index value; a claim about nothing proves nothing", None, None, None, symbols
+
     def failure(assignment: dict):
         point = dict(assignment)
         l, r = at(lhs, point), at(rhs, point)
@@ -713,6 +882,11 @@ def _walk_claim(library: Library, claim: Claim, rng: random.Random):
     return True, None, None, None, None, symbols
 
 
+def _rational_of(v: float) -> Rational:
+    """The exact rational a float stands for (sampled values are small rationals, so nothing is lost)."""
+    return Rational(v).limit_denominator(10**12)
+
+
 def _falsify_walked(library: Library, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int) -> tuple[int, str | None]:
     """Evaluate both sides at every index value at once, with NumPy, at fresh points."""
     domain = _index_domain(claim)
@@ -720,28 +894,43 @@ def _falsify_walked(library: Library, claim: Claim, symbols: list[Symbol], rng: 
     for _ in range(count):
         point = {x: float(_random_rational(rng, x)) for x in symbols}
         ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep))
+        exact = NumericEvaluator(library, {x: _rational_of(v) for x, v in point.items()}, dict(claim.where), free=frozenset(claim.keep), precise=True)
+
+        def over(e: Basic, ev: NumericEvaluator = ev) -> np.ndarray:
+            return np.asarray(ev.over(e, domain.ranges, domain.permutations), dtype=ev.dtype)
+
+        admissible: Any = True  # the index values where every hypothesis holds
+        for h in claim.hypotheses:
+            admissible = admissible & _agree_each(h.op, over(h.lhs), over(h.rhs), lambda h=h, x=exact: (over(h.lhs, x), over(h.rhs, x)))
+        if not np.any(admissible):
+            return count, "the hypotheses exclude every index value"
         sides = [claim.statement.lhs, claim.statement.rhs]
         pairs = zip(*(list(x) if isinstance(x, ImmutableMatrix) else [x] for x in sides), strict=True)
         for a, b in pairs:  # entry by entry: each is an array over the index values, broadcast lazily
-            lhs, rhs = ev.over(a, domain.ranges, domain.permutations), ev.over(b, domain.ranges, domain.permutations)
-            if claim.statement.op == "=" and not close(lhs, rhs):
-                return count, f"numeric evaluation differs at {point}"
-            if claim.statement.op in {"<=", "<", ">=", ">"}:
-                d = np.asarray(lhs, dtype=float) - np.asarray(rhs, dtype=float)
-                ok = {"<=": d <= 1e-9, "<": d < -1e-9, ">=": d >= -1e-9, ">": d > 1e-9}[claim.statement.op]
-                if not np.all(ok):
-                    return count, "numeric evaluation violates the inequality somewhere in the index ranges"
+            lhs, rhs = over(a), over(b)
+            fails = ~_agree_each(claim.statement.op, lhs, rhs, lambda a=a, b=b, x=exact: (over(a, x), over(b, x))) & admissible
+            if np.any(fails):
+                return count, f"numeric evaluation finds {claim.statement.op} false at some index values, at {point}"
     return count, None
 
 
+def _agree_each(op: str, lhs: Any, rhs: Any, precise: Callable[[], tuple[Any, Any]] | None = None) -> Any:
+    """Return, value by value, whether ``lhs op rhs`` holds numerically; undecided values go to ``precise()``."""
+    each = judge_each(op, lhs, rhs)
+    if np.any(each == -1) and precise is not None:
+        each = np.where(each == -1, judge_each(op, *precise(), precise=True), each)
+    return each == 1
+
+
 def _numeric_confirms_walked(library: Library, claim: Claim, point: dict) -> bool:
-    floats = {s: float(v) for s, v in point.items()}
-    ev = NumericEvaluator(library, floats, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
-    lhs, rhs = ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
-    if claim.statement.op == "=":
-        return not close(lhs, rhs, rtol=1e-12)
-    d = float(np.asarray(lhs) - np.asarray(rhs))
-    return not {"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0, "!=": d != 0}[claim.statement.op]
+    """Return True when the numeric evaluator also sees the statement fail at ``point`` (indices included)."""
+
+    def evaluate(precise: bool) -> tuple[Any, Any]:
+        values = dict(point) if precise else {s: float(v) for s, v in point.items()}
+        ev = NumericEvaluator(library, values, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep), precise=precise)
+        return ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
+
+    return not _numeric_holds(claim.statement.op, evaluate)
 
 
 def _check_walked(library: Library, claim: Claim, timeout: float | None, samples: int, rng: random.Random, result: Result, start: float) -> Result:
@@ -753,6 +942,8 @@ def _check_walked(library: Library, claim: Claim, timeout: float | None, samples
     except Exception as exc:
         result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
     else:
+        result.method = "walked"
+        result.walked = grid_size(claim.ranges) * math.factorial(len(claim.permutations)) if claim.ranges else math.factorial(len(claim.permutations))
         if decided is True:
             try:
                 result.points, disagreement = _falsify_walked(library, claim, symbols, rng, samples)
@@ -764,17 +955,31 @@ def _check_walked(library: Library, claim: Claim, timeout: float | None, samples
             if _numeric_confirms_walked(library, claim, point):
                 result.verdict, result.residual = Verdict.REFUTED, detail
                 result.counterexample, result.lhs_value, result.rhs_value = _show(point), str(lhs), str(rhs)
+                _latex_counterexample(result, point, lhs, rhs)
             else:
                 result.verdict = Verdict.ERROR
                 result.message = f"engines disagree: exact finds a counterexample at {_show(point)}, the numeric evaluator finds the sides equal there"
         else:
             result.message = detail
+            if detail and "exclude every" in detail:
+                result.verdict = Verdict.ERROR
     result.seconds = time.perf_counter() - start
     return result
 
 
 def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None) -> Result:
-    """Check one claim; see the module docstring for the three stages.
+    """Check one claim; see the module docstring for the stages.
+
+    Before any stage: an empty index range is an ERROR, and every denominator
+    and inverted matrix of the claim and of each definition it expands, taken
+    from the trees as written (before SymPy cancels anything), must be nonzero
+    by a hypothesis or by assumptions, or the verdict is UNKNOWN.
+
+    A derivation step (``claim.cites`` is not None) is checked from what it
+    cites: defined symbols no citation reaches stay opaque. If the step then
+    fails but holds with every definition expanded, it is UNKNOWN, naming the
+    definitions it needs; citations that reach nothing the step uses are
+    reported as warnings.
 
     Examples
     ========
@@ -788,9 +993,57 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     >>> check_claim(lib, good).verdict.value, check_claim(lib, bad).verdict.value
     ('PROVED', 'REFUTED')
     """
+    if samples < MIN_SAMPLES:
+        raise ValueError(f"samples={samples}: the numeric evaluator must confirm every PROVED claim at {MIN_SAMPLES} points at least")
     start = time.perf_counter()
+    empty = [f"{v} = {lo} .. {hi}" for v, lo, hi in claim.ranges if int(lo) > int(hi)]
+    if empty:
+        return Result(id=claim.id, verdict=Verdict.ERROR, message=f"the index range {', '.join(empty)} is empty; an empty range proves nothing")
+    opaque = library.opaque_for(claim)
+    narrow = replace(claim, keep=claim.keep + opaque) if opaque else claim
+    result = _check_claim(library, narrow, timeout, samples, seed, start)
+    if opaque and result.verdict is not Verdict.PROVED:
+        full = _check_claim(library, replace(claim, cites=None), timeout, samples, seed, start)
+        if full.verdict is Verdict.PROVED:
+            needed = [library.definitions[x].id for x in opaque]
+            result = Result(
+                id=claim.id,
+                verdict=Verdict.UNKNOWN,
+                message=f"the step holds only by definitions it does not cite: {', '.join(needed)}; add them to by=",
+            )
+        else:
+            result = full
+    if claim.cites:
+        result.warnings = result.warnings + _unneeded_citations(library, narrow)
+    result.seconds = time.perf_counter() - start
+    return result
+
+
+def _unneeded_citations(library: Library, claim: Claim) -> list[str]:
+    """Return a warning for each citation that reaches no definition the step expands."""
+    used = {d.id for d in library.expanded_definitions(claim, frozenset(claim.keep))}
+    out = []
+    for cited in claim.cites or ():
+        if not (library.citation_closure([cited]) & used):
+            out.append(f"{claim.id} cites {cited}, which the check did not need")
+    return out
+
+
+def _check_claim(library: Library, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float) -> Result:
+    """Decide ``claim`` as it stands (its ``keep`` already holds the opaque symbols)."""
     rng = random.Random(seed if seed is not None else claim.id)
     result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
+    try:
+        with time_limit(timeout):
+            uncovered = _uncovered_divisor(library, claim)
+    except CheckTimeout:
+        uncovered = None
+        result.message = f"timed out after {timeout} s while checking the denominators"
+        return result
+    if uncovered is not None:
+        result.message = uncovered
+        result.seconds = time.perf_counter() - start
+        return result
     if walks(claim):
         return _check_walked(library, claim, timeout, samples, rng, result, start)
     try:
@@ -809,6 +1062,7 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
         result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
         result.seconds = time.perf_counter() - start
         return result
+    result.method = "matrix algebra" if by_algebra else {"=": "expand and cancel", "!=": "factors nonzero"}.get(claim.statement.op, "sign by assumptions")
     if decided is True:
         try:
             points, disagreement = _falsify(library, claim, p, rng, samples)
@@ -817,9 +1071,11 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
         result.points = points
         if disagreement:
             result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
-        elif points < samples and p.symbols and points != 1:
+        elif points == 0:
+            result.verdict, result.message = Verdict.ERROR, "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
+        elif points < samples and not _one_point(p):
             result.verdict = Verdict.ERROR
-            result.message = f"falsifier found only {points} of {samples} points satisfying the hypotheses"
+            result.message = f"the numeric evaluator confirmed it at only {points} of {samples} points satisfying the hypotheses"
         else:
             result.verdict = Verdict.PROVED
     else:
@@ -841,12 +1097,133 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
         elif point is not None:
             result.verdict = Verdict.REFUTED
             result.counterexample = _show(point)
-            result.lhs_value = str(_at(p.lhs, point))
-            result.rhs_value = str(_at(p.rhs, point))
+            lhs_at, rhs_at = _at(p.lhs, point), _at(p.rhs, point)
+            result.lhs_value, result.rhs_value = str(lhs_at), str(rhs_at)
+            _latex_counterexample(result, point, lhs_at, rhs_at)
+        elif p.symbols and next(_points(p, rng, wanted=1, attempts=200), None) is None:
+            result.verdict = Verdict.ERROR
+            result.message = "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
         else:
             result.message = detail if decided is None else f"exact check failed ({detail}) but no counterexample was found"
     result.seconds = time.perf_counter() - start
     return result
+
+
+#: How many fresh points a cached PROVED is re-confirmed at, each time the cache serves it.
+RECONFIRM_POINTS = 1
+
+
+def _named_symbols(library: Library, claim: Claim) -> dict[str, Symbol]:
+    """Return every scalar a claim can be evaluated at, by name, without expanding anything."""
+    leaves: set[Basic] = set()
+    exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
+    exprs += [x for pair in claim.where for x in pair]
+    exprs += [d.expr for d in library.expanded_definitions(claim, frozenset(claim.keep))]
+    exprs += [x for h in library.inherited_hypotheses(claim) for x in (h.lhs, h.rhs)]
+    for e in exprs:
+        leaves |= library._leaves(e)
+    out: dict[str, Symbol] = {}
+    for leaf in leaves:
+        if isinstance(leaf, MatrixSymbol):
+            out.update({x.name: x for x in free_components(leaf)})
+        elif isinstance(leaf, Symbol):
+            out[leaf.name] = leaf
+    return out
+
+
+def _point_symbols(names: dict[str, Symbol]) -> list[Symbol]:
+    """The symbols a point gives values to: not the integer ones, which index sums and ranges bind."""
+    return [x for x in names.values() if not x.is_integer]
+
+
+def _hypotheses_hold(library: Library, claim: Claim, point: dict[Symbol, float]) -> bool:
+    """Return True when every hypothesis, stated and inherited, holds numerically at ``point``."""
+    ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
+    return all(_judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True for h in claim.hypotheses + library.inherited_hypotheses(claim))
+
+
+def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
+    """Return where the numeric evaluator alone finds ``claim`` false, or None.
+
+    It costs milliseconds and decides nothing: None is no proof. A mutation
+    test uses it to catch a mutant without the symbolic work.
+    """
+    rng = random.Random(seed)
+    names = _point_symbols(_named_symbols(library, claim))
+    try:
+        if walks(claim):
+            symbols = sorted(set(names) - set(_index_domain(claim).variables), key=lambda x: x.name)
+            return _falsify_walked(library, claim, symbols, rng, points)[1]
+        for _ in range(points * 20):
+            point = {x: _random_rational(rng, x) for x in names}
+            if not _hypotheses_hold(library, claim, {x: float(v) for x, v in point.items()}):
+                continue
+            if not _numeric_holds(claim.statement.op, _sides_at(library, claim, point, random.Random(rng.random()))):
+                return f"false at {_show(point)}"
+            points -= 1
+            if points <= 0:
+                return None
+    except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError):
+        return None
+    return None
+
+
+def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random) -> str | None:
+    """Re-confirm a cached verdict with the numeric evaluator; return None, or why it does not stand.
+
+    A PROVED is evaluated at :data:`RECONFIRM_POINTS` fresh points that satisfy
+    the hypotheses; a REFUTED at its stored counterexample, which must satisfy
+    the hypotheses and make the statement fail.
+    """
+    names = _named_symbols(library, claim)
+    try:
+        if result.verdict is Verdict.PROVED:
+            if walks(claim):
+                return _reconfirm_by_falsifier(library, claim, rng)
+            confirmed = 0
+            for _ in range(RECONFIRM_POINTS * 20):
+                point = {x: float(_random_rational(rng, x)) for x in _point_symbols(names)}
+                if not _hypotheses_hold(library, claim, point):
+                    continue
+                if not _numeric_holds(claim.statement.op, _sides_at(library, claim, point, random.Random(rng.random()))):
+                    return f"the numeric evaluator finds the statement false at {point}"
+                confirmed += 1
+                if confirmed >= RECONFIRM_POINTS:
+                    result.reconfirmed = confirmed
+                    return None
+            return _reconfirm_by_falsifier(library, claim, rng)
+        if result.verdict is Verdict.REFUTED:
+            if not result.counterexample:
+                return "a cached REFUTED carries no counterexample"
+            point: dict[Symbol, float] = {}
+            for name, value in result.counterexample.items():
+                symbol = names.get(name) or next((v for v, *_ in claim.ranges if v.name == name), None) or next((v for v in claim.permutations if v.name == name), None)
+                if symbol is None:
+                    return f"the cached counterexample names {name!r}, which the claim does not use"
+                point[symbol] = float(Rational(value))
+            if walks(claim):
+                return None if _numeric_confirms_walked(library, claim, point) else "the cached counterexample does not refute the claim"
+            if not _hypotheses_hold(library, claim, point):
+                return "the cached counterexample does not satisfy the hypotheses"
+            exact = {x: Rational(result.counterexample[x.name]) for x in point}
+            refuted = not _numeric_holds(claim.statement.op, _sides_at(library, claim, exact, random.Random(0)))
+            return None if refuted else "the cached counterexample does not refute the claim"
+    except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError) as exc:
+        return f"the numeric evaluator could not re-confirm it: {type(exc).__name__}: {exc}"
+    return f"a cached {result.verdict.value} is never served"
+
+
+def _reconfirm_by_falsifier(library: Library, claim: Claim, rng: random.Random) -> str | None:
+    """Re-confirm by the full falsifier, for claims whose points need the exact sampler."""
+    if walks(claim):
+        symbols = sorted(set(_named_symbols(library, claim).values()) - set(_index_domain(claim).variables), key=lambda x: x.name)
+        _, disagreement = _falsify_walked(library, claim, symbols, rng, RECONFIRM_POINTS)
+        return disagreement
+    p = _prepare_for_sampling(library, claim)
+    points, disagreement = _falsify(library, claim, p, rng, RECONFIRM_POINTS)
+    if disagreement:
+        return disagreement
+    return None if points >= 1 else "no point satisfies the hypotheses"
 
 
 def aggregate(item: Derivation, results: list[Result]) -> Result:

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import difflib
 import os
 import sys
 import time
 from pathlib import Path
 
-from .items import Library
+from .items import Library, LibraryError
 from .verify import Verifier, failures, progress_bar, summary_table, write_report
 
 __all__ = ["main"]
@@ -33,7 +34,11 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
     sys.path.insert(0, os.getcwd())
-    library = Library.from_package(args.package)
+    try:
+        library = Library.from_package(args.package)
+    except LibraryError as exc:
+        print(f"litproof: the content breaks the library's rules:\n{exc}", file=sys.stderr)
+        return 2
     fresh = args.fresh or os.environ.get("LITPROOF_FRESH") == "1"
     verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)
     start = time.perf_counter()
@@ -42,6 +47,14 @@ def main(argv: list[str] | None = None) -> int:
         only = [i.id for i in library if i.chapter == args.chapter]
         if not only:
             print(f"no chapter {args.chapter!r}; chapters: {', '.join(ch.id for ch in library.chapters)}", file=sys.stderr)
+            return 2
+    if only:
+        unknown = [id for id in only if id not in library.items]
+        if unknown:
+            for id in unknown:
+                near = difflib.get_close_matches(id, list(library.items), n=3, cutoff=0.5)
+                hint = f"; did you mean {', '.join(near)}?" if near else ""
+                print(f"litproof: no item {id!r}{hint}", file=sys.stderr)
             return 2
     results = verifier.run(ids=only, progress=None if args.quiet else progress_bar())
     seconds = time.perf_counter() - start

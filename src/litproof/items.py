@@ -20,6 +20,7 @@ infers dependencies.
 from __future__ import annotations
 
 import ast
+import difflib
 import functools
 import hashlib
 import importlib
@@ -53,7 +54,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, Dot, IndexMatrix, JacobianRank, PermutationSum, Rank, Shape, Triple, free_components
+from .algebra import INDEXED, NOTATION, Dot, IndexMatrix, JacobianRank, PermutationSum, Rank, Shape, Triple, free_components
 from .indices import enumerate_sum
 
 __all__ = [
@@ -64,6 +65,7 @@ __all__ = [
     "Figure",
     "Item",
     "Library",
+    "LibraryError",
     "Relation",
     "Source",
     "Step",
@@ -125,6 +127,20 @@ def gt(lhs, rhs) -> Relation:
     return Relation(sympify(lhs), ">", sympify(rhs))
 
 
+class LibraryError(ValueError):
+    """A rule of the library is broken: a citation, a range, a notation. The message is located."""
+
+
+@functools.lru_cache(maxsize=4096)
+def _leaf_latex_cached(printer: Callable[[Basic], str], leaf: Basic, notation: str | None) -> str:
+    return printer(leaf)
+
+
+def _leaf_latex(printer: Callable[[Basic], str], leaf: Basic) -> str:
+    name = getattr(leaf, "name", None)
+    return _leaf_latex_cached(printer, leaf, NOTATION.get(name) if name else None)
+
+
 @dataclass(frozen=True)
 class Source:
     """Where an item was registered: a file and a line."""
@@ -162,6 +178,26 @@ def _statement_text(file: str, line: int) -> str:
     block = lines[start - 1 : end]
     indent = min((len(x) - len(x.lstrip()) for x in block if x.strip()), default=0)
     return "\n".join(x[indent:] for x in block)
+
+
+@functools.lru_cache(maxsize=16384)
+def _atoms(expr: Basic) -> tuple[frozenset[Basic], frozenset[Basic]]:
+    """The symbols and the indexed bases of ``expr`` (a pure function of the expression: remembered)."""
+    return frozenset(expr.atoms(Symbol, MatrixSymbol)), frozenset(expr.atoms(IndexedBase))
+
+
+def _expressions(item: Item) -> list[Basic]:
+    """Return every expression an item states: sides, hypotheses, substitutions, steps."""
+    out: list[Basic] = []
+    if isinstance(item, Definition):
+        out = [item.symbol] + ([item.expr] if item.expr is not None else [])
+    elif isinstance(item, Claim):
+        out = [item.statement.lhs, item.statement.rhs]
+    elif isinstance(item, Derivation):
+        out = [item.start] + [s.expr for s in item.steps] + [s.factor for s in item.steps if s.factor is not None]
+    out += [x for h in getattr(item, "hypotheses", ()) for x in (h.lhs, h.rhs)]
+    out += [x for pair in getattr(item, "where", ()) for x in pair]
+    return [sympify(e) for e in out]
 
 
 def _caller(depth: int = 2) -> Source:
@@ -225,6 +261,9 @@ class Claim(Item):
     ``ranges`` gives free index symbols and their integer ranges, ``(j, 1, 3)``:
     the claim is checked for every value of each. ``permutations`` names index
     symbols that run together over every permutation of ``1 .. n``.
+    ``cites`` (derivation steps only) lists the ids the step is checked from:
+    only the definitions reachable from them are expanded, and every other
+    defined symbol stays opaque. ``None`` (a plain claim) expands every definition.
     """
 
     statement: Relation = None
@@ -233,6 +272,7 @@ class Claim(Item):
     keep: tuple[Basic, ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
     permutations: tuple[Symbol, ...] = ()
+    cites: tuple[str, ...] | None = None
     kind = "claim"
 
     def key(self) -> str:
@@ -246,6 +286,7 @@ class Claim(Item):
                 [[srepr(v), lo, hi] for v, lo, hi in self.ranges],
                 [srepr(v) for v in self.permutations],
                 self.expect,
+                list(self.cites) if self.cites is not None else None,
             ],
             sort_keys=True,
         )
@@ -287,7 +328,10 @@ class Derivation(Item):
     kind = "derivation"
 
     def step_claims(self) -> list[Claim]:
-        """Return one claim per step, with ids ``<id>/step-<n>``."""
+        """Return one claim per step, with ids ``<id>/step-<n>`` (the same objects on every call)."""
+        return list(_step_claims(self))
+
+    def _make_step_claims(self) -> list[Claim]:
         claims, previous = [], self.start
         for n, step in enumerate(self.steps, start=1):
             lhs = previous if step.factor is None else step.factor * previous
@@ -303,10 +347,16 @@ class Derivation(Item):
                     hypotheses=self.hypotheses + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
                     where=self.where,
                     ranges=self.ranges,
+                    cites=tuple(step.by),
                 )
             )
             previous = step.expr
         return claims
+
+
+@functools.lru_cache(maxsize=1024)
+def _step_claims(derivation: Derivation) -> tuple[Claim, ...]:
+    return tuple(derivation._make_step_claims())
 
 
 @dataclass(frozen=True)
@@ -463,14 +513,78 @@ class Library:
                         raise ValueError(f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})")
                     self.definitions[item.symbol] = item
         self._explicit: dict[Basic, Basic] = {}
+        self._explicit_kept: dict[tuple[Basic, frozenset], Basic] = {}
+        self._closures: dict[str, list[str]] = {}
+        self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
+        self._steps = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
+        self._validate()
+
+    # -- the rules every library obeys, checked where the content is written --
+
+    def _validate(self) -> None:
+        """Raise :class:`LibraryError` at the first broken rule: citations, ranges, notation."""
+        problems: list[str] = []
+        for item in self.items.values():
+            problems += self._citation_problems(item)
+            for var, lo, hi in getattr(item, "ranges", ()):
+                if int(lo) > int(hi):
+                    problems.append(f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); an empty range proves nothing")
+        problems += self._notation_problems()
+        if problems:
+            raise LibraryError("\n".join(problems))
+
+    def _unknown(self, where: Source, owner: str, what: str, id: str) -> str:
+        near = difflib.get_close_matches(id, list(self.items), n=3)
+        hint = f"; did you mean {', '.join(near)}?" if near else ""
+        return f"{where}: {owner} {what} unknown id {id!r}{hint}"
+
+    def _citation_problems(self, item: Item) -> list[str]:
+        out: list[str] = []
+        if item.corrects is not None:
+            target = self.items.get(item.corrects)
+            if target is None:
+                out.append(self._unknown(item.source, item.id, "corrects", item.corrects))
+            elif target.as_printed or target.expect is not None:
+                out.append(f"{item.source}: {item.id} corrects {item.corrects}, which is itself kept as printed; name the corrected claim")
+        if isinstance(item, Figure):
+            out += [self._unknown(item.source, item.id, "uses", u) for u in item.uses if u not in self.items]
+        if isinstance(item, Derivation):
+            for n, step in enumerate(item.steps, start=1):
+                where, sid = step.source or item.source, f"{item.id}/step-{n}"
+                if not step.by and not step.rule:
+                    out.append(f"{where}: {sid} has no justification; give by=(ids...) or rule=...")
+                for cited in step.by:
+                    target = self.items.get(cited)
+                    if target is None:
+                        out.append(self._unknown(where, sid, "cites", cited))
+                    elif target.as_printed or target.expect is not None or isinstance(target, Figure):
+                        why = "a figure" if isinstance(target, Figure) else "kept as printed" if target.as_printed else "a witness, REFUTED on purpose"
+                        out.append(f"{where}: {sid} cites {cited}, which is {why}; a step may cite only definitions and proved claims")
+        return out
+
+    def _notation_problems(self) -> list[str]:
+        from .printing import paper_latex  # the printer decides what a reader sees
+
+        seen: dict[str, Definition] = {}
+        out = []
+        for definition in self.definitions.values():
+            tex = _leaf_latex(paper_latex, definition.symbol)
+            other = seen.setdefault(tex, definition)
+            if other is not definition:
+                out.append(
+                    f"{definition.source}: {definition.id} ({definition.symbol}) prints as {tex}, "
+                    f"the same as {other.id} ({other.symbol}) at {other.source}; a reader could not tell them apart"
+                )
+        return out
 
     @classmethod
     def from_package(cls, package: str) -> Library:
-        """Import every module of ``package`` and gather its chapters."""
+        """Import every module of ``package``, subpackages included, and gather its chapters."""
         root = importlib.import_module(package)
         modules = [root]
-        for info in sorted(pkgutil.iter_modules(root.__path__), key=lambda i: i.name):
-            modules.append(importlib.import_module(f"{package}.{info.name}"))
+        infos = pkgutil.walk_packages(root.__path__, prefix=f"{package}.")
+        for info in sorted(infos, key=lambda i: i.name):
+            modules.append(importlib.import_module(info.name))
         return cls.from_modules(modules)
 
     @classmethod
@@ -559,7 +673,10 @@ class Library:
         """Return the explicit value of one leaf: its definition, or its free form."""
         definition = self.definitions.get(leaf)
         if keep and definition is not None and definition.expr is not None:
-            return self.explicit(definition.expr, keep)
+            key = (leaf, keep)
+            if key not in self._explicit_kept:
+                self._explicit_kept[key] = self.explicit(definition.expr, keep)
+            return self._explicit_kept[key]
         if leaf not in self._explicit:
             if definition is not None and definition.expr is not None:
                 self._explicit[leaf] = self.explicit(definition.expr)
@@ -571,8 +688,20 @@ class Library:
 
     # -- dependencies ------------------------------------------------------
 
+    def _remembered(self, what: str, item: Item, compute: Callable[[], Any]) -> Any:
+        """Return ``compute()``, remembered per item of this library (items are frozen, so it cannot go stale)."""
+        key = (what, item.id)
+        if self.items.get(item.id) is not item and self._steps.get(item.id) is not item:  # built outside the library: a mutant
+            return compute()
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
+
     def direct_dependencies(self, item: Item) -> list[str]:
         """Return the ids of the definitions and claims ``item`` uses directly."""
+        return list(self._remembered("direct", item, lambda: self._direct_dependencies(item)))
+
+    def _direct_dependencies(self, item: Item) -> list[str]:
         exprs: list[Basic] = []
         ids: list[str] = []
         if isinstance(item, Definition):
@@ -588,19 +717,61 @@ class Library:
         elif isinstance(item, Figure):
             ids = list(item.uses)
         for expr in exprs:
-            leaves = set(expr.atoms(Symbol, MatrixSymbol))
-            for base in expr.atoms(IndexedBase):
-                target = INDEXED.get(base)
-                if target is not None:
-                    leaves |= {target} if isinstance(target, MatrixSymbol) else target.atoms(Symbol, MatrixSymbol)
-            for leaf in sorted(leaves, key=str):
+            for leaf in sorted(self._leaves(expr), key=str):
                 definition = self.definitions.get(leaf)
                 if definition is not None and definition.id != item.id:
                     ids.append(definition.id)
         return list(dict.fromkeys(ids))
 
+    @staticmethod
+    def _leaves(expr: Basic) -> set[Basic]:
+        """Return the symbols of ``expr``, and those of the arrays its indexed names stand for."""
+        symbols, bases = _atoms(expr)
+        leaves = set(symbols)
+        for base in bases:
+            target = INDEXED.get(base)
+            if target is not None:
+                leaves |= {target} if isinstance(target, MatrixSymbol) else Library._leaves(target)
+        return leaves
+
+    def expanded_definitions(self, claim: Claim, keep: frozenset = frozenset()) -> list[Definition]:
+        """Return the definitions the checker expands for ``claim``: reachable from its expressions, not through ``keep``."""
+        exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
+        exprs += [x for pair in claim.where for x in pair]
+        stack = [leaf for e in exprs for leaf in self._leaves(e)]
+        seen: dict[Basic, Definition] = {}
+        while stack:
+            leaf = stack.pop()
+            definition = self.definitions.get(leaf)
+            if leaf in keep or leaf in seen or definition is None or definition.expr is None:
+                continue
+            seen[leaf] = definition
+            stack.extend(self._leaves(definition.expr))
+            stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self._leaves(side))
+        return sorted(seen.values(), key=lambda d: d.id)
+
+    def citation_closure(self, ids: Iterable[str]) -> set[str]:
+        """Return the ids reachable from ``ids``: each cited item and everything it depends on."""
+        out: set[str] = set()
+        for id in ids:
+            if id not in self._closures:
+                self._closures[id] = [id, *self.all_dependencies(self.items[id])]
+            out.update(self._closures[id])
+        return out
+
+    def opaque_for(self, claim: Claim) -> tuple[Basic, ...]:
+        """Return the defined symbols a derivation step may not expand: those no citation reaches."""
+        if claim.cites is None:
+            return ()
+        allowed = self.citation_closure(claim.cites)
+        keep = frozenset(claim.keep)
+        return tuple(d.symbol for d in self.expanded_definitions(claim, keep) if d.id not in allowed)
+
     def all_dependencies(self, item: Item) -> list[str]:
         """Return the ids ``item`` depends on, directly or through other items."""
+        return list(self._remembered("all", item, lambda: self._all_dependencies(item)))
+
+    def _all_dependencies(self, item: Item) -> list[str]:
         seen: dict[str, None] = {}
         stack = self.direct_dependencies(item)
         while stack:
@@ -623,11 +794,38 @@ class Library:
         return tuple(dict.fromkeys(out))
 
     def fingerprint(self, item: Item) -> str:
-        """Return a sha256 over what ``item`` says and what its dependencies say."""
-        parts = {"item": self._own_key(item), "deps": {d: self._own_key(self.items[d]) for d in self.all_dependencies(item)}}
+        """Return a sha256 over what ``item`` says and what its dependencies say.
+
+        It covers the arrays behind indexed names (``components(...)``) and the
+        notation of every leaf, so editing either re-checks the claims that use it.
+        """
+        return self._remembered("fingerprint", item, lambda: self._fingerprint(item))
+
+    def _fingerprint(self, item: Item) -> str:
+        deps = self.all_dependencies(item)
+        parts = {
+            "item": self._own_key(item),
+            "deps": {d: self._own_key(self.items[d]) for d in deps},
+            "arrays": self._array_keys([item, *(self.items[d] for d in deps)]),
+        }
         return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
 
+    def _array_keys(self, items: Iterable[Item]) -> dict[str, str]:
+        """Return srepr of every array behind an indexed name, and the notation of every leaf, that ``items`` mention."""
+        out: dict[str, str] = {}
+        for item in items:
+            for expr in _expressions(item):
+                for base in expr.atoms(IndexedBase):
+                    target = INDEXED.get(base)
+                    out[srepr(base)] = srepr(target) if target is not None else "unbound"
+                for leaf in self._leaves(expr):
+                    out[f"notation:{leaf}"] = NOTATION.get(getattr(leaf, "name", ""), "")
+        return out
+
     def _own_key(self, item: Item) -> str:
+        return self._remembered("key", item, lambda: self._own_key_uncached(item))
+
+    def _own_key_uncached(self, item: Item) -> str:
         if isinstance(item, (Definition, Claim)):
             return item.key()
         if isinstance(item, Derivation):

@@ -23,6 +23,7 @@ import itertools
 import math
 from typing import Any
 
+import mpmath
 import numpy as np
 from sympy import (
     Abs,
@@ -40,9 +41,12 @@ from sympy import (
     MatMul,
     MatPow,
     MatrixSymbol,
+    Max,
+    Min,
     Mul,
     Number,
     Pow,
+    Rational,
     Sum,
     Symbol,
     Trace,
@@ -73,35 +77,49 @@ from .algebra import (
     free_components,
 )
 
-__all__ = ["NumericEvaluator", "close"]
+__all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "close_each", "judge_each"]
 
 
-def _adjugate(m: np.ndarray) -> np.ndarray:
+def _adjugate(m: np.ndarray, det: Any = np.linalg.det) -> np.ndarray:
     """Return the adjugate by cofactors (defined for singular matrices too)."""
     n = m.shape[0]
     out = np.empty_like(m)
     for i in range(n):
         for j in range(n):
             minor = np.delete(np.delete(m, i, axis=0), j, axis=1)
-            out[j, i] = (-1) ** (i + j) * (np.linalg.det(minor) if minor.size else 1.0)
+            out[j, i] = (-1) ** (i + j) * (det(minor) if minor.size else 1)
     return out
 
 
 def _levi_civita(indices: list[Any]) -> Any:
-    """Zero with a repeated index, else (-1) to the number of inversions; works on arrays of indices."""
-    if all(np.ndim(x) == 0 for x in indices):
-        n = len(indices)
-        if len(set(int(x) for x in indices)) < n:
-            return 0.0
-        inversions = sum(1 for a, b in itertools.combinations(indices, 2) if a > b)
-        return -1.0 if inversions % 2 else 1.0
-    arrays = np.broadcast_arrays(*[np.asarray(x) for x in indices])
+    """Zero with a repeated index, else (-1) to the number of inversions; works on arrays of indices.
+
+    Outside ``1 .. n`` the symbol is extended as SymPy extends it, by the
+    Vandermonde quotient ``prod_{i<j} (a_j - a_i) / (j - i)``, which equals the
+    sign on every permutation; it is computed here from that formula, not by SymPy.
+    """
+    n = len(indices)
+    arrays = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in indices])
+    inside = np.ones(arrays[0].shape, dtype=bool)
     repeated = np.zeros(arrays[0].shape, dtype=bool)
     inversions = np.zeros(arrays[0].shape, dtype=np.int64)
+    for a in arrays:
+        inside &= (a >= 1) & (a <= n)
     for a, b in itertools.combinations(arrays, 2):
         repeated |= a == b
         inversions += a > b
-    return np.where(repeated, 0.0, np.where(inversions % 2 == 1, -1.0, 1.0))
+    sign = np.where(repeated, 0.0, np.where(inversions % 2 == 1, -1.0, 1.0))
+    if not np.all(inside):
+        quotient = np.ones(arrays[0].shape)
+        for (i, a), (j, b) in itertools.combinations(enumerate(arrays), 2):
+            quotient = quotient * (b - a) / (j - i)
+        sign = np.where(inside, sign, quotient)
+    return sign if sign.ndim else float(sign)
+
+
+def _index(value: Any) -> Any:
+    """A 1-based index value (a number or an array of them, float or mpmath) as a 0-based integer."""
+    return np.rint(np.asarray(value, dtype=float)).astype(int) - 1
 
 
 def _inversions(values: list[Any], of: Any = None) -> Any:
@@ -122,8 +140,20 @@ SLOTS = 24
 class NumericEvaluator:
     """Evaluate expressions of a library at one point, in floating point."""
 
-    def __init__(self, library, point: dict[Symbol, float], overrides: dict[Basic, Basic] | None = None, rng=None, free: frozenset = frozenset()) -> None:
+    def __init__(
+        self,
+        library,
+        point: dict[Symbol, float],
+        overrides: dict[Basic, Basic] | None = None,
+        rng=None,
+        free: frozenset = frozenset(),
+        precise: bool = False,
+    ) -> None:
         self.library = library
+        self.precise = precise
+        self.dtype: Any = object if precise else float
+        if precise:  # exact rationals in, PRECISE_DIGITS digits through every operation
+            point = {k: _MP.mpf(v.p) / v.q if isinstance(v, Rational) else _MP.mpf(v) for k, v in point.items()}
         self.free = free
         self.point = point  # shared: values drawn on demand stay the same everywhere
         self.overrides = overrides or {}
@@ -137,6 +167,48 @@ class NumericEvaluator:
                 for n, comp in enumerate(free_components(target)):
                     self.entry_of[comp] = (target, n // cols, n % cols)
 
+    # -- numbers: float64, or PRECISE_DIGITS-digit mpmath numbers in object arrays -------------
+
+    def _num(self, e: Basic) -> Any:
+        if not self.precise:
+            return float(e)
+        if isinstance(e, Rational):
+            return _MP.mpf(int(e.p)) / int(e.q)
+        return _MP.mpf(str(e.evalf(PRECISE_DIGITS + 5)))
+
+    def _scalar(self, x: Any) -> Any:
+        x = x.item() if isinstance(x, np.ndarray) and x.ndim == 0 else x
+        return x if self.precise else float(x)
+
+    def _arr(self, x: Any) -> np.ndarray:
+        return np.asarray(x, dtype=self.dtype)
+
+    def _det(self, m: Any) -> Any:
+        m = self._arr(m)
+        if not self.precise:
+            out = np.linalg.det(m)
+            return out if np.ndim(out) else float(out)
+        if m.ndim > 2:
+            return np.array([self._det(x) for x in m.reshape((-1, *m.shape[-2:]))], dtype=object).reshape(m.shape[:-2])
+        return _MP.det(_MP.matrix(m.tolist())) if m.size else _MP.mpf(1)
+
+    def _inv(self, m: Any) -> Any:
+        m = self._arr(m)
+        if not self.precise:
+            return np.linalg.inv(m)
+        out = _MP.inverse(_MP.matrix(m.tolist()))
+        return np.array(out.tolist(), dtype=object)
+
+    def _function(self, name: str) -> Any:
+        """The function called ``name``: NumPy's, or mpmath's applied entry by entry."""
+        if name in {"Max", "Min"}:
+            pick = max if name == "Max" else min
+            return (lambda *xs: pick(xs)) if self.precise else (lambda *xs: np.maximum.reduce(xs) if name == "Max" else np.minimum.reduce(xs))
+        fn = getattr(_MP, name.lower(), None) if self.precise else getattr(np, name.lower(), None)
+        if fn is None:
+            raise TypeError(f"numeric evaluator has no rule for {name}")
+        return np.vectorize(fn, otypes=[object]) if self.precise else fn
+
     def leaf(self, leaf: Basic) -> Any:
         """Return the value of a symbol or matrix symbol at the point."""
         if leaf in self.memo:
@@ -145,7 +217,7 @@ class NumericEvaluator:
             value = self.value(self.overrides[leaf])
         elif leaf in self.entry_of:
             target, r, col = self.entry_of[leaf]
-            value = float(np.atleast_2d(np.asarray(self.leaf(target), dtype=float))[r, col])
+            value = self._scalar(np.atleast_2d(self._arr(self.leaf(target)))[r, col])
         elif leaf in self.free and isinstance(leaf, Symbol):
             value = self.point[leaf]
         elif leaf in self.free:
@@ -169,16 +241,16 @@ class NumericEvaluator:
         if isinstance(e, (Symbol, MatrixSymbol)):
             return self.leaf(e)
         if isinstance(e, Number):
-            return float(e)
+            return self._num(e)
         if isinstance(e, ImmutableMatrix):
             entries = [[self.value(x) for x in row] for row in e.tolist()]
             if all(np.ndim(x) == 0 for row in entries for x in row):
-                return np.array(entries, dtype=float)
+                return np.array(entries, dtype=self.dtype)
             # entries that vary over index arrays: a batch of matrices, the batch axes first
-            flat = np.broadcast_arrays(*[np.asarray(x, dtype=float) for row in entries for x in row])
+            flat = np.broadcast_arrays(*[self._arr(x) for row in entries for x in row])
             return np.stack(flat, axis=-1).reshape(flat[0].shape + (e.rows, e.cols))
         if isinstance(e, NDimArray):
-            return np.array([self.value(x) for x in e], dtype=float).reshape(e.shape)
+            return np.array([self.value(x) for x in e], dtype=self.dtype).reshape(e.shape)
         if isinstance(e, Tuple):
             return tuple(self.value(x) for x in e)
         if isinstance(e, MatAdd):
@@ -190,7 +262,12 @@ class NumericEvaluator:
                 out = out @ v if isinstance(out, np.ndarray) and isinstance(v, np.ndarray) else out * v
             return out
         if isinstance(e, MatPow):
-            return np.linalg.matrix_power(self.value(e.args[0]), int(e.args[1]))
+            m, n = self._arr(self.value(e.args[0])), int(e.args[1])
+            m, n = (self._inv(m), -n) if n < 0 else (m, n)
+            out = np.eye(m.shape[-1], dtype=self.dtype)
+            for _ in range(n):
+                out = out @ m
+            return out
         # MatAdd, MatMul and MatPow subclass Add, Mul and Pow: test those first.
         if isinstance(e, Add):
             return sum((self.value(a) for a in e.args), 0.0)
@@ -200,12 +277,11 @@ class NumericEvaluator:
             base, exp = self.value(e.base), self.value(e.exp)
             return base**exp
         if isinstance(e, Inverse):
-            return np.linalg.inv(self.value(e.arg))
+            return self._inv(self.value(e.arg))
         if isinstance(e, Transpose):
             return np.swapaxes(self.value(e.arg), -1, -2)
         if isinstance(e, Determinant):
-            out = np.linalg.det(self.value(e.arg))
-            return out if np.ndim(out) else float(out)
+            return self._det(self.value(e.arg))
         if isinstance(e, ZeroMatrix):
             return np.zeros(tuple(int(s) for s in e.shape))
         if isinstance(e, Identity):
@@ -217,35 +293,35 @@ class NumericEvaluator:
             return np.cross(a, b).reshape(3, 1)
         if isinstance(e, Dot):
             a, b = (self.value(x).ravel() for x in e.args)
-            return float(a @ b)
+            return self._scalar(a @ b)
         if isinstance(e, Skew):
             a = self.value(e.args[0]).ravel()
-            return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]], dtype=float)
+            return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]], dtype=self.dtype)
         if isinstance(e, _Stack):
-            blocks = [np.atleast_2d(np.asarray(self.value(b), dtype=float)) for b in e.blocks]
+            blocks = [np.atleast_2d(self._arr(self.value(b))) for b in e.blocks]
             return np.hstack(blocks) if e.axis == 1 else np.vstack(blocks)
         if isinstance(e, Indexed):
             target = INDEXED[e.base]
-            m = np.asarray(self.value(target), dtype=float)
+            m = self._arr(self.value(target))
             if isinstance(target, NDimArray):
-                out = m[tuple(np.rint(self.value(i)).astype(int) - 1 for i in e.indices)]
-                return out if np.ndim(out) else float(out)
+                out = m[tuple(_index(self.value(i)) for i in e.indices)]
+                return out if np.ndim(out) else self._scalar(out)
             m = np.atleast_2d(m)
             if m.ndim == 2 and m.shape[1] == 1 and len(e.indices) == 1:
                 m = m.ravel()
-            rows = [np.rint(self.value(i)).astype(int) - 1 for i in e.indices]
+            rows = [_index(self.value(i)) for i in e.indices]
             if m.ndim == 1:
-                return m[rows[0]] if np.ndim(rows[0]) else float(m[rows[0]])
+                return m[rows[0]] if np.ndim(rows[0]) else self._scalar(m[rows[0]])
             out = m[tuple(rows)] if len(rows) == m.ndim else m[rows[0], 0]
-            return out if np.ndim(out) else float(out)
+            return out if np.ndim(out) else self._scalar(out)
         if isinstance(e, Triple):
-            return float(np.linalg.det(np.hstack([np.asarray(self.value(x), dtype=float).reshape(3, 1) for x in e.args])))
+            return self._det(np.hstack([self._arr(self.value(x)).reshape(3, 1) for x in e.args]))
         if isinstance(e, Adj):
-            return _adjugate(np.asarray(self.value(e.args[0]), dtype=float))
+            return _adjugate(self._arr(self.value(e.args[0])), self._det)
         if isinstance(e, Trace):
-            return float(np.trace(self.value(e.arg)))
+            return self._scalar(np.trace(self.value(e.arg)))
         if isinstance(e, Rank):
-            return float(np.linalg.matrix_rank(self.value(e.args[0])))
+            return float(np.linalg.matrix_rank(np.asarray(self.value(e.args[0]), dtype=float)))
         if isinstance(e, JacobianRank):
             return self._jacobian_rank(e)
         if isinstance(e, Shape):
@@ -255,7 +331,7 @@ class NumericEvaluator:
         if isinstance(e, LeviCivita):
             if len(set(e.args)) < len(e.args):  # the same index twice: zero wherever it points
                 return 0.0
-            return _levi_civita([np.rint(self.value(a)) for a in e.args])
+            return _levi_civita([_index(self.value(a)) + 1 for a in e.args])
         if isinstance(e, KroneckerDelta):
             i, j = (self.value(a) for a in e.args[:2])
             out = np.where(np.asarray(i) == np.asarray(j), 1.0, 0.0)
@@ -274,19 +350,19 @@ class NumericEvaluator:
             if np.ndim(n):
                 return np.vectorize(lambda x: float(math.factorial(int(round(x)))))(n)
             return float(math.factorial(int(round(n))))
+        if isinstance(e, (Max, Min)):
+            return self._function(type(e).__name__)(*(self.value(a) for a in e.args))
         if isinstance(e, Abs):
             return abs(self.value(e.args[0]))
         if isinstance(e, Sum):
             return self._sum(e)
         if isinstance(e, Function):
             args = [self.value(a) for a in e.args]
-            fn = getattr(np, e.func.__name__.lower(), None)
-            if fn is None:
-                raise TypeError(f"numeric evaluator has no rule for {e.func.__name__}")
+            fn = self._function(e.func.__name__)
             out = fn(*args)
-            return out if np.ndim(out) else float(out)
+            return out if np.ndim(out) else self._scalar(out)
         if e.is_number:
-            return float(e)
+            return self._num(e)
         raise TypeError(f"numeric evaluator has no rule for {type(e).__name__}")
 
     def _jacobian_rank(self, e: JacobianRank) -> float:
@@ -348,7 +424,7 @@ class NumericEvaluator:
             return np.stack([self.over(x, ranges, permutations) for x in e])
         axes, saved = self.bind(ranges, permutations)
         try:
-            value = np.asarray(self.value(e), dtype=float)
+            value = self._arr(self.value(e))
         finally:
             self.unbind(saved)
         value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if 0 < value.ndim < SLOTS else value
@@ -362,13 +438,13 @@ class NumericEvaluator:
     def _permutation_sum(self, e: PermutationSum) -> Any:
         axes, saved = self.bind((), tuple(e.variables))
         try:
-            value = np.asarray(self.value(e.function), dtype=float)
+            value = self._arr(self.value(e.function))
         finally:
             self.unbind(saved)
         if value.ndim == 0:
-            return float(value) * math.factorial(len(e.variables))
+            return self._scalar(value) * math.factorial(len(e.variables))
         out = np.sum(value, axis=axes, keepdims=True)
-        return out if any(d > 1 for d in out.shape) else float(out.ravel()[0])
+        return out if any(d > 1 for d in out.shape) else self._scalar(out.ravel()[0])
 
     def _sum(self, e: Sum) -> Any:
         """Add up the terms: the index symbols bound to arrays, one axis each."""
@@ -378,17 +454,17 @@ class NumericEvaluator:
             return self._sum_by_loop(e)
         axes, saved = self.bind(ranges)
         try:
-            value = np.asarray(self.value(e.function), dtype=float)
+            value = self._arr(self.value(e.function))
         finally:
             self.unbind(saved)
         if value.ndim == 0:
-            return float(value) * math.prod(hi - lo + 1 for _, lo, hi in ranges)
+            return self._scalar(value) * math.prod(hi - lo + 1 for _, lo, hi in ranges)
         value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if value.ndim < SLOTS else value
         shape = list(value.shape)
         for (_, lo, hi), axis in zip(ranges, axes, strict=True):
             shape[axis] = hi - lo + 1
         out = np.sum(np.broadcast_to(value, shape), axis=axes, keepdims=True)
-        return out if any(d > 1 for d in out.shape) else float(out.ravel()[0])
+        return out if any(d > 1 for d in out.shape) else self._scalar(out.ravel()[0])
 
     def _sum_by_loop(self, e: Sum) -> float:
         """Add up the terms, with the index symbols bound one value at a time."""
@@ -396,7 +472,7 @@ class NumericEvaluator:
         for var, lo, hi in e.limits:
             ranges.append((var, range(int(self.value(lo)), int(self.value(hi)) + 1)))
         saved = {var: self.memo.get(var) for var, _ in ranges}
-        total = 0.0
+        total: Any = 0
         try:
             for values in itertools.product(*(r for _, r in ranges)):
                 for (var, _), v in zip(ranges, values, strict=True):
@@ -411,12 +487,56 @@ class NumericEvaluator:
         return total
 
 
-def close(a: Any, b: Any, rtol: float = 1e-7) -> bool:
-    """Return True when two numeric values agree to a relative tolerance."""
+#: Two values are equal when they differ by at most RTOL times the larger of them ...
+RTOL = 1e-9
+#: ... or, in the PRECISE_DIGITS-digit evaluation, by at most FLOOR: an exact zero computed
+#: through terms up to 1e20 in size comes out below 1e-40 there, a true difference above 1e-30.
+FLOOR = 1e-30
+#: Digits of the precise evaluation that settles what float64 cannot tell from rounding.
+PRECISE_DIGITS = 60
+_MP = mpmath.MPContext()
+_MP.dps = PRECISE_DIGITS
+
+
+def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
+    """Decide ``a op b`` entry by entry: 1 holds, 0 fails, -1 cannot tell (float64 rounding could explain it).
+
+    Explanation
+    ===========
+    Equality is relative: ``|a - b| <= RTOL * max(|a|, |b|)``. In float64, a
+    difference that is not relatively small but is below 1e-6 of the values'
+    size could be rounding (a true zero computed as 1e-17), so it is undecided
+    and the caller re-evaluates at PRECISE_DIGITS digits, where the floor is
+    FLOOR. So ``x / 10**12`` and ``(x + 1) / 10**12`` differ, and ``(a + b)^2``
+    and ``a^2 + 2ab + b^2`` agree however the rounding falls.
+    """
+    a, b = np.broadcast_arrays(np.asarray(a, dtype=object if precise else float), np.asarray(b, dtype=object if precise else float))
+    d = (a - b).astype(float) if not precise else np.vectorize(lambda x: float(x), otypes=[float])(a - b)
+    size = np.maximum(np.abs(a.astype(float)), np.abs(b.astype(float)))
+    small = np.abs(d) <= RTOL * size + (FLOOR if precise else 0.0)
+    unsure = np.zeros(d.shape, dtype=bool) if precise else (np.abs(d) <= 1e-6 * (1.0 + size)) & ~small
+    if op == "=":
+        out = np.where(small, 1, 0)
+    elif op == "!=":
+        out = np.where(small, 0, 1)
+    else:
+        margin = RTOL * size + (FLOOR if precise else 0.0)
+        ok = {"<=": d <= margin, "<": d < -margin, ">=": d >= -margin, ">": d > margin}[op]
+        out = np.where(ok, 1, 0)
+        unsure = np.zeros(d.shape, dtype=bool) if precise else (np.abs(d) <= 1e-6 * (1.0 + size))
+    return np.where(unsure, -1, out)
+
+
+def close_each(a: Any, b: Any) -> Any:
+    """Return, entry by entry, whether two float arrays are equal to the relative tolerance RTOL."""
+    return judge_each("=", a, b) == 1
+
+
+def close(a: Any, b: Any, rtol: float = RTOL) -> bool:
+    """Return True when two numeric values agree to a relative tolerance (no floor: see :func:`judge_each`)."""
     if isinstance(a, tuple) or isinstance(b, tuple):
         return isinstance(a, tuple) and isinstance(b, tuple) and len(a) == len(b) and all(close(x, y, rtol) for x, y in zip(a, b, strict=True))
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.shape != b.shape:
         return False
-    scale = 1.0 + max(float(np.max(np.abs(a), initial=0.0)), float(np.max(np.abs(b), initial=0.0)))
-    return bool(np.all(np.abs(a - b) <= rtol * scale))
+    return bool(np.all(np.abs(a - b) <= rtol * np.maximum(np.abs(a), np.abs(b))))

@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 
 from .checker import Result, expected_verdict
-from .items import Claim, Derivation, Item, Library
+from .items import Claim, Derivation, Item, Library, LibraryError
 from .verify import Verifier
 
 __all__ = ["ClaimFailure", "ClaimItem", "ClaimsFile"]
@@ -51,7 +51,10 @@ def _library(config: pytest.Config) -> tuple[Library, Verifier]:
         import sys
 
         sys.path.insert(0, str(config.rootpath))
-        library = Library.from_package(state["package"])
+        try:
+            library = Library.from_package(state["package"])
+        except LibraryError as exc:
+            raise pytest.UsageError(f"litproof: the content breaks the library's rules:\n{exc}") from None
         fresh = config.getoption("--litproof-fresh") or os.environ.get("LITPROOF_FRESH") == "1"
         cache = Path(str(config.rootpath)) / "build" / "cache" / "proofs"
         state["library"], state["verifier"] = library, Verifier(library, cache_dir=cache, use_cache=not fresh)
@@ -63,7 +66,7 @@ def pytest_collect_file(file_path: Path, parent: pytest.Collector):
     state = _state(parent.config)
     if state["dir"] is None or file_path.suffix != ".py" or file_path.name == "__init__.py":
         return None
-    if file_path.resolve().parent != state["dir"]:
+    if state["dir"] not in file_path.resolve().parents:
         return None
     return ClaimsFile.from_parent(parent, path=file_path)
 
@@ -71,16 +74,17 @@ def pytest_collect_file(file_path: Path, parent: pytest.Collector):
 class ClaimFailure(AssertionError):
     """A claim whose verdict is not the one it must get."""
 
-    def __init__(self, item: Item, claim_id: str, result: Result, expected: str) -> None:
-        self.item, self.claim_id, self.result, self.expected = item, claim_id, result, expected
+    def __init__(self, item: Item, claim_id: str, result: Result, expected: str, claim: Claim | None = None) -> None:
+        self.item, self.claim_id, self.result, self.expected, self.claim = item, claim_id, result, expected, claim
         super().__init__(self.describe())
 
     def describe(self) -> str:
         """Return the located, short failure message."""
         r = self.result
+        source = self.claim.source if self.claim is not None else self.item.source
         lines = [
             f"claim {self.claim_id} ({self.item.name}) is {r.verdict.value}, expected {self.expected}",
-            f"  defined at {self.item.source.relative}:{self.item.source.line}",
+            f"  defined at {source.relative}:{source.line}",
         ]
         if r.residual:
             lines.append(f"  residual: {r.residual}")
@@ -91,6 +95,8 @@ class ClaimFailure(AssertionError):
             lines.append(f"  rhs there: {r.rhs_value}")
         if r.message:
             lines.append(f"  {r.message}")
+        for warning in r.warnings:
+            lines.append(f"  warning: {warning}")
         return "\n".join(lines)
 
 
@@ -125,7 +131,7 @@ class ClaimItem(pytest.Item):
         result = verifier.check_one(self.claim) if self.claim is not None else verifier.check_item(self.owner)
         expected = expected_verdict(self.owner)
         if result.verdict != expected:
-            raise ClaimFailure(self.owner, self.name, result, expected.value)
+            raise ClaimFailure(self.owner, self.name, result, expected.value, self.claim)
 
     def repr_failure(self, excinfo, style=None):
         """Print the located message, not the engine's traceback."""
@@ -135,4 +141,5 @@ class ClaimItem(pytest.Item):
 
     def reportinfo(self):
         """Point at the content file and line, not at this plugin."""
-        return self.owner.source.file, self.owner.source.line - 1, f"claim {self.name}"
+        source = self.claim.source if self.claim is not None else self.owner.source
+        return source.file, source.line - 1, f"claim {self.name}"

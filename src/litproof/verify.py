@@ -21,6 +21,7 @@ import hashlib
 import json
 import multiprocessing
 import os
+import random
 import sys
 import time
 from collections import Counter
@@ -32,51 +33,80 @@ from typing import Any
 import sympy
 
 from . import __version__
-from .checker import Result, Verdict, aggregate, check_claim, expected_verdict
+from .checker import MIN_SAMPLES, WALK_ABOVE, Result, Verdict, aggregate, check_claim, expected_verdict, reconfirm
 from .items import Claim, Derivation, Item, Library
 
 __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table", "write_report"]
 
 
+def package_digest(directory: Path) -> str:
+    """Return a sha256 over the name and bytes of every source file below ``directory``."""
+    files = sorted(f for f in directory.rglob("*") if f.is_file() and f.suffix in {".py", ".cjs", ".js", ".json"} and "__pycache__" not in f.parts)
+    digest = hashlib.sha256()
+    for f in files:
+        digest.update(str(f.relative_to(directory)).encode() + b"\0" + f.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
 @functools.lru_cache(maxsize=1)
 def engine_digest() -> str:
-    """Return the engine version and a hash of the modules that decide claims."""
-    here = Path(__file__).parent
-    code = b"".join((here / name).read_bytes() for name in ("algebra.py", "checker.py", "indices.py", "items.py", "numeric.py"))
-    return f"{__version__}+{hashlib.sha256(code).hexdigest()[:12]}"
+    """Return the engine version and a hash of the whole engine package (every module, not a chosen list)."""
+    return f"{__version__}+{package_digest(Path(__file__).parent)[:12]}"
 
 
-def cache_key(library: Library, claim: Claim) -> str:
-    """Return the cache key of a claim: its content, dependencies, the engine and SymPy versions."""
-    payload = {"engine": engine_digest(), "sympy": sympy.__version__, "claim": library.fingerprint(claim)}
-    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
+def settings_key(samples: int) -> dict[str, Any]:
+    """Return the checker settings a verdict depends on (a changed setting re-checks everything)."""
+    return {"samples": samples, "min_samples": MIN_SAMPLES, "walk_above": WALK_ABOVE}
+
+
+def cache_meta(library: Library, claim: Claim, samples: int) -> dict[str, Any]:
+    """Return what a cache entry must record, and match, to be served: fingerprint, engine, SymPy, settings."""
+    return {"engine": engine_digest(), "sympy": sympy.__version__, "fingerprint": library.fingerprint(claim), "settings": settings_key(samples)}
+
+
+def cache_key(library: Library, claim: Claim, samples: int = 24, meta: dict[str, Any] | None = None) -> str:
+    """Return the cache key of a claim: the sha256 of its :func:`cache_meta`."""
+    meta = meta if meta is not None else cache_meta(library, claim, samples)
+    return hashlib.sha256(json.dumps(meta, sort_keys=True).encode()).hexdigest()
 
 
 @dataclass
 class ProofCache:
-    """Results on disk, one JSON file per cache key."""
+    """Results on disk, one JSON file per cache key.
+
+    An entry records the key, the fingerprint, the engine digest, the SymPy
+    version and the settings it was made under; :meth:`get` serves it only
+    when every one of them matches. What it serves is still only a candidate:
+    the :class:`Verifier` re-confirms it with the numeric evaluator first.
+    """
 
     directory: Path
     used: set[str] = field(default_factory=set)
 
-    def get(self, key: str) -> Result | None:
-        """Return the cached result for ``key``, if any."""
+    def get(self, key: str, meta: dict[str, Any] | None = None) -> Result | None:
+        """Return the cached result for ``key`` when its recorded metadata match ``meta``."""
         path = self.directory / f"{key}.json"
         self.used.add(key)
         if not path.exists():
             return None
         try:
-            result = Result.from_json(json.loads(path.read_text()))
-        except (ValueError, TypeError, KeyError):
+            entry = json.loads(path.read_text())
+            if entry.get("key") != key or (meta is not None and entry.get("meta") != meta):
+                return None
+            result = Result.from_json(entry["result"])
+        except (ValueError, TypeError, KeyError, AttributeError):
+            return None
+        if result.verdict not in {Verdict.PROVED, Verdict.REFUTED}:
             return None
         result.cached = True
         return result
 
-    def put(self, key: str, result: Result) -> None:
-        """Store ``result`` under ``key``."""
+    def put(self, key: str, result: Result, meta: dict[str, Any] | None = None) -> None:
+        """Store ``result`` under ``key``, with the metadata it was made under."""
         self.directory.mkdir(parents=True, exist_ok=True)
         self.used.add(key)
-        (self.directory / f"{key}.json").write_text(json.dumps(result.to_json(), sort_keys=True))
+        entry = {"key": key, "meta": meta, "result": result.to_json()}
+        (self.directory / f"{key}.json").write_text(json.dumps(entry, sort_keys=True))
 
     def prune(self) -> int:
         """Delete entries that this run did not use; return how many."""
@@ -121,6 +151,11 @@ class Verifier:
     timeout: float | None = 20.0
     samples: int = 24
     jobs: int | None = None
+    warnings: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        if self.samples < MIN_SAMPLES:
+            raise ValueError(f"samples={self.samples}: every PROVED claim must be confirmed at {MIN_SAMPLES} numeric points at least")
 
     def units(self, ids: Iterable[str] | None = None) -> list[tuple[Item, list[Claim]]]:
         """Return the items to check, each with the claims that decide it."""
@@ -138,28 +173,55 @@ class Verifier:
         return out
 
     def _lookup(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None]:
-        """Return the claim's cache key and its cached result, if the cache may serve it."""
-        key = cache_key(self.library, claim)
-        hit = cache.get(key) if self.use_cache else None
+        """Return the claim's cache key and its cached result, if the cache may serve it.
+
+        A hit is served only after the numeric evaluator re-confirms it in this
+        run (:func:`~litproof.checker.reconfirm`); one that does not is dropped,
+        with a warning, and the claim is checked afresh.
+        """
+        meta = cache_meta(self.library, claim, self.samples)
+        key = cache_key(self.library, claim, self.samples, meta)
         cache.used.add(key)
+        hit = cache.get(key, meta) if self.use_cache else None
+        if hit is not None:
+            why = reconfirm(self.library, claim, hit, random.Random())
+            if why is not None:
+                self.warnings.append(f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh")
+                return key, None
         return key, hit
 
-    @staticmethod
-    def _store(claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
+    def _store(self, claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
         """Keep a decided result (PROVED or REFUTED) in the cache; UNKNOWN is tried again next time."""
         result.id = claim.id
         if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
-            cache.put(key, result)
+            cache.put(key, result, cache_meta(self.library, claim, self.samples))
         return result
 
     def check_one(self, claim: Claim, cache: ProofCache | None = None) -> Result:
-        """Check one claim (or derivation step), from the cache when unchanged."""
+        """Check one claim (or derivation step), from the cache when unchanged; a step's citations too."""
         cache = cache if cache is not None else ProofCache(self.cache_dir)
         key, hit = self._lookup(claim, cache)
         if hit is not None:
             hit.id = claim.id
-            return hit
-        return self._store(claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples), cache)
+            result = hit
+        else:
+            result = self._store(claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples), cache)
+        return self._cited(claim, result, lambda id: self.check_item(self.library[id], cache))
+
+    def _cited(self, claim: Claim, result: Result, verdict_of: Callable[[str], Result]) -> Result:
+        """A step that cites anything but a definition or a PROVED claim is UNKNOWN, whatever its own check said."""
+        for cited in claim.cites or ():
+            target = self.library.items[cited]
+            if isinstance(target, (Claim, Derivation)):
+                verdict = verdict_of(cited).verdict
+                if verdict is not Verdict.PROVED:
+                    return Result(
+                        id=claim.id,
+                        verdict=Verdict.UNKNOWN,
+                        seconds=result.seconds,
+                        message=f"it cites {cited}, which is {verdict.value}; a step may cite only definitions and PROVED claims",
+                    )
+        return result
 
     def check_item(self, item: Item, cache: ProofCache | None = None) -> Result:
         """Check a claim, or every step of a derivation; a definition is DEFINED."""
@@ -196,6 +258,8 @@ class Verifier:
             done += 1
             if progress:
                 progress(done, total, claim.id)
+        for claim in claims:  # citations: a cited claim outside ``ids`` is checked too, from the cache when it can be
+            checked[claim.id] = self._cited(claim, checked[claim.id], lambda id: self._verdict_of(id, checked, cache))
         results: dict[str, Result] = {}
         for item, group in units:
             if not group:
@@ -212,6 +276,16 @@ class Verifier:
         if ids is None and self.use_cache:
             cache.prune()
         return results
+
+    def _verdict_of(self, id: str, checked: dict[str, Result], cache: ProofCache) -> Result:
+        item = self.library[id]
+        if isinstance(item, Derivation):
+            steps = [c.id for c in item.step_claims()]
+            if all(s in checked for s in steps):
+                return aggregate(item, [checked[s] for s in steps])
+        elif id in checked:
+            return checked[id]
+        return self.check_item(item, cache)
 
     def _check_all(self, todo: list[tuple[Claim, str]]):
         """Yield ``(claim, key, result)`` for each claim, on worker processes when it pays."""
@@ -324,7 +398,19 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
     ranked = sorted(((r.seconds, id) for id, r in results.items() if not r.cached and not isinstance(library.items.get(id), Derivation)), reverse=True)
     if ranked and ranked[0][0] > 0:
         lines.append("slowest: " + ", ".join(f"{id} {s:.2f} s" for s, id in ranked[:slowest]))
+    for r in results.values():
+        for warning in r.warnings:
+            lines.append(f"warning: {warning} ({source_of(library, r.id)})")
     bad = failures(library, results)
     for r in bad:
-        lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {r.message or r.residual or ''}")
+        detail = r.message or r.residual or ""
+        if r.counterexample:
+            detail += " counterexample: " + ", ".join(f"{k} = {v}" for k, v in r.counterexample.items())
+        lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {detail.strip()}  {source_of(library, r.id)}")
     return "\n".join(lines)
+
+
+def source_of(library: Library, id: str) -> str:
+    """Return ``file:line`` of an item or of a derivation step, relative when possible, for editors to jump to."""
+    item = library.items.get(id) or library._steps.get(id)
+    return f"{item.source.relative}:{item.source.line}" if item is not None else "?"

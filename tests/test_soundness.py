@@ -1,0 +1,380 @@
+"""A PROVED badge must be impossible to get without a proof.
+
+Each test plants one fault of the kinds a hostile reviewer tried (a forged
+cache entry, an edited array, a cancelled denominator, an empty range, a
+chapter in a subpackage, a wrong citation, two symbols that print alike, a
+numeric tolerance that forgives too much, a failure without a place) and
+asserts that it is caught, with a located message. ``pytest -k soundness``
+runs them all.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from sympy import Determinant, Integer, Inverse, KroneckerDelta, LeviCivita, MatMul, Max, Rational, factorial, symbols
+
+from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix, ne, scalar, vector
+from litproof.algebra import INDEXED, components
+from litproof.checker import check, check_claim
+from litproof.items import LibraryError
+from litproof.numeric import judge_each
+from litproof.verify import Verifier, cache_key, cache_meta, package_digest, summary_table
+
+ROOT = Path(__file__).resolve().parents[1]
+HERE = Path(__file__).name
+
+x, y = symbols("x y", real=True)
+
+
+def lib_of(*build) -> Library:
+    ch = Chapter("t")
+    for f in build:
+        f(ch)
+    return Library([ch])
+
+
+# -- 1. the proof cache is never trusted blindly ------------------------------------------
+
+
+def false_claim(ch: Chapter):
+    ch.claim("false", eq((x + y) ** 2, x**2 + y**2), name="square_wrong")
+
+
+def true_claim(ch: Chapter):
+    ch.claim("true", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="square_right")
+
+
+def test_soundness_cache_a_two_field_forgery_is_not_served(tmp_path):
+    lib = lib_of(false_claim)
+    key = cache_key(lib, lib["false"])
+    (tmp_path / f"{key}.json").write_text(json.dumps({"id": "false", "verdict": "PROVED"}))
+    result = Verifier(lib, cache_dir=tmp_path).run()["false"]
+    assert result.verdict is Verdict.REFUTED and not result.cached
+
+
+def test_soundness_cache_a_forged_proved_with_the_right_metadata_is_rechecked(tmp_path):
+    lib = lib_of(false_claim)
+    claim = lib["false"]
+    key, meta = cache_key(lib, claim), cache_meta(lib, claim, 24)
+    forged = {"id": "false", "verdict": "PROVED", "points": 24}
+    (tmp_path / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": forged}))
+    verifier = Verifier(lib, cache_dir=tmp_path)
+    result = verifier.run()["false"]
+    assert result.verdict is Verdict.REFUTED and not result.cached
+    assert any("false" in w and "did not re-confirm" in w for w in verifier.warnings)
+
+
+def test_soundness_cache_a_forged_refuted_is_rechecked(tmp_path):
+    lib = lib_of(true_claim)
+    claim = lib["true"]
+    key, meta = cache_key(lib, claim), cache_meta(lib, claim, 24)
+    forged = {"id": "true", "verdict": "REFUTED", "counterexample": {"x": "1", "y": "1"}}
+    (tmp_path / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": forged}))
+    assert Verifier(lib, cache_dir=tmp_path).run()["true"].verdict is Verdict.PROVED
+
+
+def test_soundness_cache_an_entry_under_other_metadata_is_not_served(tmp_path):
+    lib = lib_of(true_claim)
+    claim = lib["true"]
+    Verifier(lib, cache_dir=tmp_path).run()
+    path = tmp_path / f"{cache_key(lib, claim)}.json"
+    entry = json.loads(path.read_text())
+    entry["meta"]["engine"] = "0.0.0+stale"
+    path.write_text(json.dumps(entry))
+    assert not Verifier(lib, cache_dir=tmp_path).run()["true"].cached
+
+
+def test_soundness_cache_a_served_entry_was_reconfirmed_in_this_run(tmp_path):
+    lib = lib_of(true_claim)
+    Verifier(lib, cache_dir=tmp_path).run()
+    again = Verifier(lib, cache_dir=tmp_path).run()["true"]
+    assert again.cached and again.reconfirmed >= 1
+
+
+# -- 2. the fingerprint covers every input ----------------------------------------------------
+
+
+def test_soundness_fingerprint_covers_the_array_behind_an_indexed_name():
+    i = symbols("i", integer=True)
+    a = vector("fp_a", r"\mathbf{a}_{fp}")
+    base = components(a)
+
+    def build(ch):
+        ch.variable("var-fp-a", a, name="vector_a")
+        ch.claim("fp", eq(base[1], base[1]), name="entry")
+
+    lib = lib_of(build)
+    before = lib.fingerprint(lib["fp"])
+    INDEXED[base] = matrix("fp_b", r"\mathbf{b}_{fp}", 3, 1)
+    try:
+        assert Library(lib.chapters).fingerprint(lib["fp"]) != before
+    finally:
+        INDEXED[base] = a
+    del i
+
+
+def test_soundness_engine_digest_covers_every_module(tmp_path):
+    copy = tmp_path / "litproof"
+    shutil.copytree(ROOT / "src" / "litproof", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    before = package_digest(copy)
+    (copy / "verify.py").write_text((copy / "verify.py").read_text().replace("samples: int = 24", "samples: int = 0"))
+    assert package_digest(copy) != before
+
+
+def test_soundness_too_few_samples_is_refused():
+    lib = lib_of(true_claim)
+    with pytest.raises(ValueError, match="at least"):
+        Verifier(lib, samples=0)
+    with pytest.raises(ValueError, match="at least"):
+        check_claim(lib, lib["true"], samples=0)
+
+
+def test_soundness_the_report_counts_the_numeric_points(tmp_path):
+    lib = lib_of(true_claim)
+    assert Verifier(lib, cache_dir=tmp_path).run()["true"].points >= 24
+
+
+# -- 3. denominators that SymPy cancels still need a hypothesis --------------------------------
+
+
+def test_soundness_a_cancelled_denominator_needs_a_hypothesis():
+    k, s, t, l = (scalar(n) for n in ("sk", "ss", "st", "sl"))
+
+    def build(ch, hyps=()):
+        w = ch.define("def-w", scalar("sw"), l / (k * (s - t)), name="w_def")
+        ch.claim("cancel", eq(k * (s - t) * w, l), name="k_s_t_w_eq_l", hypotheses=list(hyps))
+
+    lib = lib_of(build)
+    result = check_claim(lib, lib["cancel"])
+    assert result.verdict is Verdict.UNKNOWN
+    assert "def-w" in result.message and "not known to be nonzero" in result.message
+    ok = lib_of(lambda ch: build(ch, [ne(k), ne(s - t)]))
+    assert check_claim(ok, ok["cancel"]).verdict is Verdict.PROVED
+
+
+def test_soundness_an_inverted_matrix_needs_a_hypothesis():
+    Q = matrix("Qs", r"\mathbf{Q}_s")
+
+    def build(ch, hyps=()):
+        ch.variable("var-Qs", Q, name="block")
+        ch.claim("inv", eq(MatMul(Q, Inverse(Q)), MatMul(Inverse(Q), Q)), name="inverse_commutes", hypotheses=list(hyps))
+
+    lib = lib_of(build)
+    assert check_claim(lib, lib["inv"]).verdict is Verdict.UNKNOWN
+    ok = lib_of(lambda ch: build(ch, [ne(Determinant(Q))]))
+    assert check_claim(ok, ok["inv"]).verdict is Verdict.PROVED
+
+
+# -- 4. empty ranges and vacuous hypotheses ---------------------------------------------------
+
+j = symbols("j", integer=True)
+
+
+def test_soundness_an_empty_range_is_a_located_error():
+    with pytest.raises(LibraryError, match=rf"{HERE}:\d+: empty-range: the range of j is empty"):
+        lib_of(lambda ch: ch.claim("empty-range", eq(j, -j), name="dropped_sign", ranges=[(j, 3, 1)]))
+
+
+def test_soundness_index_hypotheses_that_exclude_every_value_are_an_error():
+    lib = lib_of(lambda ch: ch.claim("vac", eq(j, j + 1), name="vacuous", ranges=[(j, 1, 3)], hypotheses=[gt(j, 5)]))
+    result = check_claim(lib, lib["vac"])
+    assert result.verdict is Verdict.ERROR and "exclude every index value" in result.message
+
+
+def test_soundness_hypotheses_no_point_satisfies_are_an_error():
+    lib = lib_of(lambda ch: ch.claim("vac", eq(x, x + 1), name="vacuous", hypotheses=[gt(x, 1), lt(x, 0)]))
+    result = check_claim(lib, lib["vac"])
+    assert result.verdict is Verdict.ERROR and "exclude every point" in result.message
+    const = lib_of(lambda ch: ch.claim("c", eq(Integer(1), 1), name="one", hypotheses=[gt(x, 1), lt(x, 0)]))
+    assert check_claim(const, const["c"]).verdict is Verdict.ERROR
+
+
+# -- 5. nothing is skipped silently -------------------------------------------------------------
+
+
+def write_package(root: Path, files: dict[str, str]) -> None:
+    for name, text in files.items():
+        path = root / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(textwrap.dedent(text))
+
+
+CHAPTER = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("{name}")
+    c.claim("{id}", eq((x + y) ** 2, {rhs}), name="square")
+"""
+
+
+def run_cli(root: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "litproof", "verify", "--package", "content", "--quiet", "--report", str(root / "report.json"), "--cache", str(root / "cache"), *args],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
+    write_package(
+        tmp_path,
+        {
+            "content/__init__.py": "",
+            "content/sub/__init__.py": "",
+            "content/sub/deep.py": CHAPTER.format(name="deep", id="deep-false", rhs="x**2 + y**2"),
+        },
+    )
+    run = run_cli(tmp_path)
+    assert run.returncode == 1, run.stdout + run.stderr
+    assert "FAIL deep-false" in run.stdout and "content/sub/deep.py:6" in run.stdout
+
+
+def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path):
+    write_package(tmp_path, {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2")})
+    run = run_cli(tmp_path, "--only", "sqare-id")
+    assert run.returncode == 2
+    assert "no item 'sqare-id'" in run.stderr and "square-id" in run.stderr
+
+
+# -- 6. citations are checked ------------------------------------------------------------------
+
+
+def chain(*steps, **kw):
+    def build(ch):
+        a = ch.define("def-a", scalar("ca"), x + y, name="a_def")
+        ch.claim("lemma", eq(x + y, y + x), name="add_comm")
+        ch.claim("wrong", eq(x * y, x + y), name="wrong_lemma", **kw)
+        ch.derivation("d", 2 * a, [s(a) for s in steps], name="two_a")
+
+    return build
+
+
+def test_soundness_an_unknown_citation_is_a_located_error():
+    with pytest.raises(LibraryError, match=rf"{HERE}:\d+: d/step-1 cites unknown id 'def-aa'; did you mean def-a"):
+        lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-aa",))))
+
+
+def test_soundness_a_step_without_a_reason_is_a_located_error():
+    with pytest.raises(LibraryError, match=rf"{HERE}:\d+: d/step-1 has no justification"):
+        lib_of(chain(lambda a: Step(2 * x + 2 * y)))
+
+
+def test_soundness_citing_a_statement_kept_as_printed_is_an_error():
+    with pytest.raises(LibraryError, match="d/step-1 cites wrong, which is kept as printed"):
+        lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a", "wrong")), as_printed=True, corrects="lemma"))
+
+
+def test_soundness_citing_a_refuted_claim_makes_the_step_unknown(tmp_path):
+    lib = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a", "wrong"))))
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    assert results["wrong"].verdict is Verdict.REFUTED
+    assert results["d/step-1"].verdict is Verdict.UNKNOWN and "cites wrong, which is REFUTED" in results["d/step-1"].message
+    assert results["d"].verdict is not Verdict.PROVED
+
+
+def test_soundness_a_step_is_checked_from_what_it_cites():
+    lib = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("lemma",))))
+    result = check(lib, lib["d"])
+    assert result.verdict is Verdict.UNKNOWN and "def-a" in result.message and "does not cite" in result.message
+    cited = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a",))))
+    assert check(cited, cited["d"]).verdict is Verdict.PROVED
+
+
+def test_soundness_a_citation_the_check_did_not_need_is_a_warning():
+    lib = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a", "lemma"))))
+    step = lib["d"].step_claims()[0]
+    result = check_claim(lib, step)
+    assert result.verdict is Verdict.PROVED
+    assert result.warnings == ["d/step-1 cites lemma, which the check did not need"]
+
+
+def test_soundness_figure_uses_and_corrects_are_resolved():
+    with pytest.raises(LibraryError, match="fig uses unknown id 'nowhere'"):
+        lib_of(lambda ch: ch.figure("fig", lambda path: None, name="figure", uses=("nowhere",)))
+    with pytest.raises(LibraryError, match="p corrects unknown id 'nothing'"):
+        lib_of(lambda ch: ch.claim("p", eq(x, x + 1), name="printed", as_printed=True, corrects="nothing"))
+
+
+# -- 7. notation collisions -----------------------------------------------------------------
+
+
+def test_soundness_two_symbols_that_print_alike_are_an_error():
+    def build(ch):
+        ch.variable("var-ue", scalar("ue_n", r"\tilde{u}^{e}_f"), name="pixel_width")
+        ch.variable("var-ve", scalar("ve_n", r"\tilde{u}^{e}_f"), name="pixel_height")
+
+    with pytest.raises(LibraryError, match=r"var-ve \(ve_n\) prints as .*the same as var-ue"):
+        lib_of(build)
+
+
+# -- 9. the numeric second opinion -------------------------------------------------------------
+
+
+def test_soundness_a_relative_difference_is_never_forgiven():
+    lib = lib_of(lambda ch: ch.claim("tiny", eq(x / 10**12, (x + 1) / 10**12), name="tiny"))
+    assert check_claim(lib, lib["tiny"]).verdict is Verdict.REFUTED
+    assert judge_each("=", 2e-11, 2.1e-11) == -1  # float64 cannot tell: the precise evaluation must
+    assert judge_each("=", Rational(2, 10**11), Rational(21, 10**12), precise=True) == 0
+    assert judge_each("=", 1.0, 1.1) == 0
+    assert judge_each("=", 1, 1 + Rational(2, 10**9), precise=True) == 0  # above RTOL: never equal
+    assert judge_each("=", 1, 1 + Rational(1, 10**10), precise=True) == 1
+
+
+def test_soundness_sampling_satisfies_linear_hypotheses():
+    N = scalar("Nbig", positive=True)
+    lib = lib_of(
+        lambda ch: ch.claim("big", ge(N * N, 10**6), name="big", hypotheses=[ge(N, 1000)]),
+        lambda ch: ch.claim("sum", gt(x + y, 50), name="sum", hypotheses=[gt(x + y, 50), le(x, 3)]),
+    )
+    for id in ("big", "sum"):
+        result = check_claim(lib, lib[id])
+        assert result.verdict is Verdict.PROVED and result.points == 24, (id, result.message)
+
+
+def test_soundness_the_walked_numeric_check_honours_index_hypotheses():
+    lib = lib_of(lambda ch: ch.claim("off", eq(KroneckerDelta(j, 1), 0), name="off_diagonal", ranges=[(j, 1, 3)], hypotheses=[ge(j, 2)]))
+    assert check_claim(lib, lib["off"]).verdict is Verdict.PROVED
+
+
+def test_soundness_true_claims_never_end_in_error():
+    lib = lib_of(
+        lambda ch: ch.claim("max", eq(Max(x, 2) + 0, Max(x, 2)), name="max"),
+        lambda ch: ch.claim("fact", eq(factorial(5), 120), name="fact"),
+        lambda ch: ch.claim("lc", eq(LeviCivita(1, 2, 4), 3), name="lc_outside"),
+        lambda ch: ch.claim("cancel", eq((x + y) ** 2 - x**2 - 2 * x * y, y**2), name="cancel"),
+    )
+    for id in ("max", "fact", "lc", "cancel"):
+        assert check_claim(lib, lib[id]).verdict is Verdict.PROVED, id
+
+
+# -- 10. failures say where ----------------------------------------------------------------------
+
+
+def test_soundness_a_failing_step_is_reported_at_its_own_line(tmp_path):
+    def build(ch):
+        a = ch.define("def-a", scalar("la"), x + y, name="a_def")
+        ch.derivation(
+            "d",
+            2 * a,
+            [
+                Step(2 * x + 2 * y, by=("def-a",)),
+                Step(2 * x + 3 * y, rule="a slip"),  # the line the report must name
+            ],
+            name="two_a",
+        )
+
+    lib = lib_of(build)
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    line = next(n for n, text in enumerate(Path(__file__).read_text().splitlines(), 1) if "the line the report must name" in text)
+    table = summary_table(lib, results, 0.0)
+    assert "FAIL d/step-2: REFUTED" in table and f"tests/{HERE}:{line}" in table
