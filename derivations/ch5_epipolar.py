@@ -69,7 +69,7 @@ W = c.variable("var-W", matrix("W_1", r"\mathbf{W}_1", component="W_1"), name="i
 BY_INVERSE = {Q1: Inverse(W)}
 params = [x for leaf in (W, Q2, t1, t2) for x in free_components(leaf)]
 values = [x for leaf in (W, Q2, t1, t2) for x in (CAMERA_PAIR[Q1].inv() if leaf is W else CAMERA_PAIR[leaf])]
-F_flat = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for r in range(3) for col in range(3)))
+F_flat = VStack(*(MatMul(Transpose(ImmutableMatrix.eye(3)[:, r]), F, ImmutableMatrix.eye(3)[:, col]) for col in range(3) for r in range(3)))  # vec F
 c.claim(
     "F-eight-before-scale",
     eq(JacobianRank(F_flat, params, values, theta), 8),

@@ -254,9 +254,9 @@ for n in SIZES:
     c.claim(f"a2-rows-n{n}", eq(Sum(times(e(*ix), rows), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_rows", label="(a.2)")
     c.claim(f"a2-cols-n{n}", eq(Sum(times(e(*ix), cols), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_columns", label="(a.2)")
 
-va = c.variable("var-va", vector("va", r"\vec{a}", component="a"), name="vector_a")
-vb = c.variable("var-vb", vector("vb", r"\vec{b}", component="b"), name="vector_b")
-vc = c.variable("var-vc", vector("vc", r"\vec{c}", component="c"), name="vector_c")
+va = c.variable("var-va", vector("va", r"\bar{\mathbf{a}}", component="a"), name="vector_a")
+vb = c.variable("var-vb", vector("vb", r"\bar{\mathbf{b}}", component="b"), name="vector_b")
+vc = c.variable("var-vc", vector("vc", r"\bar{\mathbf{c}}", component="c"), name="vector_c")
 A_, B_, C_ = components(va), components(vb), components(vc)
 beta, gamma = symbols("beta gamma", integer=True)
 triple_sum = Sum(times(e(i, j, k_), A_[i], B_[j], C_[k_]), (i, 1, 3), (j, 1, 3), (k_, 1, 3))

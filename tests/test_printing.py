@@ -47,3 +47,63 @@ def test_term_order_is_kept():
 
     u, n = scalar("pu", "u_1"), scalar("pn", "n_2")
     assert paper_latex(Add(Mul(u, n, evaluate=False), -n, evaluate=False)) == "u_1 n_2 - n_2"
+
+
+# -- printing by precedence ------------------------------------------------------------
+
+G = matrix("pG", r"\mathbf{G}", component="G")
+s_, t_ = vector("ps", r"\mathbf{s}"), vector("pt", r"\mathbf{t}")
+
+
+def test_a_prefix_operator_followed_by_more_factors_takes_parentheses():
+    from litproof.algebra import Adj
+
+    assert paper_latex(MatMul(Determinant(Q), Inverse(Transpose(Q)))) == r"\det\left(\mathbf{Q}\right) \mathbf{Q}^{-T}"
+    assert paper_latex(Adj(MatMul(Skew(a), G))) == r"\operatorname{adj}\left(\left[\mathbf{a}\right]_\times \mathbf{G}\right)"
+    assert paper_latex(MatMul(Adj(G), a)) == r"\operatorname{adj}\left(\mathbf{G}\right) \mathbf{a}"
+    assert paper_latex(Determinant(Q)) == r"\det \mathbf{Q}"  # alone, no parentheses
+
+
+def test_products_parenthesize_looser_operands_and_nothing_else():
+    assert paper_latex(Cross(a, Cross(a, b))) == r"\mathbf{a} \times \left(\mathbf{a} \times \bar{\mathbf{b}}\right)"
+    assert paper_latex(Cross(a, MatMul(Q, b))) == r"\mathbf{a} \times \mathbf{Q} \bar{\mathbf{b}}"
+    assert paper_latex(-Dot(a, b) * a) == r"- \left(\mathbf{a} \cdot \bar{\mathbf{b}}\right) \mathbf{a}"
+
+
+def test_no_plus_minus_and_a_sum_does_not_open_with_a_minus():
+    k = scalar("pk", "k")
+    assert paper_latex(k * (s_ - t_)) == r"k \left(\mathbf{s} - \mathbf{t}\right)"
+    text = paper_latex(Dot(a, b) * a - Dot(b, b) * b)
+    assert "+ -" not in text and "+ - " not in text and " - " in text
+    assert not paper_latex(-Dot(a, b) * a + Dot(b, b) * b).startswith("-")
+
+
+def test_a_zero_vector_is_bold_and_the_scalar_zero_is_not():
+    from sympy import ZeroMatrix
+
+    assert paper_latex(ZeroMatrix(3, 1)) == r"\mathbf{0}"
+    assert paper_latex(ZeroMatrix(1, 1)) == "0"
+
+
+def test_a_column_of_entries_prints_compactly():
+    from sympy import ImmutableMatrix
+
+    e = ImmutableMatrix.eye(3)
+    pick = lambda r, c: MatMul(Transpose(e[:, r]), G, e[:, c])  # noqa: E731
+    assert paper_latex(pick(0, 2)) == "G_{13}"
+    assert paper_latex(VStack(*(pick(r, c) for c in range(3) for r in range(3)))) == r"\operatorname{vec} \mathbf{G}"
+    by_rows = paper_latex(VStack(*(pick(r, c) for r in range(3) for c in range(3))))
+    assert by_rows.startswith(r"\left(G_{11}, G_{12}") and by_rows.endswith("^{T}")
+
+
+def test_jacobian_rank_is_compact():
+    from sympy import ImmutableMatrix
+
+    from litproof.algebra import JacobianRank, free_components
+
+    e = ImmutableMatrix.eye(3)
+    flat = VStack(*(MatMul(Transpose(e[:, r]), G, e[:, c]) for c in range(3) for r in range(3)))
+    theta = scalar("ptheta", r"\theta")
+    params = list(free_components(G))
+    tex = paper_latex(JacobianRank(flat, params, [1] * 9, theta))
+    assert tex == r"\operatorname{rank} \left.\frac{\partial\, \operatorname{vec} \mathbf{G}}{\partial \theta}\right|_{\theta_0}"

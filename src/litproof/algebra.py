@@ -38,6 +38,7 @@ from sympy import (
 )
 from sympy.combinatorics import Permutation
 from sympy.matrices.expressions.matexpr import MatrixExpr
+from sympy.printing.precedence import PRECEDENCE, precedence_traditional
 
 __all__ = [
     "NOTATION",
@@ -158,11 +159,38 @@ def is_explicit(m: Basic) -> bool:
     return isinstance(m, ImmutableMatrix) or getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr)
 
 
-def _wrap(printer, arg: Basic) -> str:
-    text = printer._print(arg)
-    if arg.is_Add or arg.__class__.__name__ in {"MatAdd", "Cross"}:
-        return rf"\left({text}\right)"
-    return text
+def _wrap(printer, arg: Basic, level: int = PRECEDENCE["Mul"] - 1) -> str:
+    """Print an operand of a product (cross, dot), parenthesized by precedence as SymPy's printers do."""
+    return printer.parenthesize(arg, level, strict=False)
+
+
+def prefix_latex(printer, op: str, arg: Basic, followed: bool = False) -> str:
+    """Print a prefix operator (det, adj, rank) and its operand.
+
+    The operand goes in parentheses when it binds more loosely than a power, or
+    when more factors follow, so that ``det(K) K^{-T}`` and ``adj([p]x G)`` read
+    as they mean.
+    """
+    inner = printer._print(arg)
+    if followed or precedence_traditional(arg) < PRECEDENCE["Pow"]:
+        return rf"{op}\left({inner}\right)"
+    return rf"{op} {inner}"
+
+
+def entry_pick(m: Basic) -> tuple[Basic, int, int] | None:
+    """Return ``(X, r, c)`` (from 1) when ``m`` is ``e_r^T X e_c`` with explicit standard unit vectors, else None."""
+    from sympy import MatMul, Transpose
+
+    if not (isinstance(m, MatMul) and len(m.args) == 3):
+        return None
+    left, x, right = m.args
+    left = left.arg if isinstance(left, Transpose) else left.T if isinstance(left, ImmutableMatrix) and left.shape[0] == 1 else None
+    unit = []
+    for v in (left, right):
+        if not isinstance(v, ImmutableMatrix) or v.shape[1] != 1 or sorted(v) != [0] * (v.shape[0] - 1) + [1]:
+            return None
+        unit.append(list(v).index(1) + 1)
+    return x, unit[0], unit[1]
 
 
 class Cross(MatrixExpr):
@@ -295,8 +323,21 @@ class VStack(_Stack):
     axis = 0
 
     def _latex(self, printer):
+        scalars = all(not hasattr(b, "shape") or tuple(b.shape) == (1, 1) for b in self.blocks)
+        if scalars and len(self.blocks) > 3:  # a long column of numbers: vec X, or a transposed row
+            picks = [entry_pick(b) for b in self.blocks]
+            if all(picks) and len({p[0] for p in picks}) == 1:
+                x = picks[0][0]
+                rows, cols = (int(d) for d in x.shape)
+                if [(p[1], p[2]) for p in picks] == [(r, c) for c in range(1, cols + 1) for r in range(1, rows + 1)]:
+                    return rf"\operatorname{{vec}} {printer.parenthesize(x, PRECEDENCE['Pow'], strict=True)}"
+            return rf"{self._row(printer)}^{{T}}"
         rows = r" \\ ".join(printer._print(b) for b in self.blocks)
         return rf"\begin{{pmatrix}} {rows} \end{{pmatrix}}"
+
+    def _row(self, printer) -> str:
+        """Print the column's entries as one row: ``(a, b, ...)``."""
+        return r"\left(" + ", ".join(printer._print(b) for b in self.blocks) + r"\right)"
 
 
 class Shape(Expr):
@@ -360,8 +401,8 @@ class Adj(MatrixExpr):
         m = written_out(self.args[0].doit(**hints))
         return ImmutableMatrix(m.adjugate()) if is_explicit(m) else Adj(m)
 
-    def _latex(self, printer):
-        return rf"\operatorname{{adj}} {_wrap(printer, self.args[0])}"
+    def _latex(self, printer, followed=False):
+        return prefix_latex(printer, r"\operatorname{adj}", self.args[0], followed)
 
 
 class Rank(Expr):
@@ -379,8 +420,8 @@ class Rank(Expr):
             return Integer(m.rank())
         return Rank(m)
 
-    def _latex(self, printer):
-        return rf"\operatorname{{rank}} {_wrap(printer, self.args[0])}"
+    def _latex(self, printer, followed=False):
+        return prefix_latex(printer, r"\operatorname{rank}", self.args[0], followed)
 
 
 class JacobianRank(Expr):

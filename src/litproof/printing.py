@@ -21,12 +21,15 @@ from __future__ import annotations
 
 import re
 
-from sympy import Basic, ImmutableMatrix, Inverse, KroneckerDelta, LeviCivita, MatPow, MatrixSymbol, Mul, Pow, Rel, Transpose
+from sympy import Basic, Determinant, ImmutableMatrix, Inverse, KroneckerDelta, LeviCivita, MatMul, MatPow, MatrixSymbol, Mul, Pow, Rel, Transpose
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, NOTATION, Dims, Shape, component_latex
+from .algebra import INDEXED, NOTATION, Adj, Dims, Rank, Shape, VStack, component_latex, entry_pick, prefix_latex
+
+#: Operators written before their operand, whose operand needs parentheses when more factors follow.
+PREFIX = (Determinant, Adj, Rank)
 
 __all__ = ["RELATIONS", "PaperLatexPrinter", "paper_latex", "relation_latex"]
 
@@ -48,11 +51,61 @@ class PaperLatexPrinter(LatexPrinter):
         """Print an operand of det, transpose or inverse, in parentheses only when needed."""
         return self.parenthesize(expr, PRECEDENCE["Pow"], strict=True)
 
-    def _print_Determinant(self, expr):
+    def _print_Determinant(self, expr, followed=False):
         if isinstance(expr.arg, ImmutableMatrix):
             rows = r" \\ ".join(" & ".join(self._print(x) for x in row) for row in expr.arg.tolist())
             return rf"\begin{{vmatrix}} {rows} \end{{vmatrix}}"
-        return rf"\det {self._operand(expr.arg)}"
+        return prefix_latex(self, r"\det", expr.arg, followed)
+
+    def _factors(self, args) -> list[str]:
+        """Print the factors of a product, each parenthesized by precedence; a prefix operator followed by more factors gets parentheses."""
+        out = []
+        for n, a in enumerate(args):
+            if isinstance(a, PREFIX):
+                out.append(self._print(a, followed=n < len(args) - 1))
+            elif isinstance(a, Mul) and not isinstance(a, MatMul) and not a.could_extract_minus_sign():
+                out.append(self._print(a))
+            else:
+                out.append(self.parenthesize(a, PRECEDENCE["Mul"], strict=False))
+        return out
+
+    def _print_MatMul(self, expr):
+        pick = entry_pick(expr)
+        if pick is not None:  # e_r^T X e_c is the entry X_rc
+            x, r, c = pick
+            if isinstance(x, Transpose) and isinstance(x.arg, MatrixSymbol):  # entry (r, c) of X^T is X_cr
+                x, r, c = x.arg, c, r
+            if isinstance(x, MatrixSymbol):
+                return component_latex(x.name, f"{r}{c}")
+            return rf"\left({self._print(x)}\right)_{{{r}{c}}}"
+        args = list(expr.args)
+        if expr.could_extract_minus_sign() or args[0].could_extract_minus_sign():
+            args = args[1:] if args[0] == -1 else [-args[0], *args[1:]]
+            return "- " + " ".join(self._factors(args))
+        return " ".join(self._factors(args))
+
+    def _print_Mul(self, expr):
+        args = list(expr.args)
+        if not any(isinstance(a, PREFIX) for a in args[:-1]):
+            return super()._print_Mul(expr)
+        if expr.could_extract_minus_sign():
+            return "- " + self._print(-expr)
+        return " ".join(self._factors(args))
+
+    def _print_Add(self, expr, order=None):
+        """Print a sum in the order it was built, but never starting with a minus when a plus term exists, and never ``+ -``."""
+        texts = []
+        for term in self._as_ordered_terms(expr, order=order):
+            tex = self._print(term)
+            texts.append(rf"\left({tex}\right)" if self._needs_add_brackets(term) else tex)
+        if len(texts) > 1 and texts[0].startswith("-"):
+            lead = next((n for n, t in enumerate(texts) if not t.startswith("-")), None)
+            if lead is not None:
+                texts.insert(0, texts.pop(lead))
+        out = texts[0]
+        for tex in texts[1:]:
+            out += " - " + tex[1:].lstrip() if tex.startswith("-") else " + " + tex
+        return out
 
     def _print_Indexed(self, expr):
         target = INDEXED.get(expr.base)
@@ -76,7 +129,8 @@ class PaperLatexPrinter(LatexPrinter):
         return super()._needs_add_brackets(expr)
 
     def _print_ZeroMatrix(self, expr):
-        return "0"
+        """A zero vector or matrix is a bold 0; the 1 x 1 zero is the number 0."""
+        return "0" if tuple(expr.shape) == (1, 1) else r"\mathbf{0}"
 
     def _print_Sum(self, expr):
         variables = [limit[0] for limit in expr.limits]
@@ -87,6 +141,10 @@ class PaperLatexPrinter(LatexPrinter):
         return rf"\sum_{{{under}}} {body}"
 
     def _print_Transpose(self, expr):
+        column = expr.arg
+        if isinstance(column, VStack) and len(column.blocks) > 3 and not column._latex(self).startswith(r"\operatorname{vec}"):
+            if all(not hasattr(b, "shape") or tuple(b.shape) == (1, 1) for b in column.blocks):
+                return column._row(self)  # the transpose of a long column of numbers is a row
         if isinstance(expr.arg, Inverse):
             return rf"{self._operand(expr.arg.arg)}^{{-T}}"
         return rf"{self._scripted(expr.arg)}^{{T}}"
