@@ -7,7 +7,7 @@ import pytest
 import yaml
 from sympy import symbols
 
-from litproof import Chapter, Library, Step, eq, scalar
+from litproof import Chapter, Library, Step, eq, ne, scalar
 from litproof.render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
 from litproof.verify import Verifier
 
@@ -45,8 +45,9 @@ def test_claim_block_renders_formula_badge_anchor_and_proof(ctx):
 
 def test_refuted_as_printed_shows_counterexample_and_correction(ctx):
     out, _ = render_page("```claim\nprinted\n```\n", ctx)
-    assert "lp-badge-refuted" in out and "lp-counterexample" in out
+    assert "lp-badge-refuted" in out and "lp-refutation" in out and 'class="lp-point"' in out
     assert 'href="#good"' in out
+    assert "Matrix(" not in out and "<table" not in out  # the point is maths, not a table of strings
 
 
 def test_a_refuted_claim_that_is_not_as_printed_cannot_be_shown(ctx):
@@ -69,7 +70,52 @@ def test_links_resolve_to_anchors_across_pages(ctx):
 
 def test_derivation_renders_each_step_with_reason(ctx):
     out, _ = render_page("```claim\nchain\n```\n", ctx)
-    assert out.count("<tr id=") == 2 and "commute" in out and 'href="../other/#def-a"' in out
+    assert out.count('class="lp-rhs" id="chain-step-') == 2 and "commute" in out and 'href="../other/#def-a"' in out
+
+
+def test_a_derivation_is_one_aligned_display_with_a_mark_per_step_and_one_badge(ctx):
+    out, _ = render_page("```claim\nchain\n```\n", ctx)
+    assert out.count("lp-badge ") == 1  # one badge for the block
+    assert out.count('class="lp-mark lp-mark-proved"') == 2
+    assert 'title="step 1: PROVED"' in out and 'href="#chain-step-2"' in out  # verdict in the title, a link to the step
+    assert "\\[a\\]" in out  # the start expression, printed first, at display size
+    assert out.count("\\[{} = ") == 2  # one "= ..." per line, each a display
+    assert "\\displaystyle" not in out and "\\times\\," not in out
+
+
+def test_a_chain_that_multiplies_shows_what_it_multiplies(tmp_path):
+    ch = Chapter("m")
+    a = ch.define("def-w", scalar("mw", "w"), x / y, name="w_def", hypotheses=[])
+    ch.derivation("times", a, [Step(x, factor=y, by=("def-w",), rule="clear the denominator")], name="w_times_y", hypotheses=[ne(y)])
+    lib = Library([ch])
+    ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+    out, _ = render_page("```claim\ntimes\n```\n", ctx)
+    assert "\\[y w\\]" in out  # the factor times the start, not "x y" with the start missing
+
+
+def test_the_proof_drawer_says_what_was_done_and_how_to_rerun(ctx):
+    out, _ = render_page("```claim\ngood\n```\n", ctx)
+    drawer = out[out.index("<details") :]
+    assert "random rational points" in drawer or "computed both sides" in drawer
+    assert "1 random rational points" not in drawer
+    assert STRINGS["no_hypotheses"] in drawer
+    assert ".venv/bin/python -m litproof verify --only good" in drawer
+    assert "tests/test_render.py:" in drawer  # the source line
+
+
+def test_the_drawer_names_the_method_when_the_checker_gives_one(ctx):
+    ctx.results["good"].method = "walked"
+    ctx.results["good"].walked = 27
+    out, _ = render_page("```claim\ngood\n```\n", ctx)
+    assert "walking all 27 index values" in out
+    ctx.results["good"].method = "telepathy"
+    with pytest.raises(RenderError, match="method_telepathy"):
+        render_page("```claim\ngood\n```\n", ctx)
+
+
+def test_definitions_have_no_proof_drawer(ctx):
+    out, _ = render_page("```claim\ndef-a\n```\n", ctx)
+    assert "lp-badge-defined" in out and "<details" not in out
 
 
 def test_vocabulary_block(ctx):

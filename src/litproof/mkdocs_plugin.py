@@ -2,9 +2,11 @@
 
 Each hook names its event and calls pure functions:
 
-* ``on_config``   -- import the content package, check every claim (cached);
+* ``on_config``   -- import the content package, check every claim (cached), and
+  register the blocks as pymdownx.superfences custom fences;
 * ``on_files``    -- find which page shows which item;
-* ``on_page_markdown`` -- render claim, vocabulary and figure blocks and claim links;
+* ``on_page_markdown`` -- apply the docs rule and rewrite claim links; the blocks
+  stay fences, which superfences hands to :meth:`LitproofPlugin.format_fence`;
 * ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
 * ``on_post_build``    -- copy figures, write the report, list items no page shows.
 """
@@ -16,6 +18,7 @@ import importlib
 import inspect
 import logging
 import os
+import re
 import shutil
 import sys
 import time
@@ -27,15 +30,34 @@ from mkdocs.config.base import Config
 from mkdocs.exceptions import PluginError
 from mkdocs.plugins import BasePlugin
 from mkdocs.utils import get_relative_url
+from pymdownx.superfences import SuperFencesException
 
 from .items import Claim, Derivation, Figure, Library
 from .mathjax import MathError, MathRenderer, replace_math
-from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
+from .render import KINDS, STRING_KEYS, PageContext, RenderError, format_fence, prepare_page, render_page, scan_blocks, scan_fences, unrendered
 from .verify import Verifier, failures, write_report
 
 __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
+
+
+class FenceError(SuperFencesException, PluginError):
+    """A located problem in a block; superfences lets it through instead of showing the block as code."""
+
+
+def custom_fences(format) -> list[dict]:
+    """Return the superfences ``custom_fences`` entries for every block kind, all formatted by ``format``."""
+    return [{"name": kind, "class": f"lp-{kind}", "format": format} for kind in KINDS]
+
+
+def register_fences(config, format) -> None:
+    """Add our blocks to the superfences configuration (which must be enabled)."""
+    if "pymdownx.superfences" not in config.markdown_extensions:
+        raise PluginError("litproof: add pymdownx.superfences to markdown_extensions in mkdocs.yml; the claim blocks are its custom fences")
+    settings = config.mdx_configs.setdefault("pymdownx.superfences", {})
+    theirs = [f for f in settings.get("custom_fences", []) if f.get("name") not in KINDS]
+    settings["custom_fences"] = theirs + custom_fences(format)
 
 
 class LitproofConfig(Config):
@@ -98,6 +120,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.verify_seconds = time.perf_counter() - start
         self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules)
         self.figures: dict[str, Path] = {}
+        register_fences(config, self.format_fence)
+        repo = (config.repo_url or "").rstrip("/")
+        self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
         return config
 
     def on_files(self, files, config):
@@ -124,16 +149,31 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
                 figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
-        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url)
+        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url)
+        self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
-            out, _ = render_page(markdown, ctx)
+            return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
-        self._page_ctx = ctx
-        return out
+
+    def format_fence(self, source, language, css_class, options, md, **kwargs):
+        """The superfences formatter of every block kind: render the block, or fail with its page and line."""
+        try:
+            return format_fence(self._page_ctx, self._fences, language, source)
+        except RenderError as exc:
+            raise FenceError(f"litproof: {exc}") from exc
 
     def on_page_content(self, html, page, config, files):
-        """MkDocs ``page_content`` event: formulas become SVG."""
+        """MkDocs ``page_content`` event: refuse blocks Markdown did not render; formulas become SVG."""
+        lost = unrendered(self._fences, html)
+        if lost:
+            f = lost[0]
+            raise PluginError(
+                f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; Markdown read it as code "
+                "(indent it as its container requires, or do not indent it)"
+            )
+        if getattr(page, "present_anchor_ids", None) is not None:  # blocks are stashed HTML, unseen by MkDocs' anchor scan
+            page.present_anchor_ids |= set(re.findall(r'\bid="([^"]+)"', html))
         try:
             return replace_math(html, self.renderer.render_many)
         except MathError as exc:

@@ -17,8 +17,14 @@ A chapter shows items with fenced blocks::
     ```
 
 and links to them with ``[text](claim:eq-5)`` (empty text prints the paper's
-label). :func:`render_page` rewrites one page's Markdown; it needs no MkDocs
-and raises :class:`RenderError` naming the page and line of any problem. All
+label). The blocks are real Markdown fences: the MkDocs plugin registers them
+as pymdownx.superfences custom fences, so they work wherever a fence works
+(inside admonitions, fenced with ``~~~``), and :func:`format_fence` renders
+one. :func:`scan_fences` finds every fence of a page with its line, so that
+every error names the page and line. :func:`check_prose` is the docs rule:
+prose types no display math, and its inline math only names symbols.
+:func:`render_page` does all of it on one page's Markdown without MkDocs, and
+raises :class:`RenderError` naming the page and line of any problem. All
 reader-facing words come from the ``strings`` mapping, never from here.
 """
 
@@ -33,12 +39,42 @@ from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
 from .printing import RELATIONS, paper_latex, relation_latex
 
-__all__ = ["BLOCK", "LINK", "PageContext", "RenderError", "render_page", "scan_blocks"]
+__all__ = [
+    "BLOCK",
+    "KINDS",
+    "LINK",
+    "Fence",
+    "PageContext",
+    "RenderError",
+    "check_prose",
+    "format_fence",
+    "prepare_page",
+    "render_block",
+    "render_page",
+    "scan_blocks",
+    "scan_fences",
+]
 
+#: The kinds of block a page may show; each is a fence whose info string is the kind.
+KINDS = ("claim", "vocabulary", "figure", "table", "timing")
 BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
-INLINE = re.compile(r"(?<!\\)\$([^$\n]+)\$")
+#: Inline math as pymdownx.arithmatex finds it: ``$...$`` (no space inside the dollars) or ``\(...\)``.
+INLINE = re.compile(r"(?<![\\$])\$(?![\s$])((?:\\.|[^\\$])+?)(?<!\s)\$|\\\((.+?)\\\)", re.DOTALL)
+#: Display math typed by hand.
+DISPLAY = re.compile(r"\$\$|\\\[|\\begin\{")
+#: A relation in TeX: what inline math may not state.
+RELATION = re.compile(
+    r"=|<|>|&[lg]t;|[≤≥≠≈≡∈∉⊂⊆⊃⊇∼≃≅∝→↦⇒⇔]"
+    r"|\\(?:le|ge|leq|geq|lt|gt|ne|neq|not|leqq|geqq|leqslant|geqslant|ll|gg|sim|simeq|approx|equiv|cong|in|notin|ni"
+    r"|subset|subseteq|supset|supseteq|propto|to|mapsto|implies|iff|Rightarrow|Leftarrow|Leftrightarrow|coloneqq|doteq"
+    r"|prec|succ|preceq|succeq|perp|parallel)(?![A-Za-z])"
+)
+#: A paper number in link text: (3), (16a), (a.10).
+NUMBER = re.compile(r"\((?:[a-z]\.)?\d+[a-z]?\)")
+_OPEN = re.compile(r"^(?P<prefix>(?:[ \t]*>)*[ \t]*)(?P<fence>`{3,}|~{3,})[ \t]*(?P<info>[^\n]*?)[ \t]*$")
+_CODE_SPAN = re.compile(r"(`+)(?!`).+?(?<!`)\1(?!`)")
 
 STRING_KEYS = (
     "proved",
@@ -52,10 +88,21 @@ STRING_KEYS = (
     "for_every",
     "proof",
     "checked",
+    "checked_by",
+    "checked_refuted",
+    "method_matrix_algebra",
+    "method_expand_and_cancel",
+    "method_walked",
+    "method_sign_by_assumptions",
+    "method_factors_nonzero",
     "falsifier",
+    "falsifier_once",
+    "hypotheses_used",
+    "no_hypotheses",
     "source",
     "rerun",
     "counterexample",
+    "counterexample_constant",
     "lhs_at",
     "rhs_at",
     "corrected_by",
@@ -66,8 +113,10 @@ STRING_KEYS = (
     "meaning",
     "code",
     "step",
+    "step_mark",
     "for_indices",
     "for_permutations",
+    "jacobian_at",
     "item",
     "statement",
     "verdict",
@@ -87,7 +136,12 @@ class RenderError(Exception):
 
 @dataclass
 class PageContext:
-    """What rendering a page needs: items, verdicts, words and where things live."""
+    """What rendering a page needs: items, verdicts, words and where things live.
+
+    ``source_url``, when set, is a template such as
+    ``https://example.org/repo/blob/HEAD/{path}#L{line}``: the proof drawer then
+    links the source line instead of naming it.
+    """
 
     library: Library
     results: dict[str, Result]
@@ -95,7 +149,8 @@ class PageContext:
     page: str
     anchors: dict[str, str] = field(default_factory=dict)
     figure_url: dict[str, str] = field(default_factory=dict)
-    rerun: str = "python -m litproof verify --only {id}"
+    rerun: str = ".venv/bin/python -m litproof verify --only {id}"
+    source_url: str | None = None
 
     def s(self, key: str) -> str:
         """Return the reader-facing string ``key``."""
@@ -120,18 +175,135 @@ def expand_ids(text: str) -> list[str]:
     return [x for n in range(lo, hi + 1) for x in expand_ids(text[: m.start()] + str(n) + text[m.end() :])]
 
 
+# -- fences -------------------------------------------------------------------
+
+
+@dataclass
+class Fence:
+    """One fenced block of a page: its kind (the info string's first word), body and lines."""
+
+    kind: str
+    body: str
+    line: int  # the first line of the body, from 1
+    start: int  # the opening line
+    end: int  # the closing line (the last line when the fence is never closed)
+    prefix: str = ""  # indentation and blockquote markers before the fence
+    used: bool = False
+
+
+def _strip_prefix(raw: str, prefix: str) -> str:
+    if raw.startswith(prefix):
+        return raw[len(prefix) :]
+    n = 0
+    while n < len(prefix) and n < len(raw) and raw[n] in " \t>":
+        n += 1
+    return raw[n:]
+
+
+def scan_fences(markdown: str) -> list[Fence]:
+    """Return every fenced block of a page, of any kind and at any depth, with its lines.
+
+    A fence may be indented (inside an admonition or a list), quoted, and made
+    of backticks or tildes; it closes with at least as many of the same.
+
+    >>> [(f.kind, f.body, f.line) for f in scan_fences("a\\n    ~~~claim\\n    eq-1\\n    ~~~\\n")]
+    [('claim', 'eq-1', 3)]
+    """
+    lines = markdown.split("\n")
+    out: list[Fence] = []
+    i = 0
+    while i < len(lines):
+        m = _OPEN.match(lines[i])
+        if not m or (m.group("fence")[0] == "`" and "`" in m.group("info")):
+            i += 1
+            continue
+        prefix, fence = m.group("prefix"), m.group("fence")
+        kind = re.match(r"\{?\s*\.?([\w-]*)", m.group("info")).group(1)
+        close = re.compile(rf"[ \t]*{re.escape(fence[0])}{{{len(fence)},}}[ \t]*$")
+        body, j = [], i + 1
+        while j < len(lines) and not close.match(_strip_prefix(lines[j], prefix)):
+            body.append(_strip_prefix(lines[j], prefix))
+            j += 1
+        out.append(Fence(kind, "\n".join(body), i + 2, i + 1, min(j, len(lines) - 1) + 1, prefix))
+        i = j + 1
+    return out
+
+
 def scan_blocks(markdown: str) -> list[tuple[str, str, int]]:
     """Return ``(kind, id, line)`` for every item a page shows."""
     out = []
-    for m in BLOCK.finditer(markdown):
-        if m.group(1) == "timing":  # it links to rows shown elsewhere
+    for f in scan_fences(markdown):
+        if f.kind not in KINDS or f.kind == "timing":  # a timing block links to rows shown elsewhere
             continue
-        first = markdown.count("\n", 0, m.start(2)) + 1
-        for offset, line in enumerate(m.group(2).splitlines()):
+        for offset, line in enumerate(f.body.splitlines()):
             if line.strip():
                 for id in expand_ids(line.split("|", 1)[0].strip()):
-                    out.append((m.group(1), id, first + offset))
+                    out.append((f.kind, id, f.line + offset))
     return out
+
+
+def _normal(body: str) -> str:
+    return "\n".join(line.rstrip() for line in body.strip("\n").split("\n"))
+
+
+def format_fence(ctx: PageContext, fences: list[Fence], kind: str, source: str) -> str:
+    """Render the block that superfences hands over, located by matching it to a scanned fence."""
+    key = _normal(source)
+    for f in fences:
+        if f.kind == kind and not f.used and _normal(f.body) == key:
+            f.used = True
+            return render_block(ctx, kind, f.body, f.line)
+    return render_block(ctx, kind, source, 0)
+
+
+def unrendered(fences: list[Fence], page_html: str) -> list[Fence]:
+    """Return the blocks of our kinds that are not in the page's HTML as blocks (Markdown made them code)."""
+    return [f for f in fences if f.kind in KINDS and f'data-lp-line="{f.line}"' not in page_html]
+
+
+# -- the docs rule --------------------------------------------------------------
+
+
+def _blank(text: str) -> str:
+    return re.sub(r"[^\n]", " ", text)
+
+
+def prose_of(markdown: str, fences: list[Fence] | None = None) -> str:
+    """Return the page with fences, code spans and HTML comments blanked out, lines kept."""
+    fences = scan_fences(markdown) if fences is None else fences
+    lines = markdown.split("\n")
+    for f in fences:
+        for n in range(f.start - 1, f.end):
+            lines[n] = ""
+    text = "\n".join(lines)
+    text = re.sub(r"<!--.*?-->", lambda m: _blank(m.group(0)), text, flags=re.DOTALL)
+    return _CODE_SPAN.sub(lambda m: _blank(m.group(0)), text)
+
+
+def _line_at(text: str, offset: int, first_line: int = 1) -> int:
+    return first_line + text.count("\n", 0, offset)
+
+
+def _check_math(page: str, text: str, first_line: int, where: str) -> None:
+    """Refuse display math typed by hand, and inline math that states a relation."""
+    m = DISPLAY.search(text)
+    if m:
+        raise RenderError(page, _line_at(text, m.start(), first_line), f"display math typed by hand ({m.group(0)!r}) {where}; show a checked claim in a claim block")
+    for m in INLINE.finditer(text):
+        group = 1 if m.group(1) is not None else 2
+        relation = RELATION.search(m.group(group))
+        if relation:
+            line = _line_at(text, m.start(group) + relation.start(), first_line)
+            what = f"inline math states a relation ({relation.group(0)!r} in {m.group(0)!r}) {where}"
+            raise RenderError(page, line, f"{what}; inline math only names symbols: state it as a checked claim and link to it")
+
+
+def check_prose(markdown: str, page: str, fences: list[Fence] | None = None) -> None:
+    """The docs rule: the prose of a page types no display math, and its inline math only names symbols."""
+    _check_math(page, prose_of(markdown, fences), 1, "in the prose")
+
+
+# -- pieces of a block -------------------------------------------------------------
 
 
 def _math(tex: str, display: bool = False) -> str:
@@ -141,14 +313,23 @@ def _math(tex: str, display: bool = False) -> str:
 
 
 def _inline_markdown(text: str) -> str:
-    """Escape ``text`` for HTML, turning ``$...$`` into math spans."""
+    """Escape ``text`` for HTML, turning ``$...$`` and ``\\(...\\)`` into math spans."""
     parts, last = [], 0
     for m in INLINE.finditer(text):
         parts.append(html.escape(text[last : m.start()]))
-        parts.append(_math(m.group(1)))
+        parts.append(_math(m.group(1) if m.group(1) is not None else m.group(2)))
         last = m.end()
     parts.append(html.escape(text[last:]))
     return "".join(parts)
+
+
+def _words(ctx: PageContext, text: str, line: int, where: str) -> str:
+    """The words of a block row (a meaning, a caption): checked by the docs rule, then escaped."""
+    _check_math(ctx.page, text, line, where)
+    unicode_relation = re.search(r"[≤≥≠≈≡∈∉⊂⊆⊃⊇∼≃≅∝]", text)
+    if unicode_relation:
+        raise RenderError(ctx.page, line, f"the words {where} state a relation ({unicode_relation.group(0)!r}); state it as a checked claim")
+    return _inline_markdown(text)
 
 
 def _badge(ctx: PageContext, item: Item, result: Result) -> str:
@@ -158,6 +339,23 @@ def _badge(ctx: PageContext, item: Item, result: Result) -> str:
     if item.as_printed and result.verdict == Verdict.REFUTED:
         word = f"{word} · {ctx.s('as_printed')}"
     return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{word}</span>'
+
+
+_MARKS = {
+    "proved": '<path d="M3 8.5 6.5 12 13 4.5" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round" stroke-linejoin="round"/>',
+    "refuted": '<path d="M4 4 12 12M12 4 4 12" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round"/>',
+}
+_QUERY = '<circle cx="8" cy="8" r="5.5" fill="none" stroke="currentColor" stroke-width="2"/>'
+
+
+def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
+    """A small mark for one step: its verdict in its title, and a link to the step."""
+    if result is None:
+        return ""
+    verdict = result.verdict.value.lower()
+    title = html.escape(ctx.s("step_mark").format(n=n, verdict=ctx.s(verdict)), quote=True)
+    svg = f'<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">{_MARKS.get(verdict, _QUERY)}</svg>'
+    return f'<a class="lp-mark lp-mark-{verdict}" href="#{anchor(step_id)}" title="{title}" aria-label="{title}">{svg}</a>'
 
 
 def _tag(item: Item) -> str:
@@ -180,7 +378,61 @@ def _conditions(ctx: PageContext, item: Item) -> str:
     if keep:
         parts.append(f"{ctx.s('for_every')} " + ", ".join(_math(paper_latex(k)) for k in keep))
     parts.extend(_index_conditions(ctx, item))
-    return f'<p class="lp-conditions">{"; ".join(parts)}</p>' if parts else ""
+    out = f'<p class="lp-conditions">{"; ".join(parts)}</p>' if parts else ""
+    return out + _jacobian_point(ctx, item)
+
+
+def _jacobian_point(ctx: PageContext, item: Item) -> str:
+    """Give the point at which a Jacobian rank is taken, in numbers, one matrix per parameter block."""
+    from .algebra import JacobianRank
+
+    statement = getattr(item, "statement", None)
+    if statement is None:
+        return ""
+    out = []
+    for jac in sorted(statement.lhs.atoms(JacobianRank) | statement.rhs.atoms(JacobianRank), key=str):
+        wrt, at, theta = list(jac.args[1]), list(jac.args[2]), jac.args[3]
+        blocks = _group_entries(dict(zip((str(w) for w in wrt), at, strict=True)))
+        names = ", ".join(_math(tex) for tex, _ in blocks)
+        values = "".join(f"<li>{_math(f'{tex} = {value}')}</li>" for tex, value in blocks)
+        words = ctx.s("jacobian_at").format(theta=_math(paper_latex(theta)), point=_math(paper_latex(theta) + "_0"), blocks=names)
+        out.append(f'<p class="lp-conditions">{words}</p><ul class="lp-point">{values}</ul>')
+    return "".join(out)
+
+
+def _group_entries(values: dict[str, object]) -> list[tuple[str, str]]:
+    """Return ``(symbol LaTeX, value LaTeX)``, gathering the entries of a free vector or matrix into one matrix."""
+    from sympy import ImmutableMatrix, sympify
+
+    from .algebra import _FREE
+
+    out: list[tuple[str, str]] = []
+    done: set[str] = set()
+    order = list(values)
+    for leaf, entries in _FREE.items():
+        names = [str(e) for e in entries]
+        if names and all(n in values for n in names):
+            first = min(order.index(n) for n in names)
+            out.append((first, paper_latex(leaf), paper_latex(ImmutableMatrix(entries.shape[0], entries.shape[1], [sympify(values[n]) for n in names]))))
+            done.update(names)
+    for n in order:
+        if n not in done:
+            out.append((order.index(n), _symbol_tex(n), _value_tex(values[n])))
+    return [(tex, value) for _, tex, value in sorted(out, key=lambda t: t[0])]
+
+
+def _value_tex(value: object) -> str:
+    """Print an exact value (or the text of one: ``Matrix([[2], [-3]])``, ``Dims(3, 4)``, ``-9/10``) as maths."""
+    from sympy import ImmutableMatrix, SympifyError, sympify
+
+    from .algebra import Dims
+
+    try:
+        obj = sympify(value, locals={"Matrix": ImmutableMatrix, "ImmutableMatrix": ImmutableMatrix, "Dims": Dims}) if isinstance(value, str) else value
+        return paper_latex(obj)
+    except (SympifyError, SyntaxError, TypeError, ValueError, AttributeError):
+        escaped = str(value).replace("_", r"\_")
+        return rf"\mathtt{{{escaped}}}"
 
 
 def _index_conditions(ctx: PageContext, item: Item) -> list[str]:
@@ -208,32 +460,105 @@ def _label(item: Item) -> str:
     return item.label or item.id
 
 
+# -- the proof drawer ---------------------------------------------------------------
+
+
+def _method(ctx: PageContext, result: Result) -> str:
+    """Say how the checker decided: the method's words, or nothing when the checker did not say."""
+    method = getattr(result, "method", None)
+    if not method:
+        return ""
+    key = "method_" + re.sub(r"\W+", "_", str(method)).strip("_").lower()
+    if key not in ctx.strings:
+        raise RenderError(ctx.page, 0, f"the strings file has no words for the checker's method {method!r}; add {key}")
+    return ctx.s(key).format(walked=getattr(result, "walked", 0) or 0)
+
+
+def _how(ctx: PageContext, result: Result) -> str:
+    """One sentence on what the checker did, and one on the numeric evaluator."""
+    seconds = f"{result.seconds:.2f}"
+    if result.verdict == Verdict.REFUTED:
+        words = ctx.s("checked_refuted").format(seconds=seconds)
+    else:
+        method = _method(ctx, result)
+        words = ctx.s("checked_by").format(method=method, seconds=seconds) if method else ctx.s("checked").format(seconds=seconds)
+    if result.verdict == Verdict.PROVED and result.points > 1:
+        words += " " + ctx.s("falsifier").format(points=result.points)
+    elif result.verdict == Verdict.PROVED and result.points == 1:
+        words += " " + ctx.s("falsifier_once")
+    return words
+
+
+def _used_hypotheses(ctx: PageContext, item: Item) -> str:
+    own: list[Relation] = []
+    claims = item.step_claims() if isinstance(item, Derivation) else [item]
+    for claim in claims:
+        for h in getattr(claim, "hypotheses", ()):
+            if h not in own:
+                own.append(h)
+    carried = [h for h in ctx.library.inherited_hypotheses(item) if h not in own]
+    parts = []
+    if own:
+        parts.append(f"{ctx.s('hypotheses_used')} " + ", ".join(_math(_relation(h)) for h in own))
+    if carried:
+        parts.append(f"{ctx.s('carried')} " + ", ".join(_math(_relation(h)) for h in carried))
+    return "<p>" + ("; ".join(parts) if parts else ctx.s("no_hypotheses")) + "</p>"
+
+
 def _proof(ctx: PageContext, item: Item, result: Result) -> str:
     rows = []
-    if result.verdict == Verdict.PROVED:
-        rows.append(f"<p>{ctx.s('checked').format(seconds=f'{result.seconds:.2f}')} {ctx.s('falsifier').format(points=result.points)}</p>")
-    carried = ctx.library.inherited_hypotheses(item)
-    if carried:
-        rows.append(f"<p>{ctx.s('carried')} " + ", ".join(_math(_relation(h)) for h in carried) + "</p>")
-    code = html.escape(item.source.text())
-    rows.append(f"<p>{ctx.s('source')} <code>{html.escape(item.source.relative)}:{item.source.line}</code></p>")
-    rows.append(f'<pre class="lp-source"><code class="language-python">{code}</code></pre>')
+    if isinstance(item, Derivation):
+        steps = []
+        for n, claim in enumerate(item.step_claims(), start=1):
+            step_result = ctx.results.get(claim.id)
+            if step_result is not None:
+                steps.append(f'<li><a href="#{anchor(claim.id)}">{ctx.s("step")} {n}</a>: {_how(ctx, step_result)}</li>')
+        rows.append(f'<ol class="lp-proof-steps">{"".join(steps)}</ol>')
+    else:
+        rows.append(f"<p>{_how(ctx, result)}</p>")
+    rows.append(_used_hypotheses(ctx, item))
+    where = f"{item.source.relative}:{item.source.line}"
+    if ctx.source_url:
+        link = f'<a href="{html.escape(ctx.source_url.format(path=item.source.relative, line=item.source.line), quote=True)}"><code>{html.escape(where)}</code></a>'
+    else:
+        link = f"<code>{html.escape(where)}</code>"
+    rows.append(f"<p>{ctx.s('source')} {link}</p>")
+    rows.append(f'<pre class="lp-source"><code class="language-python">{html.escape(item.source.text())}</code></pre>')
     rows.append(f'<p>{ctx.s("rerun")}</p><pre class="lp-rerun"><code>{html.escape(ctx.rerun.format(id=item.id))}</code></pre>')
     return f'<details class="lp-proof"><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
 
 
+# -- counterexamples ----------------------------------------------------------------
+
+
+def _point(result: Result) -> list[tuple[str, str]]:
+    """The counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
+    tex = getattr(result, "counterexample_latex", None)
+    if tex is not None:
+        return list(tex.items())
+    return _group_entries(dict(result.counterexample or {}))
+
+
+def _sides(result: Result) -> tuple[str, str]:
+    lhs, rhs = getattr(result, "lhs_latex", None), getattr(result, "rhs_latex", None)
+    return (lhs if lhs is not None else _value_tex(result.lhs_value or ""), rhs if rhs is not None else _value_tex(result.rhs_value or ""))
+
+
 def _counterexample(ctx: PageContext, result: Result) -> str:
-    if result.counterexample is None:
+    if result.counterexample is None and getattr(result, "counterexample_latex", None) is None:
         return ""
-    cells = "".join(f"<tr><td>{_math(_symbol_tex(ctx, k))}</td><td>{_math(v)}</td></tr>" for k, v in result.counterexample.items())
-    return (
-        f'<div class="lp-refutation"><p>{ctx.s("counterexample")}</p><table class="lp-counterexample">{cells}</table>'
-        f"<p>{ctx.s('lhs_at')} <code>{html.escape(result.lhs_value or '')}</code>; "
-        f"{ctx.s('rhs_at')} <code>{html.escape(result.rhs_value or '')}</code></p></div>"
-    )
+    point = _point(result)
+    lhs, rhs = _sides(result)
+    if point:
+        values = "".join(f"<li>{_math(f'{k} = {v}')}</li>" for k, v in point)
+        head = f'<p>{ctx.s("counterexample")}</p><ul class="lp-point">{values}</ul>'
+    else:
+        head = f"<p>{ctx.s('counterexample_constant')}</p>"
+    first = ctx.s("lhs_at")
+    return f'<div class="lp-refutation">{head}<p>{first[:1].upper() + first[1:]} {_math(lhs)}; {ctx.s("rhs_at")} {_math(rhs)}.</p></div>'
 
 
-def _symbol_tex(ctx: PageContext, name: str) -> str:
+def _symbol_tex(name: str) -> str:
     from .algebra import NOTATION
 
     if name in NOTATION:
@@ -272,36 +597,59 @@ def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
     return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
+def _width(tex: str) -> int:
+    """A rough width of printed TeX, in characters: enough to choose a layout."""
+    tex = re.sub(r"\\frac\{", "{", tex)
+    tex = re.sub(r"\\(?:left|right|mathbf|bar|tilde|operatorname|mathrm|displaystyle|text|begin\{\w+\}|end\{\w+\})", "", tex)
+    tex = re.sub(r"\\[A-Za-z]+", "x", tex)
+    return len(re.sub(r"[{}_^ &]", "", tex))
+
+
 def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
-    rows = []
+    """One aligned display: the start, then one ``= ...`` per line, each with its reason and mark."""
+    from sympy import Mul
+
+    cells = []
     claims = item.step_claims()
+    previous = item.start
+    first = item.steps[0]
+    start = Mul(first.factor, item.start, evaluate=False) if first.factor is not None else item.start
+    start_tex = paper_latex(start)
+    widest = max(_width(paper_latex(step.expr)) for step in item.steps)
+    alone = _width(start_tex) + widest > 40  # a long start stands on its own line, as in align*
+    under = widest > 40  # lines too wide for a column beside them: each reason goes under its line
+    if alone:
+        cells.append(f'<div class="lp-lhs lp-start">{_math(start_tex, display=True)}</div>')
     for n, (step, claim) in enumerate(zip(item.steps, claims, strict=True)):
-        left = paper_latex(item.start) if n == 0 else ""
-        if step.factor is not None:
-            left = rf"\times\, {paper_latex(step.factor)}"
-        verdict = ctx.results.get(claim.id)
-        mark = f'<span class="lp-step-badge lp-badge-{verdict.verdict.value.lower()}">{ctx.s(verdict.verdict.value.lower())}</span>' if verdict else ""
-        op = RELATIONS[step.op]
+        if n == 0:
+            left = "" if alone else start_tex
+        elif step.factor is not None:
+            left = paper_latex(Mul(step.factor, previous, evaluate=False))
+        else:
+            left = ""
         why = []
         if step.by:
             why.append(f"{ctx.s('by')} {_links(ctx, step.by)}")
         if step.rule:
             why.append(html.escape(step.rule))
-        lhs_cell = _math(rf"\displaystyle {left}") if left else ""
-        rhs_cell = _math(rf"\displaystyle {op} {paper_latex(step.expr)}")
-        rows.append(
-            f'<tr id="{anchor(claim.id)}"><td class="lp-step-lhs">{lhs_cell}</td>'
-            f'<td class="lp-step-rhs">{rhs_cell}</td>'
-            f'<td class="lp-step-why">{"; ".join(why)} {mark}</td></tr>'
-        )
-    label = f'<span class="lp-label">{html.escape(item.label)}</span>' if item.label else ""
-    table = f'<div class="lp-steps-wrap"><table class="lp-steps">{"".join(rows)}</table>{label}</div>'
-    return table + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+        lhs_cell = _math(left, display=True) if left else ""
+        rhs_cell = _math(f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True)
+        mark = _mark(ctx, claim.id, n + 1, ctx.results.get(claim.id))
+        cells.append(f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div><div class="lp-why">{"; ".join(why)} {mark}</div>')
+        previous = step.expr
+    label = f'<div class="lp-chain-label">{_math(_number(item.label))}</div>' if item.label else ""
+    chain = f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">{"".join(cells)}</div>{label}</div>'
+    return chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+
+
+def _number(label: str) -> str:
+    """Print a paper number in the math font, as MathJax prints a tag."""
+    return r"\text{" + label + "}"
 
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
     body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
-    return body + _conditions(ctx, item) + _proof(ctx, item, result)
+    return body + _conditions(ctx, item)
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
@@ -318,15 +666,15 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
     return f'<div class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0">{_head(ctx, item, result)}{inner}</div>'
 
 
-def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str]]) -> str:
+def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str, int]]) -> str:
     out = []
-    for item, words in rows:
+    for item, words, line in rows:
         assumptions = ""
         sym = getattr(item, "symbol", None)
         if sym is not None and getattr(sym, "is_positive", False):
             assumptions = _math(rf"{paper_latex(sym)} > 0")
         out.append(
-            f'<tr id="{anchor(item.id)}"><td>{_math(paper_latex(sym))}</td><td>{_inline_markdown(words)} {assumptions}</td>'
+            f'<tr id="{anchor(item.id)}"><td>{_math(paper_latex(sym))}</td><td>{_words(ctx, words, line, "of a vocabulary row")} {assumptions}</td>'
             f"<td><code>{html.escape(item.name)}</code></td></tr>"
         )
     head = f"<tr><th>{ctx.s('symbol')}</th><th>{ctx.s('meaning')}</th><th>{ctx.s('code')}</th></tr>"
@@ -334,11 +682,12 @@ def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str]]) -> str:
 
 
 def _figure_html(ctx: PageContext, item: Figure, caption: str, line: int) -> str:
+    words = _words(ctx, caption, line, "of a figure caption")
     url = ctx.figure_url.get(item.id)
     if url is None:
         raise RenderError(ctx.page, line, f"figure {item.id} was not drawn")
     alt = html.escape(re.sub(r"\$", "", caption), quote=True)
-    return f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}"><figcaption>{_inline_markdown(caption)}</figcaption></figure>'
+    return f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}"><figcaption>{words}</figcaption></figure>'
 
 
 def _checked(ctx: PageContext, item: Item, line: int) -> Result:
@@ -366,10 +715,11 @@ def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
         else:  # a short chain, on one line
             statement = _math(paper_latex(item.start) + "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps))
         notes = "; ".join(_index_conditions(ctx, item))
-        if result.counterexample is not None:
-            at = ", ".join(f"{_math(_symbol_tex(ctx, k))} = {html.escape(v)}" for k, v in result.counterexample.items())
-            sides = f"{ctx.s('lhs_at')} <code>{html.escape(result.lhs_value or '')}</code>, {ctx.s('rhs_at')} <code>{html.escape(result.rhs_value or '')}</code>"
-            notes += f"<br>{ctx.s('at')} {at}: {sides}"
+        if result.counterexample is not None or getattr(result, "counterexample_latex", None) is not None:
+            point = ", ".join(_math(f"{k} = {v}") for k, v in _point(result))
+            lhs, rhs = _sides(result)
+            sides = f"{ctx.s('lhs_at')} {_math(lhs)}, {ctx.s('rhs_at')} {_math(rhs)}"
+            notes += f"<br>{ctx.s('at')} {point}: {sides}" if point else f"<br>{ctx.s('counterexample_constant')} {sides}"
         errata = _errata(ctx, item)
         status = "printed" if item.as_printed else result.verdict.value.lower()
         rows.append(
@@ -394,13 +744,13 @@ def _timing_html(ctx: PageContext, body: str, first_line: int) -> str:
             ids = {n: pattern.strip()[: m.start()] + str(n) + pattern.strip()[m.end() :] for n in values}
             for id in ids.values():
                 _checked(ctx, _lookup(ctx, id, first_line + offset), first_line + offset)
-            families.append((words.strip(), ids))
+            families.append((_words(ctx, words.strip(), first_line + offset, "of a timing row"), ids))
     columns = sorted({n for _, ids in families for n in ids})
     head = f"<tr><th>{ctx.s('rank_or_size')}</th>{''.join(f'<th>{n}</th>' for n in columns)}</tr>"
     rows = []
     for words, ids in families:
         cells = "".join(f'<td><a href="{ctx.href(ids[n])}">{ctx.results[ids[n]].seconds:.2f}</a></td>' if n in ids else "<td></td>" for n in columns)
-        rows.append(f"<tr><th>{_inline_markdown(words)}</th>{cells}</tr>")
+        rows.append(f"<tr><th>{words}</th>{cells}</tr>")
     return f'<table class="lp-timing" markdown="0"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table>'
 
 
@@ -411,7 +761,12 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
         raise RenderError(ctx.page, line, f"unknown id {id!r}") from None
 
 
-def _render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+    """Return the HTML of one block whose body starts on line ``first_line`` of the page."""
+    return f'<div class="lp-block" data-lp-line="{first_line}" markdown="0">{_block_html(ctx, kind, body, first_line)}</div>'
+
+
+def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = []
@@ -429,7 +784,7 @@ def _render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> st
             item = _lookup(ctx, id, line)
             if not isinstance(item, Definition):
                 raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a symbol")
-            rows.append((item, words))
+            rows.append((item, words, line))
         return _vocabulary_html(ctx, rows)
     out = []
     for id, words, line in entries:
@@ -440,27 +795,57 @@ def _render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> st
     return "\n\n".join(out)
 
 
+_render_block = render_block
+
+
+# -- pages ---------------------------------------------------------------------------
+
+
+def prepare_page(markdown: str, ctx: PageContext, fences: list[Fence] | None = None) -> str:
+    """Apply the docs rule and rewrite claim links; the blocks stay fences for Markdown to hand over."""
+    fences = scan_fences(markdown) if fences is None else fences
+    check_prose(markdown, ctx.page, fences)
+    inside = {n for f in fences for n in range(f.start, f.end + 1)}
+    lines = markdown.split("\n")
+    for n, text in enumerate(lines, start=1):
+        if n not in inside and "claim:" in text:
+            lines[n - 1] = _rewrite_links(text, ctx, n)
+    return "\n".join(lines)
+
+
 def render_page(markdown: str, ctx: PageContext) -> tuple[str, list[str]]:
-    """Return the page with its blocks and claim links rendered, and the ids it shows."""
+    """Return the page with its blocks and claim links rendered, and the ids it shows (no Markdown run)."""
+    fences = scan_fences(markdown)
     shown = [id for _, id, _ in scan_blocks(markdown)]
-    pieces, last = [], 0
-    for m in BLOCK.finditer(markdown):
-        first = markdown.count("\n", 0, m.start(2)) + 1
-        pieces.append(_rewrite_links(markdown[last : m.start()], ctx, markdown.count("\n", 0, last) + 1))
-        pieces.append(_render_block(ctx, m.group(1), m.group(2), first))
-        last = m.end()
-    pieces.append(_rewrite_links(markdown[last:], ctx, markdown.count("\n", 0, last) + 1))
-    return "".join(pieces), shown
+    lines = prepare_page(markdown, ctx, fences).split("\n")
+    out, last = [], 0
+    for f in fences:
+        if f.kind not in KINDS:
+            continue
+        out.extend(lines[last : f.start - 1])
+        out.append(f.prefix + render_block(ctx, f.kind, f.body, f.line).replace("\n", "\n" + f.prefix))
+        f.used = True
+        last = f.end
+    out.extend(lines[last:])
+    return "\n".join(out), shown
 
 
-def _rewrite_links(text: str, ctx: PageContext, first_line: int) -> str:
+def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
     def swap(m: re.Match) -> str:
-        id = m.group(2)
-        if id not in ctx.library.items and id.split("/step-")[0] not in ctx.library.items:
-            line = first_line + text.count("\n", 0, m.start())
+        words, id = m.group(1), m.group(2)
+        owner_id, _, step = id.partition("/step-")
+        owner = ctx.library.items.get(owner_id)
+        if owner is None or (not step and "/" in id):
             raise RenderError(ctx.page, line, f"link to unknown id {id!r}")
-        owner = ctx.library.items.get(id) or ctx.library.items[id.split("/step-")[0]]
-        words = m.group(1) or _label(owner)
+        if step:
+            count = len(owner.steps) if isinstance(owner, Derivation) else 0
+            if not (step.isdigit() and 1 <= int(step) <= count):
+                raise RenderError(ctx.page, line, f"link to unknown step {id!r}: {owner_id} has {count} steps")
+        for number in NUMBER.findall(words):
+            if number not in NUMBER.findall(owner.label or ""):
+                labelled = f"labelled {owner.label}" if owner.label else "not numbered"
+                raise RenderError(ctx.page, line, f"link text {words!r} shows {number}, but {owner_id} is {labelled}; write [](claim:{id}) to print its label")
+        words = words or _label(owner)
         base = ctx.anchors.get(id) if id in ctx.anchors else ctx.anchors.get(owner.id, "")
         return f"[{words}]({base}#{anchor(id)})"
 

@@ -1,0 +1,141 @@
+"""The blocks are real Markdown fences: superfences hands them to the plugin wherever a fence works.
+
+Most tests run the plugin's functions on a bare ``markdown.Markdown``; one builds a
+tiny site with ``mkdocs build --strict`` to see a planted fault fail with page:line.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import markdown
+import pytest
+import yaml
+from sympy import symbols
+
+from litproof import Chapter, Library, Step, eq, scalar
+from litproof.mkdocs_plugin import FenceError, custom_fences
+from litproof.render import PageContext, RenderError, format_fence, prepare_page, scan_fences, unrendered
+from litproof.verify import Verifier
+
+ROOT = Path(__file__).resolve().parents[1]
+STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+x, y = symbols("x y", real=True)
+
+
+@pytest.fixture
+def ctx(tmp_path):
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("fa", "a"), x + y, name="a_def", label="(1)")
+    ch.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+    ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="commute")], name="a_chain", label="(3)")
+    lib = Library([ch])
+    return PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+
+
+def convert(text: str, ctx: PageContext) -> tuple[str, list]:
+    """Run the plugin's path on one page: the docs rule and links, then Markdown with our fences."""
+    fences = scan_fences(text)
+
+    def fmt(source, language, css_class, options, md, **kwargs):
+        try:
+            return format_fence(ctx, fences, language, source)
+        except RenderError as exc:
+            raise FenceError(str(exc)) from exc
+
+    md = markdown.Markdown(
+        extensions=["admonition", "pymdownx.details", "pymdownx.superfences", "md_in_html"],
+        extension_configs={"pymdownx.superfences": {"custom_fences": custom_fences(fmt)}},
+    )
+    return md.convert(prepare_page(text, ctx, fences)), fences
+
+
+def test_a_claim_fence_renders_at_top_level(ctx):
+    html, fences = convert("# T\n\n```claim\ngood\n```\n", ctx)
+    assert 'id="good"' in html and "lp-badge-proved" in html and not unrendered(fences, html)
+
+
+def test_a_claim_fence_renders_inside_an_admonition_and_with_tildes(ctx):
+    text = '!!! note "A note"\n\n    Some words.\n\n    ~~~claim\n    good\n    ~~~\n\n~~~~claim\nchain\n~~~~\n'
+    html, fences = convert(text, ctx)
+    assert 'class="admonition note"' in html
+    assert 'id="good"' in html and 'id="chain"' in html and "<pre" not in html.split('id="good"')[0]
+    assert not unrendered(fences, html)
+
+
+def test_soundness_fence_unknown_id_inside_an_admonition_fails_with_page_and_line(ctx):
+    text = "# T\n\n!!! note\n\n    ~~~claim\n    nope\n    ~~~\n"
+    with pytest.raises(FenceError, match=r"page.md:6: unknown id 'nope'"):
+        convert(text, ctx)
+
+
+def test_soundness_fence_a_block_that_markdown_reads_as_code_is_caught_with_its_line(ctx):
+    for text, start in (("para\n\n    ```claim\n    good\n    ```\n", 3), ("!!! note\n\n        ```claim\n        good\n        ```\n", 3)):
+        html, fences = convert(text, ctx)  # an indented code block, at the top or inside an admonition
+        assert [(f.kind, f.start) for f in unrendered(fences, html)] == [("claim", start)]
+
+
+def test_scan_fences_sees_every_form_with_lines():
+    text = "a\n\n```claim\neq-1\n```\n\n> ```figure\n> fig-1 | c\n> ```\n\n!!! note\n\n    ~~~vocabulary\n    var-x | an x\n    ~~~\n\n"
+    text += "````markdown\n```claim\nnot-a-block\n```\n````\n"
+    found = [(f.kind, f.body, f.line) for f in scan_fences(text)]
+    assert found == [("claim", "eq-1", 4), ("figure", "fig-1 | c", 8), ("vocabulary", "var-x | an x", 14), ("markdown", "```claim\nnot-a-block\n```", 18)]
+
+
+TINY = """
+from sympy import symbols
+from litproof import Chapter, eq, scalar
+
+x, y = symbols("x y", real=True)
+chapter = Chapter("tiny")
+a = chapter.define("def-a", scalar("ta", "a"), x + y, name="a_def", label="(1)")
+chapter.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+"""
+
+
+def _site(tmp_path: Path, page: str) -> subprocess.CompletedProcess:
+    (tmp_path / "tiny").mkdir()
+    (tmp_path / "tiny" / "__init__.py").write_text(TINY, encoding="utf-8")
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "docs" / "index.md").write_text(page, encoding="utf-8")
+    config = {
+        "site_name": "tiny",
+        "theme": {"name": "material", "font": False},
+        "markdown_extensions": ["admonition", "pymdownx.superfences", {"pymdownx.arithmatex": {"generic": True}}],
+        "plugins": [
+            {
+                "litproof": {
+                    "package": "tiny",
+                    "strings": str(ROOT / "docs" / "strings" / "en.yml"),
+                    "node_modules": str(ROOT / "node_modules"),
+                    "cache_dir": "build/cache",
+                    "report": "build/report.json",
+                }
+            }
+        ],
+    }
+    (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(config), encoding="utf-8")
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1", "PYTHONPATH": str(tmp_path)}
+    return subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+
+
+def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in_an_admonition(tmp_path):
+    page = textwrap.dedent(
+        """\
+        # Tiny
+
+        !!! note
+
+            ~~~claim
+            good
+            nope
+            ~~~
+        """
+    )
+    run = _site(tmp_path, page)
+    assert run.returncode != 0
+    assert "index.md:7: unknown id 'nope'" in run.stdout + run.stderr
