@@ -13,8 +13,23 @@ theme:
     - navigation.sections
     - navigation.footer
     - content.code.copy
+    - search.highlight
+  # Light and dark follow the reader's system setting; the toggle overrides it.
   palette:
-    primary: indigo
+    - media: "(prefers-color-scheme: light)"
+      scheme: default
+      primary: indigo
+      accent: indigo
+      toggle:
+        icon: material/weather-night
+        name: Dark mode
+    - media: "(prefers-color-scheme: dark)"
+      scheme: slate
+      primary: indigo
+      accent: indigo
+      toggle:
+        icon: material/weather-sunny
+        name: Light mode
 nav:
   - Home: index.md
   - "1. The pinhole camera": pinhole.md
@@ -23,6 +38,7 @@ nav:
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
   - "Appendix A. The Levi-Civita symbol": appendix-a.md
+  - References: references.md
 markdown_extensions:
   - admonition
   - attr_list
@@ -45,4 +61,8 @@ plugins:
       cache_dir: build/cache
       report: build/report.json
 extra_css:
+  - assets/mathjax-svg.css
   - assets/litproof.css
+# `mkdocs serve` rebuilds when the chapters' mathematics changes, not only the Markdown.
+watch:
+  - derivations

@@ -4,26 +4,39 @@ Explanation
 ===========
 :class:`MathRenderer` starts ``node mathjax_svg.cjs`` once and streams JSON
 lines to it, so a whole site costs one node start-up. Pages then carry plain
-SVG: no math JavaScript, no fonts to fetch, and they work from ``file://``.
+SVG: no math JavaScript and no fonts to fetch.
 :func:`replace_math` finds the ``arithmatex`` spans in a page's HTML (those
 that pymdownx.arithmatex writes for ``$...$`` and those our blocks write) and
 swaps each for its SVG. A TeX error raises :class:`MathError` with the TeX.
+
+Each formula also carries its words: MathJax's speech rule engine speaks it
+(``clearspeak``), the container gets ``role="img"`` and that speech as its
+``aria-label``, and a hidden copy of the words lets the search index read the
+formula instead of a gap. Glyph outlines are shared: an SVG ``<use>``\\ s a glyph
+by id, and :func:`replace_math` puts each glyph the page uses once at its top.
+Rendered formulas are kept in an optional JSON cache keyed by the script, the
+MathJax version and the speech locale, because speech costs far more than SVG.
 """
 
 from __future__ import annotations
 
+import hashlib
 import html
 import json
 import re
 import shutil
 import subprocess
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
-__all__ = ["MathError", "MathRenderer", "find_math", "replace_math"]
+__all__ = ["MathError", "MathRenderer", "drop_speech_text", "find_math", "glyph_defs", "replace_math", "share_groups"]
 
 SCRIPT = Path(__file__).with_name("mathjax_svg.cjs")
 _MATH = re.compile(r'<(span|div) class="arithmatex([^"]*)">(.*?)</\1>', re.DOTALL)
+_USE = re.compile(r'href="#(mj-[^"]+)"')
+_GROUP = re.compile(r'<g transform="([^"]*)">((?:<use [^>]*/>)+)</g>')
+_SPEECH = re.compile(r'<span class="lp-speech" hidden>[^<]*</span>')
+_EQN = re.compile(r'\sid="mjx-eqn:([^"]*)"')
 
 
 class MathError(Exception):
@@ -36,21 +49,60 @@ class MathError(Exception):
 
 
 class MathRenderer:
-    """A long-lived MathJax process that renders TeX to SVG."""
+    """A long-lived MathJax process that renders TeX to SVG with spoken words."""
 
-    def __init__(self, node_modules: Path, node: str | None = None) -> None:
+    def __init__(self, node_modules: Path, node: str | None = None, cache: Path | None = None, locale: str = "en") -> None:
         self.node_modules = Path(node_modules)
         self.node = node or shutil.which("node") or "node"
+        self.locale = locale
         self.process: subprocess.Popen | None = None
         self.memo: dict[tuple[str, bool], str] = {}
+        self.glyphs: dict[str, str] = {}
+        self.css = ""
         self.started = 0
+        self.cache = Path(cache) if cache else None
+        self._stored: dict[str, dict[str, str]] = {}
+        self._used: set[str] = set()
+        self._load()
+
+    # -- the disk cache ------------------------------------------------------
+
+    def _engine(self) -> str:
+        version = ""
+        package = self.node_modules / "mathjax" / "package.json"
+        if package.exists():
+            version = json.loads(package.read_text(encoding="utf-8")).get("version", "")
+        return hashlib.sha256(json.dumps([SCRIPT.read_text(encoding="utf-8"), version, self.locale]).encode()).hexdigest()
+
+    def _load(self) -> None:
+        if self.cache is None or not self.cache.exists():
+            return
+        try:
+            data = json.loads(self.cache.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return
+        if data.get("engine") == self._engine():
+            self._stored = data.get("formulas", {})
+            self.glyphs.update(data.get("glyphs", {}))
+            self.css = data.get("css", "")
+
+    def save(self) -> None:
+        """Write the formulas rendered or reused by this renderer (and no others) to the cache."""
+        if self.cache is None or not self._used:
+            return
+        self.cache.parent.mkdir(parents=True, exist_ok=True)
+        formulas = {k: self._stored[k] for k in sorted(self._used) if k in self._stored}
+        data = {"engine": self._engine(), "css": self.css, "formulas": formulas, "glyphs": dict(sorted(self.glyphs.items()))}
+        self.cache.write_text(json.dumps(data, sort_keys=True), encoding="utf-8")
+
+    # -- the node process ------------------------------------------------------
 
     def _start(self) -> subprocess.Popen:
         if self.process is None or self.process.poll() is not None:
             if not (self.node_modules / "mathjax").is_dir():
                 raise FileNotFoundError(f"MathJax is not installed under {self.node_modules}; run `npm ci`")
             self.process = subprocess.Popen(
-                [self.node, str(SCRIPT), str(self.node_modules)],
+                [self.node, str(SCRIPT), str(self.node_modules), self.locale],
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 text=True,
@@ -60,11 +112,27 @@ class MathRenderer:
             ready = json.loads(self.process.stdout.readline() or "{}")
             if not ready.get("ready"):
                 raise RuntimeError("the MathJax process did not start")
+            self.css = ready.get("css", "")
         return self.process
+
+    def stylesheet(self) -> str:
+        """Return the CSS that MathJax's SVG output expects (line breaks in inline math, tables)."""
+        if not self.css:
+            self._start()
+        return self.css
 
     def render_many(self, formulas: list[tuple[str, bool]]) -> list[str]:
         """Return the SVG for each ``(tex, display)``; raise :class:`MathError` on the first bad one."""
-        todo = [f for f in dict.fromkeys(formulas) if f not in self.memo]
+        todo = []
+        for f in dict.fromkeys(formulas):
+            if f in self.memo:
+                continue
+            key = json.dumps(list(f))
+            if key in self._stored:
+                self._used.add(key)
+                self.memo[f] = _finish(**self._stored[key], tex=f[0])
+            else:
+                todo.append(f)
         if todo:
             process = self._start()
             for n, (tex, display) in enumerate(todo):
@@ -77,18 +145,31 @@ class MathRenderer:
                     raise RuntimeError(f"MathJax replied out of order: {reply!r}")
                 if "error" in reply:
                     errors.append(MathError(formula[0], reply["error"]))
-                else:
-                    self.memo[formula] = reply["svg"]
+                    continue
+                self.glyphs.update(reply.get("glyphs", {}))
+                key = json.dumps(list(formula))
+                self._stored[key] = {"svg": reply["svg"], "speech": reply.get("speech", "")}
+                self._used.add(key)
+                self.memo[formula] = _finish(reply["svg"], reply.get("speech", ""), formula[0])
             if errors:
                 raise errors[0]
         return [self.memo[f] for f in formulas]
 
     def close(self) -> None:
-        """Stop the node process."""
+        """Stop the node process and write the cache."""
         if self.process is not None and self.process.poll() is None:
             self.process.stdin.close()
             self.process.wait(timeout=10)
         self.process = None
+        self.save()
+
+
+def _finish(svg: str, speech: str, tex: str) -> str:
+    """Name the formula for assistive technology and the search index: its words, else its TeX."""
+    words = html.escape(speech or tex, quote=True)
+    svg = svg.replace("<mjx-container ", f'<mjx-container role="img" aria-label="{words}" ', 1)
+    svg = svg.replace(' role="img"', "")  # the container is the image; its SVGs are its presentation
+    return svg.replace("</mjx-container>", f'<span class="lp-speech" hidden>{html.escape(speech or tex)}</span></mjx-container>')
 
 
 def _strip(tex: str) -> tuple[str, bool]:
@@ -107,8 +188,67 @@ def find_math(page_html: str) -> list[tuple[str, bool]]:
     return [_strip(html.unescape(m.group(3))) for m in _MATH.finditer(page_html)]
 
 
-def replace_math(page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]]) -> str:
-    """Return the page with every arithmatex span replaced by rendered SVG."""
+def share_groups(page_html: str, rounds: int = 8, min_length: int = 48) -> tuple[str, str]:
+    """Return the page with each group of glyphs that repeats drawn once, and the ``<g>`` definitions it now uses.
+
+    A group is a ``<g transform=...>`` holding only ``<use>`` elements (a subscripted
+    symbol, a row of a vector). When the same content appears twice or more, it
+    becomes ``<g id="ms-N">`` in the page's definitions and every copy a ``<use>``
+    with the group's transform. Repeating this lets whole entries be shared.
+    """
+    shared: dict[str, str] = {}
+    for _ in range(rounds):
+        counts: dict[str, int] = {}
+        for m in _GROUP.finditer(page_html):
+            counts[m.group(2)] = counts.get(m.group(2), 0) + 1
+        fresh = [inner for inner, n in counts.items() if n > 1 and len(inner) >= min_length and inner not in shared]
+        if not fresh:
+            break
+        for inner in fresh:
+            shared[inner] = f"ms-{len(shared) + 1}"
+
+        def swap(m: re.Match) -> str:
+            id = shared.get(m.group(2))
+            return f'<use href="#{id}" transform="{m.group(1)}"/>' if id else m.group(0)
+
+        page_html = _GROUP.sub(swap, page_html)
+    return page_html, "".join(f'<g id="{id}">{inner}</g>' for inner, id in shared.items())
+
+
+def glyph_defs(page_html: str, glyphs: Mapping[str, str], groups: str = "") -> str:
+    """Return one hidden ``<svg>`` holding every glyph the page's formulas ``<use>``, and the shared ``groups``."""
+    glyph_ids = list(dict.fromkeys(_USE.findall(page_html + groups)))
+    missing = [g for g in glyph_ids if g not in glyphs]
+    if missing:
+        raise MathError("", f"no outline for the glyphs {', '.join(missing)}")
+    if not glyph_ids and not groups:
+        return ""
+    paths = "".join(glyphs[g] for g in glyph_ids)
+    return f'<svg class="lp-glyphs" aria-hidden="true" style="display:none"><defs>{paths}{groups}</defs></svg>'
+
+
+def drop_speech_text(page_html: str) -> str:
+    """Remove the hidden copies of each formula's words once the search index has read them (``aria-label`` stays)."""
+    return _SPEECH.sub("", page_html)
+
+
+def _number_ids(page_html: str) -> str:
+    """Give each equation number one page-unique id ``eqn-<number>``; repeats keep only ``data-eqn``."""
+    seen: set[str] = set()
+
+    def swap(m: re.Match) -> str:
+        number = m.group(1)
+        target = "eqn-" + re.sub(r"[^A-Za-z0-9_.-]", "-", html.unescape(number))
+        if target in seen:
+            return f' data-eqn="{number}"'
+        seen.add(target)
+        return f' id="{target}" data-eqn="{number}"'
+
+    return _EQN.sub(swap, page_html)
+
+
+def replace_math(page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]], glyphs: Mapping[str, str] | None = None) -> str:
+    """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines)."""
     formulas = find_math(page_html)
     if not formulas:
         return page_html
@@ -118,4 +258,8 @@ def replace_math(page_html: str, render: Callable[[list[tuple[str, bool]]], list
         tag, extra = m.group(1), m.group(2)
         return f'<{tag} class="lp-math{extra}">{next(svgs)}</{tag}>'
 
-    return _MATH.sub(swap, page_html)
+    out = _number_ids(_MATH.sub(swap, page_html))
+    if glyphs is None:
+        return out
+    out, groups = share_groups(out)
+    return glyph_defs(out, glyphs, groups) + out

@@ -25,17 +25,22 @@ import yaml
 from mkdocs.config import config_options as opt
 from mkdocs.config.base import Config
 from mkdocs.exceptions import PluginError
-from mkdocs.plugins import BasePlugin
+from mkdocs.plugins import BasePlugin, event_priority
+from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 
 from .items import Claim, Derivation, Figure, Library
-from .mathjax import MathError, MathRenderer, replace_math
-from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
+from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
+from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_heading_ids
+from .render import STRING_KEYS, PageContext, RenderError, anchor, render_page, scan_blocks
 from .verify import Verifier, failures, write_report
 
 __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
+
+#: the stylesheet MathJax's SVG output expects, written by MathJax itself (listed in extra_css)
+MATHJAX_CSS = "assets/mathjax-svg.css"
 
 
 class LitproofConfig(Config):
@@ -96,7 +101,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
-        self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules)
+        self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json")
+        self.search_entries: list[dict] = []
         self.figures: dict[str, Path] = {}
         return config
 
@@ -114,6 +120,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                     for step in item.step_claims():
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
+        files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
         return files
 
     def on_page_markdown(self, markdown, page, config, files):
@@ -135,12 +142,24 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
     def on_page_content(self, html, page, config, files):
         """MkDocs ``page_content`` event: formulas become SVG."""
         try:
-            return replace_math(html, self.renderer.render_many)
+            html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
+        html = break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc)))
+        items = [self.library.items[id] for id, src in self.shown.items() if src == page.file.src_uri and id in self.library.items]
+        here = {anchor(item.id): (item.id, item.label, item.name) for item in items}
+        self.search_entries = [e for e in self.search_entries if not e["location"].startswith(page.url + "#")]
+        self.search_entries += claim_entries(html, page.url, here)
+        return html
 
+    def on_post_page(self, output, page, config):
+        """MkDocs ``post_page`` event: the search index has read each formula's words; the page keeps its aria-label."""
+        return drop_speech_text(output)
+
+    @event_priority(-50)  # after the theme's search plugin has written its index
     def on_post_build(self, config):
-        """MkDocs ``post_build`` event: copy figures, write the report, list unshown items."""
+        """MkDocs ``post_build`` event: copy figures, add claims to the search index, write the report."""
+        add_search_entries(Path(config.site_dir) / "search" / "search_index.json", self.search_entries)
         target = Path(config.site_dir) / "figures"
         target.mkdir(parents=True, exist_ok=True)
         for path in self.figures.values():

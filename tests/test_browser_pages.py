@@ -1,0 +1,241 @@
+"""Every page in a real browser, on a phone and a desktop, in light and dark: layout, names, ids, contrast.
+
+Each page is loaded at 390 px and 1280 px wide, with the system colour scheme
+light and dark (Material's palette follows it). One pass per load collects
+what the assertions need; a full-page screenshot of each goes to
+``build/screenshots/<page>-<scheme>-<width>.png``, and the time until every
+formula is laid out goes to ``build/screenshots/timings.json`` (measured, not
+asserted: speed belongs to benchmarks).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections import defaultdict
+from pathlib import Path
+
+import pytest
+
+from test_browser import SHOTS, browser, server, site_pages  # noqa: F401  (browser and server are fixtures)
+
+WIDTHS = (390, 1280)
+SCHEMES = ("light", "dark")
+MAX_PAGE_BYTES = 500 * 1024
+MIN_CONTRAST = 4.5
+#: anything that shows a verdict as coloured text or a coloured chip
+BADGES = ".lp-badge, .lp-step-badge, [class*='lp-badge'], [class*='lp-mark'], [class*='lp-check']"
+#: the rows of a derivation chain: its formulas outside the quiet parts (justifications, conditions, drawer)
+CHAIN_MATH = ".lp-derivation .lp-math"
+QUIET = ".lp-step-why, .lp-why, .lp-conditions, .lp-proof, .lp-refutation, .lp-errata, .lp-head, .lp-label"
+
+PROBE = """
+({badges, chain, quiet}) => {
+  const doc = document.documentElement;
+  const out = {};
+  out.scrollWidth = Math.max(doc.scrollWidth, document.body.scrollWidth);
+  out.clientWidth = doc.clientWidth;
+  // who sticks out: the outermost elements wider than the viewport that do not scroll themselves
+  out.wide = [];
+  for (const el of document.querySelectorAll('.md-content *')) {
+    const r = el.getBoundingClientRect();
+    if (r.right > doc.clientWidth + 1 && out.wide.length < 5) {
+      let p = el.parentElement, clipped = false;
+      while (p && p !== document.body) {
+        const s = getComputedStyle(p);
+        if (['auto', 'scroll', 'hidden', 'clip'].includes(s.overflowX)) { clipped = true; break; }
+        p = p.parentElement;
+      }
+      if (!clipped) out.wide.push(el.tagName.toLowerCase() + '.' + el.className + ' right=' + Math.round(r.right));
+    }
+  }
+  const formulas = [...document.querySelectorAll('mjx-container')];
+  out.formulas = formulas.length;
+  out.unnamed = formulas.filter(c => !(c.getAttribute('role') === 'img' && (c.getAttribute('aria-label') || '').trim())
+                                     && !c.querySelector('math')).length;
+  const ids = {};
+  for (const el of document.querySelectorAll('[id]')) ids[el.id] = (ids[el.id] || 0) + 1;
+  out.duplicateIds = Object.entries(ids).filter(([, n]) => n > 1).map(([id, n]) => id + ' x' + n);
+  // contrast: text colour against the first opaque background behind it, with opacity
+  const rgba = (s) => { const m = s.match(/[\\d.]+/g).map(Number); return m.length === 3 ? [...m, 1] : m; };
+  const over = (top, under) => { const a = top[3]; return [0, 1, 2].map(i => top[i] * a + under[i] * (1 - a)).concat(1); };
+  const lum = (c) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; };
+                       return 0.2126 * f(c[0]) + 0.7152 * f(c[1]) + 0.0722 * f(c[2]); };
+  const background = (el) => {
+    const layers = [];
+    for (let e = el; e; e = e.parentElement) layers.push(rgba(getComputedStyle(e).backgroundColor));
+    let c = [255, 255, 255, 1];
+    for (const l of layers.reverse()) c = over(l, c);
+    return c;
+  };
+  const opacity = (el) => { let o = 1; for (let e = el; e; e = e.parentElement) o *= Number(getComputedStyle(e).opacity); return o; };
+  out.badges = [];
+  for (const el of document.querySelectorAll(badges)) {
+    if (!el.getClientRects().length) continue;
+    const bg = background(el);
+    const fg = rgba(getComputedStyle(el).color);
+    const fgOn = over([fg[0], fg[1], fg[2], fg[3] * opacity(el)], bg);
+    const L = [lum(fgOn), lum(bg)].sort((a, b) => b - a);
+    out.badges.push({cls: el.className, text: el.textContent.trim().slice(0, 30), ratio: (L[0] + 0.05) / (L[1] + 0.05)});
+  }
+  // chain rows: drawn at the article's text size and not shrunk by their box
+  const article = document.querySelector('.md-content .md-typeset');
+  const body = article ? parseFloat(getComputedStyle(article).fontSize) : 16;
+  out.small = [];
+  for (const m of document.querySelectorAll(chain)) {
+    if (m.closest(quiet)) continue;
+    for (const svg of m.querySelectorAll('mjx-container > svg')) {
+      const fs = parseFloat(getComputedStyle(svg.parentElement).fontSize);
+      const probe = document.createElement('span');
+      probe.style.cssText = 'display:inline-block;width:100ex;position:absolute;visibility:hidden';
+      svg.parentElement.appendChild(probe);
+      const ex = probe.getBoundingClientRect().width / 100;
+      probe.remove();
+      const want = parseFloat(svg.getAttribute('height')) * ex;
+      const got = svg.getBoundingClientRect().height;
+      if (fs < body * 0.99 || (want > 0 && got < want * 0.99)) {
+        out.small.push((m.closest('[id]') || {}).id + ': ' + (fs / body).toFixed(2) + ' of text size, drawn ' + (got / want).toFixed(2));
+        break;
+      }
+    }
+  }
+  const nav = performance.getEntriesByType('navigation')[0];
+  out.loadMs = nav ? nav.loadEventEnd : null;
+  const t0 = performance.now();
+  for (const c of formulas) c.getBoundingClientRect();
+  out.layoutMs = performance.now() - t0;
+  return out;
+}
+"""
+
+
+def _name(rel: str) -> str:
+    return rel.strip("/").replace("/", "_") or "index"
+
+
+@pytest.fixture(scope="module")
+def probes(built_site, server, browser):  # noqa: F811
+    """Load every page at each width and scheme once; return what the probe saw, keyed by (page, width, scheme)."""
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    seen = {}
+    for scheme in SCHEMES:
+        for width in WIDTHS:
+            context = browser.new_context(viewport={"width": width, "height": 900}, color_scheme=scheme)
+            for rel in site_pages(built_site):
+                page = context.new_page()
+                page.goto(server + rel, wait_until="load")
+                seen[rel, width, scheme] = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
+                seen[rel, width, scheme]["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+                page.screenshot(path=str(SHOTS / f"{_name(rel)}-{scheme}-{width}.png"), full_page=True)
+                page.close()
+            context.close()
+    timings = {f"{_name(rel)} {width}px {scheme}": {"load_ms": round(p["loadMs"] or 0), "formula_layout_ms": round(p["layoutMs"], 1)} for (rel, width, scheme), p in seen.items()}
+    (SHOTS / "timings.json").write_text(json.dumps(timings, indent=1, sort_keys=True), encoding="utf-8")
+    return seen
+
+
+def _each(probes, key):
+    return {f"{rel or 'index'} at {width}px, {scheme}": p[key] for (rel, width, scheme), p in probes.items()}
+
+
+def test_dark_scheme_follows_the_system_setting(probes):
+    for (rel, _, scheme), p in probes.items():
+        assert p["scheme"] == ("slate" if scheme == "dark" else "default"), f"{rel}: palette {p['scheme']} under a {scheme} system"
+
+
+def test_no_page_is_wider_than_the_viewport(probes):
+    wide = {k: (p["scrollWidth"], p["clientWidth"], p["wide"]) for k, p in zip(_each(probes, "wide"), probes.values(), strict=True) if p["scrollWidth"] > p["clientWidth"]}
+    assert not wide, f"pages wider than the viewport (scroll width, viewport, what sticks out): {wide}"
+
+
+def test_every_formula_has_an_accessible_name(probes):
+    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel != "references/")
+    unnamed = {k: n for k, n in _each(probes, "unnamed").items() if n}
+    assert not unnamed, f"formulas without an accessible name: {unnamed}"
+
+
+def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, browser):  # noqa: F811
+    page = browser.new_page()
+    page.goto(server + "pinhole/", wait_until="load")
+    first = page.locator("#eq-7 mjx-container").first
+    label = first.get_attribute("aria-label")
+    assert label and "\\" not in label and "bold" in label, label
+    assert page.get_by_role("img", name=label, exact=True).count() >= 1
+    page.close()
+
+
+def test_no_id_repeats_on_a_page(probes):
+    repeated = {k: v for k, v in _each(probes, "duplicateIds").items() if v}
+    assert not repeated, f"ids used twice on one page: {repeated}"
+
+
+def test_every_badge_has_enough_contrast(probes):
+    low = {}
+    for key, badges in _each(probes, "badges").items():
+        bad = [f"{b['text']} ({b['cls']}) {b['ratio']:.2f}:1" for b in badges if b["ratio"] < MIN_CONTRAST]
+        if bad:
+            low[key] = bad[:4]
+    assert sum(len(b) for b in _each(probes, "badges").values()) > 0, "no badge found; is BADGES still the badges' class?"
+    assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
+
+
+@pytest.mark.xfail(strict=True, reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, 'Derivations as one aligned display') replaces that HTML")
+def test_no_chain_row_is_drawn_below_display_size(probes):
+    small = {k: v for k, v in _each(probes, "small").items() if v}
+    assert not small, f"chain rows drawn below display size: {small}"
+
+
+def test_the_largest_page_is_at_most_500_kb(built_site):
+    sizes = {p.relative_to(built_site).as_posix(): p.stat().st_size for p in built_site.rglob("*.html")}
+    (SHOTS.parent / "page-sizes.json").write_text(json.dumps(sizes, indent=1, sort_keys=True), encoding="utf-8")
+    big = {k: v for k, v in sizes.items() if v > MAX_PAGE_BYTES}
+    assert not big, f"pages above {MAX_PAGE_BYTES} bytes: {big}"
+
+
+def _paper_numbers(built_site: Path) -> dict[str, list[str]]:
+    """Where each paper number is printed: equation tags (``data-eqn``) and chain numbers (``.lp-label``)."""
+    where = defaultdict(list)
+    for page in sorted(built_site.rglob("index.html")):
+        text = page.read_text(encoding="utf-8")
+        rel = page.parent.relative_to(built_site).as_posix()
+        for m in re.finditer(r'data-eqn="([^"]+)"', text):
+            where[m.group(1)].append(rel)
+        for m in re.finditer(r'<span class="lp-label">\(?([^<)]+)\)?</span>', text):
+            where[m.group(1)].append(rel)
+    return where
+
+
+def test_paper_numbers_are_found(built_site):
+    numbers = _paper_numbers(built_site)
+    assert {"1", "7", "23", "24", "a.5"} <= set(numbers), sorted(numbers)
+
+
+@pytest.mark.xfail(strict=True, reason="(6) still tags several claims; another branch relabels them (6a), (6b)... in derivations/")
+def test_each_paper_number_tags_one_statement(built_site):
+    repeated = {n: pages for n, pages in _paper_numbers(built_site).items() if len(pages) > 1}
+    assert not repeated, f"paper numbers printed on more than one statement: {repeated}"
+
+
+def test_search_finds_a_claim_by_id_number_and_word(built_site):
+    index = json.loads((built_site / "search" / "search_index.json").read_text(encoding="utf-8"))
+    docs = {d["location"]: d for d in index["docs"]}
+    claim = docs.get("second-method/#eq-16")
+    assert claim is not None, "eq-16 has no search entry of its own"
+    assert "eq-16" in claim["title"] and "(16)" in claim["title"]
+    assert any("epipole" in (d["title"] + d["text"]).lower() and "#" in d["location"] for d in index["docs"] if d["location"].startswith("epipolar/#"))
+    gaps = [d["location"] for d in index["docs"] if re.search(r"\b(Provided|where) ;|\( \)|\s[,;]\s[,;]", d["text"])]
+    assert not gaps, f"search text with gaps where formulas were: {gaps[:5]}"
+
+
+def test_figures_have_alt_text_in_words(built_site):
+    for page in built_site.rglob("index.html"):
+        for alt in re.findall(r'<figure class="lp-figure".*?<img [^>]*alt="([^"]*)"', page.read_text(encoding="utf-8"), re.DOTALL):
+            assert alt.strip() and "\\" not in alt and "$" not in alt, f"{page}: alt text {alt[:80]!r}"
+
+
+def test_screenshots_cover_every_page(probes, built_site):
+    for rel in site_pages(built_site):
+        for scheme in SCHEMES:
+            for width in WIDTHS:
+                assert (SHOTS / f"{_name(rel)}-{scheme}-{width}.png").stat().st_size > 10_000
+
