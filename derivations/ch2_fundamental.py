@@ -117,7 +117,7 @@ c.claim(
 u = c.variable("var-u", vector("u", r"\bar{\mathbf{u}}", component="u"), name="first_column")
 n = c.variable("var-n", vector("n", r"\bar{\mathbf{n}}", component="n"), name="second_column")
 p = c.variable("var-p", vector("p", r"\bar{\mathbf{p}}", component="p"), name="right_side")
-mu = c.variable("var-c", scalar("c_col", "c"), name="collinearity_factor")
+mu = c.variable("var-c", scalar("c_col", r"\kappa"), name="collinearity_factor")
 w = Cross(u, n)
 
 c.claim(

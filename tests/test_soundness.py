@@ -11,6 +11,7 @@ runs them all.
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -378,3 +379,156 @@ def test_soundness_a_failing_step_is_reported_at_its_own_line(tmp_path):
     line = next(n for n, text in enumerate(Path(__file__).read_text().splitlines(), 1) if "the line the report must name" in text)
     table = summary_table(lib, results, 0.0)
     assert "FAIL d/step-2: REFUTED" in table and f"tests/{HERE}:{line}" in table
+
+
+# -- faults a hostile reviewer planted after the first round ---------------------------------------
+
+
+def test_soundness_a_derivation_may_not_cite_itself_or_a_cycle():
+    def own(ch):
+        a = ch.define("def-a", scalar("oa"), x + y, name="a_def")
+        ch.derivation("circ", 2 * a, [Step(2 * x + 2 * y, by=("def-a", "circ"))], name="two_a")
+
+    with pytest.raises(LibraryError, match="circ/step-1 cites its own derivation circ"):
+        lib_of(own)
+
+    def loop(ch):
+        a = ch.define("def-a", scalar("la2"), x + y, name="a_def")
+        ch.derivation("A", 2 * a, [Step(2 * x + 2 * y, by=("def-a", "B"))], name="chain_a")
+        ch.derivation("B", 3 * a, [Step(3 * x + 3 * y, by=("def-a", "A"))], name="chain_b")
+
+    with pytest.raises(LibraryError, match="cite each other in a cycle: A -> B -> A"):
+        lib_of(loop)
+
+
+def test_soundness_a_step_is_rechecked_when_what_it_cites_changes():
+    s_ = scalar("fs")
+
+    def build(ch, lemma):
+        ch.define("def-s", s_, x + y, name="s_def")
+        ch.claim("c", lemma, name="lemma")
+        ch.derivation("d", s_, [Step(x + y, by=("c",))], name="unfold")
+
+    before = lib_of(lambda ch: build(ch, eq(s_, x + y)))
+    after = lib_of(lambda ch: build(ch, eq(x + y, y + x)))
+    step_before, step_after = before["d"].step_claims()[0], after["d"].step_claims()[0]
+    assert before.fingerprint(step_before) != after.fingerprint(step_after)
+    assert check_claim(after, step_after).verdict is Verdict.UNKNOWN
+
+
+def test_soundness_a_cited_lemma_does_not_unfold_what_its_symbols_are_made_of():
+    s_, q = scalar("ls"), scalar("lq")
+
+    def build(ch):
+        ch.define("def-s", s_, x + y, name="s_def")
+        ch.define("def-q", q, s_**2, name="q_def")
+        ch.claim("q-nonneg", ge(q, 0), name="q_nonneg")
+        ch.derivation("d", s_, [Step(x + y, by=("q-nonneg",))], name="unfold")
+
+    lib = lib_of(build)
+    assert check_claim(lib, lib["d"].step_claims()[0]).verdict is Verdict.UNKNOWN
+
+
+def test_soundness_poles_of_tan_and_log_need_hypotheses():
+    from sympy import cos, log, sin, tan
+
+    lib = lib_of(lambda ch: ch.claim("tan", eq(tan(x) * cos(x), sin(x)), name="tan_cos"))
+    result = check_claim(lib, lib["tan"])
+    assert result.verdict is Verdict.UNKNOWN and "cos(x)" in result.message
+    # true wherever both sides are defined: never REFUTED at x = 0, where both are undefined
+    undefined = lib_of(lambda ch: ch.claim("log", eq(x * log(x**2), 2 * x * log(abs(x))), name="log_abs", hypotheses=[ne(x)]))
+    assert check_claim(undefined, undefined["log"]).verdict is not Verdict.REFUTED
+
+
+def test_soundness_leaves_no_definition_declares_must_not_print_alike():
+    xr, xp = symbols("hx", real=True), symbols("hx", positive=True)
+    with pytest.raises(LibraryError, match="a reader could not tell them apart"):
+        lib_of(lambda ch: ch.claim("c", lt(xr, xp + 1), name="c"))
+    with pytest.raises(LibraryError, match="a reader could not tell them apart"):
+        lib_of(lambda ch: (ch.variable("var-a1", scalar("al1", r"\alpha"), name="a1"), ch.variable("var-a2", scalar("al2", r"{\alpha}"), name="a2")))
+
+
+def test_soundness_two_ids_with_one_page_anchor_are_an_error():
+    def build(ch):
+        a = ch.define("def-a", scalar("aa"), x + y, name="a_def")
+        ch.claim("d-step-1", eq(a, a), name="same")
+        ch.derivation("d", 2 * a, [Step(2 * x + 2 * y, by=("def-a",))], name="two_a")
+
+    with pytest.raises(LibraryError, match="d/step-1 has the same page anchor as d-step-1"):
+        lib_of(build)
+
+
+def test_soundness_a_module_in_a_folder_without_init_is_an_error(tmp_path):
+    write_package(
+        tmp_path,
+        {"content/__init__.py": "", "content/extra/hidden.py": CHAPTER.format(name="hidden", id="hidden-false", rhs="x**2 + y**2")},
+    )
+    run = run_cli(tmp_path)
+    assert run.returncode == 2 and "content/extra/hidden.py:1" in run.stderr and "never imported" in run.stderr
+
+
+def test_soundness_a_chapter_whose_name_is_rebound_is_still_checked():
+    import types
+
+    module = types.ModuleType("rebinding")
+    exec(
+        "from sympy import symbols\nfrom litproof import Chapter, eq\nx = symbols('x', real=True)\n"
+        "ch = Chapter('first')\nch.claim('first-false', eq(x, x + 1), name='false')\nch = Chapter('second')\n",
+        module.__dict__,
+    )
+    assert "first-false" in Library.from_modules([module]).items
+
+
+def test_soundness_an_empty_only_or_chapter_exits_non_zero(tmp_path):
+    write_package(tmp_path, {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="sq", rhs="x**2 + 2*x*y + y**2")})
+    for args in (["--only"], ["--chapter", ""], ["--chapter", "one", "--only", "sq"]):
+        assert run_cli(tmp_path, *args).returncode == 2, args
+
+
+def test_soundness_a_mistyped_placeholder_in_the_strings_is_located(tmp_path):
+    from mkdocs.exceptions import PluginError
+
+    from litproof.mkdocs_plugin import load_strings
+
+    text = (ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8")
+    for good, bad, why in [("{seconds}", "{secs}", "no field {secs}"), ("at {points} ", "at every ", "it must show {points}")]:
+        key = "checked" if good == "{seconds}" else "falsifier"
+        line = next(n for n, t in enumerate(text.splitlines(), 1) if t.startswith(f"{key}:"))
+        broken = tmp_path / "en.yml"
+        broken.write_text("\n".join(t.replace(good, bad) if t.startswith(f"{key}:") else t for t in text.splitlines()), encoding="utf-8")
+        with pytest.raises(PluginError, match=rf"en.yml:{line}: the string '{key}': {re.escape(why)}"):
+            load_strings(str(broken))
+
+
+def test_soundness_a_forged_proved_of_a_claim_false_at_zero_is_caught(tmp_path):
+    lib = lib_of(lambda ch: ch.claim("nz", ne(x * y, 0), name="product_nonzero"), lambda ch: ch.claim("pos", gt(x**2, 0), name="square_positive"))
+    for id in ("nz", "pos"):
+        key, meta = cache_key(lib, lib[id]), cache_meta(lib, lib[id], 24)
+        (tmp_path / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": {"id": id, "verdict": "PROVED", "points": 24}}))
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    assert results["nz"].verdict is Verdict.REFUTED and results["pos"].verdict is Verdict.REFUTED
+
+
+def test_soundness_a_forged_walked_refutation_outside_its_hypotheses_is_rechecked(tmp_path):
+    i = symbols("wi", integer=True)
+    lib = lib_of(
+        lambda ch: ch.claim("ok", eq(KroneckerDelta(i, j), KroneckerDelta(j, i)), name="sym", ranges=[(i, 1, 3), (j, 1, 3)]),
+        lambda ch: ch.claim("off", eq(KroneckerDelta(i, j), 0), name="off", ranges=[(i, 1, 3), (j, 1, 3)], hypotheses=[ne(i, j)], as_printed=True, corrects="ok"),
+    )
+    key, meta = cache_key(lib, lib["off"]), cache_meta(lib, lib["off"], 24)
+    forged = {"id": "off", "verdict": "REFUTED", "counterexample": {"wi": "1", "j": "1"}}
+    (tmp_path / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": forged}))
+    assert Verifier(lib, cache_dir=tmp_path).run()["off"].verdict is Verdict.PROVED
+
+
+def test_soundness_cancellation_in_float64_is_not_an_engine_disagreement():
+    big = Integer(10) ** 20
+    lib = lib_of(lambda ch: ch.claim("big", eq((big * x + 1) ** 2 - (big * x) ** 2, 2 * big * x + 1), name="cancel_big"))
+    assert check_claim(lib, lib["big"]).verdict is Verdict.PROVED
+
+
+def test_soundness_derivation_ranges_may_be_a_list():
+    def build(ch):
+        ch.derivation("d", KroneckerDelta(j, j), [Step(Integer(1), rule="a delta on its diagonal")], name="diag", ranges=[(j, 1, 3)])
+
+    assert check(lib_of(build), lib_of(build)["d"]).verdict is Verdict.PROVED

@@ -65,14 +65,21 @@ from sympy import (
     Tuple,
     ZeroMatrix,
     cancel,
+    cos,
+    cot,
+    csc,
     expand,
     factor,
     factor_list,
     fraction,
+    log,
     nan,
     oo,
     preorder_traversal,
+    sec,
     simplify,
+    sin,
+    tan,
     together,
     zoo,
 )
@@ -329,6 +336,12 @@ def _divisors(exprs) -> list[Basic]:
                 out.append(node.base)
             elif isinstance(node, Inverse) or (isinstance(node, MatPow) and node.exp.is_negative):
                 out.append(Determinant(node.args[0]))
+            elif isinstance(node, (tan, sec)):  # sin/cos and 1/cos: undefined where cos vanishes
+                out.append(cos(node.args[0]))
+            elif isinstance(node, (cot, csc)):
+                out.append(sin(node.args[0]))
+            elif isinstance(node, log):
+                out.append(node.args[0])
     return list(dict.fromkeys(out))
 
 
@@ -690,15 +703,20 @@ def _points(p: _Prepared, rng: random.Random, wanted: int, attempts: int) -> Ite
     for n in range(attempts):
         small = n < attempts // 4
         point = _sample(p, rng, linear, small) if linear and n % 2 == 0 else {s: _random_rational(rng, s, small=small) for s in p.symbols}
-        if not polynomial:
+        if not polynomial or _has_poles(p.lhs) or _has_poles(p.rhs):
             lhs, rhs = _at(p.lhs, point), _at(p.rhs, point)
             if not (_is_finite(lhs) and _is_finite(rhs)):
-                continue
+                continue  # where a side is undefined the claim says nothing
         if all(_holds(_at(a, point), op, _at(b, point)) for a, op, b in p.hyps):
             found += 1
             yield point
             if found >= wanted:
                 return
+
+
+def _has_poles(e: Basic) -> bool:
+    """Return True when ``e`` has a function that is undefined somewhere (tan, log, ...)."""
+    return isinstance(e, Basic) and bool(e.atoms(tan, cot, sec, csc, log))
 
 
 def _zero_point(p: _Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
@@ -770,8 +788,12 @@ def _sides_at(library: Library, claim: Claim, point: dict[Symbol, Any], rng: ran
 def _numeric_holds(op: str, evaluate: Callable[[bool], tuple[Any, Any]]) -> bool:
     """Decide ``lhs op rhs`` numerically: in float64, and at PRECISE_DIGITS digits where float64 cannot tell."""
     verdict = _judge(op, *evaluate(False))
-    if verdict is None:
-        verdict = _judge(op, *evaluate(True), precise=True)
+    if verdict is not True:  # undecided, or a disagreement that cancellation in float64 could fake
+        try:
+            verdict = _judge(op, *evaluate(True), precise=True)
+        except (TypeError, ValueError, ZeroDivisionError, AttributeError):
+            if verdict is None:
+                raise
     return bool(verdict)
 
 
@@ -1110,7 +1132,7 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
 
 
 #: How many fresh points a cached PROVED is re-confirmed at, each time the cache serves it.
-RECONFIRM_POINTS = 1
+RECONFIRM_POINTS = 3
 
 
 def _named_symbols(library: Library, claim: Claim) -> dict[str, Symbol]:
@@ -1181,8 +1203,12 @@ def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random
             if walks(claim):
                 return _reconfirm_by_falsifier(library, claim, rng)
             confirmed = 0
-            for _ in range(RECONFIRM_POINTS * 20):
-                point = {x: float(_random_rational(rng, x)) for x in _point_symbols(names)}
+            symbols = _point_symbols(names)
+            for n in range(RECONFIRM_POINTS * 20):
+                if n == 0:  # zero wherever a symbol may be zero: where "!=" and strict claims fail first
+                    point = {x: 0.0 if not x.is_positive else 1.0 for x in symbols}
+                else:
+                    point = {x: float(_random_rational(rng, x, small=n <= RECONFIRM_POINTS)) for x in symbols}
                 if not _hypotheses_hold(library, claim, point):
                     continue
                 if not _numeric_holds(claim.statement.op, _sides_at(library, claim, point, random.Random(rng.random()))):
@@ -1202,6 +1228,11 @@ def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random
                     return f"the cached counterexample names {name!r}, which the claim does not use"
                 point[symbol] = float(Rational(value))
             if walks(claim):
+                outside = [v.name for v, lo, hi in claim.ranges if not (int(lo) <= point.get(v, lo) <= int(hi))]
+                if outside or (claim.permutations and sorted(point.get(v, 0) for v in claim.permutations) != list(range(1, len(claim.permutations) + 1))):
+                    return f"the cached counterexample puts {', '.join(outside) or 'the permutation'} outside its range"
+                if not _hypotheses_hold(library, claim, point):
+                    return "the cached counterexample does not satisfy the hypotheses"
                 return None if _numeric_confirms_walked(library, claim, point) else "the cached counterexample does not refute the claim"
             if not _hypotheses_hold(library, claim, point):
                 return "the cached counterexample does not satisfy the hypotheses"

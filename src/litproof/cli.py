@@ -43,6 +43,12 @@ def main(argv: list[str] | None = None) -> int:
     verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)
     start = time.perf_counter()
     only = args.only
+    if only is not None and not only:
+        print("litproof: --only needs at least one id", file=sys.stderr)
+        return 2
+    if args.chapter is not None and (not args.chapter or only):
+        print("litproof: --chapter needs a chapter id, and cannot be combined with --only", file=sys.stderr)
+        return 2
     if args.chapter:
         only = [i.id for i in library if i.chapter == args.chapter]
         if not only:

@@ -136,6 +136,11 @@ def _leaf_latex_cached(printer: Callable[[Basic], str], leaf: Basic, notation: s
     return printer(leaf)
 
 
+def _tex_key(tex: str) -> str:
+    """TeX up to grouping braces and spaces: ``{\\alpha}`` and ``\\alpha`` print alike."""
+    return "".join(ch for ch in tex if ch not in "{} ")
+
+
 def _leaf_latex(printer: Callable[[Basic], str], leaf: Basic) -> str:
     name = getattr(leaf, "name", None)
     return _leaf_latex_cached(printer, leaf, NOTATION.get(name) if name else None)
@@ -368,12 +373,18 @@ class Figure(Item):
     kind = "figure"
 
 
+#: Every chapter ever created, with the module that created it (:meth:`Library.from_modules` reads it).
+_CREATED: list[Chapter] = []
+
+
 class Chapter:
     """The items of one content module, in the order they were registered."""
 
     def __init__(self, id: str) -> None:
         self.id = id
         self.items: dict[str, Item] = {}
+        self.module = sys._getframe(1).f_globals.get("__name__", "")
+        _CREATED.append(self)
 
     def _add(self, item: Item) -> Item:
         if item.id in self.items:
@@ -432,7 +443,7 @@ class Chapter:
             steps=tuple(steps),
             hypotheses=tuple(hypotheses),
             where=tuple((where or {}).items()),
-            **kw,
+            **{k: tuple(v) if k == "ranges" else v for k, v in kw.items()},
         )
         return self._add(item)
 
@@ -529,7 +540,9 @@ class Library:
             for var, lo, hi in getattr(item, "ranges", ()):
                 if int(lo) > int(hi):
                     problems.append(f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); an empty range proves nothing")
+        problems += self._cycle_problems()
         problems += self._notation_problems()
+        problems += self._anchor_problems()
         if problems:
             raise LibraryError("\n".join(problems))
 
@@ -560,21 +573,64 @@ class Library:
                     elif target.as_printed or target.expect is not None or isinstance(target, Figure):
                         why = "a figure" if isinstance(target, Figure) else "kept as printed" if target.as_printed else "a witness, REFUTED on purpose"
                         out.append(f"{where}: {sid} cites {cited}, which is {why}; a step may cite only definitions and proved claims")
+                    elif cited == item.id:
+                        out.append(f"{where}: {sid} cites its own derivation {item.id}; a chain cannot be its own reason")
+        return out
+
+    def _cycle_problems(self) -> list[str]:
+        """Return a located error for each citation cycle: A's step cites B, and B's step cites A."""
+        cites = {d.id: {c for s in d.steps for c in s.by if c in self.items} for d in self.items.values() if isinstance(d, Derivation)}
+        out, done = [], set()
+        for start in cites:
+            stack, path = [(start, iter(sorted(cites[start])))], [start]
+            while stack:
+                node, children = stack[-1]
+                child = next(children, None)
+                if child is None:
+                    stack.pop()
+                    path.pop()
+                    continue
+                if child in path and child != node and child not in done:
+                    loop = path[path.index(child) :] + [child]
+                    out.append(f"{self.items[start].source}: the derivations cite each other in a cycle: {' -> '.join(loop)}")
+                    done.update(loop)
+                elif child in cites and child not in path and child not in done:
+                    stack.append((child, iter(sorted(cites[child]))))
+                    path.append(child)
         return out
 
     def _notation_problems(self) -> list[str]:
+        """Two different leaves that print alike (up to braces and spaces) are an error naming both."""
         from .printing import paper_latex  # the printer decides what a reader sees
 
-        seen: dict[str, Definition] = {}
+        owners: dict[Basic, Item] = {d.symbol: d for d in self.definitions.values()}
+        for item in self.items.values():  # leaves no definition declares still print
+            for expr in _expressions(item):
+                for leaf in _atoms(expr)[0]:
+                    if not str(leaf).endswith("__c") and not getattr(leaf, "is_integer", False):
+                        owners.setdefault(leaf, item)
+        seen: dict[str, Basic] = {}
         out = []
-        for definition in self.definitions.values():
-            tex = _leaf_latex(paper_latex, definition.symbol)
-            other = seen.setdefault(tex, definition)
-            if other is not definition:
+        for leaf, owner in owners.items():
+            tex = _leaf_latex(paper_latex, leaf)
+            other = seen.setdefault(_tex_key(tex), leaf)
+            if other != leaf:
+                first = owners[other]
                 out.append(
-                    f"{definition.source}: {definition.id} ({definition.symbol}) prints as {tex}, "
-                    f"the same as {other.id} ({other.symbol}) at {other.source}; a reader could not tell them apart"
+                    f"{owner.source}: {owner.id} ({leaf!r}) prints as {tex}, "
+                    f"the same as {first.id} ({other!r}) at {first.source}; a reader could not tell them apart"
                 )
+        return out
+
+    def _anchor_problems(self) -> list[str]:
+        """Two ids whose page anchors coincide (``d-step-1`` and the step ``d/step-1``) are an error."""
+        seen: dict[str, str] = {}
+        out = []
+        for id in list(self.items) + list(self._steps):
+            key = id.replace("/", "-")
+            if seen.setdefault(key, id) != id:
+                item = self.items.get(id) or self._steps[id]
+                out.append(f"{item.source}: {id} has the same page anchor as {seen[key]}; rename one")
         return out
 
     @classmethod
@@ -585,6 +641,11 @@ class Library:
         infos = pkgutil.walk_packages(root.__path__, prefix=f"{package}.")
         for info in sorted(infos, key=lambda i: i.name):
             modules.append(importlib.import_module(info.name))
+        loaded = {Path(m.__file__).resolve() for m in modules if getattr(m, "__file__", None)}
+        for directory in (Path(d) for d in root.__path__):
+            stray = [f for f in sorted(directory.rglob("*.py")) if f.resolve() not in loaded and "__pycache__" not in f.parts and not f.name.startswith("test_")]
+            if stray:
+                raise LibraryError(f"{stray[0]}:1: this module of {package!r} is never imported (its folder has no __init__.py); add one, or move the file")
         return cls.from_modules(modules)
 
     @classmethod
@@ -592,8 +653,10 @@ class Library:
         """Gather every :class:`Chapter` found at module level in ``modules``."""
         chapters: list[Chapter] = []
         for module in modules:
-            for value in vars(module).values():
-                if isinstance(value, Chapter) and value not in chapters:
+            # every chapter the module created, even one whose name was later rebound
+            found = [c for c in _CREATED if c.module == module.__name__] + [v for v in vars(module).values() if isinstance(v, Chapter)]
+            for value in found:
+                if value not in chapters:
                     chapters.append(value)
         return cls(chapters)
 
@@ -751,11 +814,20 @@ class Library:
         return sorted(seen.values(), key=lambda d: d.id)
 
     def citation_closure(self, ids: Iterable[str]) -> set[str]:
-        """Return the ids reachable from ``ids``: each cited item and everything it depends on."""
+        """Return the definitions a citation lets a step expand.
+
+        A cited definition grants itself and every definition it is written in
+        terms of; a cited claim or derivation grants only the definitions its own
+        statement names (a lemma about ``q`` does not unfold what ``q`` is made of).
+        """
         out: set[str] = set()
         for id in ids:
             if id not in self._closures:
-                self._closures[id] = [id, *self.all_dependencies(self.items[id])]
+                item = self.items[id]
+                if isinstance(item, Definition):
+                    self._closures[id] = [id, *self.all_dependencies(item)]
+                else:
+                    self._closures[id] = [id, *(d for d in self.direct_dependencies(item) if isinstance(self.items.get(d), Definition))]
             out.update(self._closures[id])
         return out
 
@@ -803,6 +875,8 @@ class Library:
 
     def _fingerprint(self, item: Item) -> str:
         deps = self.all_dependencies(item)
+        if isinstance(item, Claim) and item.cites:  # what a step may expand depends on what its citations say
+            deps = sorted(set(deps) | set(item.cites) | {d for c in item.cites for d in self.all_dependencies(self.items[c])})
         parts = {
             "item": self._own_key(item),
             "deps": {d: self._own_key(self.items[d]) for d in deps},

@@ -20,6 +20,7 @@ import logging
 import os
 import re
 import shutil
+import string
 import sys
 import time
 from pathlib import Path
@@ -36,7 +37,7 @@ from pymdownx.superfences import SuperFencesException
 from .items import Claim, Derivation, Figure, Library
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
 from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_heading_ids
-from .render import KINDS, STRING_KEYS, PageContext, RenderError, anchor, format_fence, prepare_page, render_page, scan_blocks, scan_fences, unrendered
+from .render import KINDS, STRING_FIELDS, STRING_KEYS, PageContext, RenderError, anchor, format_fence, prepare_page, render_page, scan_blocks, scan_fences, unrendered
 from .verify import Verifier, failures, write_report
 
 __all__ = ["LitproofConfig", "LitproofPlugin"]
@@ -88,11 +89,23 @@ class LitproofConfig(Config):
 
 
 def load_strings(path: str) -> dict[str, str]:
-    """Load the reader-facing strings and check that none is missing."""
-    data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
+    """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
+    text = Path(path).read_text(encoding="utf-8")
+    data = yaml.safe_load(text) or {}
     missing = [k for k in STRING_KEYS if k not in data]
     if missing:
         raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
+    lines = {m.group(1): text.count("\n", 0, m.start()) + 1 for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)}
+    for key, value in data.items():
+        try:
+            used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
+        except ValueError as exc:
+            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r} is not a valid format string: {exc}") from exc
+        wanted = STRING_FIELDS.get(key, frozenset())
+        if used != wanted:
+            unknown, lost = sorted(used - wanted), sorted(wanted - used)
+            detail = "; ".join(x for x in (f"no field {{{', '.join(unknown)}}} is passed to it" if unknown else "", f"it must show {{{', '.join(lost)}}}" if lost else "") if x)
+            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
     return {k: str(v) for k, v in data.items()}
 
 

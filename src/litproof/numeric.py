@@ -201,6 +201,8 @@ class NumericEvaluator:
 
     def _function(self, name: str) -> Any:
         """The function called ``name``: NumPy's, or mpmath's applied entry by entry."""
+        if name == "Mod":
+            return np.vectorize(lambda a, b: a % b, otypes=[object]) if self.precise else np.mod
         if name in {"Max", "Min"}:
             pick = max if name == "Max" else min
             return (lambda *xs: pick(xs)) if self.precise else (lambda *xs: np.maximum.reduce(xs) if name == "Max" else np.minimum.reduce(xs))

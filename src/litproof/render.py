@@ -76,6 +76,18 @@ NUMBER = re.compile(r"\((?:[a-z]\.)?\d+[a-z]?\)")
 _OPEN = re.compile(r"^(?P<prefix>(?:[ \t]*>)*[ \t]*)(?P<fence>`{3,}|~{3,})[ \t]*(?P<info>[^\n]*?)[ \t]*$")
 _CODE_SPAN = re.compile(r"(`+)(?!`).+?(?<!`)\1(?!`)")
 
+#: The fields each string is formatted with; a string must use exactly these (a key not listed, none).
+STRING_FIELDS: dict[str, frozenset[str]] = {
+    "checked": frozenset({"seconds"}),
+    "checked_by": frozenset({"method", "seconds"}),
+    "checked_refuted": frozenset({"seconds"}),
+    "method_walked": frozenset({"walked"}),
+    "falsifier": frozenset({"points"}),
+    "step_mark": frozenset({"n", "verdict"}),
+    "for_permutations": frozenset({"indices", "n"}),
+    "jacobian_at": frozenset({"theta", "point", "blocks"}),
+}
+
 STRING_KEYS = (
     "proved",
     "refuted",
