@@ -11,7 +11,7 @@ FRESH  ?=
 
 export NO_MKDOCS_2_WARNING := 1
 
-.PHONY: setup serve site verify test lint clean
+.PHONY: setup serve site verify test lint clean pdf
 
 setup: $(PY_OK) $(JS_OK)
 
@@ -33,6 +33,10 @@ verify: $(PY_OK)
 ## site: build site/ under --strict
 site: setup
 	$(BIN)/mkdocs build --strict
+
+## pdf: build the site, then print every chapter to build/notes.pdf (Debian's Chromium through Playwright)
+pdf: site
+	$(BIN)/python -m litproof pdf --site site --out build/notes.pdf
 
 ## serve: verify, build and serve the site at http://127.0.0.1:8000
 serve: setup verify

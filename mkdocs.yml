@@ -46,3 +46,5 @@ plugins:
       report: build/report.json
 extra_css:
   - assets/litproof.css
+extra_javascript:
+  - assets/ledger.js

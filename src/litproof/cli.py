@@ -26,13 +26,36 @@ def _parser() -> argparse.ArgumentParser:
     verify.add_argument("--cache", type=Path, default=Path("build/cache/proofs"), help="the proof cache directory")
     verify.add_argument("--timeout", type=float, default=20.0, help="time limit per claim, in seconds")
     verify.add_argument("--quiet", action="store_true", help="no progress bar")
+    pdf = sub.add_parser("pdf", help="print the built site's chapters to one PDF (Chromium through Playwright)")
+    pdf.add_argument("--config", type=Path, default=Path("mkdocs.yml"), help="the MkDocs config whose nav orders the chapters")
+    pdf.add_argument("--site", type=Path, default=Path("site"), help="the built site")
+    pdf.add_argument("--out", type=Path, default=Path("build/notes.pdf"), help="where to write the PDF")
+    pdf.add_argument("--chromium", default=None, help="the browser to print with (default: chromium on PATH, else /usr/bin/chromium)")
     return parser
+
+
+def _pdf(args: argparse.Namespace) -> int:
+    """Print the PDF edition and say how many pages it has and how long it took."""
+    import shutil
+
+    import yaml
+
+    from .pdf import build_pdf, load_chapters
+
+    _, config = load_chapters(args.config, args.site)
+    strings = yaml.safe_load(Path(config["plugins"]["litproof"].config.strings).read_text(encoding="utf-8"))
+    result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium)
+    shutil.copy2(result.path, args.site / result.path.name)
+    print(f"pdf: {result.path}: {result.pages} pages in {result.seconds:.1f} s ({result.passes} passes); copied to {args.site / result.path.name}")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
     sys.path.insert(0, os.getcwd())
+    if args.command == "pdf":
+        return _pdf(args)
     library = Library.from_package(args.package)
     fresh = args.fresh or os.environ.get("LITPROOF_FRESH") == "1"
     verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)

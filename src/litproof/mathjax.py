@@ -8,6 +8,7 @@ SVG: no math JavaScript, no fonts to fetch, and they work from ``file://``.
 :func:`replace_math` finds the ``arithmatex`` spans in a page's HTML (those
 that pymdownx.arithmatex writes for ``$...$`` and those our blocks write) and
 swaps each for its SVG. A TeX error raises :class:`MathError` with the TeX.
+:meth:`MathRenderer.render_dot` lays out a Graphviz graph in the same process.
 """
 
 from __future__ import annotations
@@ -82,6 +83,18 @@ class MathRenderer:
             if errors:
                 raise errors[0]
         return [self.memo[f] for f in formulas]
+
+    def render_dot(self, dot: str) -> str:
+        """Return Graphviz's SVG for the DOT text ``dot`` (laid out by @viz-js/viz in the same process)."""
+        if not (self.node_modules / "@viz-js" / "viz").is_dir():
+            raise FileNotFoundError(f"@viz-js/viz is not installed under {self.node_modules}; run `npm ci`")
+        process = self._start()
+        process.stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
+        process.stdin.flush()
+        reply = json.loads(process.stdout.readline())
+        if "error" in reply:
+            raise MathError(dot[:200], f"Graphviz: {reply['error']}")
+        return reply["svg"]
 
     def close(self) -> None:
         """Stop the node process."""

@@ -3,7 +3,8 @@
 Each hook names its event and calls pure functions:
 
 * ``on_config``   -- import the content package, check every claim (cached);
-* ``on_files``    -- find which page shows which item;
+* ``on_files``    -- find which page shows which item; add the generated pages of
+  :mod:`litproof.pages` (the claims ledger, the dependency graphs, ``report.json``);
 * ``on_page_markdown`` -- render claim, vocabulary and figure blocks and claim links;
 * ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
 * ``on_post_build``    -- copy figures, write the report, list items no page shows.
@@ -29,7 +30,9 @@ from mkdocs.plugins import BasePlugin
 from mkdocs.utils import get_relative_url
 
 from .items import Claim, Derivation, Figure, Library
+from .ledger import used_by
 from .mathjax import MathError, MathRenderer, replace_math
+from .pages import GENERATED_KEYS, add_nav, generated_files
 from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
 from .verify import Verifier, failures, write_report
 
@@ -63,7 +66,7 @@ class LitproofConfig(Config):
 def load_strings(path: str) -> dict[str, str]:
     """Load the reader-facing strings and check that none is missing."""
     data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
-    missing = [k for k in STRING_KEYS if k not in data]
+    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
     if missing:
         raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
     return {k: str(v) for k, v in data.items()}
@@ -98,6 +101,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.verify_seconds = time.perf_counter() - start
         self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules)
         self.figures: dict[str, Path] = {}
+        add_nav(config, self.strings)
         return config
 
     def on_files(self, files, config):
@@ -114,6 +118,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                     for step in item.step_claims():
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
+        report = write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
+        for file in generated_files(config, report, self.library, self.strings, self.page_urls, self.renderer.render_dot):
+            files.append(file)
+        self.used_by = used_by(report["items"])
         return files
 
     def on_page_markdown(self, markdown, page, config, files):
@@ -124,7 +132,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
                 figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
-        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url)
+        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, used_by=self.used_by)
         try:
             out, _ = render_page(markdown, ctx)
         except RenderError as exc:
@@ -145,6 +153,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         target.mkdir(parents=True, exist_ok=True)
         for path in self.figures.values():
             shutil.copy2(path, target / path.name)
+        if (self.root / "build" / "notes.pdf").exists():  # written by `make pdf`; the ledger links to it
+            shutil.copy2(self.root / "build" / "notes.pdf", Path(config.site_dir) / "notes.pdf")
         write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
         unshown = [i.id for i in self.library if isinstance(i, (Claim, Derivation)) and i.id not in self.shown]
         if unshown:

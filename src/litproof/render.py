@@ -74,6 +74,7 @@ STRING_KEYS = (
     "seconds",
     "at",
     "rank_or_size",
+    "used_by",
 )
 
 
@@ -96,6 +97,8 @@ class PageContext:
     anchors: dict[str, str] = field(default_factory=dict)
     figure_url: dict[str, str] = field(default_factory=dict)
     rerun: str = "python -m litproof verify --only {id}"
+    used_by: dict[str, list[str]] = field(default_factory=dict)
+    """For each id, the items that use it directly (:func:`litproof.ledger.used_by`)."""
 
     def s(self, key: str) -> str:
         """Return the reader-facing string ``key``."""
@@ -314,8 +317,15 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
         inner = _definition_html(ctx, item, result)
     else:
         raise RenderError(ctx.page, line, f"{item.id} is a {item.kind}; show it in a vocabulary or figure block")
+    inner += _used_by(ctx, item)
     status = "printed" if item.as_printed else result.verdict.value.lower()
     return f'<div class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0">{_head(ctx, item, result)}{inner}</div>'
+
+
+def _used_by(ctx: PageContext, item: Item) -> str:
+    """The reverse dependencies under a claim block, as blueprints show them: the shown items that use this one."""
+    users = [u for u in ctx.used_by.get(item.id, []) if u in ctx.anchors]
+    return f'<p class="lp-used-by">{ctx.s("used_by")} {_links(ctx, users)}</p>' if users else ""
 
 
 def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str]]) -> str:

@@ -287,6 +287,8 @@ def write_report(library: Library, results: dict[str, Result], path: Path, secon
                 if claim.id in results:
                     step = _entry(library, claim, results[claim.id])
                     step["kind"] = "step"
+                    if shown is not None:
+                        step["shown_on"] = shown.get(claim.id)
                     entries.append(step)
     counts = Counter(e["verdict"] for e in entries)
     report = {

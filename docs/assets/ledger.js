@@ -1,0 +1,67 @@
+// The claims ledger: filter by chapter and verdict, sort by seconds. No dependencies.
+// Without this script every row shows, in the report's order.
+// Before printing, every proof drawer opens (and closes again afterwards).
+(function () {
+  "use strict";
+
+  function ledger(form) {
+    var table = document.querySelector("table.lp-ledger");
+    if (!table) return;
+    var body = table.tBodies[0];
+    var rows = Array.prototype.slice.call(body.rows);
+    var shown = form.querySelector(".lp-ledger-shown");
+    var sort = form.querySelector(".lp-ledger-sort");
+    var order = 0; // 0: the report's order, 1: slowest first, -1: fastest first (each click moves on)
+
+    function apply() {
+      var chapter = form.elements.chapter.value;
+      var category = form.elements.category.value;
+      var count = 0;
+      rows.forEach(function (row) {
+        var ok = (!chapter || row.dataset.chapter === chapter) && (!category || row.dataset.category === category);
+        row.hidden = !ok;
+        if (ok) count += 1;
+      });
+      shown.textContent = shown.dataset.template.replace("{shown}", count).replace("{total}", rows.length);
+    }
+
+    function reorder() {
+      var sorted = rows.slice();
+      if (order !== 0) {
+        sorted.sort(function (a, b) { return order * (parseFloat(b.dataset.seconds) - parseFloat(a.dataset.seconds)); });
+      }
+      sorted.forEach(function (row) { body.appendChild(row); });
+      sort.setAttribute("aria-pressed", order === 0 ? "false" : "true");
+      sort.dataset.order = order === 0 ? "" : order > 0 ? "slowest" : "fastest";
+    }
+
+    form.hidden = false;
+    form.addEventListener("change", apply);
+    form.addEventListener("submit", function (e) { e.preventDefault(); });
+    sort.addEventListener("click", function () {
+      order = order === 0 ? 1 : order === 1 ? -1 : 0;
+      reorder();
+    });
+    apply();
+  }
+
+  function start() {
+    var form = document.querySelector("form.lp-ledger-filter");
+    if (form) ledger(form);
+  }
+
+  var opened = [];
+  window.addEventListener("beforeprint", function () {
+    opened = Array.prototype.filter.call(document.querySelectorAll("details:not([open])"), function (d) {
+      d.open = true;
+      return true;
+    });
+  });
+  window.addEventListener("afterprint", function () {
+    opened.forEach(function (d) { d.open = false; });
+    opened = [];
+  });
+
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
+})();
