@@ -183,7 +183,8 @@ def chapter_graph(
     by_id = {e["id"]: e for e in report["items"]}
     mine = [e for e in report["items"] if e["chapter"] == chapter and e["kind"] in {"definition", "claim", "derivation", "step"}]
     g = Graph()
-    g.clusters[chapter] = chapter_title.get(chapter, chapter)
+    home = f"chapter:{chapter}"  # cluster keys are prefixed: a derivation may share its chapter's id
+    g.clusters[home] = chapter_title.get(chapter, chapter)
     last_step: dict[str, str] = {}
     edges: set[tuple[str, str]] = set()
 
@@ -203,17 +204,17 @@ def chapter_graph(
 
     for e in mine:
         if e["kind"] == "derivation":
-            g.clusters[e["id"]] = f"{e['id']} {e['label'] or ''}".strip()
-            g.inner[e["id"]] = chapter
+            g.clusters[f"derivation:{e['id']}"] = f"{e['id']} {e['label'] or ''}".strip()
+            g.inner[f"derivation:{e['id']}"] = home
         elif e["kind"] == "step":
             n = e["id"].rsplit("/step-", 1)[1]
-            g.nodes[e["id"]] = Node(e["id"], f"{step_word} {n}", category(e), href(e["id"]), meaning.get(e["id"], ""), owner(e["id"]))
+            g.nodes[e["id"]] = Node(e["id"], f"{step_word} {n}", category(e), href(e["id"]), meaning.get(e["id"], ""), f"derivation:{owner(e['id'])}")
             previous = f"{owner(e['id'])}/step-{int(n) - 1}"
             if previous in g.nodes:
                 edges.add((previous, e["id"]))
             last_step[owner(e["id"])] = e["id"]
         else:
-            g.nodes[e["id"]] = Node(e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), chapter)
+            g.nodes[e["id"]] = Node(e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), home)
     for e in mine:
         if e["kind"] == "derivation":
             continue
@@ -251,7 +252,7 @@ def _rows(graph: Graph, cid: str, width: int) -> list[str]:
     out = []
     for start in range(0, len(alone), width):
         row = alone[start : start + width]
-        out += [f"  {_q(a)} -> {_q(b)} [style=invis];" for a, b in zip(row, row[1:])]
+        out += [f"  {_q(a)} -> {_q(b)} [style=invis];" for a, b in zip(row, row[1:], strict=False)]
     return out
 
 
@@ -288,7 +289,7 @@ def clean_svg(svg: str, title: str) -> str:
     """Return Graphviz's SVG ready to inline: no prolog or comments, no ids that could clash, a title."""
     svg = svg[svg.find("<svg") :]
     svg = re.sub(r"<!--.*?-->", "", svg, flags=re.DOTALL)
-    svg = re.sub(r' id="[^"]*"', "", svg)
+    svg = re.sub(r' id="[^"]*"', "", svg).replace("&#45;", "-")  # Graphviz writes every hyphen as an entity
     svg = svg.replace("<svg ", f'<svg role="img" aria-label="{title}" class="lp-graph-svg" ', 1)
     return svg.strip()
 

@@ -137,7 +137,7 @@ def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
         elif section and line.startswith("  ") and bullets:
             bullets[-1] += " " + line.strip()
     for bullet in bullets:
-        ids, rest = _split_ids(bullet)
+        ids, rest = _split_ids(bullet, set(known))
         gloss = re.sub(r"^\w+ : ", "", rest).strip()
         if not gloss:
             continue
@@ -149,13 +149,13 @@ def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
     return out
 
 
-def _split_ids(bullet: str) -> tuple[list[str], str]:
+def _split_ids(bullet: str, known: set[str]) -> tuple[list[str], str]:
     """Split ``"eq-1, eq-2   the projection"`` into the ids and the words."""
     m = re.match(r"((?:[\w.*{}-]+(?: \(\S+\))?,\s*)*[\w.*{}-]+)(?:\s{2,}|\s*$)(.*)", bullet)
     if not m:
         return [], bullet
     ids = [re.sub(r" \(\S+\)$", "", x.strip()) for x in m.group(1).split(",")]
-    return [x for x in ids if "-" in x or "*" in x], m.group(2)
+    return [x for x in ids if x in known or "-" in x or "*" in x], m.group(2)
 
 
 @functools.lru_cache(maxsize=32)
@@ -276,7 +276,8 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
             ("used_by", "lp-ledger-ids", _id_links(ledger, users.get(id, []))),
         ]
         tds = "".join(f'<td class="{cls}" data-label="{html.escape(ledger.s(key))}">{body}</td>' for key, cls, body in cells)
-        rows.append(f'<tr id="ledger-{anchor(id)}" data-chapter="{html.escape(_chapter_of(e, chapter_page))}" data-category="{cat}" data-seconds="{e["seconds"]}"{step}>{tds}</tr>')
+        data = f'data-chapter="{html.escape(_chapter_of(e, chapter_page))}" data-category="{cat}" data-seconds="{e["seconds"]}"'
+        rows.append(f'<tr id="ledger-{anchor(id)}" {data}{step}>{tds}</tr>')
     return rows
 
 
@@ -304,7 +305,8 @@ def ledger_markdown(report: Mapping[str, Any], ledger: Ledger) -> str:
     summary = ledger.s("ledger_counts", total=len(entries), **counts)
     seconds = sum(e["seconds"] for e in entries if e["kind"] != "derivation")
     head = "".join(f"<th>{ledger.s(k)}</th>" for k in ("item", "number", "meaning", "verdict", "seconds", "shown_on", "depends_on", "used_by"))
-    table = f'<div class="lp-ledger-wrap" markdown="0"><table class="lp-ledger"><thead><tr>{head}</tr></thead><tbody>{"".join(ledger_rows(report, ledger))}</tbody></table></div>'
+    body = "".join(ledger_rows(report, ledger))
+    table = f'<div class="lp-ledger-wrap" markdown="0"><table class="lp-ledger"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>'
     links = ledger.links
     return "\n\n".join(
         [

@@ -87,7 +87,7 @@ def load_chapters(config_file: Path, site_dir: Path) -> tuple[list[Chapter], Map
         if not m:
             raise ValueError(f"{built}: no <article> with the page's content")
         h1 = _H1.search(m.group(1))
-        chapters.append(Chapter(url, title, re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home", m.group(1), _text(h1.group(1)) if h1 else title))
+        chapters.append(Chapter(url, title, re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home", m.group(1), _text(_HEADERLINK.sub("", h1.group(1))) if h1 else title))
     return chapters, config
 
 
@@ -134,9 +134,7 @@ def book_html(
         f'<!doctype html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>{styles}<style>{PRINT_CSS}</style></head>'
         '<body data-md-color-scheme="default" data-md-color-primary="indigo"><div class="md-typeset lp-print">'
         f'<section class="lp-print-title"><h1>{html.escape(title)}</h1><p>{html.escape(subtitle)}</p></section>'
-        f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>'
-        + "".join(body)
-        + "</div></body></html>"
+        f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>' + "".join(body) + "</div></body></html>"
     )
 
 

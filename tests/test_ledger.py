@@ -1,0 +1,121 @@
+"""The claims ledger and the Used by line: pure functions over a small library and its report."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+from sympy import symbols
+
+from litproof import Chapter, Library, Step, eq, scalar
+from litproof.ledger import LEDGER_KEYS, Ledger, category, docstring_glosses, ledger_markdown, meanings, used_by
+from litproof.render import PageContext, render_page
+from litproof.verify import Verifier, write_report
+
+ROOT = Path(__file__).resolve().parents[1]
+STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+x, y = symbols("x y", real=True)
+
+
+@pytest.fixture
+def book(tmp_path):
+    ch = Chapter("t")
+    ch.variable("var-x", x, name="the_x")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")
+    ch.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+    ch.claim("printed", eq(a, 2 * x), name="a_wrong", as_printed=True, corrects="good", label="(3)")
+    ch.claim("witness", eq(a, 2 * x), name="a_not_double", expect="REFUTED")
+    ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="add in the other order")], name="a_chain")
+    lib = Library([ch])
+    results = Verifier(lib, cache_dir=tmp_path / "cache").run()
+    shown = {i: "t.md" for i in ("var-x", "def-a", "good", "printed", "witness", "chain", "chain/step-1", "chain/step-2")}
+    report = write_report(lib, results, tmp_path / "report.json", 0.1, shown=shown)
+    return lib, results, report
+
+
+def _ledger(report, meaning=None):
+    href = lambda id: f"../t/#{id}"  # noqa: E731
+    return Ledger(STRINGS, href, page_title={"t.md": "The chapter"}, page_href={"t.md": "../t/"}, meaning=meaning or {}, links={"pdf": "notes.pdf"})
+
+
+def test_every_ledger_string_is_in_the_english_file():
+    assert set(LEDGER_KEYS) <= set(STRINGS)
+
+
+def test_ledger_lists_every_item_of_the_report_with_its_colour(book):
+    _, _, report = book
+    page = ledger_markdown(report, _ledger(report))
+    rows = re.findall(r'<tr id="ledger-([^"]+)" data-chapter="[^"]*" data-category="([a-z]+)"', page)
+    assert [r[0] for r in rows] == [e["id"].replace("/", "-") for e in report["items"]]
+    colours = dict(rows)
+    assert colours["good"] == "proved" and colours["printed"] == "printed" and colours["witness"] == "witness"
+    assert colours["def-a"] == colours["var-x"] == "definition" and colours["chain-step-2"] == "proved"
+    assert page.startswith("---\nhide:") and "lp-ledger-filter" in page
+
+
+def test_ledger_links_each_item_and_says_what_uses_it(book):
+    _, _, report = book
+    page = ledger_markdown(report, _ledger(report))
+    row = re.search(r'<tr id="ledger-def-a".*?</tr>', page).group(0)
+    assert 'href="../t/#def-a"' in row and "(1)" in row
+    for user in ("good", "printed", "witness", "chain"):
+        assert f'href="../t/#{user}">{user}</a>' in row.split('data-label="Used by"')[1]
+
+
+def test_used_by_folds_steps_into_their_derivation_and_notices_a_lost_dependency(book):
+    _, _, report = book
+    users = used_by(report["items"])
+    assert "chain" in users["def-a"] and "chain/step-1" not in users["def-a"]
+    # a planted fault: the report forgets that `good` uses def-a; the reverse list must change with it
+    broken = json.loads(json.dumps(report))
+    next(e for e in broken["items"] if e["id"] == "good")["depends_on"] = []
+    assert "good" not in used_by(broken["items"])["def-a"]
+
+
+def test_category_refuses_a_verdict_that_is_not_as_expected():
+    entry = {"kind": "claim", "verdict": "REFUTED", "expected": "PROVED", "as_printed": False}
+    assert category(entry) == "other"
+    assert category({**entry, "expected": "REFUTED"}) == "witness"
+    assert category({**entry, "expected": "REFUTED", "as_printed": True}) == "printed"
+
+
+def test_claim_block_prints_used_by_links_only_to_shown_items(book):
+    lib, results, report = book
+    ctx = PageContext(lib, results, STRINGS, "t.md", anchors={"good": "", "chain": "", "def-a": ""}, used_by=used_by(report["items"]))
+    out, _ = render_page("```claim\ndef-a\n```\n", ctx)
+    line = re.search(r'<p class="lp-used-by">(.*?)</p>', out).group(1)
+    assert line.startswith(STRINGS["used_by"])
+    assert 'href="#good"' in line and 'href="#chain"' in line
+    assert "witness" not in line  # not shown on any page: no dead link
+    out, _ = render_page("```claim\ngood\n```\n", ctx)
+    assert "lp-used-by" not in out  # nothing uses it: no line
+
+
+def test_meanings_come_from_the_page_then_the_module_then_the_rule(book):
+    lib, _, _ = book
+    found = meanings(lib, {"t.md": "```vocabulary\nvar-x | the unknown, $x$\n```\n"})
+    assert found["var-x"] == "the unknown, $x$"
+    assert found["chain/step-2"] == "add in the other order"
+    doc = '"""T.\n\nMain statements\n---------------\n* good, printed   a + b, both ways\n* lc-*   rank by rank\n"""\n'
+    assert docstring_glosses(doc, ["good", "printed", "lc-k1", "var-x"]) == {"good": "a + b, both ways", "printed": "a + b, both ways", "lc-k1": "rank by rank"}
+
+
+def test_report_schema_describes_every_key_the_report_writes(book):
+    _, _, report = book
+    schema = json.loads((ROOT / "src" / "litproof" / "report.schema.json").read_text())
+    assert set(schema["required"]) <= set(report)
+    item = schema["properties"]["items"]["items"]
+    types = {"string": str, "number": (int, float), "integer": int, "boolean": bool, "object": dict, "array": list, "null": type(None)}
+    for entry in report["items"]:
+        assert set(item["required"]) <= set(entry), entry["id"]
+        for key, value in entry.items():
+            assert key in item["properties"], f"the schema does not describe {key!r}"
+            spec = item["properties"][key]
+            if "enum" in spec:
+                assert value in spec["enum"], (entry["id"], key, value)
+            else:
+                allowed = spec["type"] if isinstance(spec["type"], list) else [spec["type"]]
+                assert isinstance(value, tuple(t for a in allowed for t in (types[a] if isinstance(types[a], tuple) else (types[a],)))), (entry["id"], key, value)

@@ -1,0 +1,49 @@
+"""A real browser on the generated pages: the ledger's filter and sort, and a graph node landing on its claim."""
+
+from __future__ import annotations
+
+from test_browser import browser, server  # noqa: F401  (the shared chromium and the local server)
+
+
+def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):  # noqa: F811
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.goto(server + "claims/", wait_until="networkidle")
+    rows = page.locator("table.lp-ledger tbody tr")
+    total = rows.count()
+    assert total > 300
+    form = page.locator("form.lp-ledger-filter")
+    assert form.is_visible()
+    form.locator('select[name="category"]').select_option("printed")
+    visible = page.locator("table.lp-ledger tbody tr:not([hidden])")
+    printed = visible.count()
+    assert 0 < printed < total
+    assert set(visible.evaluate_all("rows => rows.map(r => r.dataset.category)")) == {"printed"}
+    assert form.locator(".lp-ledger-shown").inner_text().startswith(f"{printed} of {total}")
+    form.locator('select[name="chapter"]').select_option("appendix-a.md")
+    both = visible.evaluate_all("rows => rows.map(r => [r.dataset.chapter, r.dataset.category])")
+    assert both and all(row == ["appendix-a.md", "printed"] for row in both) and len(both) < printed
+    form.locator('select[name="category"]').select_option("")
+    form.locator('select[name="chapter"]').select_option("")
+    form.locator(".lp-ledger-sort").click()
+    seconds = page.locator("table.lp-ledger tbody tr").evaluate_all("rows => rows.map(r => parseFloat(r.dataset.seconds))")
+    assert seconds == sorted(seconds, reverse=True) and seconds[0] > 0
+    page.close()
+
+
+def test_a_graph_node_links_to_its_claim(built_site, server, browser):  # noqa: F811
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.goto(server + "graphs/", wait_until="networkidle")
+    assert page.locator(".lp-graph svg g.node").count() > 50
+    node = page.locator('.lp-graph svg g.node a[*|href$="#def-F"]')
+    assert node.count() == 1
+    node.click()
+    page.wait_for_url("**/second-method/#def-F")
+    assert page.locator("#def-F").is_visible()
+    assert page.locator("#def-F .lp-used-by a").count() > 3  # the fundamental matrix is used by much of chapter 5
+    page.goto(server + "graphs/second-method/", wait_until="networkidle")
+    step = page.locator('.lp-graph svg g.node a[*|href$="#second-method-step-1"]')
+    assert step.count() == 1
+    step.click()
+    page.wait_for_url("**/second-method/#second-method-step-1")
+    assert page.locator("tr#second-method-step-1").is_visible()
+    page.close()
