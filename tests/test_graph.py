@@ -6,14 +6,16 @@ import re
 from pathlib import Path
 
 import pytest
+import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
-from litproof.graph import chapter_graph, clean_svg, paper_graph, reduce_edges, to_dot
+from litproof.graph import as_list, chapter_graph, clean_svg, paper_graph, reduce_edges, to_dot
 from litproof.mathjax import MathError, MathRenderer
 from litproof.verify import Verifier, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
+STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
 x, y = symbols("x y", real=True)
 
 
@@ -65,6 +67,11 @@ def test_chapter_graph_shows_steps_in_their_chain_and_outsiders_dashed(book):
     assert ("chain/step-1", "chain/step-2") in g.edges and ("good", "chain/step-2") in g.edges
     assert g.nodes["good"].category == "external" and g.nodes["def-a"].category == "external"
     assert g.nodes["chain/step-2"].url == "../page/#chain-step-2"
+    listed = as_list(g, STRINGS)
+    assert listed.startswith('<details class="lp-graph-list">') and "2. Two" in listed
+    assert re.search(
+        r'href="../page/#chain-step-2">step 2</a> <span[^>]*>PROVED</span>; uses <a href="../page/#chain-step-1">step 1</a>, <a href="../page/#good">', listed
+    )
 
 
 @pytest.fixture(scope="module")

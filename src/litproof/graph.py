@@ -28,6 +28,7 @@ Examples
 
 from __future__ import annotations
 
+import html
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -36,7 +37,7 @@ from typing import Any
 from .items import Derivation, Library
 from .ledger import CATEGORIES, category, owner
 
-__all__ = ["Graph", "chapter_graph", "clean_svg", "family", "paper_graph", "reduce_edges", "to_dot"]
+__all__ = ["Graph", "as_list", "chapter_graph", "clean_svg", "family", "paper_graph", "reduce_edges", "to_dot"]
 
 #: Light-scheme fill and border of each category (the stylesheet overrides them).
 COLOURS = {
@@ -292,6 +293,34 @@ def clean_svg(svg: str, title: str) -> str:
     svg = re.sub(r' id="[^"]*"', "", svg).replace("&#45;", "-")  # Graphviz writes every hyphen as an entity
     svg = svg.replace("<svg ", f'<svg role="img" aria-label="{title}" class="lp-graph-svg" ', 1)
     return svg.strip()
+
+
+def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
+    """Return the graph as nested lists, cluster by cluster: each node, its status and what it uses (for phones and screen readers)."""
+    uses: dict[str, list[str]] = {}
+    for a, b in graph.edges:
+        uses.setdefault(b, []).append(a)
+
+    def link(node: Node) -> str:
+        text = html.escape(node.label.replace("\n", " "))
+        return f'<a href="{html.escape(node.url)}">{text}</a>' if node.url else text
+
+    def item(node: Node) -> str:
+        badge = "" if node.category == "external" else f' <span class="lp-ledger-cat lp-cat-{node.category}">{html.escape(strings["cat_" + node.category])}</span>'
+        used = ", ".join(link(graph.nodes[u]) for u in uses.get(node.id, []) if u in graph.nodes)
+        tail = f"; {strings['graph_uses']} {used}" if used else ""
+        return f"<li>{link(node)}{badge}{tail}</li>"
+
+    def cluster(cid: str) -> str:
+        inner = "".join(item(n) for n in graph.nodes.values() if n.cluster == cid)
+        inner += "".join(f"<li>{html.escape(graph.clusters[c])}{cluster(c)}</li>" for c, parent in graph.inner.items() if parent == cid)
+        return f"<ul>{inner}</ul>"
+
+    parts = [f"<h3>{html.escape(graph.clusters[c])}</h3>{cluster(c)}" for c in graph.clusters if c not in graph.inner]
+    outside = [n for n in graph.nodes.values() if n.cluster is None or n.cluster not in graph.clusters]
+    if outside:
+        parts.append(f"<h3>{html.escape(strings['graph_external'])}</h3><ul>{''.join(item(n) for n in outside)}</ul>")
+    return f'<details class="lp-graph-list"><summary>{html.escape(strings["graph_as_list"])}</summary>{"".join(parts)}</details>'
 
 
 def legend(strings: Mapping[str, str], categories: Iterable[str] = CATEGORIES[:4]) -> str:

@@ -74,6 +74,8 @@ LEDGER_KEYS = (
     "page_ref",
     "ledger_more",
     "pdf_contents",
+    "graph_as_list",
+    "graph_uses",
 )
 
 _INLINE = re.compile(r"(?<!\\)\$([^$\n]+)\$")
@@ -271,7 +273,7 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
             ("meaning", "lp-ledger-meaning", _inline(ledger.meaning.get(id, ""))),
             ("verdict", "", f'<span class="lp-ledger-cat lp-cat-{cat}">{html.escape(ledger.s("cat_" + cat))}</span>'),
             ("seconds", "lp-ledger-seconds", f"{e['seconds']:.2f}"),
-            ("shown_on", "", shown),
+            ("shown_on", "lp-ledger-page", shown),
             ("depends_on", "lp-ledger-ids", _id_links(ledger, deps)),
             ("used_by", "lp-ledger-ids", _id_links(ledger, users.get(id, []))),
         ]

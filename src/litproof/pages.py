@@ -22,7 +22,7 @@ from typing import Any
 from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 
-from .graph import chapter_graph, clean_svg, legend, paper_graph, to_dot
+from .graph import Graph, as_list, chapter_graph, clean_svg, legend, paper_graph, to_dot
 from .items import Library
 from .ledger import LEDGER_KEYS, Ledger, chapter_pages, ledger_markdown, meanings
 from .render import anchor
@@ -73,7 +73,7 @@ def _hrefs(report: Mapping[str, Any], shown: Mapping[str, str], page_urls: Mappi
     return href
 
 
-def _graph_page(title: str, intro: str, svg: str, strings: Mapping[str, str], extra: str = "", external: bool = False) -> str:
+def _graph_page(title: str, intro: str, svg: str, graph: Graph, strings: Mapping[str, str], extra: str = "", external: bool = False) -> str:
     cats = ["proved", "printed", "witness", "definition"]
     legend_html = legend(strings, cats)
     if external:
@@ -87,6 +87,7 @@ def _graph_page(title: str, intro: str, svg: str, strings: Mapping[str, str], ex
             f'<div markdown="0">{legend_html}</div>',
             f'<div class="lp-graph" markdown="0">\n{body}\n</div>',
             strings["graph_phone"],
+            f'<div markdown="0">{as_list(graph, strings)}</div>',
             extra,
             "",
         ]
@@ -129,7 +130,7 @@ def generated_files(
     svg = clean_svg(render_dot(to_dot(whole)), html.escape(strings["graph_title"]))
     links = "\n".join(f"- [{chapter_title[ch]}]({ch}.md)" for ch in chapters)
     intro = strings["graph_intro"].format(ledger="../claims.md")
-    out.append(File.generated(config, GRAPH_PAGE, content=_graph_page(strings["graph_title"], intro, svg, strings, f"## {strings['graph_chapters']}\n\n{links}")))
+    out.append(File.generated(config, GRAPH_PAGE, content=_graph_page(strings["graph_title"], intro, svg, whole, strings, f"## {strings['graph_chapters']}\n\n{links}")))
 
     for ch in chapters:
         page_here = f"graphs/{ch}/" if config.get("use_directory_urls", True) else f"graphs/{ch}.html"
@@ -137,7 +138,7 @@ def generated_files(
         title = strings["graph_chapter_title"].format(chapter=chapter_title[ch])
         svg = clean_svg(render_dot(to_dot(g)), html.escape(title))
         intro = strings["graph_chapter_intro"].format(chapter=f"../{chapter_page[ch]}", whole="index.md", ledger="../claims.md")
-        out.append(File.generated(config, f"graphs/{ch}.md", content=_graph_page(title, intro, svg, strings, external=True)))
+        out.append(File.generated(config, f"graphs/{ch}.md", content=_graph_page(title, intro, svg, g, strings, external=True)))
 
     out.append(File.generated(config, "report.json", content=json.dumps(report, indent=2, ensure_ascii=False) + "\n"))
     out.append(File.generated(config, "report.schema.json", content=SCHEMA.read_text(encoding="utf-8")))

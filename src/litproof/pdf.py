@@ -87,7 +87,9 @@ def load_chapters(config_file: Path, site_dir: Path) -> tuple[list[Chapter], Map
         if not m:
             raise ValueError(f"{built}: no <article> with the page's content")
         h1 = _H1.search(m.group(1))
-        chapters.append(Chapter(url, title, re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home", m.group(1), _text(_HEADERLINK.sub("", h1.group(1))) if h1 else title))
+        chapters.append(
+            Chapter(url, title, re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home", m.group(1), _text(_HEADERLINK.sub("", h1.group(1))) if h1 else title)
+        )
     return chapters, config
 
 

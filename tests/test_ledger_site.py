@@ -1,8 +1,30 @@
-"""A real browser on the generated pages: the ledger's filter and sort, and a graph node landing on its claim."""
+"""The generated pages in the built site, and in a real browser: the ledger's filter and sort, a graph node landing on its claim."""
 
 from __future__ import annotations
 
+import json
+import re
+
 from test_browser import browser, server  # noqa: F401  (the shared chromium and the local server)
+
+
+def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are_linked(built_site):
+    report = json.loads((built_site / "report.json").read_text(encoding="utf-8"))
+    assert report["failures"] == [] and json.loads((built_site / "report.schema.json").read_text())["title"]
+    ledger = (built_site / "claims" / "index.html").read_text(encoding="utf-8")
+    rows = re.findall(r'<tr id="ledger-([^"]+)"', ledger)
+    assert rows == [re.sub(r"[^A-Za-z0-9_.-]", "-", e["id"]) for e in report["items"]]
+    assert 'href="../graphs/"' in ledger and 'href="../report.json"' in ledger and 'href="../notes.pdf"' in ledger
+    home = (built_site / "index.html").read_text(encoding="utf-8")
+    assert 'href="claims/"' in home and 'href="graphs/"' in home
+    whole = (built_site / "graphs" / "index.html").read_text(encoding="utf-8")
+    chapters = re.findall(r'<a href="([a-z0-9-]+/)">', whole)
+    assert len(chapters) >= 6 and all((built_site / "graphs" / c / "index.html").exists() for c in chapters)
+    for page in ["graphs/index.html"] + [f"graphs/{c}index.html" for c in chapters]:
+        html = (built_site / page).read_text(encoding="utf-8")
+        assert html.count('<svg role="img"') == 1 and "lp-graph-legend" in html and "lp-graph-list" in html, page
+    used = (built_site / "second-method" / "index.html").read_text(encoding="utf-8")
+    assert re.search(r'id="def-F".*?<p class="lp-used-by">Used by <a href="../epipolar/#', used, re.DOTALL)
 
 
 def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):  # noqa: F811
