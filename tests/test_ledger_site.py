@@ -24,7 +24,8 @@ def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are
         html = (built_site / page).read_text(encoding="utf-8")
         assert html.count('<svg role="img"') == 1 and "lp-graph-legend" in html and "lp-graph-list" in html, page
     used = (built_site / "second-method" / "index.html").read_text(encoding="utf-8")
-    assert re.search(r'id="def-F".*?<p class="lp-used-by">Used by <a href="../epipolar/#', used, re.DOTALL)
+    line = re.search(r'id="def-F".*?<p class="lp-used-by">Used by (.*?)</p>', used, re.DOTALL).group(1)
+    assert 'href="#eq-21"' in line and 'href="../epipolar/#' in line  # users on this page and on the next
 
 
 def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):  # noqa: F811
