@@ -117,7 +117,7 @@ def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
 
     A bullet names ids (a ``*`` matches any ending) and then says what they are.
 
-    >>> doc = '''T.\\n\\nMain statements\\n---------------\\n* eq-1, eq-2   the projection (1)\\n* lc-k*   rank by rank\\n'''
+    >>> doc = '''T.\\n\\nMain statements\\n---------------\\n* eq-1, eq-2   the projection (1); x is printed wrongly\\n* lc-k*   rank by rank\\n'''
     >>> docstring_glosses(repr(doc), ["eq-1", "eq-2", "lc-k3", "x"])
     {'eq-1': 'the projection (1)', 'eq-2': 'the projection (1)', 'lc-k3': 'rank by rank'}
     """
@@ -141,6 +141,8 @@ def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
     for bullet in bullets:
         ids, rest = _split_ids(bullet, set(known))
         gloss = re.sub(r"^\w+ : ", "", rest).strip()
+        # a clause that names other ids ("; eq-2-v-as-printed REFUTED") is about them, not about these
+        gloss = "; ".join(part for part in gloss.split("; ") if not any(re.search(rf"(?<![\w-]){re.escape(k)}(?![\w-])", part) for k in known))
         if not gloss:
             continue
         for pattern in ids:
