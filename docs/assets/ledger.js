@@ -1,5 +1,6 @@
 // The claims ledger: filter by chapter and verdict, sort by seconds. No dependencies.
 // Without this script every row shows, in the report's order.
+// A graph too wide for its frame opens scrolled to its first box, not to blank margin.
 // Before printing, every proof drawer opens (and closes again afterwards).
 (function () {
   "use strict";
@@ -45,9 +46,18 @@
     apply();
   }
 
+  function frame(box) {
+    var first = box.querySelector("g.node");
+    if (!first || box.scrollWidth <= box.clientWidth) return;
+    var r = first.getBoundingClientRect(), b = box.getBoundingClientRect();
+    box.scrollLeft += r.left - b.left - 16;
+    box.scrollTop += r.top - b.top - 16;
+  }
+
   function start() {
     var form = document.querySelector("form.lp-ledger-filter");
     if (form) ledger(form);
+    Array.prototype.forEach.call(document.querySelectorAll(".lp-graph"), frame);
   }
 
   var opened = [];
