@@ -66,3 +66,5 @@ extra_css:
 # `mkdocs serve` rebuilds when the chapters' mathematics changes, not only the Markdown.
 watch:
   - derivations
+extra_javascript:
+  - assets/ledger.js

@@ -9,6 +9,8 @@
 // "glyphs" maps the ids first used by this formula to their <path> elements, which
 // the caller puts once in each page that uses them. "speech" is the formula in
 // words, from MathJax's own speech rule engine (clearspeak), for aria-label and search.
+// A request {"id": ..., "dot": ...} is a Graphviz graph instead: it is laid out by
+// @viz-js/viz (Graphviz compiled to WebAssembly), loaded on the first such request.
 const path = require('path');
 const readline = require('readline');
 
@@ -84,6 +86,18 @@ mathjax.init({
     }
     return out;
   };
+  let viz = null;
+  const layout = async (request) => {
+    try {
+      viz = viz || await require(path.resolve(modules, '@viz-js', 'viz')).instance();
+      const out = viz.render(request.dot, {format: 'svg'});
+      return out.status === 'success'
+        ? {id: request.id, svg: out.output}
+        : {id: request.id, error: out.errors.map((e) => e.message).join('; ') || 'Graphviz failed'};
+    } catch (e) {
+      return {id: request.id, error: String(e.message || e)};
+    }
+  };
   const render = async (request) => {
     try {
       const node = await MathJax.tex2svgPromise(request.tex, {display: !!request.display});
@@ -105,7 +119,7 @@ mathjax.init({
       process.stdout.write(JSON.stringify({id: null, error: 'bad request: ' + e.message}) + '\n');
       return;
     }
-    queue = queue.then(() => render(request)).then((reply) => {
+    queue = queue.then(() => ('dot' in request ? layout(request) : render(request))).then((reply) => {
       process.stdout.write(JSON.stringify(reply) + '\n');
     });
   });

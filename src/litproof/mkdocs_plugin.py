@@ -4,7 +4,8 @@ Each hook names its event and calls pure functions:
 
 * ``on_config``   -- import the content package, check every claim (cached), and
   register the blocks as pymdownx.superfences custom fences;
-* ``on_files``    -- find which page shows which item;
+* ``on_files``    -- find which page shows which item; add the generated pages of
+  :mod:`litproof.generated` (the claims ledger, the dependency graphs, ``report.json``);
 * ``on_page_markdown`` -- apply the docs rule and rewrite claim links; the blocks
   stay fences, which superfences hands to :meth:`LitproofPlugin.format_fence`;
 * ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
@@ -34,6 +35,8 @@ from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
 from .items import Claim, Derivation, Figure, Library
+from .generated import GENERATED_KEYS, add_nav, generated_files
+from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
 from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_heading_ids
 from .render import KINDS, STRING_KEYS, PageContext, RenderError, anchor, format_fence, prepare_page, render_page, scan_blocks, scan_fences, unrendered
@@ -90,7 +93,7 @@ class LitproofConfig(Config):
 def load_strings(path: str) -> dict[str, str]:
     """Load the reader-facing strings and check that none is missing."""
     data = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or {}
-    missing = [k for k in STRING_KEYS if k not in data]
+    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
     if missing:
         raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
     return {k: str(v) for k, v in data.items()}
@@ -129,6 +132,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         register_fences(config, self.format_fence)
         repo = (config.repo_url or "").rstrip("/")
         self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
+        add_nav(config, self.strings)
         return config
 
     def on_files(self, files, config):
@@ -146,6 +150,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
+        report = write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
+        for file in generated_files(config, report, self.library, self.strings, self.page_urls, self.renderer.render_dot):
+            files.append(file)
+        self.used_by = used_by(report["items"])
         return files
 
     def on_page_markdown(self, markdown, page, config, files):
@@ -156,7 +164,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
                 figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
-        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url)
+        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url, used_by=self.used_by)
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             return prepare_page(markdown, ctx, self._fences)
@@ -204,6 +212,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         target.mkdir(parents=True, exist_ok=True)
         for path in self.figures.values():
             shutil.copy2(path, target / path.name)
+        if (self.root / "build" / "notes.pdf").exists():  # written by `make pdf`; the ledger links to it
+            shutil.copy2(self.root / "build" / "notes.pdf", Path(config.site_dir) / "notes.pdf")
         write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
         unshown = [i.id for i in self.library if isinstance(i, (Claim, Derivation)) and i.id not in self.shown]
         if unshown:
