@@ -617,8 +617,7 @@ class Library:
             if other != leaf:
                 first = owners[other]
                 out.append(
-                    f"{owner.source}: {owner.id} ({leaf!r}) prints as {tex}, "
-                    f"the same as {first.id} ({other!r}) at {first.source}; a reader could not tell them apart"
+                    f"{owner.source}: {owner.id} ({leaf!r}) prints as {tex}, the same as {first.id} ({other!r}) at {first.source}; a reader could not tell them apart"
                 )
         return out
 

@@ -16,6 +16,8 @@ formula instead of a gap. Glyph outlines are shared: an SVG ``<use>``\\ s a glyp
 by id, and :func:`replace_math` puts each glyph the page uses once at its top.
 Rendered formulas are kept in an optional JSON cache keyed by the script, the
 MathJax version and the speech locale, because speech costs far more than SVG.
+
+:meth:`MathRenderer.render_dot` lays out a Graphviz graph in the same process.
 """
 
 from __future__ import annotations
@@ -154,6 +156,18 @@ class MathRenderer:
             if errors:
                 raise errors[0]
         return [self.memo[f] for f in formulas]
+
+    def render_dot(self, dot: str) -> str:
+        """Return Graphviz's SVG for the DOT text ``dot`` (laid out by @viz-js/viz in the same process)."""
+        if not (self.node_modules / "@viz-js" / "viz").is_dir():
+            raise FileNotFoundError(f"@viz-js/viz is not installed under {self.node_modules}; run `npm ci`")
+        process = self._start()
+        process.stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
+        process.stdin.flush()
+        reply = json.loads(process.stdout.readline())
+        if "error" in reply:
+            raise MathError(dot[:200], f"Graphviz: {reply['error']}")
+        return reply["svg"]
 
     def close(self) -> None:
         """Stop the node process and write the cache."""

@@ -4,7 +4,8 @@ Each hook names its event and calls pure functions:
 
 * ``on_config``   -- import the content package, check every claim (cached), and
   register the blocks as pymdownx.superfences custom fences;
-* ``on_files``    -- find which page shows which item;
+* ``on_files``    -- find which page shows which item; add the generated pages of
+  :mod:`litproof.generated` (the claims ledger, the dependency graphs, ``report.json``);
 * ``on_page_markdown`` -- apply the docs rule and rewrite claim links; the blocks
   stay fences, which superfences hands to :meth:`LitproofPlugin.format_fence`;
 * ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
@@ -34,7 +35,9 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
+from .generated import GENERATED_KEYS, add_nav, generated_files
 from .items import Claim, Derivation, Figure, Library
+from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
 from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_heading_ids
 from .render import KINDS, STRING_FIELDS, STRING_KEYS, PageContext, RenderError, anchor, format_fence, prepare_page, render_page, scan_blocks, scan_fences, unrendered
@@ -92,7 +95,7 @@ def load_strings(path: str) -> dict[str, str]:
     """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
     text = Path(path).read_text(encoding="utf-8")
     data = yaml.safe_load(text) or {}
-    missing = [k for k in STRING_KEYS if k not in data]
+    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
     if missing:
         raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
     lines = {m.group(1): text.count("\n", 0, m.start()) + 1 for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)}
@@ -103,8 +106,9 @@ def load_strings(path: str) -> dict[str, str]:
             raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r} is not a valid format string: {exc}") from exc
         wanted = STRING_FIELDS.get(key, frozenset())
         if used != wanted:
-            unknown, lost = sorted(used - wanted), sorted(wanted - used)
-            detail = "; ".join(x for x in (f"no field {{{', '.join(unknown)}}} is passed to it" if unknown else "", f"it must show {{{', '.join(lost)}}}" if lost else "") if x)
+            unknown, lost = ", ".join(sorted(used - wanted)), ", ".join(sorted(wanted - used))
+            parts = (f"no field {{{unknown}}} is passed to it" if unknown else "", f"it must show {{{lost}}}" if lost else "")
+            detail = "; ".join(x for x in parts if x)
             raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
     return {k: str(v) for k, v in data.items()}
 
@@ -142,6 +146,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         register_fences(config, self.format_fence)
         repo = (config.repo_url or "").rstrip("/")
         self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
+        add_nav(config, self.strings)
         return config
 
     def on_files(self, files, config):
@@ -159,6 +164,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
+        report = write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
+        for file in generated_files(config, report, self.library, self.strings, self.page_urls, self.renderer.render_dot):
+            files.append(file)
+        self.used_by = used_by(report["items"])
         return files
 
     def on_page_markdown(self, markdown, page, config, files):
@@ -169,7 +178,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
                 figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
-        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url)
+        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url, used_by=self.used_by)
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             return prepare_page(markdown, ctx, self._fences)
@@ -217,6 +226,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         target.mkdir(parents=True, exist_ok=True)
         for path in self.figures.values():
             shutil.copy2(path, target / path.name)
+        if (self.root / "build" / "notes.pdf").exists():  # written by `make pdf`; the ledger links to it
+            shutil.copy2(self.root / "build" / "notes.pdf", Path(config.site_dir) / "notes.pdf")
         write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
         unshown = [i.id for i in self.library if isinstance(i, (Claim, Derivation)) and i.id not in self.shown]
         if unshown:
