@@ -1046,7 +1046,7 @@ def _unneeded_citations(library: Library, claim: Claim) -> list[str]:
     used = {d.id for d in library.expanded_definitions(claim, frozenset(claim.keep))}
     out = []
     for cited in claim.cites or ():
-        if not (library.citation_closure([cited]) & used):
+        if not (library.citation_closure([cited], about=claim) & used):
             out.append(f"{claim.id} cites {cited}, which the check did not need")
     return out
 

@@ -525,7 +525,6 @@ class Library:
                     self.definitions[item.symbol] = item
         self._explicit: dict[Basic, Basic] = {}
         self._explicit_kept: dict[tuple[Basic, frozenset], Basic] = {}
-        self._closures: dict[str, list[str]] = {}
         self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
         self._steps = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
         self._validate()
@@ -812,29 +811,33 @@ class Library:
             stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self._leaves(side))
         return sorted(seen.values(), key=lambda d: d.id)
 
-    def citation_closure(self, ids: Iterable[str]) -> set[str]:
+    def citation_closure(self, ids: Iterable[str], about: Claim | None = None) -> set[str]:
         """Return the definitions a citation lets a step expand.
 
         A cited definition grants itself and every definition it is written in
-        terms of; a cited claim or derivation grants only the definitions its own
-        statement names (a lemma about ``q`` does not unfold what ``q`` is made of).
+        terms of. A cited claim or derivation grants the definitions its own
+        statement names, and everything it rests on only when it speaks about
+        the step (``about``) itself, sharing one of its symbols: a lemma about
+        ``q`` does not let a step about ``s`` unfold what ``q`` is made of.
         """
         out: set[str] = set()
+        step_leaves = {leaf for e in _expressions(about) for leaf in self._leaves(e)} if about is not None else set()
         for id in ids:
-            if id not in self._closures:
-                item = self.items[id]
-                if isinstance(item, Definition):
-                    self._closures[id] = [id, *self.all_dependencies(item)]
-                else:
-                    self._closures[id] = [id, *(d for d in self.direct_dependencies(item) if isinstance(self.items.get(d), Definition))]
-            out.update(self._closures[id])
+            item = self.items[id]
+            if isinstance(item, Definition):
+                out.update(self._remembered("grants", item, lambda item=item: [item.id, *self.all_dependencies(item)]))
+                continue
+            named = [d for d in self.direct_dependencies(item) if isinstance(self.items.get(d), Definition)]
+            out.update([id, *named])
+            if step_leaves & {leaf for e in _expressions(item) for leaf in self._leaves(e)}:
+                out.update(self.all_dependencies(item))
         return out
 
     def opaque_for(self, claim: Claim) -> tuple[Basic, ...]:
         """Return the defined symbols a derivation step may not expand: those no citation reaches."""
         if claim.cites is None:
             return ()
-        allowed = self.citation_closure(claim.cites)
+        allowed = self.citation_closure(claim.cites, about=claim)
         keep = frozenset(claim.keep)
         return tuple(d.symbol for d in self.expanded_definitions(claim, keep) if d.id not in allowed)
 
