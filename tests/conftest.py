@@ -37,5 +37,5 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
             item.add_marker(pytest.mark.browser)
         if "built_site" in fixtures or "server" in fixtures:
             item.add_marker(pytest.mark.site)
-        if item.path.name == "test_content.py" and any(k in item.name for k in ("sign_flip", "index_swap")):
+        if item.path.name == "test_content.py" and any(k in item.name for k in ("sign_flip", "index_swap", "off_by_one")):
             item.add_marker(pytest.mark.slow)

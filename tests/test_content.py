@@ -9,10 +9,12 @@ paper's numbered equations.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 from sympy import Add, ImmutableMatrix, Indexed, Integer, KroneckerDelta, LeviCivita, MatAdd, Symbol
+from sympy.matrices.expressions.matexpr import MatrixExpr
 
 from litproof import Library, Verdict
 from litproof.algebra import Dims, Inversions, InversionsBy, Shape
@@ -77,6 +79,26 @@ def test_a_sign_flip_in_a_definition_is_caught(id):
     assert dependents, f"{id}: no claim depends on it, so nothing checks it"
     # one caught dependent proves the point: stop there
     assert any(caught(changed, changed[d]) for d in dependents), f"{id}: flipping a sign broke none of {dependents}"
+
+
+STEPS = [(d.id, n) for d in LIBRARY if isinstance(d, Derivation) and not d.as_printed for n in range(len(d.steps))]
+
+
+def off_by_one(expr):
+    """Return ``expr + 1`` (entry by entry for a matrix): unlike a sign flip, never equal to ``expr``."""
+    if isinstance(expr, (MatrixExpr, ImmutableMatrix)):  # an Indexed entry has a shape that raises: test types
+        explicit = expr if isinstance(expr, ImmutableMatrix) else ImmutableMatrix(expr.as_explicit())
+        return explicit + ImmutableMatrix.ones(*expr.shape)
+    return expr + 1
+
+
+@pytest.mark.parametrize(("id", "n"), STEPS, ids=[f"{id}/step-{n + 1}" for id, n in STEPS])
+def test_an_off_by_one_in_a_derivation_step_is_caught(id, n):
+    derivation = LIBRARY[id]
+    steps = list(derivation.steps)
+    steps[n] = replace(steps[n], expr=off_by_one(steps[n].expr))
+    changed = LIBRARY.with_item(replace(derivation, steps=tuple(steps)))
+    assert caught(changed, changed[id]), f"{id}/step-{n + 1}: the chain with {steps[n].expr} is still PROVED"
 
 
 @pytest.mark.parametrize("id", CLAIMS)

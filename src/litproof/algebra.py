@@ -75,8 +75,15 @@ NOTATION: dict[str, str] = {}
 def scalar(name: str, latex: str | None = None, **assumptions: bool) -> Symbol:
     """Return a real scalar symbol that prints as ``latex``."""
     assumptions.setdefault("real", True)
-    NOTATION[name] = latex if latex is not None else name
+    _declare(name, latex if latex is not None else name)
     return Symbol(name, **assumptions)
+
+
+def _declare(name: str, latex: str) -> None:
+    """Record how the leaf ``name`` prints; declaring it again with other TeX would reprint every earlier use."""
+    if NOTATION.get(name, latex) != latex:
+        raise ValueError(f"the symbol {name!r} already prints as {NOTATION[name]!r}; declaring it again as {latex!r} would change every earlier use")
+    NOTATION[name] = latex
 
 
 #: LaTeX for the entries of a vector or matrix: ``u`` gives ``u_{1}``, ``p_{21}`` gives ``(p_{21})_{1}``.
@@ -90,7 +97,7 @@ def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> M
 
     ``component`` is the LaTeX of its entries' base letter (``u`` for ``u_1``).
     """
-    NOTATION[name] = latex
+    _declare(name, latex)
     if component is not None:
         COMPONENT[name] = component
     return MatrixSymbol(name, n, 1)
@@ -98,7 +105,7 @@ def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> M
 
 def matrix(name: str, latex: str, n: int = 3, m: int = 3, component: str | None = None) -> MatrixSymbol:
     """Return an ``n``-by-``m`` matrix symbol that prints as ``latex``."""
-    NOTATION[name] = latex
+    _declare(name, latex)
     if component is not None:
         COMPONENT[name] = component
     return MatrixSymbol(name, n, m)
