@@ -637,3 +637,75 @@ class Library:
     def dependents(self, id: str) -> list[str]:
         """Return the ids of every item that depends on ``id``."""
         return [item.id for item in self if id in self.all_dependencies(item)]
+
+
+# -- departures from the printed text (append-only: the errata) ------------------
+
+
+@dataclass(frozen=True)
+class Departure(Item):
+    """A place where the notes depart from the printed text without a false statement to refute.
+
+    Explanation
+    ===========
+    A wrong index letter, a repeated equation number, a missing transpose in a
+    size, a word such as "ray" where the mathematics covers a whole line: none of
+    these is a statement the checker can refute, yet a reader comparing the notes
+    with the paper must be told. A departure records what is printed, what the
+    notes use instead and why. Its words come from the content, never from the
+    engine; ``printed`` and ``used`` may be SymPy objects or relations, which are
+    printed like every other formula.
+
+    Parameters
+    ==========
+    title : a short heading for the entry, in words.
+    printed : what the paper prints (words, a SymPy object or a :class:`Relation`).
+    used : what the notes use instead (words, a SymPy object or a :class:`Relation`).
+    why : the reason, in words.
+    section : the paper's section, as a chapter id (default: the registering chapter).
+    uses : the ids of the items that rely on the departure; they link back to it.
+    """
+
+    title: str = ""
+    printed: Any = None
+    used: Any = None
+    why: str = ""
+    section: str = ""
+    uses: tuple[str, ...] = ()
+    expect: str | None = "DEFINED"  # nothing to check: a departure is recorded, not decided
+    kind = "departure"
+
+
+def _register_departure(
+    self: Chapter,
+    id: str,
+    *,
+    title: str,
+    printed: Any,
+    used: Any,
+    why: str,
+    section: str | None = None,
+    uses: Iterable[str] = (),
+    name: str | None = None,
+    label: str | None = None,
+) -> Departure:
+    """Register a departure from the printed text and return it."""
+    item = Departure(
+        id=id,
+        name=name or id.replace("-", "_"),
+        chapter=self.id,
+        source=_caller(),
+        label=label,
+        title=title,
+        printed=printed,
+        used=used,
+        why=why,
+        section=section or self.id,
+        uses=tuple(uses),
+    )
+    self._add(item)
+    return item
+
+
+Chapter.departure = _register_departure  # type: ignore[attr-defined]
+__all__.append("Departure")

@@ -35,7 +35,7 @@ from .printing import RELATIONS, paper_latex, relation_latex
 
 __all__ = ["BLOCK", "LINK", "PageContext", "RenderError", "render_page", "scan_blocks"]
 
-BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
+BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 INLINE = re.compile(r"(?<!\\)\$([^$\n]+)\$")
@@ -126,6 +126,9 @@ def scan_blocks(markdown: str) -> list[tuple[str, str, int]]:
     for m in BLOCK.finditer(markdown):
         if m.group(1) == "timing":  # it links to rows shown elsewhere
             continue
+        if m.group(1) in ("errata", "sentences"):  # generated pages: one pseudo-id marks where they live
+            out.append((m.group(1), "@" + m.group(1), markdown.count("\n", 0, m.start(2)) + 1))
+            continue
         first = markdown.count("\n", 0, m.start(2)) + 1
         for offset, line in enumerate(m.group(2).splitlines()):
             if line.strip():
@@ -161,7 +164,10 @@ def _badge(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 def _tag(item: Item) -> str:
-    return rf" \tag{{{item.label.strip('()')}}}" if item.label else ""
+    if not item.label:
+        return ""
+    bare = re.fullmatch(r"\(([^()]*)\)", item.label)  # "(6a)" prints as a tag; "(6), as printed" as it is
+    return rf" \tag{{{bare.group(1)}}}" if bare else rf" \tag*{{{item.label}}}"
 
 
 def _relation(rel: Relation) -> str:
@@ -252,12 +258,14 @@ def _symbol_tex(ctx: PageContext, name: str) -> str:
 
 
 def _errata(ctx: PageContext, item: Item) -> str:
+    from .errata import back_links
+
     if item.as_printed and item.corrects:
-        return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>'
+        return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>' + back_links(ctx, item)
     corrected = [other.id for other in ctx.library if other.as_printed and other.corrects == item.id]
     if corrected:
-        return f'<p class="lp-errata">{ctx.s("corrects")} {_links(ctx, corrected)}</p>'
-    return ""
+        return f'<p class="lp-errata">{ctx.s("corrects")} {_links(ctx, corrected)}</p>' + back_links(ctx, item)
+    return back_links(ctx, item)
 
 
 def _head(ctx: PageContext, item: Item, result: Result) -> str:
@@ -301,7 +309,7 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
     body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
-    return body + _conditions(ctx, item) + _proof(ctx, item, result)
+    return body + _conditions(ctx, item) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
@@ -412,6 +420,10 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
 
 
 def _render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+    if kind in ("errata", "sentences"):
+        from .errata import render_block
+
+        return render_block(ctx, kind, body, first_line)
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = []

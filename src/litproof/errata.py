@@ -1,0 +1,314 @@
+"""Pure functions for the errata chapter and the sentence-by-sentence reading.
+
+Explanation
+===========
+Two block kinds are rendered here, so that neither page can drift from the
+items it reports on:
+
+* an ``errata`` block lists the paper's sections, one ``section-id | heading``
+  per line, and is replaced by one entry for every item kept as printed (the
+  printed statement, REFUTED with its counterexample, beside the PROVED
+  correction) and for every :class:`~litproof.items.Departure` (what is
+  printed, what the notes use instead, and why), grouped by section;
+* a ``sentences`` block names a YAML table on its first line (paper location,
+  what it says, the ids that check it, a status), followed by the same
+  ``section-id | heading`` lines, and is replaced by that table.
+
+:func:`back_links` gives every item that an entry concerns a link to it, so a
+reader can go both ways. All reader-facing words come from the page's strings
+(keys in :data:`STRING_KEYS`); the section headings come from the page itself.
+"""
+
+from __future__ import annotations
+
+import html
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import yaml
+from sympy import Basic
+
+from .items import Claim, Definition, Departure, Derivation, Item, Library, Relation
+from .printing import paper_latex
+
+__all__ = [
+    "ERRATA_KEY",
+    "STATUSES",
+    "STRING_KEYS",
+    "back_links",
+    "entry_anchor",
+    "errata_items",
+    "load_reading",
+    "reading_problems",
+    "render_block",
+    "section_of",
+]
+
+#: the key under which a page's anchors hold the errata page (a pseudo-id: never a real item id)
+ERRATA_KEY = "@errata"
+STATUSES = ("checked", "corrected", "departure", "prose")
+STRING_KEYS = (
+    "errata_printed",
+    "errata_corrected",
+    "errata_used",
+    "errata_why",
+    "errata_used_in",
+    "errata_see",
+    "reading_at",
+    "reading_says",
+    "reading_ids",
+    "reading_status",
+    *(f"status_{s}" for s in STATUSES),
+)
+
+
+def entry_anchor(id: str) -> str:
+    """Return the HTML anchor of the errata entry for item ``id``."""
+    from .render import anchor
+
+    return "errata-" + anchor(id)
+
+
+def section_of(item: Item) -> str:
+    """Return the paper section an errata item belongs to: a departure's own, else its chapter."""
+    return item.section if isinstance(item, Departure) else item.chapter
+
+
+def errata_items(library: Library) -> list[Item]:
+    """Return every item the errata chapter must show: the as-printed statements and the departures."""
+    return [x for x in library if x.as_printed or isinstance(x, Departure)]
+
+
+# -- the errata chapter ------------------------------------------------------------------
+
+
+def _words(ctx, key: str) -> str:
+    from .render import RenderError
+
+    if key not in ctx.strings:
+        raise RenderError(ctx.page, 0, f"the strings lack {key!r}; add it (every key of litproof.errata.STRING_KEYS is needed)")
+    return ctx.strings[key]
+
+
+def _formula(value: Any, display: bool = True) -> str:
+    """Print a departure's ``printed`` or ``used`` field: words, a SymPy object or a relation."""
+    from .render import _inline_markdown, _math, _relation
+
+    if isinstance(value, Relation):
+        return _math(_relation(value), display=display)
+    if isinstance(value, Basic):
+        return _math(paper_latex(value), display=display)
+    return f"<p>{_inline_markdown(str(value))}</p>"
+
+
+def _statement(item: Item) -> str:
+    """The displayed statement of a claim, a derivation (its start and conclusion) or a definition."""
+    from .render import RELATIONS, _math, _relation
+
+    if isinstance(item, Claim):
+        return _math(_relation(item.statement), display=True)
+    if isinstance(item, Derivation):
+        ops = {s.op for s in item.steps}
+        op = RELATIONS[ops.pop()] if len(ops) == 1 else r"\Rightarrow"
+        return _math(f"{paper_latex(item.start)} {op} {paper_latex(item.steps[-1].expr)}", display=True)
+    if isinstance(item, Definition) and item.expr is not None:
+        return _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}", display=True)
+    return ""
+
+
+def _title(item: Item) -> str:
+    """Return what a link to ``item`` shows: a departure's title, else the paper's label, else the id."""
+    if isinstance(item, Departure) and item.title:
+        return item.title
+    return item.label or item.id
+
+
+def _link(ctx, id: str) -> str:
+    item = ctx.library[id]
+    text = html.escape(_title(item))
+    href = _entry_href(ctx, id) if isinstance(item, Departure) else ctx.href(id)
+    return f'<a href="{href}">{text}</a>'
+
+
+def _entry_href(ctx, id: str) -> str:
+    return ctx.anchors.get(ERRATA_KEY, "") + "#" + entry_anchor(id)
+
+
+def _users(library: Library, ids: Iterable[str]) -> list[str]:
+    """Return the derivations whose steps cite one of ``ids``: where the notes use them."""
+    wanted = set(ids)
+    return [x.id for x in library if isinstance(x, Derivation) and any(wanted & set(s.by) for s in x.steps)]
+
+
+def _used_in(ctx, ids: list[str]) -> str:
+    links = ", ".join(_link(ctx, i) for i in dict.fromkeys(ids) if i in ctx.library.items)
+    return f'<p class="lp-errata-used-in">{_words(ctx, "errata_used_in")} {links}</p>' if links else ""
+
+
+def _printed_entry(ctx, item: Item, line: int) -> str:
+    from .render import RenderError, _badge, _checked, _conditions, _counterexample
+
+    result = _checked(ctx, item, line)
+    if not item.corrects or item.corrects not in ctx.library.items:
+        raise RenderError(ctx.page, line, f"{item.id} is kept as printed but names no correction (corrects=...)")
+    fixed = ctx.library[item.corrects]
+    fixed_result = _checked(ctx, fixed, line)
+    printed = (
+        f'<div class="lp-errata-printed"><p class="lp-errata-side">{_words(ctx, "errata_printed")} {_badge(ctx, item, result)}</p>'
+        f"{_statement(item)}{_conditions(ctx, item)}{_counterexample(ctx, result)}</div>"
+    )
+    corrected = (
+        f'<div class="lp-errata-corrected"><p class="lp-errata-side">{_words(ctx, "errata_corrected")} {_badge(ctx, fixed, fixed_result)}</p>'
+        f"{_statement(fixed)}{_conditions(ctx, fixed)}</div>"
+    )
+    used = _used_in(ctx, [item.id, fixed.id, *_users(ctx.library, [fixed.id])])
+    return _entry_shell(item, f'<div class="lp-errata-pair">{printed}{corrected}</div>{used}')
+
+
+def _departure_entry(ctx, item: Departure, line: int) -> str:
+    from .render import RenderError
+
+    missing = [u for u in item.uses if u not in ctx.library.items]
+    if missing:
+        raise RenderError(ctx.page, line, f"departure {item.id} uses unknown ids {missing}")
+    rows = (
+        f'<div class="lp-errata-pair"><div class="lp-errata-printed"><p class="lp-errata-side">{_words(ctx, "errata_printed")}</p>{_formula(item.printed)}</div>'
+        f'<div class="lp-errata-corrected"><p class="lp-errata-side">{_words(ctx, "errata_used")}</p>{_formula(item.used)}</div></div>'
+        f'<p class="lp-errata-why"><strong>{_words(ctx, "errata_why")}</strong> {_formula(item.why, display=False)[3:-4]}</p>'
+    )
+    return _entry_shell(item, rows + _used_in(ctx, list(item.uses)))
+
+
+def _entry_shell(item: Item, inner: str) -> str:
+    title = html.escape(_title(item))
+    kind = "departure" if isinstance(item, Departure) else "printed"
+    return (
+        f'<div class="lp-errata-entry lp-errata-{kind}" id="{entry_anchor(item.id)}" markdown="0">'
+        f'<p class="lp-errata-title"><a class="lp-anchor" href="#{entry_anchor(item.id)}">{title}</a> '
+        f'<code class="lp-name">{html.escape(item.id)}</code></p>{inner}</div>'
+    )
+
+
+def _sections(ctx, body: str, first_line: int, skip: int = 0) -> list[tuple[str, str, int]]:
+    from .render import RenderError
+
+    out = []
+    for offset, raw in enumerate(body.splitlines()):
+        if offset < skip or not raw.strip():
+            continue
+        key, bar, words = raw.partition("|")
+        if not bar:
+            raise RenderError(ctx.page, first_line + offset, "a section line reads `section-id | heading`")
+        out.append((key.strip(), words.strip(), first_line + offset))
+    return out
+
+
+def render_errata(ctx, body: str, first_line: int) -> str:
+    """Return the errata chapter: every as-printed statement and departure, grouped by section."""
+    from .render import RenderError, _inline_markdown
+
+    sections = _sections(ctx, body, first_line)
+    known = {key for key, _, _ in sections}
+    items = errata_items(ctx.library)
+    stray = [x.id for x in items if section_of(x) not in known]
+    if stray:
+        raise RenderError(ctx.page, first_line, f"errata items in no listed section: {stray}; add their sections to the block")
+    out = []
+    for key, words, line in sections:
+        entries = [x for x in items if section_of(x) == key]
+        html_entries = [_departure_entry(ctx, x, line) if isinstance(x, Departure) else _printed_entry(ctx, x, line) for x in entries]
+        out.append(f'<h2 id="errata-section-{html.escape(key)}">{_inline_markdown(words)}</h2>' + "".join(html_entries))
+    return "\n\n".join(out)
+
+
+# -- back links ----------------------------------------------------------------------------
+
+
+def back_links(ctx, item: Item) -> str:
+    """Return links from ``item`` to the errata entries that concern it (empty without an errata page)."""
+    if ERRATA_KEY not in ctx.anchors:
+        return ""
+    ids = [item.id] if item.as_printed else []
+    ids += [x.id for x in ctx.library if x.as_printed and x.corrects == item.id]
+    ids += [x.id for x in ctx.library if isinstance(x, Departure) and item.id in x.uses]
+    if not ids:
+        return ""
+    links = ", ".join(f'<a href="{_entry_href(ctx, i)}">{html.escape(_title(ctx.library[i]))}</a>' for i in dict.fromkeys(ids))
+    return f'<p class="lp-errata-back">{_words(ctx, "errata_see")} {links}</p>'
+
+
+# -- the reading, sentence by sentence --------------------------------------------------------
+
+
+def load_reading(path: str | Path) -> list[dict[str, Any]]:
+    """Load the reading table: a YAML list of rows ``at, section, says, ids, status`` (``eq``, ``why`` optional)."""
+    rows = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or []
+    if not isinstance(rows, list):
+        raise ValueError(f"{path}: the reading table is a list of rows")
+    return rows
+
+
+def reading_problems(rows: list[dict[str, Any]], library: Library) -> list[str]:
+    """Return what is wrong with the reading table: unknown ids, bad statuses, missing reasons."""
+    problems = []
+    for n, row in enumerate(rows, start=1):
+        where = f"row {n} ({row.get('at', '?')})"
+        for key in ("at", "section", "says", "status"):
+            if not row.get(key):
+                problems.append(f"{where}: no {key!r}")
+        status = row.get("status")
+        if status not in STATUSES:
+            problems.append(f"{where}: status {status!r} is not one of {STATUSES}")
+        ids = row.get("ids") or []
+        problems += [f"{where}: unknown id {i!r}" for i in ids if i not in library.items]
+        if status in ("checked", "corrected") and not ids:
+            problems.append(f"{where}: a {status} row names the ids that check it")
+        if status == "prose" and not row.get("why"):
+            problems.append(f"{where}: a prose-only row says why it is not checked")
+        if status == "corrected" and not any(library.items[i].as_printed for i in ids if i in library.items):
+            problems.append(f"{where}: a corrected row names the statement kept as printed")
+        if status == "departure" and not any(isinstance(library.items.get(i), Departure) for i in ids):
+            problems.append(f"{where}: a departure row names the departure")
+    return problems
+
+
+def render_sentences(ctx, body: str, first_line: int) -> str:
+    """Return the reading table, one section at a time."""
+    from .render import RenderError, _inline_markdown
+
+    path = body.strip().splitlines()[0].strip() if body.strip() else ""
+    try:
+        rows = load_reading(path)
+    except (OSError, ValueError, yaml.YAMLError) as exc:
+        raise RenderError(ctx.page, first_line, f"cannot read the reading table {path!r}: {exc}") from None
+    problems = reading_problems(rows, ctx.library)
+    if problems:
+        raise RenderError(ctx.page, first_line, "; ".join(problems))
+    sections = _sections(ctx, body, first_line, skip=1)
+    stray = sorted({r["section"] for r in rows} - {k for k, _, _ in sections})
+    if stray:
+        raise RenderError(ctx.page, first_line, f"reading rows in no listed section: {stray}")
+    head = (
+        f"<tr><th>{_words(ctx, 'reading_at')}</th><th>{_words(ctx, 'reading_says')}</th>"
+        f"<th>{_words(ctx, 'reading_ids')}</th><th>{_words(ctx, 'reading_status')}</th></tr>"
+    )
+    out = []
+    for key, words, _ in sections:
+        body_rows = []
+        for row in (r for r in rows if r["section"] == key):
+            ids = ", ".join(_link(ctx, i) for i in row.get("ids") or [])
+            why = f'<div class="lp-reading-why">{_inline_markdown(row["why"])}</div>' if row.get("why") else ""
+            status = row["status"]
+            body_rows.append(
+                f'<tr class="lp-reading-{status}"><td>{_inline_markdown(str(row["at"]))}</td><td>{_inline_markdown(row["says"])}</td>'
+                f'<td>{ids}</td><td><span class="lp-reading-status">{_words(ctx, "status_" + status)}</span>{why}</td></tr>'
+            )
+        table = f'<div class="lp-table-wrap" markdown="0"><table class="lp-table lp-reading"><thead>{head}</thead><tbody>{"".join(body_rows)}</tbody></table></div>'
+        out.append(f'<h2 id="reading-section-{html.escape(key)}">{_inline_markdown(words)}</h2>{table}')
+    return "\n\n".join(out)
+
+
+def render_block(ctx, kind: str, body: str, first_line: int) -> str:
+    """Render an ``errata`` or ``sentences`` block (the dispatch :mod:`litproof.render` calls)."""
+    return render_errata(ctx, body, first_line) if kind == "errata" else render_sentences(ctx, body, first_line)
