@@ -23,6 +23,8 @@ nav:
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
   - "Appendix A. The Levi-Civita symbol": appendix-a.md
+  - "Errata": errata.md
+  - "The paper, sentence by sentence": reading.md
 markdown_extensions:
   - admonition
   - attr_list
@@ -46,3 +48,4 @@ plugins:
       report: build/report.json
 extra_css:
   - assets/litproof.css
+  - assets/errata.css

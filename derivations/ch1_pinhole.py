@@ -47,7 +47,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose
+from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose, atan, cos
 
 from litproof import Chapter, Cross, Dot, HStack, Step, VStack, eq, ge, gt, le, matrix, ne, scalar, vector
 from litproof.algebra import Dims, Shape
@@ -92,7 +92,7 @@ k = c.define(
     name="frame_k_of_quaternion",
     hypotheses=[rotation_ok],
 )
-R = c.define("def-R", matrix("R_f", r"\mathbf{R}_f"), Transpose(HStack(i, j, k)), name="rotation_rows_are_frame", label="(3)")
+R = c.define("def-R", matrix("R_f", r"\mathbf{R}_f"), Transpose(HStack(i, j, k)), name="rotation_rows_are_frame", label="(3a)")
 
 c.claim("frame-orthonormal", eq(MatMul(R, Transpose(R)), ImmutableMatrix.eye(3)), name="rotation_mul_transpose_eq_one")
 c.claim("frame-right-handed", eq(Cross(i, j), k), name="frame_cross_eq_k")
@@ -105,44 +105,86 @@ depth = Dot(k, d)
 in_front = ne(depth, 0)
 ut = c.define("def-u-metric", scalar("ut_fp", r"\tilde{u}_{fp}"), l * Dot(i, d) / depth, name="metric_u_by_similar_triangles", hypotheses=[in_front])
 vt = c.define("def-v-metric", scalar("vt_fp", r"\tilde{v}_{fp}"), l * Dot(j, d) / depth, name="metric_v_by_similar_triangles", hypotheses=[in_front])
-g = c.define("def-g", scalar("g_f", "g_f"), l / (ue * N), name="g_eq_focal_over_image_width", label="(1)")
-u = c.define("def-u", scalar("u_fp", "u_{fp}"), ut / (ue * N), name="u_eq_metric_over_image_width", label="(1)")
-v = c.define("def-v", scalar("v_fp", "v_{fp}"), vt / (ve * N), name="v_eq_metric_over_pixel_height_times_width", label="(1)")
-alpha = c.define("def-alpha", scalar("alpha", r"\alpha"), ue / ve, name="aspect_ratio_eq_pixel_width_over_height", label="(2)")
+g = c.define("def-g", scalar("g_f", "g_f"), l / (ue * N), name="g_eq_focal_over_image_width", label="(1b)")
+u = c.define("def-u", scalar("u_fp", "u_{fp}"), ut / (ue * N), name="u_eq_metric_over_image_width", label="(1c)")
+#: v as the paper prints it under (1): divided by the image *width*, like u
+v_printed = c.define("def-v-printed", scalar("vhat_fp", r"\hat{v}_{fp}"), vt / (ue * N), name="v_printed_eq_metric_over_image_width", label="(1d), as printed")
+#: v as these notes use it: in pixel heights, the unit (2) and (3) need
+v = c.define("def-v", scalar("v_fp", "v_{fp}"), vt / (ve * N), name="v_eq_metric_over_pixel_height_times_width", label="(1d)")
+alpha_printed = c.define(
+    "def-alpha-printed", scalar("alphahat", r"\hat{\alpha}"), ve / ue, name="aspect_ratio_printed_eq_pixel_height_over_width", label="(2c), as printed"
+)
+alpha = c.define("def-alpha", scalar("alpha", r"\alpha"), ue / ve, name="aspect_ratio_eq_pixel_width_over_height", label="(2c)")
 
+c.claim("aspect-ratio-reciprocal", eq(alpha_printed * alpha, 1), name="aspect_ratio_printed_mul_aspect_ratio_eq_one")
 c.claim("eq-1-u", eq(u, g * Dot(i, d) / depth), name="u_eq_g_mul_ratio_of_projections", label="(1)")
-c.claim("eq-1-v", eq(v, g * Dot(j, d) / depth), name="v_eq_g_mul_ratio_of_projections_of_square_pixels", label="(1)", where={ve: ue})
-c.claim("eq-1-v-general", eq(v, alpha * g * Dot(j, d) / depth), name="v_eq_alpha_g_mul_ratio_of_projections", label="(1)")
+c.claim("eq-1-v", eq(v_printed, g * Dot(j, d) / depth), name="v_printed_eq_g_mul_ratio_of_projections", label="(1a)")
+c.claim("eq-1-v-general", eq(v, alpha * g * Dot(j, d) / depth), name="v_eq_alpha_g_mul_ratio_of_projections", label="(1e)")
+c.departure(
+    "dep-v-pixel-heights",
+    title="The unit of the vertical image coordinate",
+    printed=eq(v_printed, vt / (ue * N)),
+    used=eq(v, vt / (ve * N)),
+    why=(
+        "The paper divides both image coordinates by the image width. With that $v$ the second half of (1) holds for pixels "
+        "of any shape, but the second line of (2) and the matrix (3) carry the factor $\\alpha$, which is right only when $v$ "
+        "counts pixel heights. The notes keep (2) and (3) and measure $v$ in pixel heights; (1) then carries $\\alpha$."
+    ),
+    uses=("def-v-printed", "def-v", "eq-1-v", "eq-1-v-general", "eq-2-v"),
+)
 
 c.claim("range-u-upper", le(u, Rational(1, 2)), name="u_le_half_of_on_sensor", hypotheses=[le(ut, ue * N / 2)], keep=[ut])
 c.claim("range-u-lower", ge(u, -Rational(1, 2)), name="u_ge_neg_half_of_on_sensor", hypotheses=[ge(ut, -ue * N / 2)], keep=[ut])
 c.claim("range-v-upper", le(v, Rational(1, 2)), name="v_le_half_of_on_sensor", hypotheses=[le(vt, ve * H / 2), le(H, N)], keep=[vt])
 c.claim("range-v-lower", ge(v, -Rational(1, 2)), name="v_ge_neg_half_of_on_sensor", hypotheses=[ge(vt, -ve * H / 2), le(H, N)], keep=[vt])
-c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", label="(1)", as_printed=True, corrects="g-half-cot")
-tau = c.define("def-tau", scalar("tau_f", r"\tan\frac{\theta_f}{2}"), ue * N / (2 * l), name="tan_half_fov_eq_half_width_over_focal")
-c.claim("g-half-cot", eq(g, 1 / (2 * tau)), name="g_eq_half_cot_half_fov")
+c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", as_printed=True, corrects="g-half-sign")
+tau = c.define("def-tau", scalar("tau_f", r"\left(\tan\frac{\theta_f}{2}\right)"), ue * N / (2 * l), name="tan_half_fov_eq_half_width_over_focal")
+cos_fov = c.define("def-cos-fov", scalar("cos_theta_f", r"\cos\theta_f"), (1 - tau**2) / (1 + tau**2), name="cos_fov_by_half_angle")
+c.claim("cos-fov-is-cosine", eq(cos(2 * atan(tau)), cos_fov), name="cos_two_atan_half_tan_eq_cos_fov")
+fov_weight = (1 + tau**2) / (2 * tau * (1 + tau))
+c.claim("g-half-sign", eq(Rational(1, 2) - g, -cos_fov * fov_weight), name="half_sub_g_eq_neg_cos_fov_mul_weight")
+c.claim("g-half-weight-pos", gt(fov_weight, 0), name="fov_weight_pos")
 c.claim("g-positive", gt(g, 0), name="g_pos")
 c.claim("g-le-half-of-wide", le(g, Rational(1, 2)), name="g_le_half_of_fov_ge_right_angle", hypotheses=[ge(tau, 1)])
 
 # -- (2): the projection with the depth lambda --------------------------------
 
-lam = c.define("def-lambda", scalar("lambda_fp", r"\lambda_{fp}"), depth, name="lambda_eq_depth", label="(2)")
+lam = c.define("def-lambda", scalar("lambda_fp", r"\lambda_{fp}"), depth, name="lambda_eq_depth", label="(2b)")
 c.claim("eq-2-u", eq(lam * u, g * Dot(i, d)), name="lambda_u_eq_g_i_dot", label="(2)")
-c.claim("eq-2-v", eq(lam * v, alpha * g * Dot(j, d)), name="lambda_v_eq_alpha_g_j_dot", label="(2)")
+c.claim("eq-2-v", eq(lam * v, alpha * g * Dot(j, d)), name="lambda_v_eq_alpha_g_j_dot", label="(2a)")
 c.claim(
     "eq-2-v-as-printed",
-    eq(lam * vt / (ue * N), (ve / ue) * g * Dot(j, d)),
-    name="lambda_v_eq_alpha_g_j_dot_with_printed_alpha",
-    label="(2)",
+    eq(lam * v_printed, alpha_printed * g * Dot(j, d)),
+    name="lambda_v_printed_eq_alpha_printed_g_j_dot",
+    label="(2a), as printed",
     as_printed=True,
     corrects="eq-2-v",
+)
+c.departure(
+    "dep-aspect-ratio",
+    title="The aspect ratio, upside down",
+    printed=eq(alpha_printed, ve / ue),
+    used=eq(alpha, ue / ve),
+    why=(
+        "Whichever of the two $v$ is meant, the printed ratio, pixel height over pixel width, makes the second line of (2) "
+        "false for pixels that are not square (the counterexample beside it). Pixel width over pixel height makes (2) and (3) hold."
+    ),
+    uses=("def-alpha-printed", "def-alpha", "eq-2-v", "def-K"),
+)
+c.departure(
+    "dep-pixel-sizes-may-differ",
+    title="Pixel sizes that 'differ'",
+    printed="The text under (2) assumes that the pixel width and height differ.",
+    used="Any positive pixel width and height, square pixels included.",
+    why="Nothing needs the sizes to differ, and every claim that involves them holds when they agree; the condition is read as 'need not be equal'.",
+    uses=("def-alpha", "eq-2-v", "eq-1-v-general"),
 )
 
 # -- (3)-(4): matrices and homogeneous vectors --------------------------------
 
 K = c.define("def-K", matrix("K_f", r"\mathbf{K}_f"), ImmutableMatrix([[g, 0, 0], [0, alpha * g, 0], [0, 0, 1]]), name="calibration_is_diagonal", label="(3)")
 ubar = c.define("def-ubar", vector("ubar_fp", r"\bar{\mathbf{u}}_{fp}"), Transpose(ImmutableMatrix([[u, v, 1]])), name="homogeneous_image_point", label="(4)")
-S = c.define("def-S", vector("S_p", r"\mathbf{S}_p", 4), VStack(s, Integer(1)), name="homogeneous_scene_point", label="(4)")
+S = c.define("def-S", vector("S_p", r"\mathbf{S}_p", 4), VStack(s, Integer(1)), name="homogeneous_scene_point", label="(4a)")
 
 KR_rows = Transpose(HStack(g * i, alpha * g * j, k))
 c.claim("KR-rows", eq(MatMul(K, R), KR_rows), name="calibration_mul_rotation_eq_scaled_frame")
@@ -160,10 +202,10 @@ c.derivation(
 
 # -- (5)-(7): the camera equation ---------------------------------------------
 
-P = c.define("def-P", matrix("P_f", r"\mathbf{P}_f", 3, 4), HStack(R, -MatMul(R, t)), name="pose_matrix", label="(6)")
-M = c.define("def-M", matrix("M_f", r"\mathbf{M}_f", 3, 4), MatMul(K, P), name="camera_matrix", label="(6)")
-Q = c.define("def-Q", matrix("Q_f", r"\mathbf{Q}_f"), MatMul(K, R), name="camera_matrix_left_block", label="(6)")
-q = c.define("def-q", vector("q_f", r"\bar{\mathbf{q}}_f"), -MatMul(K, R, t), name="camera_matrix_last_column", label="(6)")
+P = c.define("def-P", matrix("P_f", r"\mathbf{P}_f", 3, 4), HStack(R, -MatMul(R, t)), name="pose_matrix", label="(6a)")
+M = c.define("def-M", matrix("M_f", r"\mathbf{M}_f", 3, 4), MatMul(K, P), name="camera_matrix", label="(6b)")
+Q = c.define("def-Q", matrix("Q_f", r"\mathbf{Q}_f"), MatMul(K, R), name="camera_matrix_left_block", label="(6c)")
+q = c.define("def-q", vector("q_f", r"\bar{\mathbf{q}}_f"), -MatMul(K, R, t), name="camera_matrix_last_column", label="(6d)")
 
 c.derivation(
     "eq-5",
@@ -186,18 +228,46 @@ c.derivation(
     name="camera_matrix_eq_left_block_and_column",
     label="(6)",
 )
-c.claim("shape-P", eq(Shape(P), Dims(3, 4)), name="pose_matrix_is_three_by_four", label="(6)")
-c.claim("shape-M", eq(Shape(M), Dims(3, 4)), name="camera_matrix_is_three_by_four", label="(6)")
-c.claim("shape-Q", eq(Shape(Q), Dims(3, 3)), name="left_block_is_three_by_three", label="(6)")
-c.claim("shape-Q-as-printed", eq(Shape(Q), Dims(3, 4)), name="left_block_is_three_by_four", label="(6)", as_printed=True, corrects="shape-Q")
-c.claim("shape-q", eq(Shape(q), Dims(3, 1)), name="last_column_is_a_three_vector", label="(6)")
+c.claim("shape-P", eq(Shape(P), Dims(3, 4)), name="pose_matrix_is_three_by_four", label="(6e)")
+c.claim("shape-M", eq(Shape(M), Dims(3, 4)), name="camera_matrix_is_three_by_four", label="(6f)")
+c.claim("shape-Q", eq(Shape(Q), Dims(3, 3)), name="left_block_is_three_by_three", label="(6g)")
+c.claim("shape-Q-as-printed", eq(Shape(Q), Dims(3, 4)), name="left_block_is_three_by_four", label="(6g), as printed", as_printed=True, corrects="shape-Q")
+c.claim("shape-q", eq(Shape(q), Dims(3, 1)), name="last_column_is_a_three_vector", label="(6h)")
 c.claim("eq-7", eq(lam * ubar, MatMul(M, S)), name="lambda_ubar_eq_camera_matrix_mul_point", label="(7)")
 
 # -- (8): equality up to a factor ---------------------------------------------
 
 on_ray = VStack(t + mu * d, Integer(1))
 c.claim("eq-8", eq(MatMul(M, on_ray), mu * lam * ubar), name="camera_matrix_mul_ray_point_eq_multiple_of_ubar", label="(8)")
-c.claim("eq-8-factor", ne(mu * lam), name="ray_factor_ne_zero_of_off_centre", hypotheses=[ne(mu), ne(lam)], label="(8)")
+c.claim("line-depth", eq(Dot(k, (t + mu * d) - t), mu * lam), name="depth_of_line_point_eq_mu_mul_depth")
+c.departure(
+    "dep-ray-is-a-line",
+    title="A ray, where the camera sees a line",
+    printed="Under (8): (1) images every point of the ray from the lens centre to the scene point.",
+    used="Every point of the whole line through the lens centre and the scene point, except the centre itself.",
+    why=(
+        "The camera equation cannot tell the two sides of the lens apart: a point behind it has negative depth "
+        "and the same image, so (8) holds for every nonzero position along the line, not only on the ray."
+    ),
+    uses=("eq-8", "line-depth"),
+)
+c.departure(
+    "dep-figure-reference",
+    title="The figure of the similar triangles",
+    printed="Before (1): the similar triangles are referred to Figure 2.",
+    used="Figure 1, the setup of the camera, which is where the triangles are.",
+    why="The paper has one figure in this section; these notes' Figure 2 (epipolar lines) is their own.",
+    uses=("fig-1", "def-u-metric", "def-v-metric"),
+)
+c.departure(
+    "dep-scene-point-bar",
+    title="A bar on the scene point",
+    printed="In (9)-(12) the scene point carries a bar.",
+    used="The plain three-vector of the scene point.",
+    why="In the paper's notation (4) a bar marks a homogeneous vector, but the block of the camera matrix is 3 x 3 and acts on the ordinary point.",
+    section="fundamental",
+    uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2", "eq-12"),
+)
 
 # -- (9): the split form ------------------------------------------------------
 

@@ -48,8 +48,8 @@ c = chapter
 
 # -- invertibility of Q_f = K_f R_f -------------------------------------------
 
-c.claim("det-Q-eq", eq(Determinant(pinhole.Q), pinhole.alpha * pinhole.g**2), name="det_camera_block_eq_alpha_g_sq", label="(3)")
-c.claim("det-Q-ne-zero", ne(Determinant(pinhole.Q)), name="det_camera_block_ne_zero", label="(3)")
+c.claim("det-Q-eq", eq(Determinant(pinhole.Q), pinhole.alpha * pinhole.g**2), name="det_camera_block_eq_alpha_g_sq")
+c.claim("det-Q-ne-zero", ne(Determinant(pinhole.Q)), name="det_camera_block_ne_zero")
 
 # -- two general cameras ------------------------------------------------------
 
@@ -65,14 +65,14 @@ u2 = c.variable("var-u2", vector("u_2p", r"\bar{\mathbf{u}}_{2p}", component="u_
 lam1 = c.variable("var-lam1", scalar("lambda_1p", r"\lambda_{1p}"), name="depth_in_camera_1")
 lam2 = c.variable("var-lam2", scalar("lambda_2p", r"\lambda_{2p}"), name="depth_in_camera_2")
 
-q1 = c.define("def-q1", vector("q_1", r"\bar{\mathbf{q}}_1", component="q_1"), -MatMul(Q1, t1), name="column_1_eq_neg_block_mul_centre", label="(6)")
-q2 = c.define("def-q2", vector("q_2", r"\bar{\mathbf{q}}_2", component="q_2"), -MatMul(Q2, t2), name="column_2_eq_neg_block_mul_centre", label="(6)")
+q1 = c.define("def-q1", vector("q_1", r"\bar{\mathbf{q}}_1", component="q_1"), -MatMul(Q1, t1), name="column_1_eq_neg_block_mul_centre")
+q2 = c.define("def-q2", vector("q_2", r"\bar{\mathbf{q}}_2", component="q_2"), -MatMul(Q2, t2), name="column_2_eq_neg_block_mul_centre")
 
 #: (10) solved for the centres: the images and depths are free, the centres follow.
 SEEN = {t1: s - lam1 * MatMul(Inverse(Q1), u1), t2: s - lam2 * MatMul(Inverse(Q2), u2)}
 
 c.claim("eq-10-1", eq(lam1 * u1, MatMul(Q1, s) + q1), name="camera_1_equation", label="(10)", where=SEEN, hypotheses=invertible)
-c.claim("eq-10-2", eq(lam2 * u2, MatMul(Q2, s) + q2), name="camera_2_equation", label="(10)", where=SEEN, hypotheses=invertible)
+c.claim("eq-10-2", eq(lam2 * u2, MatMul(Q2, s) + q2), name="camera_2_equation", label="(10a)", where=SEEN, hypotheses=invertible)
 c.claim(
     "eq-11-1",
     eq(MatMul(Inverse(Q1), lam1 * u1 - q1), s),
@@ -85,7 +85,7 @@ c.claim(
     "eq-11-2",
     eq(MatMul(Inverse(Q2), lam2 * u2 - q2), s),
     name="scene_point_from_camera_2",
-    label="(11)",
+    label="(11a)",
     where=SEEN,
     hypotheses=invertible,
 )
@@ -101,8 +101,8 @@ c.claim(
 # -- the notation (13) and the equation (14) -----------------------------------
 
 H = c.define("def-H", matrix("H_12", r"\mathbf{H}_{12}", component="H_{12}"), MatMul(Q2, Inverse(Q1)), name="homography_eq_block_2_mul_inv_block_1", label="(13)")
-p21 = c.define("def-p21", vector("p_21", r"\mathbf{p}_{21}", component="p_{21}"), q2 - MatMul(H, q1), name="p21_eq_column_2_sub_homography_column_1", label="(13)")
-n2 = c.define("def-n", vector("n_2p", r"\bar{\mathbf{n}}_{2p}", component="n_{2p}"), -MatMul(H, u1), name="n_eq_neg_homography_mul_image_1", label="(13)")
+p21 = c.define("def-p21", vector("p_21", r"\mathbf{p}_{21}", component="p_{21}"), q2 - MatMul(H, q1), name="p21_eq_column_2_sub_homography_column_1", label="(13a)")
+n2 = c.define("def-n", vector("n_2p", r"\bar{\mathbf{n}}_{2p}", component="n_{2p}"), -MatMul(H, u1), name="n_eq_neg_homography_mul_image_1", label="(13b)")
 
 c.claim("eq-14", eq(lam2 * u2 + lam1 * n2, p21), name="depths_solve_vector_equation", label="(14)", where=SEEN, hypotheses=invertible)
 c.claim(
@@ -110,6 +110,20 @@ c.claim(
     eq(p21, MatMul(Q2, t1 - t2)),
     name="p21_eq_block_2_mul_baseline",
     hypotheses=invertible,
+)
+c.claim(
+    "p21-baseline",
+    eq(MatMul(Inverse(Q2), p21), t1 - t2),
+    name="inv_block_2_mul_p21_eq_baseline",
+    hypotheses=invertible,
+)
+c.departure(
+    "dep-n-bar",
+    title="A bar on the carried image",
+    printed="(13) names the vector without a bar; (14) and (15) write it with one.",
+    used="One symbol, with a bar, throughout.",
+    why="It is one vector: the first image carried into the second camera, with a minus sign.",
+    uses=("def-n", "eq-14"),
 )
 
 # -- "one equation remains" ---------------------------------------------------

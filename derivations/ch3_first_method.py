@@ -108,16 +108,49 @@ c.derivation(
         Step(Dot(p, Cross(n, u)), rule="a determinant of columns is their triple product"),
         Step(Triple(p, n, u), rule="notation for the triple product"),
     ],
-    name="third_equation_eq_triple_product",
-    label="(16)",
+    name="denominator_mul_third_equation_eq_triple_product",
     hypotheses=[solvable],
 )
-c.claim("first-method-zero", eq(third, 0), name="third_equation_holds_of_solvable", where=SYSTEM, hypotheses=[solvable], label="(16)")
+c.claim("first-method-zero", eq(third, 0), name="third_equation_holds_of_solvable", where=SYSTEM, hypotheses=[solvable])
 c.claim(
     "first-method-det-as-printed",
     eq(levi_civita_sum, Determinant(ImmutableMatrix([[p1, n1, u1], [p1, n2, u2], [p1, n3, u3]]))),
     name="levi_civita_sum_eq_det_with_repeated_p1",
-    label="(16)",
     as_printed=True,
     corrects="first-method",
+)
+
+# -- when Cramer's rule on the first two equations is not available -------------------
+
+#: u x n != 0, yet the first two equations cannot be solved: u_1 n_2 - u_2 n_1 = 0
+WITNESS = {u: ImmutableMatrix([1, 0, 0]), n: ImmutableMatrix([1, 0, 1])}
+D13 = u1 * n3 - u3 * n1
+c.claim(
+    "cross-eq-cramer-denominators",
+    eq(Cross(u, n), ImmutableMatrix([u2 * n3 - u3 * n2, -D13, D])),
+    name="cross_components_eq_cramer_denominators",
+)
+c.claim("cramer-witness-cross", eq(Cross(u, n), ImmutableMatrix([0, -1, 0])), name="cross_ne_zero_of_witness", where=WITNESS)
+c.claim("cramer-fails-of-witness", eq(D, 0), name="cramer_denominator_eq_zero_of_witness", where=WITNESS)
+c.claim("cramer-remedy-of-witness", ne(D13), name="cramer_denominator_13_ne_zero_of_witness", where=WITNESS)
+lam2_13 = a(m(p1, n3), -m(p3, n1)) / D13
+lam1_13 = a(m(u1, p3), -m(u3, p1)) / D13
+c.claim(
+    "cramer-pair-13",
+    eq(m(D13, a(m(lam2_13, u2), m(lam1_13, n2), -p2)), -Triple(p, n, u)),
+    name="denominator_13_mul_second_equation_eq_neg_triple_product",
+    hypotheses=[ne(D13)],
+)
+c.departure(
+    "dep-cramer-condition",
+    title="The condition Cramer's rule needs",
+    printed="Cramer's rule on the first two equations, with no condition stated.",
+    used="The condition that the first two equations have a nonzero determinant, or another pair of equations when they do not.",
+    why=(
+        "The determinant of the first two equations is one component of the cross product of the two columns. "
+        "The cross product can be nonzero while that component vanishes (the witness), and then the first method, "
+        "as written, divides by zero; another pair of equations, whose determinant is another component, gives "
+        "the same triple product up to sign."
+    ),
+    uses=("cramer-lambda-2", "cramer-lambda-1", "first-method", "cross-eq-cramer-denominators", "cramer-fails-of-witness", "cramer-pair-13"),
 )

@@ -31,12 +31,12 @@ References
 
 from __future__ import annotations
 
-from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Sum, Transpose, ZeroMatrix, symbols
+from sympy import Determinant, ImmutableMatrix, Inverse, LeviCivita, MatMul, Sum, Transpose, ZeroMatrix, symbols
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix
+from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix, ne
 from litproof.algebra import Dims, Shape, Triple, components
 
-from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, n, n2, p, p21, u, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, lam2, n, n2, p, p21, q2, s, t1, t2, u, u1, u2
 from .ch3_first_method import SYSTEM, l1, l2, m
 
 chapter = Chapter("second-method")
@@ -54,7 +54,6 @@ c.derivation(
         Step(0, rule="a cross product is orthogonal to both of its factors"),
     ],
     name="left_side_dot_normal_eq_zero",
-    label="(16)",
 )
 c.claim("eq-16", eq(Dot(p, normal), 0), name="triple_product_eq_zero_of_system", where=SYSTEM, label="(16)")
 c.derivation(
@@ -62,10 +61,10 @@ c.derivation(
     Dot(p, normal),
     [Step(-Triple(p, n, u), rule="swapping two factors of a triple product changes its sign"), Step(Determinant(HStack(p, u, n)))],
     name="dot_normal_eq_neg_triple",
-    label="(16)",
+    label="(16a)",
 )
-c.claim("eq-16-as-printed", eq(Dot(p, normal), Triple(p, n, u)), name="dot_normal_eq_triple", label="(16)", as_printed=True, corrects="eq-16-triple")
-c.claim("triple-eq-det", eq(Triple(p, n, u), Determinant(HStack(p, n, u))), name="triple_eq_det", label="(16)")
+c.claim("eq-16-as-printed", eq(Dot(p, normal), Triple(p, n, u)), name="dot_normal_eq_triple", label="(16a), as printed", as_printed=True, corrects="eq-16-triple")
+c.claim("triple-eq-det", eq(Triple(p, n, u), Determinant(HStack(p, n, u))), name="triple_eq_det", label="(16b)")
 
 # -- (17): when the method fails -----------------------------------------------
 
@@ -84,6 +83,22 @@ c.claim(
     name="image_cross_p21_eq_depth_mul_image_cross_n",
     where=SEEN,
     hypotheses=invertible,
+)
+#: both cameras at camera 1's centre, placed by (10) as in SEEN: camera 2 sees Q_2 (s - t_1)
+SHARED_CENTRE = {t1: s - lam1 * MatMul(Inverse(Q1), u1), t2: s - lam1 * MatMul(Inverse(Q1), u1)}
+c.claim(
+    "coincident-image",
+    eq(MatMul(Q2, s) + q2, lam1 * Hu1),
+    name="camera_2_image_eq_depth_mul_homography_image_of_coincident_centres",
+    where=SHARED_CENTRE,
+    hypotheses=invertible,
+)
+c.claim(
+    "eq-17-fails-of-coincident",
+    eq(Cross(u2, n2), ZeroMatrix(3, 1)),
+    name="image_cross_n_eq_zero_of_coincident_centres",
+    where={u2: (lam1 / lam2) * MatMul(Q2, Inverse(Q1), u1)},
+    hypotheses=[*invertible, ne(lam2)],
 )
 
 # -- (18)-(19) ------------------------------------------------------------------
@@ -111,21 +126,37 @@ c.derivation(
     name="constraint_in_components_eq_bilinear_form",
     label="(20)",
 )
+c.departure(
+    "dep-eq-20-summation",
+    title="The summation letters of (20)",
+    printed="The first sum of (20) runs over i, j and k, while its terms carry a fourth index l.",
+    used="A sum over i, j, k and l.",
+    why="The matrix-vector product inside the cross product sums over l as well; without it the left side would have a free index.",
+    uses=("eq-20",),
+)
 c.claim("eq-21", eq(MatMul(Transpose(u2), F, u1), ZeroMatrix(1, 1)), name="epipolar_constraint", label="(21)", where=SEEN, hypotheses=invertible)
-c.claim("eq-21-shape", eq(Shape(MatMul(Transpose(u2), F, u1)), Dims(1, 1)), name="epipolar_form_is_a_number", label="(21)")
-c.claim("eq-21-as-printed", eq(Shape(u2), Dims(1, 3)), name="image_is_a_row", label="(21)", as_printed=True, corrects="eq-21-shape")
+c.claim("eq-21-shape", eq(Shape(MatMul(Transpose(u2), F, u1)), Dims(1, 1)), name="epipolar_form_is_a_number")
+c.claim("eq-21-as-printed", eq(Shape(u2), Dims(1, 3)), name="image_is_a_row", label="(21), as printed", as_printed=True, corrects="eq-21")
 c.claim("eq-22", eq(Fc[j, l], F_entry), name="fundamental_entry_eq_levi_civita_sum", label="(22)", ranges=[(j, 1, 3), (l, 1, 3)])
 c.claim(
     "eq-23-skew",
     eq(components(Skew(p21))[j, k], -Sum(m(LeviCivita(i, j, k), P[i]), (i, 1, 3))),
     name="skew_entry_eq_neg_levi_civita_sum",
-    label="(23)",
+    label="(23a)",
     ranges=[(j, 1, 3), (k, 1, 3)],
 )
 c.claim(
     "eq-23",
     eq(F, MatMul(ImmutableMatrix([[0, -P[3], P[2]], [P[3], 0, -P[1]], [-P[2], P[1], 0]]), H)),
     name="fundamental_written_out",
-    label="(23)",
+    label="(23b)",
 )
-c.claim("det-F-eq-zero", eq(Determinant(F), 0), name="det_fundamental_eq_zero", label="(23)")
+c.claim("det-F-eq-zero", eq(Determinant(F), 0), name="det_fundamental_eq_zero", label="(23c)")
+c.departure(
+    "dep-eq-23-twice",
+    title="The number (23), printed twice",
+    printed="The number (23) tags two displays: the cross-product matrix with F, and F written out with the definitions it uses.",
+    used="(23) for F, (23a) for the cross-product matrix, (23b) for F written out, (23c) for its determinant.",
+    why="One number, one statement: a link that shows (23) must land in one place.",
+    uses=("def-F", "eq-23-skew", "eq-23", "det-F-eq-zero"),
+)

@@ -48,7 +48,15 @@ c = chapter
 
 form = MatMul(Transpose(u2), F, u1)
 c.claim("eq-24", eq(form, ZeroMatrix(1, 1)), name="epipolar_constraint_restated", label="(24)", where=SEEN)
-c.claim("eq-24-det", eq(Determinant(F), 0), name="det_fundamental_eq_zero_restated", label="(24)")
+c.claim("eq-24-det", eq(Determinant(F), 0), name="det_fundamental_eq_zero_restated", label="(24a)")
+c.departure(
+    "dep-eq-24-transpose",
+    title="The missing transpose in (24)",
+    printed="(24) repeats (21) with the first image vector standing on the left of F without a transpose.",
+    used="The transpose of the second image on the left, as in the notes' (21) and in the paper's own line equation below (24).",
+    why="The image vectors are columns (4); a column times a 3 x 3 matrix is not defined.",
+    uses=("eq-24", "eq-21"),
+)
 
 # -- defined up to a factor; seven parameters -------------------------------------
 
@@ -93,6 +101,14 @@ mu = c.variable("var-mu2", scalar("mu_ray", r"\mu"), name="depth_along_ray")
 ray_image = MatMul(Q2, t1 + mu * MatMul(Inverse(Q1), u1)) + q2
 c.claim("ray-image-is-line", eq(ray_image, p21 + mu * MatMul(H, u1)), name="image_of_ray_eq_epipole_add_multiple")
 c.claim("epipolar-line-contains-ray-image", eq(Dot(ray_image, MatMul(F, u1)), 0), name="ray_image_on_epipolar_line")
+c.departure(
+    "dep-epipolar-line-index",
+    title="The point index of the epipolar line",
+    printed="The epipolar line is introduced for a point with the first image indexed 0, then written with the first image indexed p.",
+    used="One scene point p throughout: the line of the first image of point p.",
+    why="The line belongs to the point whose first image is fixed; the two indices name the same point.",
+    uses=("ray-image-is-line", "epipolar-line-contains-ray-image"),
+)
 
 # -- epipoles ----------------------------------------------------------------------------
 
@@ -109,6 +125,14 @@ G = c.variable("var-G", matrix("G", r"\mathbf{G}", component="G"), name="any_mat
 c.claim("adj-skew-mul", eq(Adj(MatMul(Skew(p), G)), MatMul(Adj(G), p, Transpose(p))), name="adj_skew_mul_eq_adj_mul_outer")
 c.claim("det-adj", eq(Determinant(Adj(G)), Determinant(G) ** 2), name="det_adj_eq_det_sq")
 c.claim("trace-outer", eq(Trace(MatMul(p, Transpose(p))), Dot(p, p)), name="trace_outer_eq_norm_sq")
+# F = [p_21]x H_12 itself, for every value of p_21 and H_12 (kept free: a stronger statement than for the cameras' values)
+c.claim("adj-F", eq(Adj(F), MatMul(Adj(H), p21, Transpose(p21))), name="adj_fundamental_eq_adj_homography_mul_outer_p21", keep=[H, p21])
+c.claim(
+    "trace-H-adj-F",
+    eq(Trace(MatMul(H, Adj(F))), Determinant(H) * Dot(p21, p21)),
+    name="trace_homography_mul_adj_fundamental_eq_det_mul_norm_sq",
+    keep=[H, p21],
+)
 c.claim("rank-F-example", eq(Rank(F), 2), name="rank_fundamental_eq_two_of_example", where=CAMERA_PAIR)
 c.claim("rank-F-coincident", eq(Rank(F), 0), name="rank_fundamental_eq_zero_of_coincident_example", where={**CAMERA_PAIR, t2: CAMERA_PAIR[t1]})
 
@@ -124,8 +148,8 @@ c.claim(
 
 # -- Hartley and Zisserman: F = [e']x P' P^+ ---------------------------------------------------
 
-M1 = c.define("def-M1", matrix("M_1", r"\mathbf{M}_1", 3, 4), HStack(Q1, q1), name="camera_matrix_1", label="(6)")
-M2 = c.define("def-M2", matrix("M_2", r"\mathbf{M}_2", 3, 4), HStack(Q2, q2), name="camera_matrix_2", label="(6)")
+M1 = c.define("def-M1", matrix("M_1", r"\mathbf{M}_1", 3, 4), HStack(Q1, q1), name="camera_matrix_1")
+M2 = c.define("def-M2", matrix("M_2", r"\mathbf{M}_2", 3, 4), HStack(Q2, q2), name="camera_matrix_2")
 C1 = c.define("def-C1", vector("C_1", r"\mathbf{C}_1", 4), VStack(t1, Integer(1)), name="homogeneous_centre_1")
 y = c.variable("var-y", vector("y", r"\mathbf{y}", component="y"), name="free_row")
 X = c.define("def-X", matrix("X", r"\mathbf{X}", 4, 3), VStack(Inverse(Q1) + MatMul(t1, Transpose(y)), Transpose(y)), name="right_inverse_of_camera_1")

@@ -39,10 +39,8 @@ import itertools
 
 from sympy import (
     Add,
-    Array,
     Determinant,
     ImmutableMatrix,
-    IndexedBase,
     Integer,
     KroneckerDelta,
     LeviCivita,
@@ -57,12 +55,10 @@ from sympy import (
     Transpose,
     factorial,
     symbols,
-    tensorcontraction,
-    tensorproduct,
 )
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, VStack, eq, le, lt, matrix, ne, scalar, vector
-from litproof.algebra import INDEXED, NOTATION, Adj, IndexMatrix, Inversions, InversionsBy, PermutationSum, Rank, Triple, components
+from litproof import Chapter, Cross, Dot, HStack, Skew, Step, VStack, eq, lt, matrix, ne, scalar, vector
+from litproof.algebra import Adj, IndexMatrix, Inversions, InversionsBy, PermutationSum, Rank, components
 
 chapter = Chapter("appendix-a")
 c = chapter
@@ -204,25 +200,10 @@ for k in RANKS:
     if bad is not None:  # the rule fails at this rank: here is where, found by computing
         c.claim(f"cyclic-rule-fails-k{k}", ne(e(*bad), cyclic_rule(bad)), name=f"cyclic_rule_fails_for_levi_civita_{k}")
 
-# -- the summation convention -----------------------------------------------------------
+# -- index letters --------------------------------------------------------------------
+# The summation convention (a repeated index is summed) is notation: the pages keep every sum written out.
 
 i, j, k_ = symbols("i j k", integer=True)
-T3 = Array([[[Symbol(f"a_{p}{q}{r}", real=True) for r in range(1, 4)] for q in range(1, 4)] for p in range(1, 4)])
-T2 = Array([[Symbol(f"b_{p}{q}", real=True) for q in range(1, 4)] for p in range(1, 4)])
-contracted = tensorcontraction(tensorproduct(T3, T2), (0, 4), (2, 3))  # a_{ijk} b_{ki}: i with i, k with k
-ta, tb, tc = IndexedBase("tensor_a"), IndexedBase("tensor_b"), IndexedBase("tensor_ab")
-INDEXED.update({ta: T3, tb: T2, tc: contracted})
-NOTATION.update({"tensor_a": "a", "tensor_b": "b", "tensor_ab": r"\operatorname{contract}(a \otimes b)"})
-for p_, q_, r_ in itertools.product(range(1, 4), repeat=3):
-    NOTATION[f"a_{p_}{q_}{r_}"] = f"a_{{{p_}{q_}{r_}}}"
-for p_, q_ in itertools.product(range(1, 4), repeat=2):
-    NOTATION[f"b_{p_}{q_}"] = f"b_{{{p_}{q_}}}"
-c.claim(
-    "sum-convention",
-    eq(Sum(times(ta[i, j, k_], tb[k_, i]), (k_, 1, 3), (i, 1, 3)), tc[j]),
-    name="repeated_index_sum_eq_tensor_contraction",
-    ranges=[(j, 1, 3)],
-)
 
 # -- inversions and the sign of a permutation --------------------------------------------
 
@@ -249,10 +230,12 @@ for n in SIZES:
     rows = times(*[a_[q + 1, ix[q]] for q in range(n)])
     cols = times(*[a_[ix[q], q + 1] for q in range(n)])
     sign = (-1) ** Inversions(*ix)
-    c.claim(f"a1-rows-n{n}", eq(PermutationSum(times(sign, rows), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_rows", label="(a.1)")
-    c.claim(f"a1-cols-n{n}", eq(PermutationSum(times(sign, cols), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_columns", label="(a.1)")
-    c.claim(f"a2-rows-n{n}", eq(Sum(times(e(*ix), rows), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_rows", label="(a.2)")
-    c.claim(f"a2-cols-n{n}", eq(Sum(times(e(*ix), cols), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_columns", label="(a.2)")
+    # the paper's number tags one statement of each family: size 3, the size the notes use
+    primary = n == 3
+    c.claim(f"a1-rows-n{n}", eq(PermutationSum(times(sign, rows), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_rows", label="(a.1)" if primary else None)
+    c.claim(f"a1-cols-n{n}", eq(PermutationSum(times(sign, cols), ix), Determinant(A)), name=f"det_{n}_eq_permutation_sum_columns")
+    c.claim(f"a2-rows-n{n}", eq(Sum(times(e(*ix), rows), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_rows")
+    c.claim(f"a2-cols-n{n}", eq(Sum(times(e(*ix), cols), *box(ix, n)), Determinant(A)), name=f"det_{n}_eq_levi_civita_sum_columns", label="(a.2)" if primary else None)
 
 va = c.variable("var-va", vector("va", r"\vec{a}", component="a"), name="vector_a")
 vb = c.variable("var-vb", vector("vb", r"\vec{b}", component="b"), name="vector_b")
@@ -263,9 +246,9 @@ triple_sum = Sum(times(e(i, j, k_), A_[i], B_[j], C_[k_]), (i, 1, 3), (j, 1, 3),
 
 columns = HStack(va, vb, vc)
 rows_3 = VStack(Transpose(va), Transpose(vb), Transpose(vc))
-c.claim("a2-3x3-cols", eq(Determinant(columns), triple_sum), name="det_columns_eq_levi_civita_sum", label="(a.2)")
+c.claim("a2-3x3-cols", eq(Determinant(columns), triple_sum), name="det_columns_eq_levi_civita_sum", label="(a.2a)")
 c.claim("a2-3x3-transpose", eq(rows_3, Transpose(columns)), name="rows_matrix_eq_transpose_of_columns")
-c.claim("a2-3x3-rows", eq(Determinant(rows_3), triple_sum), name="det_rows_eq_levi_civita_sum", label="(a.2)")
+c.claim("a2-3x3-rows", eq(Determinant(rows_3), triple_sum), name="det_rows_eq_levi_civita_sum", label="(a.2b)")
 
 # -- 2., 3. cross and triple products ------------------------------------------------------
 
@@ -275,7 +258,6 @@ c.claim(
     name="cross_component_eq_levi_civita_sum",
     ranges=[(i, 1, 3)],
 )
-c.claim("triple-dot", eq(Triple(va, vb, vc), Dot(va, Cross(vb, vc))), name="triple_eq_dot_cross")
 c.claim("triple-sum", eq(Dot(va, Cross(vb, vc)), triple_sum), name="dot_cross_eq_levi_civita_sum")
 
 # -- 4. the contraction of two symbols: (a.3)-(a.9) ------------------------------------------
@@ -298,7 +280,7 @@ c.claim(
     ranges=six,
 )
 c.claim("a4-swap-rows", eq(D((j, i, k_), (alpha, beta, gamma)), -D((i, j, k_), (alpha, beta, gamma))), name="delta_det_swap_rows_eq_neg", ranges=six, label="(a.4)")
-c.claim("a4-swap-cols", eq(D((i, j, k_), (beta, alpha, gamma)), -D((i, j, k_), (alpha, beta, gamma))), name="delta_det_swap_columns_eq_neg", ranges=six, label="(a.4)")
+c.claim("a4-swap-cols", eq(D((i, j, k_), (beta, alpha, gamma)), -D((i, j, k_), (alpha, beta, gamma))), name="delta_det_swap_columns_eq_neg", ranges=six, label="(a.4a)")
 c.claim(
     "a4-repeat",
     eq(D((i, i, k_), (alpha, beta, gamma)), 0),
@@ -335,7 +317,7 @@ c.derivation(
         ),
         Step(c_lc * pair, rule="collect the terms"),
     ],
-    name="contract_first_pair_of_delta_det",
+    name="contract_first_pair_eq_c_mul_delta_pairs",
     label="(a.5)",
     ranges=tuple(four),
 )
@@ -348,7 +330,7 @@ printed_middle = Determinant(
         ]
     )
 )
-c.claim("a5-printed-middle", eq(times(c_lc, printed_middle), times(c_lc, pair)), name="printed_middle_det_has_the_right_value", ranges=[(i, 1, 3), *four], label="(a.5)")
+c.claim("a5-printed-middle", eq(times(c_lc, printed_middle), times(c_lc, pair)), name="printed_middle_det_has_the_right_value", ranges=[(i, 1, 3), *four], label="(a.5a)")
 c.derivation(
     "a6",
     Sum(c_lc * (dd(j, j, k_, gamma) - dd(j, gamma, k_, j)), (j, 1, 3)),
@@ -377,18 +359,17 @@ c.claim(
     "a7-a8-c",
     eq(Add(Sum(times(c_lc, D((i, j, k_), (i, j, k_))), (i, 1, 3), (j, 1, 3), (k_, 1, 3)), -full, evaluate=False), times(6, c_lc - 1)),
     name="ansatz_minus_count_eq_six_times_c_minus_one",
-    label="(a.7)",
 )
 c.claim("a9-1", eq(times(e(i, j, k_), e(alpha, beta, gamma)), D((i, j, k_), (alpha, beta, gamma))), name="levi_civita_product_eq_delta_det", label="(a.9)", ranges=six)
-c.claim("a9-2", eq(Sum(times(e(i, j, k_), e(i, beta, gamma)), (i, 1, 3)), pair), name="levi_civita_contract_one_eq_delta_pairs", label="(a.9)", ranges=four)
+c.claim("a9-2", eq(Sum(times(e(i, j, k_), e(i, beta, gamma)), (i, 1, 3)), pair), name="levi_civita_contract_one_eq_delta_pairs", label="(a.9a)", ranges=four)
 c.claim(
     "a9-3",
     eq(Sum(times(e(i, j, k_), e(i, j, gamma)), (i, 1, 3), (j, 1, 3)), times(2, delta(k_, gamma))),
     name="levi_civita_contract_two_eq_two_delta",
-    label="(a.9)",
+    label="(a.9b)",
     ranges=[(k_, 1, 3), (gamma, 1, 3)],
 )
-c.claim("a9-4", eq(full, 6), name="levi_civita_contract_three_eq_six", label="(a.9)")
+c.claim("a9-4", eq(full, 6), name="levi_civita_contract_three_eq_six", label="(a.9c)")
 
 # -- (a.10) the double cross product ------------------------------------------------------
 
@@ -417,28 +398,29 @@ c.claim(
     "a10-as-printed",
     eq(by_deltas, Sum(Add(times(A_[j], B_[j], C_[i]), -times(A_[j], B_[i], C_[j]), evaluate=False), (j, 1, 3))),
     name="delta_contraction_as_printed",
-    label="(a.10)",
+    label="(a.10), as printed",
     ranges=[(i, 1, 3)],
     as_printed=True,
     corrects="a10",
 )
-c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10)")
+c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10a)")
 
 # -- 5. the antisymmetric matrix: (a.11)-(a.15) -----------------------------------------------
 
 M_j = IndexMatrix(Sum(times(e(i, j, k_), A_[j]), (j, 1, 3)), i, k_)  # (e_ijk a_j)_ik
 M_k = IndexMatrix(Sum(times(e(i, j, k_), A_[k_]), (k_, 1, 3)), i, j)  # (e_ijk a_k)_ij
 M_i = IndexMatrix(Sum(times(e(i, j, k_), A_[i]), (i, 1, 3)), j, k_)  # (e_ijk a_i)_jk
-SKEW = Skew(ImmutableMatrix([A_[1], A_[2], A_[3]])).doit()  # the engine's [a]_x written out: what (a.12) and (a.13) show
+PRINTED_J = ImmutableMatrix([[0, -A_[3], A_[2]], [A_[3], 0, -A_[1]], [-A_[2], A_[1], 0]])  # the matrix printed under (a.12)
+PRINTED_KI = ImmutableMatrix([[0, A_[3], -A_[2]], [-A_[3], 0, A_[1]], [A_[2], -A_[1], 0]])  # the matrices printed under (a.13)
 
 c.claim("a12-antisymmetric", eq(M_j, IndexMatrix(-Sum(times(e(k_, j, i), A_[j]), (j, 1, 3)), i, k_)), name="e_ijk_a_j_entry_eq_neg_e_kji_a_j", label="(a.11)")
-c.claim("a12-matrix", eq(M_j, SKEW), name="e_ijk_a_j_eq_written_out", label="(a.12)")
-c.claim("a13-k-antisymmetric", eq(M_k, IndexMatrix(-Sum(times(e(j, i, k_), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_entry_eq_neg_e_jik_a_k", label="(a.13)")
-c.claim("a13-i-antisymmetric", eq(M_i, IndexMatrix(-Sum(times(e(i, k_, j), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_entry_eq_neg_e_ikj_a_i", label="(a.13)")
-c.claim("a13-k-matrix", eq(M_k, -SKEW), name="e_ijk_a_k_eq_written_out", label="(a.13)")
-c.claim("a13-k-swap", eq(M_k, -IndexMatrix(Sum(times(e(i, k_, j), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_eq_neg_e_ikj_a_k", label="(a.13)")
-c.claim("a13-i-matrix", eq(M_i, -SKEW), name="e_ijk_a_i_eq_written_out", label="(a.13)")
-c.claim("a13-i-swap", eq(M_i, -IndexMatrix(Sum(times(e(j, i, k_), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_eq_neg_e_jik_a_i", label="(a.13)")
+c.claim("a12-matrix", eq(M_j, PRINTED_J), name="e_ijk_a_j_eq_printed_matrix", label="(a.12)")
+c.claim("a13-k-antisymmetric", eq(M_k, IndexMatrix(-Sum(times(e(j, i, k_), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_entry_eq_neg_e_jik_a_k", label="(a.13b)")
+c.claim("a13-i-antisymmetric", eq(M_i, IndexMatrix(-Sum(times(e(i, k_, j), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_entry_eq_neg_e_ikj_a_i", label="(a.13c)")
+c.claim("a13-k-matrix", eq(M_k, PRINTED_KI), name="e_ijk_a_k_eq_printed_matrix", label="(a.13)")
+c.claim("a13-k-swap", eq(M_k, -IndexMatrix(Sum(times(e(i, k_, j), A_[k_]), (k_, 1, 3)), i, j)), name="e_ijk_a_k_eq_neg_e_ikj_a_k", label="(a.13d)")
+c.claim("a13-i-matrix", eq(M_i, PRINTED_KI), name="e_ijk_a_i_eq_printed_matrix", label="(a.13a)")
+c.claim("a13-i-swap", eq(M_i, -IndexMatrix(Sum(times(e(j, i, k_), A_[i]), (i, 1, 3)), j, k_)), name="e_ijk_a_i_eq_neg_e_jik_a_i", label="(a.13e)")
 
 
 def component_lines(M, free: tuple, summed, table: str) -> list[str]:
@@ -457,22 +439,21 @@ def component_lines(M, free: tuple, summed, table: str) -> list[str]:
                 id = f"{table}-{r}{s}"
                 term = times(e(*(x.xreplace(at) for x in (i, j, k_))), A_[v])
                 steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v])]
-                c.derivation(id, components(M)[r, s], steps, name=f"entry_{r}{s}_eq_a_{v}", label=table_labels[table])
+                c.derivation(id, components(M)[r, s], steps, name=f"entry_{r}{s}_eq_a_{v}")
                 ids.append(id)
     return ids
 
 
-table_labels = {"a12-entry": "(a.12)", "a13-k-entry": "(a.13)", "a13-i-entry": "(a.13)"}
 component_lines(M_j, (i, k_), j, "a12-entry")
 component_lines(M_k, (i, j), k_, "a13-k-entry")
 component_lines(M_i, (j, k_), i, "a13-i-entry")
 
 a1_, a2_, a3_ = (A_[n] for n in (1, 2, 3))
-c.claim("a14", eq(Skew(va), ImmutableMatrix([[0, -a3_, a2_], [a3_, 0, -a1_], [-a2_, a1_, 0]])), name="skew_eq_paper_matrix", label="(a.14)")
+c.claim("a14", eq(Skew(va), ImmutableMatrix([[0, -a3_, a2_], [a3_, 0, -a1_], [-a2_, a1_, 0]])), name="skew_notation_eq_printed_definition", label="(a.14)")
 c.claim("a15-j", eq(Skew(va), M_j), name="skew_eq_e_ijk_a_j", label="(a.15)")
-c.claim("a15-i", eq(Skew(va), -M_i), name="skew_eq_neg_e_ijk_a_i", label="(a.15)")
-c.claim("a15-k", eq(Skew(va), -M_k), name="skew_eq_neg_e_ijk_a_k", label="(a.15)")
-c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label="(a.15)")
+c.claim("a15-i", eq(Skew(va), -M_i), name="skew_eq_neg_e_ijk_a_i", label="(a.15a)")
+c.claim("a15-k", eq(Skew(va), -M_k), name="skew_eq_neg_e_ijk_a_k", label="(a.15b)")
+c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label="(a.15c)")
 c.claim("a15-transpose", eq(Transpose(Skew(va)), -Skew(va)), name="skew_transpose_eq_neg")
 c.claim("a15-adj", eq(Adj(Skew(va)), va * Transpose(va)), name="adj_skew_eq_outer")
 c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_skew_eq_norm_squared")
@@ -488,4 +469,59 @@ c.claim(
 )
 c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
 c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
-c.claim("a15-rank-bound", le(Rank(Skew(ImmutableMatrix([2, -1, 3]))), 2), name="rank_skew_of_example_le_two", label="(a.15)")
+# rank [a]x = 2 for every a != 0: a 3 x 3 matrix of rank at most 1 has a zero adjugate ([6]), and this one's does not vanish
+c.claim("a15-rank-two", ne(Trace(Adj(Skew(va))), 0), name="trace_adj_skew_ne_zero_of_ne_zero", hypotheses=[ne(Dot(va, va), 0)], label="(a.15d)")
+
+# -- departures from the printed wording -------------------------------------------------------
+
+c.departure(
+    "dep-lc-index-range",
+    title="The range of the indices",
+    printed="The symbol of rank k has indices i_j with, for all k, i_j = 1, 2, ..., k.",
+    used="For every position j, the index i_j runs over 1, ..., k.",
+    why="The quantifier is over the positions j; k is the fixed rank.",
+    uses=("lc-count-k3", "lc-repeat-k3"),
+)
+c.departure(
+    "dep-a1-source",
+    title="The source of the quoted definition",
+    printed="The definition of the determinant is quoted as a fragment of reference 3.",
+    used="Reference 6, Beklemishev's course of analytic geometry and linear algebra, cited in the sentence before.",
+    why="Reference 3 is the report on the uncertainty of the fundamental matrix; the quoted text on permutations and inversions is a linear-algebra textbook's.",
+    uses=("a1-rows-n3", "inv-example"),
+)
+c.departure(
+    "dep-inversion-letter",
+    title="The letter of a disordered entry",
+    printed="A number i_n of the permutation is said to cause a disorder when it stands left of a smaller one.",
+    used="Any entry of the permutation, not only the last one.",
+    why="i_n names the last entry; the definition, and the example 2, 4, 3, 1, count the disorders of every entry.",
+    uses=("inv-example-by", "inv-example"),
+)
+c.departure(
+    "dep-a2-component-letter",
+    title="The component letter under (a.2)",
+    printed="Under (a.2): the i_n-th component of the k-th column.",
+    used="The i-th component of the k-th column.",
+    why="The component index is the summation letter of that column, not the last index i_n.",
+    uses=("a2-cols-n3",),
+)
+c.departure(
+    "dep-a2-twice",
+    title="The number (a.2), printed twice",
+    printed="The number (a.2) tags two displays: the determinant of size n and the 3 x 3 case by columns and by rows.",
+    used="(a.2) for the size-n formula, (a.2a) and (a.2b) for the two 3 x 3 forms.",
+    why="One number, one statement.",
+    uses=("a2-cols-n3", "a2-3x3-cols", "a2-3x3-rows"),
+)
+c.departure(
+    "dep-a5-middle",
+    title="The middle line of (a.5)",
+    printed="The middle of (a.5) writes 1, 0, 0 in the first column while still summing over i.",
+    used="Expand along the first row and sum each of the three terms over i.",
+    why=(
+        "The delta with two equal indices summed over i is 3, and the off-diagonal deltas are not zero for every i; "
+        "the printed determinant has the right value nevertheless (a.5a), so only the step is mended."
+    ),
+    uses=("a5", "a5-printed-middle"),
+)

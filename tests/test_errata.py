@@ -1,0 +1,292 @@
+"""The errata chapter and the sentence-by-sentence reading cannot drift from the claims.
+
+How a changed printed statement is caught mechanically: every item that carries
+one of the paper's numbers (a ``label``) must be accounted for in the reading
+table, ``derivations/reading.yaml``. Either a row marks it *checked*, which says
+that it matches the print, or it is kept as printed (REFUTED, in a *corrected*
+row), or an as-printed twin corrects it, or a departure names it. A label that
+says "as printed" belongs to an as-printed claim or to a definition a departure
+names. So a chapter that rewords a numbered statement without recording it
+fails here, as does a reading row that names an id no page shows.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections import defaultdict
+from pathlib import Path
+
+import pytest
+import yaml
+from sympy import symbols
+
+from litproof import Chapter, Library, Verdict, eq, scalar
+from litproof.checker import Result, expected_verdict
+from litproof.errata import ERRATA_KEY, entry_anchor, errata_items, load_reading, reading_problems, section_of
+from litproof.items import Claim, Definition, Departure, Derivation
+from litproof.render import PageContext, RenderError, render_page, scan_blocks
+
+ROOT = Path(__file__).resolve().parents[1]
+LIBRARY = Library.from_package("derivations")
+READING = load_reading(ROOT / "derivations" / "reading.yaml")
+STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
+
+
+# -- helpers: each is also run on a planted fault below ------------------------------------
+
+
+def label_clashes(library: Library) -> dict[str, list[str]]:
+    """Return the labels that tag more than one item."""
+    by_label: dict[str, list[str]] = defaultdict(list)
+    for item in library:
+        if item.label:
+            by_label[item.label].append(item.id)
+    return {label: ids for label, ids in by_label.items() if len(ids) > 1}
+
+
+def missing_numbers(rows: list[dict]) -> list[str]:
+    """Return the paper's equation numbers that no reading row is for."""
+    have = {row.get("eq") for row in rows}
+    return [n for n in NUMBERS if n not in have]
+
+
+def shown_ids(docs: Path) -> set[str]:
+    """Return the ids the pages show, with a derivation's steps, and the departures when an errata page exists."""
+    shown: set[str] = set()
+    for page in docs.glob("*.md"):
+        for _, id, _ in scan_blocks(page.read_text(encoding="utf-8")):
+            shown.add(id)
+    if ERRATA_KEY in shown:
+        shown |= {x.id for x in LIBRARY if isinstance(x, Departure)}
+    return shown
+
+
+def unaccounted(library: Library, rows: list[dict]) -> list[str]:
+    """Return the labelled items whose relation to the print is not recorded (see the module docstring)."""
+    status: dict[str, set[str]] = defaultdict(set)
+    for row in rows:
+        for id in row.get("ids") or []:
+            status[id].add(row["status"])
+    departed = {u for x in library if isinstance(x, Departure) for u in x.uses}
+    twinned = {x.corrects for x in library if x.as_printed}
+    out = []
+    for item in library:
+        if not item.label or isinstance(item, Departure):
+            continue
+        if item.as_printed:
+            ok = "corrected" in status[item.id]
+        elif item.label.endswith(", as printed"):
+            ok = item.id in departed
+        else:
+            ok = item.id in twinned or item.id in departed or "checked" in status[item.id]
+        if not ok:
+            out.append(f"{item.id} {item.label}")
+    return out
+
+
+def fake_results(library: Library) -> dict[str, Result]:
+    """Every item with the verdict it must have: enough to render pages without checking."""
+    results = {}
+    for item in library:
+        results[item.id] = Result(id=item.id, verdict=expected_verdict(item))
+        if isinstance(item, Derivation):
+            for step in item.step_claims():
+                results[step.id] = Result(id=step.id, verdict=expected_verdict(item))
+    return results
+
+
+def errata_html(library: Library, markdown: str) -> str:
+    ctx = PageContext(library, fake_results(library), STRINGS, "errata.md", anchors={ERRATA_KEY: ""})
+    out, _ = render_page(markdown, ctx)
+    return out
+
+
+# -- labels: one paper number, one statement ------------------------------------------------
+
+
+def test_no_two_items_share_a_label():
+    assert label_clashes(LIBRARY) == {}
+
+
+def test_a_shared_label_is_caught():
+    x = symbols("x", real=True)
+    ch = Chapter("t")
+    ch.claim("one", eq(x, x), name="one", label="(6)")
+    ch.claim("two", eq(x + 0, x), name="two", label="(6)")
+    ch.claim("three", eq(x, x), name="three", label="(6a)")
+    assert label_clashes(Library([ch])) == {"(6)": ["one", "two"]}
+
+
+def test_every_paper_number_tags_one_item():
+    labels = {i.label for i in LIBRARY}
+    assert [n for n in NUMBERS if n not in labels] == []
+
+
+# -- the reading table --------------------------------------------------------------------------
+
+
+def test_every_numbered_equation_has_a_row():
+    assert missing_numbers(READING) == []
+
+
+def test_a_missing_equation_row_is_caught():
+    rows = [r for r in READING if r.get("eq") != "(17)"]
+    assert missing_numbers(rows) == ["(17)"]
+
+
+def test_the_reading_table_is_well_formed():
+    assert reading_problems(READING, LIBRARY) == []
+
+
+def test_a_bad_reading_row_is_caught():
+    rows = [
+        {"at": "x", "section": "pinhole", "says": "y", "ids": ["no-such-id"], "status": "checked"},
+        {"at": "x", "section": "pinhole", "says": "y", "status": "prose"},
+        {"at": "x", "section": "pinhole", "says": "y", "ids": ["eq-7"], "status": "corrected"},
+        {"at": "x", "section": "pinhole", "says": "y", "ids": ["eq-7"], "status": "maybe"},
+    ]
+    problems = reading_problems(rows, LIBRARY)
+    assert any("unknown id 'no-such-id'" in p for p in problems)
+    assert any("says why" in p for p in problems)
+    assert any("kept as printed" in p for p in problems)
+    assert any("'maybe'" in p for p in problems)
+
+
+def test_every_id_in_the_reading_table_is_shown_on_a_page():
+    shown = shown_ids(ROOT / "docs")
+    named = {id for row in READING for id in row.get("ids") or []}
+    assert sorted(named - shown) == []
+
+
+def test_an_unshown_id_in_the_reading_table_is_caught(tmp_path):
+    (tmp_path / "a.md").write_text("```claim\neq-7\n```\n", encoding="utf-8")
+    assert "eq-5" not in shown_ids(tmp_path) and "eq-7" in shown_ids(tmp_path)
+
+
+def test_every_labelled_item_is_accounted_for():
+    assert unaccounted(LIBRARY, READING) == []
+
+
+def test_a_changed_printed_statement_is_caught():
+    """Drop the row that marks (7) as matching the print, and (7) is reported."""
+    rows = [r for r in READING if r.get("eq") != "(7)"]
+    assert unaccounted(LIBRARY, rows) == ["eq-7 (7)"]
+
+
+def test_an_as_printed_label_without_a_departure_is_caught():
+    ch = Chapter("t")
+    ch.define("def-x", scalar("xx", "x"), 1, name="x", label="(1), as printed")
+    assert unaccounted(Library([ch]), []) == ["def-x (1), as printed"]
+
+
+INLINE = re.compile(r"(?<!\\)\$([^$\n]+)\$")
+RELATION = re.compile(r"=|<|>|\\le\b|\\ge\b|\\leq|\\geq|\\neq|\\ne\b|\\sim|\\in\b")
+
+
+def typed_relations(texts: list[str]) -> list[str]:
+    """Return inline formulas that state a relation: those must come from checked objects, not be typed."""
+    return [m.group(0) for t in texts for m in INLINE.finditer(t) if RELATION.search(m.group(1))]
+
+
+def test_the_words_of_the_reading_and_the_departures_type_no_relation():
+    words = [row.get(k) or "" for row in READING for k in ("says", "why")]
+    words += [v for x in LIBRARY if isinstance(x, Departure) for v in (x.printed, x.used, x.why, x.title) if isinstance(v, str)]
+    assert typed_relations(words) == []
+    assert typed_relations(["fine $g_f$", "typed $g_f \\le 1/2$"]) == ["$g_f \\le 1/2$"]
+
+
+def test_every_departure_names_existing_shown_ids():
+    shown = shown_ids(ROOT / "docs")
+    for item in LIBRARY:
+        if isinstance(item, Departure):
+            assert item.uses, item.id
+            assert set(item.uses) <= shown, f"{item.id}: {sorted(set(item.uses) - shown)}"
+            assert item.title and item.why and item.printed is not None and item.used is not None, item.id
+
+
+# -- the errata chapter ---------------------------------------------------------------------------
+
+ERRATA_PAGE = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+
+
+def test_the_errata_chapter_is_in_the_nav():
+    nav = (ROOT / "mkdocs.yml").read_text(encoding="utf-8")
+    assert "errata.md" in nav and "reading.md" in nav
+
+
+def test_every_as_printed_claim_and_departure_is_in_the_errata_chapter():
+    out = errata_html(LIBRARY, ERRATA_PAGE)
+    items = errata_items(LIBRARY)
+    assert {x.id for x in items if x.as_printed} == {x.id for x in LIBRARY if getattr(x, "as_printed", False)}
+    missing = [x.id for x in items if f'id="{entry_anchor(x.id)}"' not in out]
+    assert missing == []
+    assert len(items) == out.count('class="lp-errata-entry')
+
+
+def test_each_printed_entry_shows_its_correction():
+    out = errata_html(LIBRARY, ERRATA_PAGE)
+    for item in errata_items(LIBRARY):
+        if not isinstance(item, Departure):
+            start = out.index(f'id="{entry_anchor(item.id)}"')
+            entry = out[start : out.find('class="lp-errata-entry', start + 1)]
+            assert "lp-errata-corrected" in entry and f"#{item.corrects}" in entry, item.id
+
+
+def test_an_errata_item_outside_the_listed_sections_is_caught():
+    x = symbols("x", real=True)
+    ch = Chapter("elsewhere")
+    ch.claim("good", eq(x, x), name="good")
+    ch.claim("bad", eq(x, 2 * x), name="bad", as_printed=True, corrects="good")
+    with pytest.raises(RenderError, match="in no listed section"):
+        errata_html(Library([ch]), "```errata\npinhole | The pinhole camera\n```\n")
+
+
+def test_a_departure_entry_shows_printed_used_why_and_links():
+    x = symbols("x", real=True)
+    ch = Chapter("t")
+    ch.claim("good", eq(x, x), name="good", label="(1)")
+    ch.departure("dep-t", title="A slip", printed="the word ray", used=eq(x, x), why="because", uses=("good",))
+    lib = Library([ch])
+    out = errata_html(lib, "```errata\nt | The section\n```\n")
+    assert 'id="errata-dep-t"' in out and "A slip" in out and "the word ray" in out and "because" in out
+    assert 'href="#good"' in out
+    assert section_of(lib["dep-t"]) == "t" and lib["dep-t"].kind == "departure"
+
+
+def test_a_used_item_links_back_to_its_entry():
+    x = symbols("x", real=True)
+    ch = Chapter("t")
+    ch.claim("good", eq(x, x), name="good", label="(1)")
+    ch.claim("bad", eq(x, 2 * x), name="bad", as_printed=True, corrects="good")
+    ch.departure("dep-t", title="A slip", printed="ray", used="line", why="because", uses=("good",))
+    lib = Library([ch])
+    ctx = PageContext(lib, fake_results(lib), STRINGS, "page.md", anchors={ERRATA_KEY: "../errata/"})
+    out, _ = render_page("```claim\ngood\nbad\n```\n", ctx)
+    assert 'href="../errata/#errata-dep-t"' in out and 'href="../errata/#errata-bad"' in out
+    alone = PageContext(lib, fake_results(lib), STRINGS, "page.md")  # no errata page: no back links
+    assert "lp-errata-back" not in render_page("```claim\ngood\n```\n", alone)[0]
+
+
+def test_a_departure_is_recorded_not_checked():
+    ch = Chapter("t")
+    dep = ch.departure("dep-t", title="A slip", printed="ray", used="line", why="because")
+    assert expected_verdict(dep) is Verdict.DEFINED and not isinstance(dep, (Claim, Definition))
+
+
+# -- the built site ----------------------------------------------------------------------------------
+
+
+def test_the_built_errata_page_shows_counterexamples_and_every_entry(built_site):
+    page = (built_site / "errata" / "index.html").read_text(encoding="utf-8")
+    for item in errata_items(LIBRARY):
+        assert f'id="{entry_anchor(item.id)}"' in page, item.id
+    report = {e["id"]: e for e in json.loads((ROOT / "build" / "report.json").read_text(encoding="utf-8"))["items"]}
+    for item in errata_items(LIBRARY):
+        if item.as_printed:
+            start = page.index(f'id="{entry_anchor(item.id)}"')
+            entry = page[start : page.find('class="lp-errata-entry', start + 1)]
+            assert ("lp-refutation" in entry) == bool(report[item.id]["counterexample"]), item.id
+    reading = (built_site / "reading" / "index.html").read_text(encoding="utf-8")
+    assert reading.count('class="lp-reading-') >= len(READING)
