@@ -12,7 +12,10 @@ Main definitions
              focal length, pixel sizes, image width, metric image coordinates
 * def-frame  i_f, j_f, k_f from a unit-free quaternion (covers every rotation)
 * def-u-metric, def-v-metric   similar triangles on the front image plane
-* def-g, def-u, def-v, def-alpha   the dimensionless quantities under (1), (2)
+* def-g, def-u, def-v-printed   the dimensionless quantities under (1), as printed
+* def-v, def-alpha   v in pixel heights and the aspect ratio the notes use (departures);
+  def-alpha-printed  the printed aspect ratio
+* def-tau, def-cos-fov   tan and cos of the horizontal field of view theta_f
 * def-lambda (2), def-K (3), def-R (3), def-ubar (4), def-S (4),
   def-P, def-M, def-Q, def-q (6)
 
@@ -21,16 +24,21 @@ Main statements
 * frame-orthonormal      rotation_mul_transpose_eq_one : R_f R_f^T = I
 * frame-right-handed     frame_cross_eq_k : i_f x j_f = k_f
 * rotation-det           det_rotation_eq_one : det R_f = 1
-* eq-1-u, eq-1-v         the projection (1), the second under square pixels
-* eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d) for any pixel shape
+* eq-1-u, eq-1-v         the projection (1), as printed, for pixels of any shape
+* eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d): (1) for v in pixel heights
 * range-u-*, range-v-*   u, v lie in [-1/2, 1/2] on the sensor
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
-* g-half-cot             g_f = 1/(2 tan(theta/2)), theta the horizontal field of view
+* cos-fov-is-cosine      cos(2 atan tau) is the half-angle form of cos theta_f
+* g-half-sign            1/2 - g_f = -cos theta_f * (positive weight): g_f <= 1/2 iff theta_f >= pi/2
+* g-le-half-of-wide      g_f <= 1/2 when tan(theta_f/2) >= 1
 * eq-2-u, eq-2-v         (2); eq-2-v-as-printed REFUTED (aspect ratio inverted)
+* aspect-ratio-reciprocal  the printed ratio is the reciprocal of the one used
 * KR-rows                K_f R_f = (g i, alpha g j, k)^T, with derivation KR-product
 * eq-5                   lambda u = K R (s - t) = K (R | -R t) S
 * eq-6, shape-*          M = (Q | q) and the sizes; shape-Q-as-printed REFUTED
 * eq-7, eq-8, eq-9       the camera equation, its projective meaning, its split form
+* line-depth             the point at mu on the line has depth mu lambda: (8) covers a line, not a ray
+* dep-*                  departures from the print, shown in the errata chapter
 * principal-point        the optical axis images to the origin
 
 Notation

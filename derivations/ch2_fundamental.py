@@ -21,6 +21,7 @@ Main statements
 * eq-12                     the scene point eliminated
 * eq-14                     lambda_2 u_2 + lambda_1 n_2 = p_21
 * p21-eq-image-of-centre    p_21 = Q_2 (t_1 - t_2): the image of camera 1's centre in camera 2
+* p21-baseline              Q_2^-1 p_21 = t_1 - t_2: p_21 = 0 exactly when the centres coincide
 * one-equation-remains      |u x n|^2 p - ... = (p . (u x n)) (u x n), for all u, n, p
 * elimination-needs-noncollinear   a witness (REFUTED on purpose): without u x n != 0 the one equation says nothing
 

@@ -10,9 +10,12 @@ Main statements
 ---------------
 * eq-15-components         the system (15), written out by components
 * cramer-lambda-2, cramer-lambda-1   Cramer's formulas, where u_1 n_2 - u_2 n_1 != 0
-* first-method             the chain from the third equation to the triple product (p, n, u)
+* first-method             denominator_mul_third_equation_eq_triple_product: D (third equation) = (p, n, u)
 * first-method-zero        the third equation holds: the chain's start is zero
 * first-method-det-as-printed   REFUTED: the printed determinant repeats p_1 in every row
+* cross-eq-cramer-denominators  u x n has the three Cramer determinants as components
+* cramer-witness-cross, cramer-fails-of-witness   u x n != 0, yet u_1 n_2 - u_2 n_1 = 0
+* cramer-remedy-of-witness, cramer-pair-13        equations 1 and 3 instead: -(p, n, u)
 
 References
 ----------

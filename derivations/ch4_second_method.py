@@ -17,9 +17,10 @@ Main statements
 * triple-eq-det            (p, n, u) = det(p n u)
 * eq-17                    u_2 x n_2 = -u_2 x H_12 u_1 = -u_2 x Q_2 Q_1^-1 u_1
 * collinear-image-is-epipole   u_2 x p_21 = lambda_1 (u_2 x n_2): when (17) fails, u_2 is the epipole
+* coincident-image, eq-17-fails-of-coincident   t_1 = t_2: (17) fails for every scene point
 * eq-18, eq-19             the constraint in the two-camera notation
 * eq-20                    its component form, derivation
-* eq-21, eq-21-shape       u_2^T F u_1 = 0; eq-21-as-printed REFUTED (a row is needed)
+* eq-21, eq-21-shape       u_2^T F u_1 = 0; eq-21-as-printed REFUTED (the printed product needs a row)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
 * det-F-eq-zero            det F = 0

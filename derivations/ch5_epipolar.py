@@ -21,6 +21,7 @@ Main statements
 * fundamental-transpose-mul-epipole-eq-zero, fundamental-mul-epipole-eq-zero
 * epipolar-line-through-epipole   every line F u_1 passes through e_2
 * adj-skew-mul, det-adj, trace-outer   the rank-two argument; rank-F-example, rank-F-coincident
+* adj-F, trace-H-adj-F     the argument applied to F itself: tr(H adj F) = det H |p_21|^2
 * coincident-centres-F-zero, coincident-centres-homography
 * hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
 * skew-mul-matrix, hz-essential   F = det(K_2) K_2^-T [t]x R K_1^-1

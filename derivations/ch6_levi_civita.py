@@ -19,13 +19,14 @@ Main statements
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
 * lc-count-k*, lc-fewer                      k! nonzero components of k^k; lc-fewer-as-printed REFUTED at k = 1
 * cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
-* sum-convention                             a repeated index is summed (SymPy's tensor contraction)
 * inv-example, inv-example-by, lc-sign-k*    inversions, and e = (-1)^N
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
-* a2-3x3-*, cross-components, triple-*       (a.2) for 3x3, cross and triple products
+* a2-3x3-*, cross-components, triple-sum     (a.2) for 3x3, cross and triple products
 * a4-*, a5, a6, a7, a8, a7-a8-c, a9-*        the contraction, the constant c = 1
 * a10, a10-as-printed                        the double cross product; a sign slip in one printed line
-* a12-*, a13-*, a14, a15-*                   [a]_x from the symbol; a15-rank-one-as-printed REFUTED
+* a12-*, a13-*, a14, a15-*                   [a]_x from the symbol, against the printed matrices
+* a15-rank-two                               tr adj [a]_x != 0 for a != 0: rank 2; a15-rank-one-as-printed REFUTED
+* dep-*                                      departures from the printed wording (errata chapter)
 
 References
 ----------

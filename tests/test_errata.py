@@ -287,6 +287,6 @@ def test_the_built_errata_page_shows_counterexamples_and_every_entry(built_site)
         if item.as_printed:
             start = page.index(f'id="{entry_anchor(item.id)}"')
             entry = page[start : page.find('class="lp-errata-entry', start + 1)]
-            assert ("lp-refutation" in entry) == bool(report[item.id]["counterexample"]), item.id
+            assert ("lp-refutation" in entry) == (report[item.id]["counterexample"] is not None), item.id
     reading = (built_site / "reading" / "index.html").read_text(encoding="utf-8")
     assert reading.count('class="lp-reading-') >= len(READING)
