@@ -38,6 +38,8 @@ nav:
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
   - "Appendix A. The Levi-Civita symbol": appendix-a.md
+  - "Errata": errata.md
+  - "The paper, sentence by sentence": reading.md
   - References: references.md
 markdown_extensions:
   - admonition
@@ -63,6 +65,7 @@ plugins:
 extra_css:
   - assets/mathjax-svg.css
   - assets/litproof.css
+  - assets/errata.css
 # `mkdocs serve` rebuilds when the chapters' mathematics changes, not only the Markdown.
 watch:
   - derivations

@@ -56,8 +56,8 @@ __all__ = [
 ]
 
 #: The kinds of block a page may show; each is a fence whose info string is the kind.
-KINDS = ("claim", "vocabulary", "figure", "table", "timing")
-BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
+KINDS = ("claim", "vocabulary", "figure", "table", "timing", "errata", "sentences")
+BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 #: Inline math as pymdownx.arithmatex finds it: ``$...$`` (no space inside the dollars) or ``\(...\)``.
@@ -250,6 +250,9 @@ def scan_blocks(markdown: str) -> list[tuple[str, str, int]]:
     for f in scan_fences(markdown):
         if f.kind not in KINDS or f.kind == "timing":  # a timing block links to rows shown elsewhere
             continue
+        if f.kind in ("errata", "sentences"):  # generated pages: one pseudo-id marks where they live
+            out.append((f.kind, "@" + f.kind, f.line))
+            continue
         for offset, line in enumerate(f.body.splitlines()):
             if line.strip():
                 for id in expand_ids(line.split("|", 1)[0].strip()):
@@ -374,7 +377,10 @@ def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
 
 
 def _tag(item: Item) -> str:
-    return rf" \tag{{{item.label.strip('()')}}}" if item.label else ""
+    if not item.label:
+        return ""
+    bare = re.fullmatch(r"\(([^()]*)\)", item.label)  # "(6a)" prints as a tag; "(6), as printed" as it is
+    return rf" \tag{{{bare.group(1)}}}" if bare else rf" \tag*{{{item.label}}}"
 
 
 def _relation(rel: Relation) -> str:
@@ -592,12 +598,14 @@ def _symbol_tex(name: str) -> str:
 
 
 def _errata(ctx: PageContext, item: Item) -> str:
+    from .errata import back_links
+
     if item.as_printed and item.corrects:
-        return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>'
+        return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>' + back_links(ctx, item)
     corrected = [other.id for other in ctx.library if other.as_printed and other.corrects == item.id]
     if corrected:
-        return f'<p class="lp-errata">{ctx.s("corrects")} {_links(ctx, corrected)}</p>'
-    return ""
+        return f'<p class="lp-errata">{ctx.s("corrects")} {_links(ctx, corrected)}</p>' + back_links(ctx, item)
+    return back_links(ctx, item)
 
 
 def _head(ctx: PageContext, item: Item, result: Result) -> str:
@@ -664,7 +672,7 @@ def _number(label: str) -> str:
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
     body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
-    return body + _conditions(ctx, item)
+    return body + _conditions(ctx, item) + _errata(ctx, item)
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
@@ -789,6 +797,10 @@ def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+    if kind in ("errata", "sentences"):
+        from .errata import render_block as errata_block
+
+        return errata_block(ctx, kind, body, first_line)
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = []
