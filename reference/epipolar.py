@@ -1,0 +1,224 @@
+"""Epipolar geometry in NumPy: the reference implementation of the site's formulas.
+
+Conventions (the chapter "For implementers" checks each one):
+
+* a camera is its 3x3 block ``Q = K R`` and its centre ``t``; its 3x4 matrix is
+  ``P = (Q | -Q t) = K (R | tvec)`` with OpenCV's ``tvec = -R t``;
+* ``F`` satisfies ``x2^T F x1 = 0``, as OpenCV's ``findFundamentalMat(pts1, pts2)``;
+* points are rows: ``N x 2`` (pixels, ``w = 1``) or ``N x 3`` (homogeneous);
+* distances are squared, in the units of the points, as OpenCV's ``sampsonDistance``
+  and Hartley-Zisserman (11.9), (11.10).
+
+Every function works on float64 arrays and, unchanged, on NumPy object arrays of
+exact numbers (``fractions.Fraction``, or SymPy ``Rational`` where a square root is
+taken). ``tests/test_reference.py`` evaluates them exactly and requires equality
+with the proved formulas.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "DegenerateError",
+    "adjugate3",
+    "algebraic_residual",
+    "det3",
+    "epipolar_lines",
+    "epipoles",
+    "fundamental_from_cameras",
+    "fundamental_from_projections",
+    "mismatch",
+    "point_line_distance",
+    "same_up_to_scale",
+    "sampson_distance",
+    "skew",
+    "symmetric_epipolar_distance",
+]
+
+#: relative size below which a baseline, an epipole or a line is rounding noise
+RTOL = 1e-13
+
+
+class DegenerateError(ValueError):
+    """The input has no fundamental matrix: the centres coincide, or F has rank below two."""
+
+
+def skew(a):
+    """Return [a]x, the matrix with [a]x b = a x b."""
+    a1, a2, a3 = a
+    z = a1 * 0
+    return np.array([[z, -a3, a2], [a3, z, -a1], [-a2, a1, z]])
+
+
+def det3(m):
+    """Return the determinant of a 3x3 matrix by cofactors (exact on exact entries)."""
+    return m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]) - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0]) + m[0, 2] * (m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0])
+
+
+def adjugate3(m):
+    """Return adj(m): its columns are the cross products of m's rows, so m adj(m) = det(m) I."""
+    r1, r2, r3 = m[0], m[1], m[2]
+    return np.array([_cross(r2, r3), _cross(r3, r1), _cross(r1, r2)]).T
+
+
+def _cross(a, b):
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def _inv3(m):
+    return adjugate3(m) / det3(m)
+
+
+def _sumsq(a):
+    return (np.asarray(a) ** 2).sum()
+
+
+def _sqrt(x):
+    """Square root, elementwise: NumPy's on floats, SymPy's exact root on object arrays."""
+    x = np.asarray(x)
+    if x.dtype == object:
+        import sympy
+
+        return np.vectorize(sympy.sqrt, otypes=[object])(x)
+    return np.sqrt(x)
+
+
+def fundamental_from_cameras(Q1, t1, Q2, t2, rtol=RTOL):
+    """Return F = [Q2 (t1 - t2)]x Q2 Q1^-1 for cameras (Q_f, t_f) (claim impl-F-well-conditioned).
+
+    The baseline is subtracted before anything is multiplied: q2 - H12 q1 gives the
+    same F in exact arithmetic but cancels digits when the centres are far from the
+    origin. Raises DegenerateError when |t1 - t2| <= rtol max(|t1|, |t2|).
+    """
+    Q1, t1, Q2, t2 = (np.asarray(a) for a in (Q1, t1, Q2, t2))
+    baseline = t1 - t2
+    if _sumsq(baseline) <= rtol**2 * max(_sumsq(t1), _sumsq(t2)):
+        raise DegenerateError("the camera centres coincide: F = 0, and the images are related by the homography H12")
+    return skew(Q2 @ baseline) @ Q2 @ _inv3(Q1)
+
+
+def fundamental_from_projections(P1, P2, rtol=RTOL):
+    """Return the site's F from 3x4 camera matrices P = (Q | q) (claim impl-F-from-projections).
+
+    Camera 1's centre is -Q1^-1 q1; its image P2 (c1; 1) in camera 2 is the epipole e2.
+    Raises DegenerateError when |e2| is at the rounding level of Q2 c1 and q2.
+    """
+    P1, P2 = np.asarray(P1), np.asarray(P2)
+    Q1, q1, Q2, q2 = P1[:, :3], P1[:, 3], P2[:, :3], P2[:, 3]
+    Q1_inv = _inv3(Q1)
+    moved = Q2 @ (-(Q1_inv @ q1))
+    e2 = moved + q2
+    if _sumsq(e2) <= rtol**2 * (_sumsq(moved) + _sumsq(q2)):
+        raise DegenerateError("the camera centres coincide (to rounding): F would be noise")
+    return skew(e2) @ Q2 @ Q1_inv
+
+
+def _unit(e):
+    """Scale a homogeneous vector to length one, with its last nonzero entry positive."""
+    e = e / _sqrt(_sumsq(e))
+    last = next(x for x in e[::-1] if x != 0)
+    return -e if last < 0 else e
+
+
+def epipoles(F, rtol=RTOL):
+    """Return (e1, e2), unit homogeneous vectors with F e1 = 0 and F^T e2 = 0 (claims impl-F-mul-adj, impl-adj-mul-F).
+
+    adj F = -det(H12) e1 e2^T: its largest column is e1, its largest row is e2. No
+    entry is divided by e3, so an epipole at infinity (e3 = 0) is returned as it is.
+    """
+    F = np.asarray(F)
+    adj = adjugate3(F)
+    cols, rows = (adj**2).sum(axis=0), (adj**2).sum(axis=1)
+    if max(cols) <= rtol**2 * _sumsq(F) ** 2:
+        raise DegenerateError("F has rank below two: the epipoles are not defined")
+    return _unit(adj[:, int(np.argmax(cols))]), _unit(adj[int(np.argmax(rows)), :])
+
+
+def _apply(G, x):
+    """Return the rows G x_i for points x given as N x 2 (w = 1) or N x 3."""
+    x = np.asarray(x)
+    if x.shape[-1] == 2:
+        return x @ G[:, :2].T + G[:, 2]
+    return x @ G.T
+
+
+def _dehomogenised(x):
+    x = np.asarray(x)
+    return x if x.shape[-1] == 2 else x[:, :2] / x[:, 2:3]
+
+
+def epipolar_lines(F, points, which=1, rtol=RTOL):
+    """Return the epipolar lines (a, b, c) with a^2 + b^2 = 1 in the other image, one row per point.
+
+    which=1: points in image 1, lines F x1 in image 2; which=2: points in image 2,
+    lines F^T x2 in image 1 (OpenCV's computeCorrespondEpilines(points, which, F)).
+    A point at the epipole has no line: where sqrt(a^2 + b^2) <= rtol |F| |x| the row is NaN.
+    """
+    F = np.asarray(F)
+    G = F if which == 1 else F.T
+    lines = _apply(G, points)
+    norm_sq = lines[:, 0] ** 2 + lines[:, 1] ** 2
+    x = np.asarray(points)
+    size_sq = (x**2).sum(axis=1) + (1 if x.shape[-1] == 2 else 0)
+    noise = norm_sq <= rtol**2 * _sumsq(F) * size_sq
+    out = lines / _sqrt(np.where(noise, 1, norm_sq))[:, None]
+    out[noise] = np.nan
+    return out
+
+
+def point_line_distance(lines, points):
+    """Return the signed distances a x + b y + c of points (N x 2) from unit lines (N x 3)."""
+    return lines[:, 0] * points[:, 0] + lines[:, 1] * points[:, 1] + lines[:, 2]
+
+
+def algebraic_residual(F, x1, x2):
+    """Return r_i = x2_i^T F x1_i for corresponding rows (definition impl-def-r); N x 3 rows are used as given."""
+    l2 = _apply(np.asarray(F), x1)
+    x2 = np.asarray(x2)
+    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1]
+    return r + (l2[:, 2] if x2.shape[-1] == 2 else l2[:, 2] * x2[:, 2])
+
+
+def sampson_distance(F, x1, x2):
+    """Return the squared Sampson distance r^2 / (l1_1^2 + l1_2^2 + l2_1^2 + l2_2^2) (definition impl-def-sampson).
+
+    Points are taken with w = 1 (N x 3 rows are divided by w). This is OpenCV's
+    sampsonDistance and Hartley-Zisserman (11.9): the squared length of the shortest
+    step of the four coordinates that zeroes the linearised residual.
+    """
+    F = np.asarray(F)
+    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
+    l2, l1 = _apply(F, x1), _apply(F.T, x2)
+    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1] + l2[:, 2]
+    return r * r / (l1[:, 0] ** 2 + l1[:, 1] ** 2 + l2[:, 0] ** 2 + l2[:, 1] ** 2)
+
+
+def symmetric_epipolar_distance(F, x1, x2):
+    """Return r^2/(l2_1^2 + l2_2^2) + r^2/(l1_1^2 + l1_2^2), the sum of both squared point-line distances (impl-def-symmetric)."""
+    F = np.asarray(F)
+    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
+    l2, l1 = _apply(F, x1), _apply(F.T, x2)
+    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1] + l2[:, 2]
+    r2 = r * r
+    return r2 / (l2[:, 0] ** 2 + l2[:, 1] ** 2) + r2 / (l1[:, 0] ** 2 + l1[:, 1] ** 2)
+
+
+def mismatch(F, G):
+    """Return sin^2 of the angle between F and G as 9-vectors: |g f^T - f g^T|^2 / (2 |f|^2 |g|^2) (claim impl-scale-gap).
+
+    It is 0 exactly when G = k F for some k of either sign, never divides by an
+    entry (F_33 is 0 whenever the optical axes meet), and in floating point it is
+    accurate down to about (1e-16)^2, where 1 - cos^2 would stop at 1e-16.
+    """
+    f, g = np.asarray(F).reshape(-1), np.asarray(G).reshape(-1)
+    W = np.outer(g, f) - np.outer(f, g)
+    return (W**2).sum() / (2 * (f**2).sum() * (g**2).sum())
+
+
+def same_up_to_scale(F, G, rtol=1e-9):
+    """Return True when G = k F for some nonzero k, to relative tolerance rtol (|sin angle| <= rtol); False for a zero matrix."""
+    f, g = np.asarray(F).reshape(-1), np.asarray(G).reshape(-1)
+    if not (f**2).sum() or not (g**2).sum():
+        return False
+    return bool(mismatch(F, G) <= rtol**2)
