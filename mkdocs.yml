@@ -6,6 +6,7 @@ use_directory_urls: true
 strict: true
 exclude_docs: |
   strings/
+  vectors/*.md
 theme:
   name: material
   font: false
@@ -22,6 +23,7 @@ nav:
   - "3. The first method": first-method.md
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
+  - "For implementers": implementers.md
   - "Appendix A. The Levi-Civita symbol": appendix-a.md
 markdown_extensions:
   - admonition
@@ -36,6 +38,9 @@ markdown_extensions:
   - pymdownx.superfences
   - pymdownx.highlight:
       use_pygments: true
+  - pymdownx.snippets:
+      base_path: ["."]
+      check_paths: true
 plugins:
   - search
   - litproof:

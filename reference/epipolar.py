@@ -135,12 +135,40 @@ def epipoles(F, rtol=RTOL):
     return _unit(adj[:, int(np.argmax(cols))]), _unit(adj[int(np.argmax(rows)), :])
 
 
+#: rows per block: the temporaries of one block stay in cache, which makes 10^6 rows several times faster
+BLOCK = 8192
+
+
+def _columns(x):
+    """Return the columns x, y, w of points given as N x 2 (w = 1) or N x 3 rows."""
+    return (x[:, 0], x[:, 1], 1) if x.shape[-1] == 2 else (x[:, 0], x[:, 1], x[:, 2])
+
+
+def _line(G, x, y, w, rows=3):
+    """Return the coefficients (a, b, c) of the lines G (x, y, w), or only the first ``rows`` of them."""
+    out = []
+    for i in range(rows):
+        a = G[i, 0] * x
+        a += G[i, 1] * y
+        a += G[i, 2] * w
+        out.append(a)
+    return out
+
+
+def _blocked(kernel, F, x1, x2):
+    """Apply a row-wise kernel to corresponding rows, BLOCK rows at a time."""
+    F, x1, x2 = np.asarray(F), np.asarray(x1), np.asarray(x2)
+    if len(x1) <= BLOCK:
+        return kernel(F, x1, x2)
+    out = np.empty(len(x1), dtype=np.result_type(F, x1, x2))
+    for start in range(0, len(x1), BLOCK):
+        out[start : start + BLOCK] = kernel(F, x1[start : start + BLOCK], x2[start : start + BLOCK])
+    return out
+
+
 def _apply(G, x):
     """Return the rows G x_i for points x given as N x 2 (w = 1) or N x 3."""
-    x = np.asarray(x)
-    if x.shape[-1] == 2:
-        return x @ G[:, :2].T + G[:, 2]
-    return x @ G.T
+    return np.stack(_line(G, *_columns(np.asarray(x))), axis=-1)
 
 
 def _dehomogenised(x):
@@ -157,9 +185,9 @@ def epipolar_lines(F, points, which=1, rtol=RTOL):
     """
     F = np.asarray(F)
     G = F if which == 1 else F.T
-    lines = _apply(G, points)
-    norm_sq = lines[:, 0] ** 2 + lines[:, 1] ** 2
     x = np.asarray(points)
+    lines = _apply(G, x)
+    norm_sq = lines[:, 0] ** 2 + lines[:, 1] ** 2
     size_sq = (x**2).sum(axis=1) + (1 if x.shape[-1] == 2 else 0)
     noise = norm_sq <= rtol**2 * _sumsq(F) * size_sq
     out = lines / _sqrt(np.where(noise, 1, norm_sq))[:, None]
@@ -172,12 +200,38 @@ def point_line_distance(lines, points):
     return lines[:, 0] * points[:, 0] + lines[:, 1] * points[:, 1] + lines[:, 2]
 
 
+def _residual(F, x1, x2):
+    a, b, c = _line(F, *_columns(x1))
+    X, Y, W = _columns(x2)
+    a *= X
+    b *= Y
+    c *= W
+    a += b
+    a += c
+    return a
+
+
 def algebraic_residual(F, x1, x2):
     """Return r_i = x2_i^T F x1_i for corresponding rows (definition impl-def-r); N x 3 rows are used as given."""
-    l2 = _apply(np.asarray(F), x1)
-    x2 = np.asarray(x2)
-    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1]
-    return r + (l2[:, 2] if x2.shape[-1] == 2 else l2[:, 2] * x2[:, 2])
+    return _blocked(_residual, F, x1, x2)
+
+
+def _sampson(F, x1, x2):
+    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
+    X, Y = x2[:, 0], x2[:, 1]
+    a2, b2, c2 = _line(F, x1[:, 0], x1[:, 1], 1)  # l2 = F x1
+    a1, b1 = _line(F.T, X, Y, 1, rows=2)  # l1 = F^T x2
+    r = a2 * X
+    r += b2 * Y
+    r += c2
+    for t in (a2, b2, a1, b1):
+        t *= t
+    a2 += b2
+    a2 += a1
+    a2 += b1
+    r *= r
+    r /= a2
+    return r  # r^2 / (a1^2 + b1^2 + a2^2 + b2^2)
 
 
 def sampson_distance(F, x1, x2):
@@ -187,21 +241,24 @@ def sampson_distance(F, x1, x2):
     sampsonDistance and Hartley-Zisserman (11.9): the squared length of the shortest
     step of the four coordinates that zeroes the linearised residual.
     """
-    F = np.asarray(F)
+    return _blocked(_sampson, F, x1, x2)
+
+
+def _symmetric(F, x1, x2):
     x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
-    l2, l1 = _apply(F, x1), _apply(F.T, x2)
-    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1] + l2[:, 2]
-    return r * r / (l1[:, 0] ** 2 + l1[:, 1] ** 2 + l2[:, 0] ** 2 + l2[:, 1] ** 2)
+    X, Y = x2[:, 0], x2[:, 1]
+    a2, b2, c2 = _line(F, x1[:, 0], x1[:, 1], 1)
+    a1, b1 = _line(F.T, X, Y, 1, rows=2)
+    r = a2 * X
+    r += b2 * Y
+    r += c2
+    r *= r
+    return r / (a2 * a2 + b2 * b2) + r / (a1 * a1 + b1 * b1)
 
 
 def symmetric_epipolar_distance(F, x1, x2):
     """Return r^2/(l2_1^2 + l2_2^2) + r^2/(l1_1^2 + l1_2^2), the sum of both squared point-line distances (impl-def-symmetric)."""
-    F = np.asarray(F)
-    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
-    l2, l1 = _apply(F, x1), _apply(F.T, x2)
-    r = l2[:, 0] * x2[:, 0] + l2[:, 1] * x2[:, 1] + l2[:, 2]
-    r2 = r * r
-    return r2 / (l2[:, 0] ** 2 + l2[:, 1] ** 2) + r2 / (l1[:, 0] ** 2 + l1[:, 1] ** 2)
+    return _blocked(_symmetric, F, x1, x2)
 
 
 def mismatch(F, G):

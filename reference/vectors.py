@@ -53,6 +53,7 @@ class Pair:
     name: str
     description: str
     cameras: tuple
+    short: str  # a few words for the page's table
     scene: tuple  # scene points, world coordinates
     offsets: tuple = ((R_(1, 2), R_(-1, 3)), (R_(-2), R_(1)), (R_(0), R_(3, 2)))  # pixel offsets added to x2
 
@@ -69,42 +70,49 @@ PAIRS = (
         "general",
         "a general pair: both cameras turned, a baseline with all three components",
         (Camera((1, 0, 0, 0), (0, 0, 0)), Camera((20, 1, -3, 1), (1, R_(1, 5), R_(1, 10)))),
+        "general pair",
         _grid((0, 0, 0), 7),
     ),
     Pair(
         "alpha",
         "non-square pixels in camera 2 (alpha = 4/5)",
         (Camera((1, 0, 0, 0), (0, 0, 0)), Camera((20, -1, -2, 0), (R_(4, 5), 0, R_(1, 5)), pixel_height=R_(1, 80))),
+        "alpha = 4/5 in camera 2",
         _grid((0, 0, 0), 7),
     ),
     Pair(
         "offset",
         "principal points away from the sensor's centre",
         (Camera((1, 0, 0, 0), (0, 0, 0), principal=(R_(300), R_(260))), Camera((20, 1, -2, 0), (1, 0, R_(1, 5)), principal=(R_(350), R_(220)))),
+        "offset principal points",
         _grid((0, 0, 0), 7),
     ),
     Pair(
         "convergent",
         "optical axes that meet at the origin, so F_33 = 0 in centred coordinates",
         (Camera((3, 0, 1, 0), (-3, 0, -4)), Camera((3, 0, -1, 0), (3, 0, -4))),
+        "axes meet: centred F_33 = 0",
         _grid((0, 0, -1), 1),
     ),
     Pair(
         "sideways",
         "a baseline perpendicular to both optical axes: both epipoles at infinity (e_3 = 0)",
         (Camera((1, 0, 0, 0), (0, 0, 0)), Camera((1, 0, 0, 0), (1, 0, 0))),
+        "both epipoles at infinity",
         _grid((0, 0, 0), 7),
     ),
     Pair(
         "far",
         "near-degenerate in floating point: centres near 5e6, a baseline of 1",
         (Camera((1, 0, 0, 0), (FAR, FAR, FAR)), Camera((40, 1, -1, 1), (FAR + 1, FAR + R_(1, 5), FAR + R_(1, 10)))),
+        "centres near 5e6",
         _grid((FAR, FAR, FAR), 7),
     ),
     Pair(
         "short-baseline",
         "near-degenerate: a baseline of 1e-6 of the depth",
         (Camera((1, 0, 0, 0), (0, 0, 0)), Camera((1, 0, 0, 0), (R_(7, 1_000_000), R_(3, 1_000_000), R_(2, 1_000_000)))),
+        "baseline 1e-6 of the depth",
         _grid((0, 0, 0), 7),
     ),
 )
@@ -245,7 +253,7 @@ def document() -> dict:
             entry["tvec"] = _matrix(-cam["R"] * cam["t"], _exact)
             _both("P_pixels", cam["K_pixels"].row_join(-cam["K_pixels"] * cam["R"] * cam["t"]), entry)
             cams.append(entry)
-        item = {"name": pair.name, "description": pair.description, "cameras": cams}
+        item = {"name": pair.name, "description": pair.description, "short": pair.short, "cameras": cams}
         for key in ("F", "F_pixels", "e1", "e2", "e1_pixels", "e2_pixels"):
             _both(key, v[key], item)
         rows = []
@@ -350,7 +358,7 @@ def _epipole(e) -> str:
 
 def table_md(doc: dict) -> str:
     lines = [
-        "| pair | what it exercises | e1 (pixels) | e2 (pixels) | centred F_33 | Sampson distance of the 3 moved points (pixels) |",
+        "| pair | what it exercises | e1 (pixels) | e2 (pixels) | centred F_33 | Sampson distance of the moved points (pixels) |",
         "| --- | --- | --- | --- | --- | --- |",
     ]
     for pair in doc["pairs"]:
@@ -358,7 +366,7 @@ def table_md(doc: dict) -> str:
         res = ", ".join(_g(r["sampson_float"] ** 0.5) for r in moved)
         f33 = pair["F"][2][2] if len(pair["F"][2][2]) < 18 else _g(pair["F_float"][2][2])
         e1, e2 = _epipole(pair["e1_pixels_float"]), _epipole(pair["e2_pixels_float"])
-        lines.append(f"| `{pair['name']}` | {pair['description']} | {e1} | {e2} | `{f33}` | {res} |")
+        lines.append(f"| `{pair['name']}` | {pair['short']} | {e1} | {e2} | `{f33}` | {res} |")
     return "\n".join(lines) + "\n"
 
 
