@@ -110,9 +110,8 @@ def main() -> None:
     print(f"ratio OpenCV one-sided / reference Sampson: {cv / medians['sampson_distance']:.2f}x")
     print(f"ratio OpenCV both images / reference symmetric: {both / medians['symmetric_epipolar_distance']:.2f}x")
     good, naive = digits_lost()
-    print(
-        f"p21 near 5e6, relative error: Q2 (t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e}: {math.log10(naive / np.finfo(float).eps):.1f} digits lost against machine epsilon"
-    )
+    lost = math.log10(naive / np.finfo(float).eps)
+    print(f"p21 near 5e6, relative error: Q2 (t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e}: {lost:.1f} digits lost against machine epsilon")
 
 
 if __name__ == "__main__":
