@@ -6,6 +6,7 @@ use_directory_urls: true
 strict: true
 exclude_docs: |
   strings/
+  vectors/*.md
 theme:
   name: material
   font: false
@@ -37,6 +38,7 @@ nav:
   - "3. The first method": first-method.md
   - "4. The second method": second-method.md
   - "5. Epipolar geometry": epipolar.md
+  - "For implementers": implementers.md
   - "Appendix A. The Levi-Civita symbol": appendix-a.md
   - "Errata": errata.md
   - "The paper, sentence by sentence": reading.md
@@ -54,6 +56,9 @@ markdown_extensions:
   - pymdownx.superfences
   - pymdownx.highlight:
       use_pygments: true
+  - pymdownx.snippets:
+      base_path: ["."]
+      check_paths: true
 plugins:
   - search
   - litproof:
