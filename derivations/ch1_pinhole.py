@@ -236,8 +236,8 @@ FIGURE_POINT = {
 
 def figure_1_values():
     """Return the concrete frame, centre, point and image of Figure 1, computed from the definitions."""
+    from litproof.decide.numeric import NumericEvaluator
     from litproof.items import Library
-    from litproof.numeric import NumericEvaluator
 
     library = Library([chapter])
     point = {qw: 0.0, qx: 0.0, qy: 0.0, qz: 0.0}

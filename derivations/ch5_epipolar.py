@@ -184,8 +184,8 @@ def figure_2_values():
     """Return both images of a few scene points, their epipolar lines and the epipoles, from (23)."""
     import numpy as np
 
+    from litproof.decide.numeric import NumericEvaluator
     from litproof.items import Library
-    from litproof.numeric import NumericEvaluator
 
     from . import ch1_pinhole as pinhole
     from . import ch2_fundamental as fundamental

@@ -8,7 +8,7 @@ import pytest
 from sympy import ImmutableMatrix, Rational, Symbol, symbols
 
 from litproof import Chapter, Cross, Dot, Library, Verdict, check_claim, eq, ge, le, ne, scalar, vector
-from litproof import checker as checker_module
+from litproof.decide import sampling
 
 x, y, z = symbols("x y z", real=True)
 p = Symbol("p", positive=True)
@@ -93,12 +93,12 @@ def test_matrix_claims_are_checked_entry_by_entry():
 
 
 def test_engines_that_disagree_are_an_error(monkeypatch):
-    class Liar(checker_module.NumericEvaluator):
+    class Liar(sampling.NumericEvaluator):
         def value(self, e):
             v = super().value(e)
             return v + 1.0 if e == x * (y + 1) else v
 
-    monkeypatch.setattr(checker_module, "NumericEvaluator", Liar)
+    monkeypatch.setattr(sampling, "NumericEvaluator", Liar)
     _, _, r = decide(eq(x * (y + 1), x * y + x))
     assert r.verdict is Verdict.ERROR
     assert "engines disagree" in r.message

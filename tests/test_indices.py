@@ -13,7 +13,7 @@ from sympy import Determinant, KroneckerDelta, LeviCivita, Mod, Mul, Sum, Symbol
 
 from litproof import Chapter, Library, Verdict, check_claim, eq, lt, matrix
 from litproof.algebra import IndexMatrix, Inversions, InversionsBy, PermutationSum, components
-from litproof.indices import Domain, enumerate_sum, split_terms, walk
+from litproof.decide.indices import Domain, enumerate_sum, split_terms, walk
 
 i, j, k, l = symbols("i j k l", integer=True)
 

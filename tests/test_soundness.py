@@ -23,8 +23,8 @@ from sympy import Determinant, Integer, Inverse, KroneckerDelta, LeviCivita, Mat
 from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix, ne, scalar, vector
 from litproof.algebra import INDEXED, components
 from litproof.checker import check, check_claim
+from litproof.decide.numeric import judge_each
 from litproof.items import LibraryError
-from litproof.numeric import judge_each
 from litproof.verify import Verifier, cache_key, cache_meta, package_digest, summary_table
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -7,11 +7,10 @@ UNKNOWN); :func:`paper_latex` prints the very objects that were checked; the
 MkDocs plugin shows them and the pytest plugin runs them as tests.
 """
 
-__version__ = "0.1.0"
-
-from .algebra import Cross, Dot, HStack, Skew, VStack, matrix, scalar, vector  # noqa: E402
-from .checker import Result, Verdict, check, check_claim  # noqa: E402
-from .items import (  # noqa: E402
+from ._version import __version__
+from .algebra import Cross, Dot, HStack, Skew, VStack, matrix, scalar, vector
+from .checker import Result, Verdict, check, check_claim
+from .items import (
     Chapter,
     Claim,
     Definition,
@@ -27,8 +26,8 @@ from .items import (  # noqa: E402
     lt,
     ne,
 )
-from .printing import paper_latex  # noqa: E402
-from .verify import Verifier  # noqa: E402
+from .printing import paper_latex
+from .verify import Verifier
 
 __all__ = [
     "Chapter",

@@ -23,6 +23,8 @@ Examples
 
 from __future__ import annotations
 
+from typing import Any, ClassVar
+
 from sympy import (
     Add,
     Basic,
@@ -32,6 +34,7 @@ from sympy import (
     IndexedBase,
     Integer,
     MatrixSymbol,
+    Sum,
     Symbol,
     Tuple,
     sympify,
@@ -41,6 +44,10 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 
 __all__ = [
     "NOTATION",
+    "OPERATIONS",
+    "Operation",
+    "has_index_sums",
+    "writes_out",
     "COMPONENT",
     "INDEXED",
     "Adj",
@@ -158,6 +165,39 @@ def is_explicit(m: Basic) -> bool:
     return isinstance(m, ImmutableMatrix) or getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr)
 
 
+class Operation:
+    """What the checker needs to know about an operation class, carried by the class itself.
+
+    ``writes_out``: the expander (:mod:`litproof.decide.expand`) writes it out
+    into an explicit matrix or number once its arguments are explicit.
+    ``walked``: an index sum, written out by :mod:`litproof.decide.indices`
+    (SymPy's ``doit`` on it is slow), so matrix algebra leaves it alone.
+    Every subclass is registered in :data:`OPERATIONS`.
+    """
+
+    __slots__ = ()
+    writes_out: ClassVar[bool] = False
+    walked: ClassVar[bool] = False
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        OPERATIONS.append(cls)
+
+
+#: Every operation class, in the order defined.
+OPERATIONS: list[type] = []
+
+
+def writes_out(e: Basic) -> bool:
+    """Return True when ``e`` holds something the expander writes out: a matrix expression, a sum, an operation that says so."""
+    return e.has(MatrixExpr, Sum, *(c for c in OPERATIONS if c.writes_out))
+
+
+def has_index_sums(e: object) -> bool:
+    """Return True when ``e`` has an index sum: a SymPy ``Sum`` or an operation that is walked."""
+    return isinstance(e, Basic) and e.has(Sum, *(c for c in OPERATIONS if c.walked))
+
+
 def _wrap(printer, arg: Basic) -> str:
     text = printer._print(arg)
     if arg.is_Add or arg.__class__.__name__ in {"MatAdd", "Cross"}:
@@ -165,7 +205,7 @@ def _wrap(printer, arg: Basic) -> str:
     return text
 
 
-class Cross(MatrixExpr):
+class Cross(Operation, MatrixExpr):
     """The cross product ``a x b`` of two 3-vectors, kept unevaluated."""
 
     def __new__(cls, a, b):
@@ -191,8 +231,10 @@ class Cross(MatrixExpr):
         return rf"{_wrap(printer, a)} \times {_wrap(printer, b)}"
 
 
-class Dot(Expr):
+class Dot(Operation, Expr):
     """The scalar product ``a . b`` of two column vectors, kept unevaluated."""
+
+    writes_out = True
 
     is_commutative = True
 
@@ -210,7 +252,7 @@ class Dot(Expr):
         return rf"{_wrap(printer, a)} \cdot {_wrap(printer, b)}"
 
 
-class Skew(MatrixExpr):
+class Skew(Operation, MatrixExpr):
     """The cross-product matrix ``[a]_x`` of a 3-vector: ``[a]_x b = a x b``."""
 
     def __new__(cls, a):
@@ -236,7 +278,7 @@ class Skew(MatrixExpr):
         return rf"\left[{printer._print(self.args[0])}\right]_\times"
 
 
-class _Stack(MatrixExpr):
+class _Stack(Operation, MatrixExpr):
     """Blocks side by side (:class:`HStack`) or on top of each other (:class:`VStack`)."""
 
     axis = 1
@@ -299,8 +341,10 @@ class VStack(_Stack):
         return rf"\begin{{pmatrix}} {rows} \end{{pmatrix}}"
 
 
-class Shape(Expr):
+class Shape(Operation, Expr):
     """The shape of a matrix expression, compared with :class:`Dims` in claims."""
+
+    writes_out = True
 
     def __new__(cls, m):
         return Expr.__new__(cls, sympify(m))
@@ -314,7 +358,7 @@ class Shape(Expr):
         return printer._print(self.args[0])
 
 
-class Dims(Expr):
+class Dims(Operation, Expr):
     """A matrix space ``R^(n x m)``, the value of :class:`Shape`."""
 
     def __new__(cls, *dims):
@@ -325,8 +369,10 @@ class Dims(Expr):
         return rf"\mathbb{{R}}^{{{inner}}}"
 
 
-class Triple(Expr):
+class Triple(Operation, Expr):
     """The triple product ``(a, b, c) = a . (b x c)``, kept unevaluated."""
+
+    writes_out = True
 
     is_commutative = True
 
@@ -343,7 +389,7 @@ class Triple(Expr):
         return r"\left(" + ", ".join(printer._print(x) for x in self.args) + r"\right)"
 
 
-class Adj(MatrixExpr):
+class Adj(Operation, MatrixExpr):
     """The adjugate (classical adjoint) of a square matrix: ``adj(M) M = det(M) I``."""
 
     def __new__(cls, m):
@@ -364,8 +410,10 @@ class Adj(MatrixExpr):
         return rf"\operatorname{{adj}} {_wrap(printer, self.args[0])}"
 
 
-class Rank(Expr):
+class Rank(Operation, Expr):
     """The rank of a matrix with numeric entries (stays unevaluated while entries are symbols)."""
+
+    writes_out = True
 
     def __new__(cls, m):
         m = sympify(m)
@@ -383,11 +431,13 @@ class Rank(Expr):
         return rf"\operatorname{{rank}} {_wrap(printer, self.args[0])}"
 
 
-class JacobianRank(Expr):
+class JacobianRank(Operation, Expr):
     """The rank of the Jacobian of ``f`` with respect to ``wrt`` at the point ``at``.
 
     ``theta`` is only a name for the parameter vector, used when printing.
     """
+
+    writes_out = True
 
     def __new__(cls, f, wrt, at, theta):
         return Expr.__new__(cls, sympify(f), Tuple(*wrt), Tuple(*at), sympify(theta))
@@ -422,7 +472,7 @@ def _permutation_of(args) -> list[int] | None:
     return [v - 1 for v in values] if sorted(values) == list(range(1, len(values) + 1)) else None
 
 
-class Inversions(Function):
+class Inversions(Operation, Function):
     """``N(i_1, ..., i_n)``: the number of pairs that stand out of order in a permutation.
 
     Evaluated by SymPy's :meth:`sympy.combinatorics.Permutation.inversions` once
@@ -443,7 +493,7 @@ class Inversions(Function):
         return "N(" + ", ".join(printer._print(a) for a in self.args) + ")"
 
 
-class InversionsBy(Function):
+class InversionsBy(Operation, Function):
     """The number of smaller entries standing to the right of entry ``x`` of a permutation.
 
     Evaluated by SymPy's :meth:`~sympy.combinatorics.Permutation.inversion_vector`.
@@ -466,7 +516,7 @@ class InversionsBy(Function):
         return rf"N_{{{printer._print(x)}}}(" + ", ".join(printer._print(a) for a in perm) + ")"
 
 
-class PermutationSum(Expr):
+class PermutationSum(Operation, Expr):
     """The sum of ``f`` over every permutation ``(i_1, ..., i_n)`` of ``1 .. n``.
 
     >>> from sympy import symbols
@@ -474,6 +524,9 @@ class PermutationSum(Expr):
     >>> PermutationSum(i * 10 + j, (i, j)).doit()
     33
     """
+
+    writes_out = True
+    walked = True
 
     def __new__(cls, f, variables):
         return Expr.__new__(cls, sympify(f), Tuple(*variables))
@@ -505,11 +558,14 @@ class PermutationSum(Expr):
         return rf"\sum_{{({under})}} {body}"
 
 
-class IndexMatrix(Expr):
+class IndexMatrix(Operation, Expr):
     """The matrix whose entry ``(r, c)`` is ``f`` with row index ``r`` and column index ``c``, from 1.
 
     Printed as the paper writes it, ``(e_{ijk} a_j)_{ik}``.
     """
+
+    writes_out = True
+    walked = True
 
     def __new__(cls, f, row, col, n=3, m=3):
         return Expr.__new__(cls, sympify(f), sympify(row), sympify(col), Integer(n), Integer(m))

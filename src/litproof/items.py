@@ -33,29 +33,16 @@ from pathlib import Path
 from typing import Any
 
 from sympy import (
-    Add,
     Basic,
-    Determinant,
-    Function,
-    ImmutableMatrix,
-    Indexed,
     IndexedBase,
-    Inverse,
-    MatAdd,
-    MatMul,
     MatrixSymbol,
-    Mul,
-    Sum,
     Symbol,
-    Transpose,
     srepr,
     sympify,
 )
-from sympy.matrices.expressions.matexpr import MatrixExpr
-from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, NOTATION, Dot, IndexMatrix, JacobianRank, PermutationSum, Rank, Shape, Triple, free_components
-from .indices import enumerate_sum
+from .algebra import INDEXED, NOTATION
+from .decide.numeric import NumericEvaluator
 
 __all__ = [
     "Chapter",
@@ -441,59 +428,6 @@ class Chapter:
         return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
 
 
-_WRITABLE = (MatrixExpr, Dot, Shape, Sum, Triple, Rank, JacobianRank, PermutationSum, IndexMatrix)
-
-
-def _written_out(e: Basic) -> Basic:
-    """Evaluate bottom-up every matrix expression whose entries are all known."""
-    if not e.args or not e.has(*_WRITABLE):
-        return e
-    if isinstance(e, ImmutableMatrix):
-        return e.applyfunc(_written_out) if any(x.has(*_WRITABLE) for x in e) else e
-    args = [_written_out(a) for a in e.args]
-    explicit = [isinstance(a, ImmutableMatrix) for a in args]
-    if any(explicit) and isinstance(e, (Add, MatAdd)) and all(explicit):
-        return ImmutableMatrix(sum(args[1:], args[0]))
-    if any(explicit) and isinstance(e, (Mul, MatMul)) and all(x or not isinstance(a, MatrixExpr) for a, x in zip(args, explicit, strict=True)):
-        out = args[0]
-        for a in args[1:]:
-            out = out * a
-        return ImmutableMatrix(out)
-    if isinstance(e, Inverse) and explicit[0]:
-        m = args[0]  # adj/det keeps the entries polynomial over one denominator
-        return ImmutableMatrix(m.adjugate(method="berkowitz")) / m.det(method="berkowitz")
-    if isinstance(e, Transpose) and explicit[0]:
-        return args[0].T
-    if isinstance(e, Determinant) and explicit[0]:
-        return _determinant(args[0])
-    rebuilt = e.func(*args)
-    if isinstance(rebuilt, Sum):
-        return enumerate_sum(rebuilt)
-    if isinstance(rebuilt, MatrixExpr) and not rebuilt.atoms(MatrixSymbol):
-        return ImmutableMatrix(rebuilt.doit().as_explicit())
-    return rebuilt.doit()
-
-
-def _evaluated(e: Basic) -> Basic:
-    """Evaluate functions written with ``evaluate=False`` once all their arguments are numbers."""
-    if not isinstance(e, Basic) or not e.has(Function):
-        return e
-    ready = {f: f.func(*f.args) for f in e.atoms(Function) if f.args and all(a.is_number for a in f.args)}
-    return e.xreplace(ready) if ready else e
-
-
-_DETERMINANTS: dict[ImmutableMatrix, Basic] = {}
-
-
-def _determinant(m: ImmutableMatrix) -> Basic:
-    """SymPy's determinant: cofactor expansion up to 6 x 6 (fast on symbols), Berkowitz above; remembered."""
-    if m not in _DETERMINANTS:
-        if len(_DETERMINANTS) > 32:
-            _DETERMINANTS.clear()
-        _DETERMINANTS[m] = m.det(method="laplace" if m.rows <= 6 else "berkowitz")
-    return _DETERMINANTS[m]
-
-
 @dataclass
 class Library:
     """All chapters of a book: lookup, expansion and dependencies."""
@@ -512,8 +446,8 @@ class Library:
                     if item.symbol in self.definitions:
                         raise ValueError(f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})")
                     self.definitions[item.symbol] = item
-        self._explicit: dict[Basic, Basic] = {}
-        self._explicit_kept: dict[tuple[Basic, frozenset], Basic] = {}
+        #: memos the engine's stages keep for this library (expansions, prepared forms); they die with it
+        self.memo: dict[str, Any] = {}
         self._closures: dict[str, list[str]] = {}
         self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
         self._steps = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
@@ -616,75 +550,14 @@ class Library:
         """Return a copy of the library in which definition ``id`` says ``expr``."""
         return self.with_item(replace(self.items[id], expr=sympify(expr)))
 
-    # -- expansion ---------------------------------------------------------
+    def evaluate(self, expr: Basic, *, at: dict[Basic, float]) -> Any:
+        """Return the value of ``expr`` at the point ``at``, in floating point, every definition computed.
 
-    def explicit(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return ``expr`` with every definition expanded, as an explicit SymPy object.
-
-        Leaves in ``keep`` stay free: a claim about them then holds for every value.
+        For figures: the numbers a picture is drawn from come from the same
+        definitions the checker proves things about. A leaf that ``at`` leaves
+        out and no definition fixes is 0.5.
         """
-        leaves = expr.atoms(Symbol, MatrixSymbol)
-        mapping = {leaf: (self._kept(leaf) if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
-        out = _written_out(expr.xreplace({k: v for k, v in mapping.items() if k != v}))
-        if isinstance(out, MatrixExpr) and not isinstance(out, ImmutableMatrix):
-            out = ImmutableMatrix(out.as_explicit())
-        return _evaluated(self._resolve_indexed(out, keep))
-
-    @staticmethod
-    def _kept(leaf: Basic) -> Basic:
-        """A kept leaf stays free: a matrix symbol becomes its matrix of entries."""
-        return free_components(leaf) if isinstance(leaf, MatrixSymbol) else leaf
-
-    def _resolve_indexed(self, e: Basic, keep: frozenset) -> Basic:
-        """Replace ``components(v)[i]`` with integer indices by the entry of ``v``."""
-        if not e.has(Indexed):
-            return e
-        matrices: dict[Basic, Basic] = {}
-        mapping = {}
-        for x in e.atoms(Indexed):
-            leaf = INDEXED.get(x.base)
-            if leaf is None or not all(i.is_Integer for i in x.indices):
-                continue
-            if leaf not in matrices:
-                matrices[leaf] = self.explicit(leaf, keep)
-            rows = [int(i) - 1 for i in x.indices]
-            m = matrices[leaf]
-            mapping[x] = m[tuple(rows)] if isinstance(m, NDimArray) else m[rows[0], rows[1] if len(rows) > 1 else 0]
-        return e.xreplace(mapping) if mapping else e
-
-    def symbolic(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return ``expr`` with definitions expanded at the level of symbols, not components.
-
-        Matrix symbols of free variables stay whole, so that matrix algebra
-        (``Q^{-1} Q = I``, distributing products) can act before any entry is written out.
-        """
-        for _ in range(100):
-            leaves = {}
-            for leaf in expr.atoms(Symbol, MatrixSymbol):
-                definition = self.definitions.get(leaf)
-                if leaf not in keep and definition is not None and definition.expr is not None:
-                    leaves[leaf] = definition.expr
-            if not leaves:
-                return expr
-            expr = expr.xreplace(leaves)
-        raise RecursionError("definitions refer to each other in a cycle")
-
-    def explicit_leaf(self, leaf: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return the explicit value of one leaf: its definition, or its free form."""
-        definition = self.definitions.get(leaf)
-        if keep and definition is not None and definition.expr is not None:
-            key = (leaf, keep)
-            if key not in self._explicit_kept:
-                self._explicit_kept[key] = self.explicit(definition.expr, keep)
-            return self._explicit_kept[key]
-        if leaf not in self._explicit:
-            if definition is not None and definition.expr is not None:
-                self._explicit[leaf] = self.explicit(definition.expr)
-            elif isinstance(leaf, MatrixSymbol):
-                self._explicit[leaf] = free_components(leaf)
-            else:
-                self._explicit[leaf] = leaf
-        return self._explicit[leaf]
+        return NumericEvaluator(self, dict(at)).value(sympify(expr))
 
     # -- dependencies ------------------------------------------------------
 
@@ -717,28 +590,28 @@ class Library:
         elif isinstance(item, Figure):
             ids = list(item.uses)
         for expr in exprs:
-            for leaf in sorted(self._leaves(expr), key=str):
+            for leaf in sorted(self.leaves(expr), key=str):
                 definition = self.definitions.get(leaf)
                 if definition is not None and definition.id != item.id:
                     ids.append(definition.id)
         return list(dict.fromkeys(ids))
 
     @staticmethod
-    def _leaves(expr: Basic) -> set[Basic]:
+    def leaves(expr: Basic) -> set[Basic]:
         """Return the symbols of ``expr``, and those of the arrays its indexed names stand for."""
         symbols, bases = _atoms(expr)
         leaves = set(symbols)
         for base in bases:
             target = INDEXED.get(base)
             if target is not None:
-                leaves |= {target} if isinstance(target, MatrixSymbol) else Library._leaves(target)
+                leaves |= {target} if isinstance(target, MatrixSymbol) else Library.leaves(target)
         return leaves
 
     def expanded_definitions(self, claim: Claim, keep: frozenset = frozenset()) -> list[Definition]:
         """Return the definitions the checker expands for ``claim``: reachable from its expressions, not through ``keep``."""
         exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
         exprs += [x for pair in claim.where for x in pair]
-        stack = [leaf for e in exprs for leaf in self._leaves(e)]
+        stack = [leaf for e in exprs for leaf in self.leaves(e)]
         seen: dict[Basic, Definition] = {}
         while stack:
             leaf = stack.pop()
@@ -746,8 +619,8 @@ class Library:
             if leaf in keep or leaf in seen or definition is None or definition.expr is None:
                 continue
             seen[leaf] = definition
-            stack.extend(self._leaves(definition.expr))
-            stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self._leaves(side))
+            stack.extend(self.leaves(definition.expr))
+            stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self.leaves(side))
         return sorted(seen.values(), key=lambda d: d.id)
 
     def citation_closure(self, ids: Iterable[str]) -> set[str]:
@@ -818,7 +691,7 @@ class Library:
                 for base in expr.atoms(IndexedBase):
                     target = INDEXED.get(base)
                     out[srepr(base)] = srepr(target) if target is not None else "unbound"
-                for leaf in self._leaves(expr):
+                for leaf in self.leaves(expr):
                     out[f"notation:{leaf}"] = NOTATION.get(getattr(leaf, "name", ""), "")
         return out
 

@@ -32,7 +32,7 @@ from typing import Any
 
 import sympy
 
-from . import __version__
+from ._version import __version__
 from .checker import MIN_SAMPLES, WALK_ABOVE, Result, Verdict, aggregate, check_claim, expected_verdict, reconfirm
 from .items import Claim, Derivation, Item, Library
 

@@ -58,7 +58,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixElement
 from sympy.tensor.array import NDimArray
 
-from .algebra import (
+from ..algebra import (
     INDEXED,
     Adj,
     Cross,

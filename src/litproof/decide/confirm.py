@@ -1,0 +1,125 @@
+"""Confirmation without proof: re-confirming a cached verdict, and the quick numeric falsifier.
+
+:func:`reconfirm` evaluates a cached PROVED at fresh points, or a cached
+REFUTED at its stored counterexample, with the numeric evaluator alone.
+:func:`numeric_counterexample` looks for a point where a claim is false in
+milliseconds; it decides nothing (None is no proof).
+"""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+from sympy import (
+    Rational,
+    Symbol,
+)
+
+from ..items import Claim, Library
+from ..verdict import Result, Verdict
+from .prepare import (
+    prepare_for_sampling,
+    walks,
+)
+from .sampling import (
+    falsify,
+    hypotheses_hold,
+    named_symbols,
+    numeric_holds,
+    point_symbols,
+    random_rational,
+    shown,
+    sides_at,
+)
+from .walked import falsify_walked, index_domain, numeric_confirms_walked
+
+__all__ = ["RECONFIRM_POINTS", "numeric_counterexample", "reconfirm"]
+
+
+#: How many fresh points a cached PROVED is re-confirmed at, each time the cache serves it.
+RECONFIRM_POINTS = 1
+
+
+def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
+    """Return where the numeric evaluator alone finds ``claim`` false, or None.
+
+    It costs milliseconds and decides nothing: None is no proof. A mutation
+    test uses it to catch a mutant without the symbolic work.
+    """
+    rng = random.Random(seed)
+    names = point_symbols(named_symbols(library, claim))
+    try:
+        if walks(claim):
+            symbols = sorted(set(names) - set(index_domain(claim).variables), key=lambda x: x.name)
+            return falsify_walked(library, claim, symbols, rng, points)[1]
+        for _ in range(points * 20):
+            point = {x: random_rational(rng, x) for x in names}
+            if not hypotheses_hold(library, claim, {x: float(v) for x, v in point.items()}):
+                continue
+            if not numeric_holds(claim.statement.op, sides_at(library, claim, point, random.Random(rng.random()))):
+                return f"false at {shown(point)}"
+            points -= 1
+            if points <= 0:
+                return None
+    except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError):
+        return None
+    return None
+
+
+def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random) -> str | None:
+    """Re-confirm a cached verdict with the numeric evaluator; return None, or why it does not stand.
+
+    A PROVED is evaluated at :data:`RECONFIRM_POINTS` fresh points that satisfy
+    the hypotheses; a REFUTED at its stored counterexample, which must satisfy
+    the hypotheses and make the statement fail.
+    """
+    names = named_symbols(library, claim)
+    try:
+        if result.verdict is Verdict.PROVED:
+            if walks(claim):
+                return _reconfirm_by_falsifier(library, claim, rng)
+            confirmed = 0
+            for _ in range(RECONFIRM_POINTS * 20):
+                point = {x: float(random_rational(rng, x)) for x in point_symbols(names)}
+                if not hypotheses_hold(library, claim, point):
+                    continue
+                if not numeric_holds(claim.statement.op, sides_at(library, claim, point, random.Random(rng.random()))):
+                    return f"the numeric evaluator finds the statement false at {point}"
+                confirmed += 1
+                if confirmed >= RECONFIRM_POINTS:
+                    result.reconfirmed = confirmed
+                    return None
+            return _reconfirm_by_falsifier(library, claim, rng)
+        if result.verdict is Verdict.REFUTED:
+            if not result.counterexample:
+                return "a cached REFUTED carries no counterexample"
+            point: dict[Symbol, float] = {}
+            for name, value in result.counterexample.items():
+                symbol = names.get(name) or next((v for v, *_ in claim.ranges if v.name == name), None) or next((v for v in claim.permutations if v.name == name), None)
+                if symbol is None:
+                    return f"the cached counterexample names {name!r}, which the claim does not use"
+                point[symbol] = float(Rational(value))
+            if walks(claim):
+                return None if numeric_confirms_walked(library, claim, point) else "the cached counterexample does not refute the claim"
+            if not hypotheses_hold(library, claim, point):
+                return "the cached counterexample does not satisfy the hypotheses"
+            exact = {x: Rational(result.counterexample[x.name]) for x in point}
+            refuted = not numeric_holds(claim.statement.op, sides_at(library, claim, exact, random.Random(0)))
+            return None if refuted else "the cached counterexample does not refute the claim"
+    except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError) as exc:
+        return f"the numeric evaluator could not re-confirm it: {type(exc).__name__}: {exc}"
+    return f"a cached {result.verdict.value} is never served"
+
+
+def _reconfirm_by_falsifier(library: Library, claim: Claim, rng: random.Random) -> str | None:
+    """Re-confirm by the full falsifier, for claims whose points need the exact sampler."""
+    if walks(claim):
+        symbols = sorted(set(named_symbols(library, claim).values()) - set(index_domain(claim).variables), key=lambda x: x.name)
+        _, disagreement = falsify_walked(library, claim, symbols, rng, RECONFIRM_POINTS)
+        return disagreement
+    p = prepare_for_sampling(library, claim)
+    points, disagreement = falsify(library, claim, p, rng, RECONFIRM_POINTS)
+    if disagreement:
+        return disagreement
+    return None if points >= 1 else "no point satisfies the hypotheses"
