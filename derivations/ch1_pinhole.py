@@ -25,12 +25,14 @@ Main statements
 * eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d) for any pixel shape
 * range-u-*, range-v-*   u, v lie in [-1/2, 1/2] on the sensor
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
+* g-positive, g-le-half-of-wide   g_f > 0, and g_f <= 1/2 once the field of view is a right angle or more
 * g-half-cot             g_f = 1/(2 tan(theta/2)), theta the horizontal field of view
-* eq-2-u, eq-2-v         (2); eq-2-v-as-printed REFUTED (aspect ratio inverted)
-* KR-rows                K_f R_f = (g i, alpha g j, k)^T, with derivation KR-product
+* eq-2-u, eq-2-v, eq-2-v-as-printed   (2); the printed second line REFUTED (aspect ratio inverted)
+* KR-rows, KR-product    K_f R_f = (g i, alpha g j, k)^T, stated and derived
 * eq-5                   lambda u = K R (s - t) = K (R | -R t) S
 * eq-6, shape-*          M = (Q | q) and the sizes; shape-Q-as-printed REFUTED
 * eq-7, eq-8, eq-9       the camera equation, its projective meaning, its split form
+* eq-8-factor            the factor lambda mu of (8) is nonzero off the centre
 * principal-point        the optical axis images to the origin
 
 Notation
@@ -49,8 +51,7 @@ from pathlib import Path
 
 from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose
 
-from litproof import Chapter, Cross, Dot, HStack, Step, VStack, eq, ge, gt, le, matrix, ne, scalar, vector
-from litproof.algebra import Dims, Shape
+from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, ge, gt, le, matrix, ne, scalar, vector
 
 chapter = Chapter("pinhole")
 c = chapter
@@ -236,25 +237,23 @@ FIGURE_POINT = {
 
 def figure_1_values():
     """Return the concrete frame, centre, point and image of Figure 1, computed from the definitions."""
-    from litproof.decide.numeric import NumericEvaluator
-    from litproof.items import Library
-
     library = Library([chapter])
     point = {qw: 0.0, qx: 0.0, qy: 0.0, qz: 0.0}
     point.update(dict(zip((qw, qx, qy, qz), (float(x) for x in FIGURE_POINT["q"]), strict=True)))
     comps = {}
-    from litproof.algebra import free_components
-
     for leaf, key in ((t, "t_f"), (s, "s_p")):
         for sym, val in zip(free_components(leaf), FIGURE_POINT[key], strict=True):
             comps[sym] = float(val)
     point.update(comps)
     point.update({l: float(FIGURE_POINT["l_f"]), ue: 0.01, ve: 0.01, N: 160.0, H: 120.0})
-    ev = NumericEvaluator(library, point)
-    frame = [ev.value(x).ravel() for x in (i, j, k)]
-    centre, scene = ev.value(t).ravel(), ev.value(s).ravel()
-    image = centre + ev.value(l) * frame[2] + ev.value(ut) * frame[0] + ev.value(vt) * frame[1]
-    return frame, centre, scene, image, float(ev.value(l)), (float(ev.value(ue * N)), float(ev.value(ve * H)))
+
+    def value(x):
+        return library.evaluate(x, at=point)
+
+    frame = [value(x).ravel() for x in (i, j, k)]
+    centre, scene = value(t).ravel(), value(s).ravel()
+    image = centre + value(l) * frame[2] + value(ut) * frame[0] + value(vt) * frame[1]
+    return frame, centre, scene, image, float(value(l)), (float(value(ue * N)), float(value(ve * H)))
 
 
 def draw_figure_1(path: Path) -> None:

@@ -22,6 +22,7 @@ Main statements
 * eq-14                     lambda_2 u_2 + lambda_1 n_2 = p_21
 * p21-eq-image-of-centre    p_21 = Q_2 (t_1 - t_2): the image of camera 1's centre in camera 2
 * one-equation-remains      |u x n|^2 p - ... = (p . (u x n)) (u x n), for all u, n, p
+* collinear-equation-is-empty   p . (u x n) = 0 for collinear u, n: then the one equation says nothing
 * elimination-needs-noncollinear   a witness (REFUTED on purpose): without u x n != 0 the one equation says nothing
 
 Notation

@@ -21,10 +21,11 @@ References
 
 from __future__ import annotations
 
-from sympy import Add, Determinant, ImmutableMatrix, LeviCivita, Mul, Sum, symbols
+from sympy import Determinant, ImmutableMatrix, LeviCivita, Sum, symbols
 
-from litproof import Chapter, Cross, Dot, Step, eq, ne, scalar
-from litproof.algebra import Triple, components, free_components
+from litproof import Chapter, Cross, Dot, Step, Triple, components, eq, free_components, ne, scalar
+from litproof import plus as a
+from litproof import times as m
 
 from .ch2_fundamental import n, p, u
 
@@ -41,16 +42,6 @@ p1, p2, p3 = free_components(p)
 SYSTEM = {p: l2 * u + l1 * n}
 D = u1 * n2 - u2 * n1
 solvable = ne(D)
-
-
-def m(*factors):
-    """Return a product that keeps the order in which the paper writes its factors."""
-    return Mul(*factors, evaluate=False)
-
-
-def a(*terms):
-    """Return a sum that keeps the order in which the paper writes its terms."""
-    return Add(*terms, evaluate=False)
 
 
 c.claim(

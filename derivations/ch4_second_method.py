@@ -13,13 +13,13 @@ Main statements
 ---------------
 * second-method            (lambda_2 u + lambda_1 n) . (u x n) = 0, step by step
 * eq-16                    p . (u x n) = 0 whenever (15) holds
-* eq-16-triple             p . (u x n) = -(p, n, u) = det(p u n); eq-16-as-printed REFUTED (sign)
+* eq-16-triple, eq-16-as-printed   p . (u x n) = -(p, n, u) = det(p u n); the printed sign REFUTED
 * triple-eq-det            (p, n, u) = det(p n u)
 * eq-17                    u_2 x n_2 = -u_2 x H_12 u_1 = -u_2 x Q_2 Q_1^-1 u_1
 * collinear-image-is-epipole   u_2 x p_21 = lambda_1 (u_2 x n_2): when (17) fails, u_2 is the epipole
 * eq-18, eq-19             the constraint in the two-camera notation
 * eq-20                    its component form, derivation
-* eq-21, eq-21-shape       u_2^T F u_1 = 0; eq-21-as-printed REFUTED (a row is needed)
+* eq-21, eq-21-shape, eq-21-as-printed   u_2^T F u_1 = 0; the printed shape REFUTED (a row is needed)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
 * det-F-eq-zero            det F = 0
@@ -33,8 +33,7 @@ from __future__ import annotations
 
 from sympy import Determinant, ImmutableMatrix, LeviCivita, MatMul, Sum, Transpose, ZeroMatrix, symbols
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix
-from litproof.algebra import Dims, Shape, Triple, components
+from litproof import Chapter, Cross, Dims, Dot, HStack, Shape, Skew, Step, Triple, components, eq, matrix
 
 from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, n, n2, p, p21, u, u1, u2
 from .ch3_first_method import SYSTEM, l1, l2, m

@@ -19,11 +19,13 @@ Main statements
 * F-eight-before-scale, F-seven-parameters   Jacobian ranks 8 and 7 at a rational camera pair
 * ray-image-is-line, epipolar-line-contains-ray-image   every point of the ray of u_1 images onto F u_1
 * fundamental-transpose-mul-epipole-eq-zero, fundamental-mul-epipole-eq-zero
+* epipole-2-eq-p21                e_2 = p_21: the epipole is the image of the other centre
 * epipolar-line-through-epipole   every line F u_1 passes through e_2
-* adj-skew-mul, det-adj, trace-outer   the rank-two argument; rank-F-example, rank-F-coincident
+* adj-skew-mul, det-adj, trace-outer   the rank-two argument
+* rank-F-example, rank-F-coincident   rank F = 2 at a camera pair, 0 when the centres coincide
 * coincident-centres-F-zero, coincident-centres-homography
-* hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
-* skew-mul-matrix, hz-essential   F = det(K_2) K_2^-T [t]x R K_1^-1
+* hz-centre, hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
+* skew-mul-matrix, hz-essential, hz-essential-1   F = det(K_2) K_2^-T [t]x R K_1^-1
 
 References
 ----------
@@ -37,8 +39,7 @@ from pathlib import Path
 
 from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatMul, Trace, Transpose, ZeroMatrix
 
-from litproof import Chapter, Dot, HStack, Skew, VStack, eq, matrix, ne, scalar, vector
-from litproof.algebra import Adj, JacobianRank, Rank, free_components
+from litproof import Adj, Chapter, Dot, HStack, JacobianRank, Library, Rank, Skew, VStack, eq, free_components, matrix, ne, scalar, vector
 
 from .ch2_fundamental import Q1, Q2, SEEN, H, p, p21, q1, q2, s, t1, t2, u1, u2
 from .ch4_second_method import F
@@ -184,9 +185,6 @@ def figure_2_values():
     """Return both images of a few scene points, their epipolar lines and the epipoles, from (23)."""
     import numpy as np
 
-    from litproof.decide.numeric import NumericEvaluator
-    from litproof.items import Library
-
     from . import ch1_pinhole as pinhole
     from . import ch2_fundamental as fundamental
     from . import ch3_first_method as first
@@ -197,12 +195,12 @@ def figure_2_values():
     for quaternion in ((1.0, 0.0, 0.12, 0.0), (1.0, 0.02, -0.12, 0.01)):
         point = dict(zip((pinhole.qw, pinhole.qx, pinhole.qy, pinhole.qz), quaternion, strict=True))
         point.update({pinhole.l: 1.0, pinhole.ue: 1 / 640, pinhole.ve: 1 / 640, pinhole.N: 640.0})
-        blocks.append(NumericEvaluator(library, point).value(pinhole.Q))
+        blocks.append(library.evaluate(pinhole.Q, at=point))
     point = {}
     for leaf, value in ((Q1, blocks[0]), (Q2, blocks[1]), (t1, centres[0]), (t2, centres[1])):
         point.update(dict(zip(free_components(leaf), np.ravel(value), strict=True)))
-    ev = NumericEvaluator(library, point)
-    fundamental_matrix, epipole_2, epipole_1 = ev.value(F), ev.value(e2).ravel(), ev.value(e1).ravel()
+    fundamental_matrix, epipole_2, epipole_1 = (library.evaluate(x, at=point) for x in (F, e2, e1))
+    epipole_2, epipole_1 = epipole_2.ravel(), epipole_1.ravel()
     scene = [np.array(x) for x in ((0, 0, 0), (0.8, 0.5, 0.3), (-0.7, 0.6, -0.4), (0.5, -0.7, 0.6), (-0.4, -0.5, 0.2))]
     images = [[b @ (x - c) for x in scene] for b, c in zip(blocks, centres, strict=True)]
     return fundamental_matrix, images, (epipole_1, epipole_2)

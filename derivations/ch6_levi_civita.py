@@ -17,14 +17,15 @@ Main statements
 ---------------
 * lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
-* lc-count-k*, lc-fewer                      k! nonzero components of k^k; lc-fewer-as-printed REFUTED at k = 1
+* lc-count-k*, lc-fewer, lc-fewer-k1, lc-fewer-as-printed   k! nonzero components of k^k; k! < k^k REFUTED as printed (k = 1)
 * cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
 * sum-convention                             a repeated index is summed (SymPy's tensor contraction)
-* inv-example, inv-example-by, lc-sign-k*    inversions, and e = (-1)^N
+* inv-example, inv-example-by, inv-example-sign, lc-sign-k*   inversions, and e = (-1)^N
+* lc-cyclic-shift, a3-swap                   e_ijk = e_kij; a swap of two indices changes the sign (a.3)
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
 * a2-3x3-*, cross-components, triple-*       (a.2) for 3x3, cross and triple products
-* a4-*, a5, a6, a7, a8, a7-a8-c, a9-*        the contraction, the constant c = 1
-* a10, a10-as-printed                        the double cross product; a sign slip in one printed line
+* a4-*, a5, a5-printed-middle, a6, a7, a8, a7-a8-c, a9-*   the contraction, the constant c = 1
+* a10, a10-vector, a10-as-printed            the double cross product; a sign slip in one printed line
 * a12-*, a13-*, a14, a15-*                   [a]_x from the symbol; a15-rank-one-as-printed REFUTED
 
 References
@@ -42,7 +43,6 @@ from sympy import (
     Array,
     Determinant,
     ImmutableMatrix,
-    IndexedBase,
     Integer,
     KroneckerDelta,
     LeviCivita,
@@ -61,8 +61,32 @@ from sympy import (
     tensorproduct,
 )
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, VStack, eq, le, lt, matrix, ne, scalar, vector
-from litproof.algebra import INDEXED, NOTATION, Adj, IndexMatrix, Inversions, InversionsBy, PermutationSum, Rank, Triple, components
+from litproof import (
+    Adj,
+    Chapter,
+    Cross,
+    Dot,
+    HStack,
+    IndexMatrix,
+    Inversions,
+    InversionsBy,
+    PermutationSum,
+    Rank,
+    Skew,
+    Step,
+    Triple,
+    VStack,
+    components,
+    eq,
+    indexed,
+    le,
+    lt,
+    matrix,
+    ne,
+    scalar,
+    times,
+    vector,
+)
 
 chapter = Chapter("appendix-a")
 c = chapter
@@ -80,11 +104,6 @@ def indices(k: int) -> tuple[Symbol, ...]:
 def e(*args) -> LeviCivita:
     """The Levi-Civita symbol as written: it stays unevaluated until the checker evaluates it."""
     return LeviCivita(*args, evaluate=False)
-
-
-def times(*factors):
-    """A product kept in the order written (``e_{ijk} e_{ijk}`` stays a product, not a square)."""
-    return Mul(*factors, evaluate=False)
 
 
 def box(ix, k: int):
@@ -207,16 +226,10 @@ for k in RANKS:
 # -- the summation convention -----------------------------------------------------------
 
 i, j, k_ = symbols("i j k", integer=True)
-T3 = Array([[[Symbol(f"a_{p}{q}{r}", real=True) for r in range(1, 4)] for q in range(1, 4)] for p in range(1, 4)])
-T2 = Array([[Symbol(f"b_{p}{q}", real=True) for q in range(1, 4)] for p in range(1, 4)])
+T3 = Array([[[scalar(f"a_{p}{q}{r}", f"a_{{{p}{q}{r}}}") for r in range(1, 4)] for q in range(1, 4)] for p in range(1, 4)])
+T2 = Array([[scalar(f"b_{p}{q}", f"b_{{{p}{q}}}") for q in range(1, 4)] for p in range(1, 4)])
 contracted = tensorcontraction(tensorproduct(T3, T2), (0, 4), (2, 3))  # a_{ijk} b_{ki}: i with i, k with k
-ta, tb, tc = IndexedBase("tensor_a"), IndexedBase("tensor_b"), IndexedBase("tensor_ab")
-INDEXED.update({ta: T3, tb: T2, tc: contracted})
-NOTATION.update({"tensor_a": "a", "tensor_b": "b", "tensor_ab": r"\operatorname{contract}(a \otimes b)"})
-for p_, q_, r_ in itertools.product(range(1, 4), repeat=3):
-    NOTATION[f"a_{p_}{q_}{r_}"] = f"a_{{{p_}{q_}{r_}}}"
-for p_, q_ in itertools.product(range(1, 4), repeat=2):
-    NOTATION[f"b_{p_}{q_}"] = f"b_{{{p_}{q_}}}"
+ta, tb, tc = indexed("tensor_a", "a", T3), indexed("tensor_b", "b", T2), indexed("tensor_ab", r"\operatorname{contract}(a \otimes b)", contracted)
 c.claim(
     "sum-convention",
     eq(Sum(times(ta[i, j, k_], tb[k_, i]), (k_, 1, 3), (i, 1, 3)), tc[j]),
@@ -457,7 +470,7 @@ def component_lines(M, free: tuple, summed, table: str) -> list[str]:
                 id = f"{table}-{r}{s}"
                 term = times(e(*(x.xreplace(at) for x in (i, j, k_))), A_[v])
                 steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v], rule="the symbol is +1 at this position")]
-                c.derivation(id, components(M)[r, s], steps, name=f"entry_{r}{s}_eq_a_{v}", label=table_labels[table])
+                c.derivation(id, components(M)[r, s], steps, name=f"{table.replace('-', '_')}_{r}{s}_eq_a_{v}", label=table_labels[table])
                 ids.append(id)
     return ids
 

@@ -34,6 +34,7 @@ from sympy import (
     IndexedBase,
     Integer,
     MatrixSymbol,
+    Mul,
     Sum,
     Symbol,
     Tuple,
@@ -47,6 +48,9 @@ __all__ = [
     "OPERATIONS",
     "Operation",
     "has_index_sums",
+    "indexed",
+    "plus",
+    "times",
     "writes_out",
     "COMPONENT",
     "INDEXED",
@@ -134,6 +138,28 @@ def components(m: Basic) -> IndexedBase:
     base = IndexedBase(f"{name}__c")
     INDEXED[base] = m
     return base
+
+
+def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
+    """Return an indexed name whose entry ``[i, j, ...]`` is entry (i, j, ...) of ``value``, from 1, printed as ``latex``.
+
+    ``value`` is an explicit array or matrix, such as a tensor of symbols; the
+    checker reads an entry with integer indices off ``value`` itself.
+    """
+    base = IndexedBase(name)
+    INDEXED[base] = value
+    NOTATION[name] = latex
+    return base
+
+
+def times(*factors: Basic) -> Basic:
+    """Return a product that keeps its factors as written, in order (``e e`` stays a product, not a square)."""
+    return Mul(*factors, evaluate=False)
+
+
+def plus(*terms: Basic) -> Basic:
+    """Return a sum that keeps its terms as written, in order."""
+    return Add(*terms, evaluate=False)
 
 
 _FREE: dict[MatrixSymbol, ImmutableMatrix] = {}

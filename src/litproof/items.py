@@ -21,16 +21,18 @@ from __future__ import annotations
 
 import ast
 import difflib
+import fnmatch
 import functools
 import hashlib
 import importlib
 import json
 import pkgutil
+import re
 import sys
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import KW_ONLY, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from sympy import (
     Basic,
@@ -65,6 +67,11 @@ __all__ = [
 ]
 
 OPS = ("=", "!=", "<=", "<", ">=", ">")
+
+#: An item id: letters and digits, joined by single hyphens or dots (``eq-5``, ``a.9``, ``def-K``, ``lc-count-k3``).
+ID_GRAMMAR = re.compile(r"[A-Za-z0-9]+(?:[.-][A-Za-z0-9]+)*")
+#: An item name: words joined by single underscores, stating the conclusion (``det_fundamental_eq_zero``).
+NAME_GRAMMAR = re.compile(r"[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*")
 
 
 @dataclass(frozen=True)
@@ -192,7 +199,7 @@ def _caller(depth: int = 2) -> Source:
     return Source(frame.f_code.co_filename, frame.f_lineno)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Item:
     """What every item has: identity, provenance and errata status.
 
@@ -205,6 +212,9 @@ class Item:
         expected to be REFUTED; ``corrects`` then names the corrected claim.
     expect : ``"REFUTED"`` for a witness: a statement shown false on purpose,
         to prove that a hypothesis elsewhere is needed.
+    doc : one sentence of meaning, in the reader's words (mathlib's ``/-- -/``);
+        repeated in failure messages. It is not part of what the item says, so
+        editing it re-checks nothing.
     """
 
     id: str
@@ -215,15 +225,16 @@ class Item:
     as_printed: bool = False
     corrects: str | None = None
     expect: str | None = None
+    doc: str | None = None
 
-    kind = "item"
+    kind: ClassVar[str] = "item"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Definition(Item):
     """A symbol and the expression that defines it (``expr is None``: a free variable)."""
 
-    symbol: Basic = None
+    symbol: Basic
     expr: Basic | None = None
     hypotheses: tuple[Relation, ...] = ()
 
@@ -237,7 +248,7 @@ class Definition(Item):
         return json.dumps([srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Claim(Item):
     """A statement ``lhs op rhs`` under explicit hypotheses.
 
@@ -253,14 +264,14 @@ class Claim(Item):
     defined symbol stays opaque. ``None`` (a plain claim) expands every definition.
     """
 
-    statement: Relation = None
+    statement: Relation
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
     keep: tuple[Basic, ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
     permutations: tuple[Symbol, ...] = ()
     cites: tuple[str, ...] | None = None
-    kind = "claim"
+    kind: ClassVar[str] = "claim"
 
     def key(self) -> str:
         """Return a canonical text form of what this claim says."""
@@ -289,6 +300,7 @@ class Step:
     """
 
     expr: Basic
+    _: KW_ONLY
     by: tuple[str, ...] = ()
     rule: str | None = None
     op: str = "="
@@ -303,16 +315,16 @@ class Step:
             object.__setattr__(self, "source", _caller(3))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Derivation(Item):
     """An ordered chain of expressions; PROVED only when every step is."""
 
-    start: Basic = None
+    start: Basic
     steps: tuple[Step, ...] = ()
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
-    kind = "derivation"
+    kind: ClassVar[str] = "derivation"
 
     def step_claims(self) -> list[Claim]:
         """Return one claim per step, with ids ``<id>/step-<n>`` (the same objects on every call)."""
@@ -335,6 +347,7 @@ class Derivation(Item):
                     where=self.where,
                     ranges=self.ranges,
                     cites=tuple(step.by),
+                    doc=self.doc,
                 )
             )
             previous = step.expr
@@ -346,13 +359,13 @@ def _step_claims(derivation: Derivation) -> tuple[Claim, ...]:
     return tuple(derivation._make_step_claims())
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Figure(Item):
     """A picture drawn at build time by ``draw(path)`` from the chapter's definitions."""
 
-    draw: Callable[[Path], None] = None
+    draw: Callable[[Path], None]
     uses: tuple[str, ...] = ()
-    kind = "figure"
+    kind: ClassVar[str] = "figure"
 
 
 class Chapter:
@@ -368,14 +381,44 @@ class Chapter:
         self.items[item.id] = item
         return item
 
-    def variable(self, id: str, symbol: Basic, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+    def variable(
+        self,
+        id: str,
+        symbol: Basic,
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Basic:
         """Register a free symbol of the vocabulary and return it."""
-        self._add(Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, hypotheses=tuple(hypotheses), **kw))
+        item = Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, hypotheses=tuple(hypotheses), label=label, doc=doc)
+        self._add(item)
         return symbol
 
-    def define(self, id: str, symbol: Basic, expr, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+    def define(
+        self,
+        id: str,
+        symbol: Basic,
+        expr: Basic,
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Basic:
         """Register ``symbol := expr`` and return the symbol."""
-        item = Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, expr=sympify(expr), hypotheses=tuple(hypotheses), **kw)
+        item = Definition(
+            id=id,
+            name=name,
+            chapter=self.id,
+            source=_caller(),
+            symbol=symbol,
+            expr=sympify(expr),
+            hypotheses=tuple(hypotheses),
+            label=label,
+            doc=doc,
+        )
         self._add(item)
         return symbol
 
@@ -386,11 +429,15 @@ class Chapter:
         *,
         name: str,
         hypotheses: Iterable[Relation] = (),
-        where: dict | None = None,
+        where: dict[Basic, Basic] | None = None,
         keep: Iterable[Basic] = (),
         ranges: Iterable[tuple[Symbol, int, int]] = (),
         permutations: Iterable[Symbol] = (),
-        **kw: Any,
+        label: str | None = None,
+        as_printed: bool = False,
+        corrects: str | None = None,
+        expect: str | None = None,
+        doc: str | None = None,
     ) -> Claim:
         """Register the claim ``statement`` under ``hypotheses`` and return it."""
         item = Claim(
@@ -404,11 +451,30 @@ class Chapter:
             keep=tuple(keep),
             ranges=tuple(ranges),
             permutations=tuple(permutations),
-            **kw,
+            label=label,
+            as_printed=as_printed,
+            corrects=corrects,
+            expect=expect,
+            doc=doc,
         )
-        return self._add(item)
+        self._add(item)
+        return item
 
-    def derivation(self, id: str, start, steps: Iterable[Step], *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, **kw: Any) -> Derivation:
+    def derivation(
+        self,
+        id: str,
+        start: Basic,
+        steps: Iterable[Step],
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        where: dict[Basic, Basic] | None = None,
+        ranges: Iterable[tuple[Symbol, int, int]] = (),
+        label: str | None = None,
+        as_printed: bool = False,
+        corrects: str | None = None,
+        doc: str | None = None,
+    ) -> Derivation:
         """Register a chain ``start = steps[0].expr = ...`` and return it."""
         item = Derivation(
             id=id,
@@ -419,13 +485,64 @@ class Chapter:
             steps=tuple(steps),
             hypotheses=tuple(hypotheses),
             where=tuple((where or {}).items()),
-            **kw,
+            ranges=tuple(ranges),
+            label=label,
+            as_printed=as_printed,
+            corrects=corrects,
+            doc=doc,
         )
-        return self._add(item)
+        self._add(item)
+        return item
 
-    def figure(self, id: str, draw: Callable[[Path], None], *, name: str, uses: Iterable[str] = (), **kw: Any) -> Figure:
+    def figure(
+        self,
+        id: str,
+        draw: Callable[[Path], None],
+        *,
+        name: str,
+        uses: Iterable[str] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Figure:
         """Register a figure drawn by ``draw(path)`` and return it."""
-        return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
+        item = Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), label=label, doc=doc)
+        self._add(item)
+        return item
+
+
+def main_statements(doc: str) -> list[str] | None:
+    """Return the ids (or patterns) listed in a docstring's ``Main statements`` section, or None without one.
+
+    Each entry is a line ``* id[, id ...]  gloss``; the ids end at two spaces or at `` : ``.
+
+    Examples
+    ========
+    >>> main_statements("Title.\\n\\nMain statements\\n---------------\\n* eq-1, eq-2   two facts\\n* a.9 : one more\\n")
+    ['eq-1', 'eq-2', 'a.9']
+    """
+    match = re.search(r"^Main statements\n-+\n(.*?)(?=^\S[^\n]*\n-+\n|\Z)", doc, re.S | re.M)
+    if match is None:
+        return None
+    out = []
+    for line in match.group(1).splitlines():
+        if line.startswith("* "):
+            head = re.split(r"\s{2,}|\s:\s", line[2:].strip(), maxsplit=1)[0]
+            out += [x.strip() for x in head.split(",") if x.strip()]
+    return out
+
+
+def main_statement_problems(module: Any, chapter: Chapter) -> list[str]:
+    """Compare a chapter module's ``Main statements`` with the claims and derivations it registers."""
+    where = getattr(module, "__file__", None) or module.__name__
+    listed = main_statements(module.__doc__ or "")
+    if listed is None:  # no table of contents to hold to (tests/test_contract.py requires one of every chapter of the book)
+        return []
+    registered = [i.id for i in chapter.items.values() if isinstance(i, (Claim, Derivation))]
+    out = [f"{where}: Main statements lists {p!r}, which no claim of the chapter matches" for p in listed if not fnmatch.filter(registered, p)]
+    missing = [i for i in registered if not any(fnmatch.fnmatchcase(i, p) for p in listed)]
+    if missing:
+        out.append(f"{where}: Main statements does not list {', '.join(missing)}")
+    return out
 
 
 @dataclass
@@ -450,7 +567,8 @@ class Library:
         self.memo: dict[str, Any] = {}
         self._closures: dict[str, list[str]] = {}
         self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
-        self._steps = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
+        #: every derivation step, as a claim, by its id (``<derivation>/step-<n>``)
+        self.steps: dict[str, Claim] = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
         self._validate()
 
     # -- the rules every library obeys, checked where the content is written --
@@ -463,6 +581,7 @@ class Library:
             for var, lo, hi in getattr(item, "ranges", ()):
                 if int(lo) > int(hi):
                     problems.append(f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); an empty range proves nothing")
+        problems += self._naming_problems()
         problems += self._notation_problems()
         if problems:
             raise LibraryError("\n".join(problems))
@@ -496,6 +615,20 @@ class Library:
                         out.append(f"{where}: {sid} cites {cited}, which is {why}; a step may cite only definitions and proved claims")
         return out
 
+    def _naming_problems(self) -> list[str]:
+        """Every id follows :data:`ID_GRAMMAR`; every name is a snake_case name used once."""
+        out = []
+        named: dict[str, Item] = {}
+        for item in self.items.values():
+            if not ID_GRAMMAR.fullmatch(item.id):
+                out.append(f"{item.source}: the id {item.id!r} is not of the form eq-5, a.9, def-K: letters and digits joined by '-' or '.'")
+            if not NAME_GRAMMAR.fullmatch(item.name):
+                out.append(f"{item.source}: {item.id}: the name {item.name!r} is not words joined by single underscores")
+            other = named.setdefault(item.name, item)
+            if other is not item:
+                out.append(f"{item.source}: {item.id} is named {item.name!r}, like {other.id} at {other.source}; a name states one conclusion")
+        return out
+
     def _notation_problems(self) -> list[str]:
         from .printing import paper_latex  # the printer decides what a reader sees
 
@@ -523,12 +656,21 @@ class Library:
 
     @classmethod
     def from_modules(cls, modules: Iterable[Any]) -> Library:
-        """Gather every :class:`Chapter` found at module level in ``modules``."""
+        """Gather every :class:`Chapter` found at module level in ``modules``.
+
+        A module whose docstring has a ``Main statements`` section must list
+        there exactly the claims and derivations it registers (a pattern such
+        as ``lc-count-k*`` stands for a family).
+        """
         chapters: list[Chapter] = []
+        problems: list[str] = []
         for module in modules:
             for value in vars(module).values():
                 if isinstance(value, Chapter) and value not in chapters:
                     chapters.append(value)
+                    problems += main_statement_problems(module, value)
+        if problems:
+            raise LibraryError("\n".join(problems))
         return cls(chapters)
 
     def __getitem__(self, id: str) -> Item:
@@ -564,7 +706,7 @@ class Library:
     def _remembered(self, what: str, item: Item, compute: Callable[[], Any]) -> Any:
         """Return ``compute()``, remembered per item of this library (items are frozen, so it cannot go stale)."""
         key = (what, item.id)
-        if self.items.get(item.id) is not item and self._steps.get(item.id) is not item:  # built outside the library: a mutant
+        if self.items.get(item.id) is not item and self.steps.get(item.id) is not item:  # built outside the library: a mutant
             return compute()
         if key not in self._memo:
             self._memo[key] = compute()

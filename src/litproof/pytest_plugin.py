@@ -86,6 +86,9 @@ class ClaimFailure(AssertionError):
             f"claim {self.claim_id} ({self.item.name}) is {r.verdict.value}, expected {self.expected}",
             f"  defined at {source.relative}:{source.line}",
         ]
+        doc = (self.claim.doc if self.claim is not None else None) or self.item.doc
+        if doc:
+            lines.insert(1, f"  meaning: {doc}")
         if r.residual:
             lines.append(f"  residual: {r.residual}")
         if r.counterexample is not None:

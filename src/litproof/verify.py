@@ -407,10 +407,13 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
         if r.counterexample:
             detail += " counterexample: " + ", ".join(f"{k} = {v}" for k, v in r.counterexample.items())
         lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {detail.strip()}  {source_of(library, r.id)}")
+        item = library.items.get(r.id) or library.steps.get(r.id)
+        if item is not None and item.doc:
+            lines.append(f"     meaning: {item.doc}")
     return "\n".join(lines)
 
 
 def source_of(library: Library, id: str) -> str:
     """Return ``file:line`` of an item or of a derivation step, relative when possible, for editors to jump to."""
-    item = library.items.get(id) or library._steps.get(id)
+    item = library.items.get(id) or library.steps.get(id)
     return f"{item.source.relative}:{item.source.line}" if item is not None else "?"
