@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import argparse
 import difflib
-import os
 import sys
 import time
 from pathlib import Path
 
-from .items import Library, LibraryError
-from .verify import Verifier, failures, progress_bar, summary_table, write_report
+from .items import LibraryError
+from .settings import Settings
+from .verify import failures, progress_bar, summary_table, write_report
 
 __all__ = ["main"]
 
@@ -19,13 +19,13 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="litproof", description="Check literate, verified derivations.")
     sub = parser.add_subparsers(dest="command", required=True)
     verify = sub.add_parser("verify", help="check every claim and write build/report.json")
-    verify.add_argument("--package", default="derivations", help="the content package to import (default: derivations)")
+    verify.add_argument("--package", help="the content package to import (default: mkdocs.yml's, else derivations)")
     verify.add_argument("--only", nargs="*", metavar="ID", help="check only these ids (a derivation id checks all its steps)")
     verify.add_argument("--chapter", help="check only the items of this chapter (its id, such as appendix-a)")
     verify.add_argument("--fresh", action="store_true", help="ignore the proof cache and re-check everything")
     verify.add_argument("--report", type=Path, default=Path("build/report.json"), help="where to write the report")
-    verify.add_argument("--cache", type=Path, default=Path("build/cache/proofs"), help="the proof cache directory")
-    verify.add_argument("--timeout", type=float, default=20.0, help="time limit per claim, in seconds")
+    verify.add_argument("--cache", type=Path, help="the proof cache directory (default: proofs/ in mkdocs.yml's cache_dir)")
+    verify.add_argument("--timeout", type=float, help="time limit per claim, in seconds (default: 20)")
     verify.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser
 
@@ -33,14 +33,14 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
-    sys.path.insert(0, os.getcwd())
+    cache = args.cache.resolve() if args.cache is not None else None
+    settings = Settings.load(Path.cwd(), package=args.package, proof_cache=cache, fresh=args.fresh or None, timeout=args.timeout)
     try:
-        library = Library.from_package(args.package)
+        library = settings.library()
     except LibraryError as exc:
         print(f"litproof: the content breaks the library's rules:\n{exc}", file=sys.stderr)
         return 2
-    fresh = args.fresh or os.environ.get("LITPROOF_FRESH") == "1"
-    verifier = Verifier(library, cache_dir=args.cache, use_cache=not fresh, timeout=args.timeout)
+    verifier = settings.verifier(library)
     start = time.perf_counter()
     only = args.only
     if args.chapter:

@@ -15,7 +15,6 @@ import hashlib
 import importlib
 import inspect
 import logging
-import os
 import shutil
 import sys
 import time
@@ -31,7 +30,8 @@ from mkdocs.utils import get_relative_url
 from .items import Claim, Derivation, Figure, Library
 from .mathjax import MathError, MathRenderer, replace_math
 from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
-from .verify import Verifier, failures, write_report
+from .settings import Settings
+from .verify import failures, write_report
 
 __all__ = ["LitproofConfig", "LitproofPlugin"]
 
@@ -83,7 +83,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
     def on_config(self, config):
         """MkDocs ``config`` event: import the content and check every claim."""
         self.root = Path(config.config_file_path).resolve().parent
-        sys.path.insert(0, str(self.root))
+        cache_dir, fresh = self.root / self.config.cache_dir, self.config.fresh or None
+        self.settings = Settings.load(self.root, config_file=Path(config.config_file_path), package=self.config.package, cache_dir=cache_dir, fresh=fresh)
+        self.settings.put_root_on_path()
         if not self.config.strings:
             raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
         self.strings = load_strings(self.config.strings)
@@ -91,8 +93,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.library = import_library(self.config.package)
         except (ImportError, ValueError) as exc:
             raise PluginError(f"litproof: cannot load {self.config.package!r}: {exc}") from exc
-        fresh = self.config.fresh or os.environ.get("LITPROOF_FRESH") == "1"
-        verifier = Verifier(self.library, cache_dir=self.root / self.config.cache_dir / "proofs", use_cache=not fresh)
+        verifier = self.settings.verifier(self.library)
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
@@ -168,7 +169,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         item = self.library[id]
         code = inspect.getsource(item.draw)
         digest = hashlib.sha256((self.library.fingerprint(item) + code).encode()).hexdigest()[:16]
-        path = self.root / self.config.cache_dir / "figures" / f"{id}-{digest}.svg"
+        path = self.settings.figures / f"{id}-{digest}.svg"
         if not path.exists():
             path.parent.mkdir(parents=True, exist_ok=True)
             for old in path.parent.glob(f"{id}-*.svg"):

@@ -20,6 +20,7 @@ import pytest
 
 from .checker import Result, expected_verdict
 from .items import Claim, Derivation, Item, Library, LibraryError
+from .settings import Settings
 from .verify import Verifier
 
 __all__ = ["ClaimFailure", "ClaimItem", "ClaimsFile"]
@@ -48,16 +49,13 @@ def _state(config: pytest.Config) -> dict:
 def _library(config: pytest.Config) -> tuple[Library, Verifier]:
     state = _state(config)
     if state["library"] is None:
-        import sys
-
-        sys.path.insert(0, str(config.rootpath))
+        fresh = config.getoption("--litproof-fresh") or None
+        settings = Settings.load(Path(str(config.rootpath)), package=state["package"], fresh=fresh)
         try:
-            library = Library.from_package(state["package"])
+            library = settings.library()
         except LibraryError as exc:
             raise pytest.UsageError(f"litproof: the content breaks the library's rules:\n{exc}") from None
-        fresh = config.getoption("--litproof-fresh") or os.environ.get("LITPROOF_FRESH") == "1"
-        cache = Path(str(config.rootpath)) / "build" / "cache" / "proofs"
-        state["library"], state["verifier"] = library, Verifier(library, cache_dir=cache, use_cache=not fresh)
+        state["library"], state["verifier"] = library, settings.verifier(library)
     return state["library"], state["verifier"]
 
 

@@ -39,6 +39,10 @@ from .items import Claim, Derivation, Item, Library
 __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table", "write_report"]
 
 
+#: The cache directory when neither mkdocs.yml nor the command line names one (relative to the project root).
+DEFAULT_CACHE_DIR = Path("build/cache")
+
+
 def package_digest(directory: Path) -> str:
     """Return a sha256 over the name and bytes of every source file below ``directory``."""
     files = sorted(f for f in directory.rglob("*") if f.is_file() and f.suffix in {".py", ".cjs", ".js", ".json"} and "__pycache__" not in f.parts)
@@ -146,7 +150,7 @@ class Verifier:
     """Check a library's claims and derivations, using a proof cache."""
 
     library: Library
-    cache_dir: Path = Path("build/cache/proofs")
+    cache_dir: Path = DEFAULT_CACHE_DIR / "proofs"  # front ends take it from :class:`~litproof.settings.Settings`
     use_cache: bool = True
     timeout: float | None = 20.0
     samples: int = 24
