@@ -46,9 +46,11 @@ test: setup
 check: lint
 	$(BIN)/python -m pytest -q -m "not slow and not site and not browser"
 
+## lint: ruff (lint and format) over the engine, the content, the tests and the benchmarks; mypy over the engine
 lint: $(PY_OK)
-	$(BIN)/ruff check src derivations tests
-	$(BIN)/ruff format --check src derivations tests
+	$(BIN)/ruff check src derivations tests benchmarks conftest.py
+	$(BIN)/ruff format --check src derivations tests benchmarks conftest.py
+	$(BIN)/mypy
 
 clean:
 	rm -rf build site

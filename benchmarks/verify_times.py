@@ -50,9 +50,25 @@ def main() -> None:
             cached.append(timed(verify))
         for chapter in args.chapter:
             with tempfile.TemporaryDirectory() as tmp:
-                alone[chapter].append(timed([py, "-m", "litproof", "verify", "--quiet", "--chapter", chapter, "--cache", str(Path(tmp) / "cache")]))
+                alone[chapter].append(
+                    timed(
+                        [
+                            py,
+                            "-m",
+                            "litproof",
+                            "verify",
+                            "--quiet",
+                            "--chapter",
+                            chapter,
+                            "--cache",
+                            str(Path(tmp) / "cache"),
+                        ]
+                    )
+                )
         with tempfile.TemporaryDirectory() as tmp:
-            site.append(timed([py, "-m", "mkdocs", "build", "--strict", "--site-dir", tmp], {"NO_MKDOCS_2_WARNING": "1"}))
+            site.append(
+                timed([py, "-m", "mkdocs", "build", "--strict", "--site-dir", tmp], {"NO_MKDOCS_2_WARNING": "1"})
+            )
     print(f"runs: {args.runs}, cores: {os.cpu_count()}")
     print(f"make verify, cold (wall):   median {statistics.median(cold):6.2f} s  {[round(x, 2) for x in cold]}")
     print(f"make verify, cached (wall): median {statistics.median(cached):6.2f} s  {[round(x, 2) for x in cached]}")
@@ -61,7 +77,9 @@ def main() -> None:
     for chapter, values in per_chapter.items():
         print(f"  {chapter:<15} {statistics.median(values):6.2f} s")
     for chapter, values in alone.items():
-        print(f"{chapter} alone, cold (wall, incl. start-up): median {statistics.median(values):6.2f} s  {[round(x, 2) for x in values]}")
+        print(
+            f"{chapter} alone, cold (wall, incl. start-up): median {statistics.median(values):6.2f} s  {[round(x, 2) for x in values]}"
+        )
 
 
 if __name__ == "__main__":

@@ -79,7 +79,9 @@ def test_a_claim_carries_its_meaning_and_the_failure_repeats_it():
     from litproof.verdict import Result, Verdict
 
     ch = Chapter("c")
-    claim = ch.claim("sq", eq((x + y) ** 2, x**2 + y**2), name="sq_wrong", doc="The square of a sum is the sum of the squares.")
+    claim = ch.claim(
+        "sq", eq((x + y) ** 2, x**2 + y**2), name="sq_wrong", doc="The square of a sum is the sum of the squares."
+    )
     assert claim.doc.startswith("The square")
     failure = ClaimFailure(claim, claim.id, Result(id="sq", verdict=Verdict.REFUTED), "PROVED", claim)
     assert "The square of a sum is the sum of the squares." in failure.describe()

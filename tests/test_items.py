@@ -54,7 +54,7 @@ def test_duplicate_ids_are_rejected():
 
 
 def test_source_points_at_the_registering_line():
-    ch, lib = small()
+    _, lib = small()
     item = lib["c-b"]
     assert item.source.file == __file__
     assert 'ch.claim("c-b"' in item.source.text()

@@ -78,10 +78,15 @@ def test_no_module_imports_the_content_or_a_module_above_it(path):
     bad = []
     for line, target in imports(path):
         if target == CONTENT or target.startswith(CONTENT + "."):
-            bad.append(f"{path.relative_to(SRC)}:{line}: imports the content ({target}); the engine knows nothing about it")
+            bad.append(
+                f"{path.relative_to(SRC)}:{line}: imports the content ({target}); the engine knows nothing about it"
+            )
         other = layer_of(target)
         if target.startswith("litproof") and other is not None and other >= own and target != name:
-            bad.append(f"{path.relative_to(SRC)}:{line}: {name} (layer {own}) imports {target} (layer {other}), which is not below it")
+            bad.append(
+                f"{path.relative_to(SRC)}:{line}: {name} (layer {own}) imports {target} (layer {other}), "
+                "which is not below it"
+            )
     assert not bad, "\n".join(bad)
 
 

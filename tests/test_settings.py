@@ -9,6 +9,14 @@ from litproof.settings import Settings
 
 pytest_plugins = ["pytester"]
 
+CONTENT = """from litproof import Chapter, eq
+from sympy import Symbol
+
+x = Symbol("x")
+c = Chapter("demo")
+c.claim("good", eq(x + x, 2 * x), name="double")
+"""
+
 MKDOCS = """site_name: x
 markdown_extensions:
   - pymdownx.emoji:
@@ -35,7 +43,12 @@ def test_settings_come_from_mkdocs_yml_then_the_environment_then_overrides(tmp_p
 def test_without_mkdocs_yml_the_defaults_hold(tmp_path, monkeypatch):
     monkeypatch.delenv("LITPROOF_FRESH", raising=False)
     s = Settings.load(tmp_path)
-    assert (s.package, s.cache_dir, s.fresh, s.timeout) == ("derivations", tmp_path.resolve() / "build/cache", False, 20.0)
+    assert (s.package, s.cache_dir, s.fresh, s.timeout) == (
+        "derivations",
+        tmp_path.resolve() / "build/cache",
+        False,
+        20.0,
+    )
 
 
 def test_the_root_goes_on_sys_path_once(tmp_path, monkeypatch):
@@ -51,9 +64,7 @@ def test_the_pytest_plugin_uses_mkdocs_yml_cache_dir(pytester, monkeypatch):
     pytester.makefile(".yml", mkdocs=MKDOCS)
     pytester.makeini("[pytest]\nlitproof_package = content\n")
     pkg = pytester.mkpydir("content")
-    (pkg / "ch.py").write_text(
-        "from litproof import Chapter, eq\nfrom sympy import Symbol\nx = Symbol('x')\nc = Chapter('demo')\nc.claim('good', eq(x + x, 2 * x), name='double')\n"
-    )
+    (pkg / "ch.py").write_text(CONTENT)
     result = pytester.runpytest_subprocess("content", "-q")
     result.assert_outcomes(passed=1)
     assert list(Path(pytester.path, "elsewhere", "cache", "proofs").glob("*.json"))

@@ -1,4 +1,4 @@
-"""Symbols and unevaluated vector operations that print like the paper.
+r"""Symbols and unevaluated vector operations that print like the paper.
 
 Explanation
 ===========
@@ -14,7 +14,7 @@ A vector or matrix that no definition gives a value is *free*: the checker
 replaces it by a matrix of fresh scalar symbols, see :func:`free_components`.
 
 Examples
-========
+--------
 >>> a, b = vector("a", r"\\mathbf{a}"), vector("b", r"\\mathbf{b}")
 >>> Cross(a, b).shape
 (3, 1)
@@ -44,38 +44,38 @@ from sympy.combinatorics import Permutation
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
 __all__ = [
-    "NOTATION",
-    "OPERATIONS",
-    "Operation",
-    "has_index_sums",
-    "indexed",
-    "plus",
-    "times",
-    "writes_out",
     "COMPONENT",
     "INDEXED",
+    "NOTATION",
+    "OPERATIONS",
     "Adj",
     "Cross",
     "Dims",
+    "Dot",
+    "HStack",
     "IndexMatrix",
     "Inversions",
     "InversionsBy",
-    "PermutationSum",
     "JacobianRank",
+    "Operation",
+    "PermutationSum",
     "Rank",
+    "Shape",
+    "Skew",
     "Triple",
+    "VStack",
     "component_latex",
     "components",
-    "Dot",
-    "Shape",
-    "HStack",
-    "Skew",
-    "VStack",
     "free_components",
+    "has_index_sums",
+    "indexed",
     "is_explicit",
     "matrix",
+    "plus",
     "scalar",
+    "times",
     "vector",
+    "writes_out",
 ]
 
 #: LaTeX for every leaf created through :func:`scalar`, :func:`vector`, :func:`matrix`.
@@ -141,7 +141,7 @@ def components(m: Basic) -> IndexedBase:
 
 
 def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
-    """Return an indexed name whose entry ``[i, j, ...]`` is entry (i, j, ...) of ``value``, from 1, printed as ``latex``.
+    """Return an indexed name: entry ``[i, j, ...]`` is entry (i, j, ...) of ``value``, from 1; printed as ``latex``.
 
     ``value`` is an explicit array or matrix, such as a tensor of symbols; the
     checker reads an entry with integer indices off ``value`` itself.
@@ -188,7 +188,7 @@ def written_out(m: Basic) -> Basic:
 
 def is_explicit(m: Basic) -> bool:
     """Return True when ``m`` is an explicit matrix (entries known)."""
-    return isinstance(m, ImmutableMatrix) or getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr)
+    return isinstance(m, ImmutableMatrix) or (getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr))
 
 
 class Operation:
@@ -211,11 +211,11 @@ class Operation:
 
 
 #: Every operation class, in the order defined.
-OPERATIONS: list[type] = []
+OPERATIONS: list[type[Operation]] = []
 
 
 def writes_out(e: Basic) -> bool:
-    """Return True when ``e`` holds something the expander writes out: a matrix expression, a sum, an operation that says so."""
+    """Return True when ``e`` holds what the expander writes out: a matrix expression, a sum, a flagged operation."""
     return e.has(MatrixExpr, Sum, *(c for c in OPERATIONS if c.writes_out))
 
 
@@ -317,7 +317,7 @@ class _Stack(Operation, MatrixExpr):
         return self.args
 
     @staticmethod
-    def _dims(block):
+    def _dims(block: Basic) -> tuple[int, int]:
         return tuple(block.shape) if hasattr(block, "shape") else (Integer(1), Integer(1))
 
     @property
@@ -573,7 +573,10 @@ class PermutationSum(Operation, Expr):
         import itertools
 
         f, names = self.function, self.variables
-        terms = [f.xreplace({v: Integer(x) for v, x in zip(names, perm, strict=True)}) for perm in itertools.permutations(range(1, len(names) + 1))]
+        terms = [
+            f.xreplace({v: Integer(x) for v, x in zip(names, perm, strict=True)})
+            for perm in itertools.permutations(range(1, len(names) + 1))
+        ]
         return Add(*terms)
 
     def _latex(self, printer):

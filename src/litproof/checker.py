@@ -69,7 +69,9 @@ __all__ = [
 ]
 
 
-def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None) -> Result:
+def check_claim(
+    library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None
+) -> Result:
     """Check one claim; see the module docstring for the stages.
 
     Before any stage: an empty index range is an ERROR, and every denominator
@@ -84,7 +86,7 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     reported as warnings.
 
     Examples
-    ========
+    --------
     >>> from sympy import symbols
     >>> from litproof.items import Chapter, Library, eq
     >>> x, y = symbols("x y", real=True)
@@ -96,11 +98,17 @@ def check_claim(library: Library, claim: Claim, *, timeout: float | None = 20.0,
     ('PROVED', 'REFUTED')
     """
     if samples < MIN_SAMPLES:
-        raise ValueError(f"samples={samples}: the numeric evaluator must confirm every PROVED claim at {MIN_SAMPLES} points at least")
+        raise ValueError(
+            f"samples={samples}: the numeric evaluator must confirm every PROVED claim at {MIN_SAMPLES} points at least"
+        )
     start = time.perf_counter()
     empty = [f"{v} = {lo} .. {hi}" for v, lo, hi in claim.ranges if int(lo) > int(hi)]
     if empty:
-        return Result(id=claim.id, verdict=Verdict.ERROR, message=f"the index range {', '.join(empty)} is empty; an empty range proves nothing")
+        return Result(
+            id=claim.id,
+            verdict=Verdict.ERROR,
+            message=f"the index range {', '.join(empty)} is empty; an empty range proves nothing",
+        )
     opaque = library.opaque_for(claim)
     narrow = replace(claim, keep=claim.keep + opaque) if opaque else claim
     result = _check_claim(library, narrow, timeout, samples, seed, start)
@@ -131,7 +139,9 @@ def _unneeded_citations(library: Library, claim: Claim) -> list[str]:
     return out
 
 
-def _check_claim(library: Library, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float) -> Result:
+def _check_claim(  # noqa: C901 - the stages in order, each with its own way to fail; see the module docstring
+    library: Library, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float
+) -> Result:
     """Decide ``claim`` as it stands (its ``keep`` already holds the opaque symbols)."""
     rng = random.Random(seed if seed is not None else claim.id)
     result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
@@ -148,6 +158,7 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
         return result
     if walks(claim):
         return check_walked(library, claim, timeout, samples, rng, result, start)
+    decided: bool | None
     try:
         with time_limit(timeout):
             by_algebra, missing = decide_by_matrix_algebra(library, claim)
@@ -161,10 +172,17 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
         result.seconds = time.perf_counter() - start
         return result
     except Exception as exc:  # a malformed statement is loud, never a pass
-        result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
+        result.verdict, result.message = (
+            Verdict.ERROR,
+            f"the statement could not be expanded: {type(exc).__name__}: {exc}",
+        )
         result.seconds = time.perf_counter() - start
         return result
-    result.method = "matrix algebra" if by_algebra else {"=": "expand and cancel", "!=": "factors nonzero"}.get(claim.statement.op, "sign by assumptions")
+    result.method = (
+        "matrix algebra"
+        if by_algebra
+        else {"=": "expand and cancel", "!=": "factors nonzero"}.get(claim.statement.op, "sign by assumptions")
+    )
     if decided is True:
         try:
             points, disagreement = falsify(library, claim, p, rng, samples)
@@ -174,10 +192,15 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
         if disagreement:
             result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
         elif points == 0:
-            result.verdict, result.message = Verdict.ERROR, "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
+            result.verdict, result.message = (
+                Verdict.ERROR,
+                "the hypotheses exclude every point sampled; a claim about nothing proves nothing",
+            )
         elif points < samples and not one_point(p):
             result.verdict = Verdict.ERROR
-            result.message = f"the numeric evaluator confirmed it at only {points} of {samples} points satisfying the hypotheses"
+            result.message = (
+                f"the numeric evaluator confirmed it at only {points} of {samples} points satisfying the hypotheses"
+            )
         else:
             result.verdict = Verdict.PROVED
     else:
@@ -195,7 +218,10 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
         agrees = point is not None and numeric_confirms(library, claim, p, point)
         if point is not None and not agrees:
             result.verdict = Verdict.ERROR
-            result.message = f"engines disagree: exact finds a counterexample at {shown(point)}, the numeric evaluator finds the sides equal there"
+            result.message = (
+                f"engines disagree: exact finds a counterexample at {shown(point)}, "
+                "the numeric evaluator finds the sides equal there"
+            )
         elif point is not None:
             result.verdict = Verdict.REFUTED
             result.counterexample = shown(point)
@@ -206,7 +232,9 @@ def _check_claim(library: Library, claim: Claim, timeout: float | None, samples:
             result.verdict = Verdict.ERROR
             result.message = "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
         else:
-            result.message = detail if decided is None else f"exact check failed ({detail}) but no counterexample was found"
+            result.message = (
+                detail if decided is None else f"exact check failed ({detail}) but no counterexample was found"
+            )
     result.seconds = time.perf_counter() - start
     return result
 

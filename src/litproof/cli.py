@@ -20,11 +20,15 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     verify = sub.add_parser("verify", help="check every claim and write build/report.json")
     verify.add_argument("--package", help="the content package to import (default: mkdocs.yml's, else derivations)")
-    verify.add_argument("--only", nargs="*", metavar="ID", help="check only these ids (a derivation id checks all its steps)")
+    verify.add_argument(
+        "--only", nargs="*", metavar="ID", help="check only these ids (a derivation id checks all its steps)"
+    )
     verify.add_argument("--chapter", help="check only the items of this chapter (its id, such as appendix-a)")
     verify.add_argument("--fresh", action="store_true", help="ignore the proof cache and re-check everything")
     verify.add_argument("--report", type=Path, default=Path("build/report.json"), help="where to write the report")
-    verify.add_argument("--cache", type=Path, help="the proof cache directory (default: proofs/ in mkdocs.yml's cache_dir)")
+    verify.add_argument(
+        "--cache", type=Path, help="the proof cache directory (default: proofs/ in mkdocs.yml's cache_dir)"
+    )
     verify.add_argument("--timeout", type=float, help="time limit per claim, in seconds (default: 20)")
     verify.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser
@@ -34,7 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
     cache = args.cache.resolve() if args.cache is not None else None
-    settings = Settings.load(Path.cwd(), package=args.package, proof_cache=cache, fresh=args.fresh or None, timeout=args.timeout)
+    settings = Settings.load(
+        Path.cwd(), package=args.package, proof_cache=cache, fresh=args.fresh or None, timeout=args.timeout
+    )
     try:
         library = settings.library()
     except LibraryError as exc:
@@ -46,7 +52,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.chapter:
         only = [i.id for i in library if i.chapter == args.chapter]
         if not only:
-            print(f"no chapter {args.chapter!r}; chapters: {', '.join(ch.id for ch in library.chapters)}", file=sys.stderr)
+            print(
+                f"no chapter {args.chapter!r}; chapters: {', '.join(ch.id for ch in library.chapters)}", file=sys.stderr
+            )
             return 2
     if only:
         unknown = [id for id in only if id not in library.items]

@@ -91,32 +91,32 @@ class Relation:
         return f"{srepr(self.lhs)} {self.op} {srepr(self.rhs)}"
 
 
-def eq(lhs, rhs) -> Relation:
+def eq(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs = rhs``."""
     return Relation(sympify(lhs), "=", sympify(rhs))
 
 
-def ne(lhs, rhs=0) -> Relation:
+def ne(lhs: Any, rhs: Any = 0) -> Relation:
     """Return the relation ``lhs != rhs``."""
     return Relation(sympify(lhs), "!=", sympify(rhs))
 
 
-def le(lhs, rhs) -> Relation:
+def le(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs <= rhs``."""
     return Relation(sympify(lhs), "<=", sympify(rhs))
 
 
-def lt(lhs, rhs) -> Relation:
+def lt(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs < rhs``."""
     return Relation(sympify(lhs), "<", sympify(rhs))
 
 
-def ge(lhs, rhs) -> Relation:
+def ge(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs >= rhs``."""
     return Relation(sympify(lhs), ">=", sympify(rhs))
 
 
-def gt(lhs, rhs) -> Relation:
+def gt(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs > rhs``."""
     return Relation(sympify(lhs), ">", sympify(rhs))
 
@@ -176,7 +176,7 @@ def _statement_text(file: str, line: int) -> str:
 
 @functools.lru_cache(maxsize=16384)
 def _atoms(expr: Basic) -> tuple[frozenset[Basic], frozenset[Basic]]:
-    """The symbols and the indexed bases of ``expr`` (a pure function of the expression: remembered)."""
+    """Return the symbols and the indexed bases of ``expr`` (a pure function of the expression: remembered)."""
     return frozenset(expr.atoms(Symbol, MatrixSymbol)), frozenset(expr.atoms(IndexedBase))
 
 
@@ -204,7 +204,7 @@ class Item:
     """What every item has: identity, provenance and errata status.
 
     Parameters
-    ==========
+    ----------
     id : the stable id, tied to the paper (``eq-5``, ``a.9``) or descriptive.
     name : a snake_case name that states the conclusion.
     label : the paper's equation label, such as ``(5)``, or ``None``.
@@ -240,12 +240,22 @@ class Definition(Item):
 
     @property
     def kind(self) -> str:  # type: ignore[override]
+        """Return ``variable`` for a free symbol, ``definition`` otherwise."""
         return "variable" if self.expr is None else "definition"
 
     def key(self) -> str:
         """Return a canonical text form of what this definition says."""
         hyps = [h.key() for h in self.hypotheses]
-        return json.dumps([srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str)
+        return json.dumps(
+            [
+                srepr(self.symbol),
+                srepr(self.expr),
+                hyps,
+                self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {},
+            ],
+            sort_keys=True,
+            default=str,
+        )
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -343,7 +353,8 @@ class Derivation(Item):
                     label=self.label,
                     as_printed=self.as_printed,
                     statement=Relation(lhs, step.op, step.expr),
-                    hypotheses=self.hypotheses + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
+                    hypotheses=self.hypotheses
+                    + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
                     where=self.where,
                     ranges=self.ranges,
                     cites=tuple(step.by),
@@ -392,7 +403,16 @@ class Chapter:
         doc: str | None = None,
     ) -> Basic:
         """Register a free symbol of the vocabulary and return it."""
-        item = Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, hypotheses=tuple(hypotheses), label=label, doc=doc)
+        item = Definition(
+            id=id,
+            name=name,
+            chapter=self.id,
+            source=_caller(),
+            symbol=symbol,
+            hypotheses=tuple(hypotheses),
+            label=label,
+            doc=doc,
+        )
         self._add(item)
         return symbol
 
@@ -505,19 +525,22 @@ class Chapter:
         doc: str | None = None,
     ) -> Figure:
         """Register a figure drawn by ``draw(path)`` and return it."""
-        item = Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), label=label, doc=doc)
+        item = Figure(
+            id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), label=label, doc=doc
+        )
         self._add(item)
         return item
 
 
 def main_statements(doc: str) -> list[str] | None:
-    """Return the ids (or patterns) listed in a docstring's ``Main statements`` section, or None without one.
+    r"""Return the ids (or patterns) listed in a docstring's ``Main statements`` section, or None without one.
 
     Each entry is a line ``* id[, id ...]  gloss``; the ids end at two spaces or at `` : ``.
 
     Examples
-    ========
-    >>> main_statements("Title.\\n\\nMain statements\\n---------------\\n* eq-1, eq-2   two facts\\n* a.9 : one more\\n")
+    --------
+    >>> doc = "Title.\\n\\nMain statements\\n---------------\\n"
+    >>> main_statements(doc + "* eq-1, eq-2   two facts\\n* a.9 : one more\\n")
     ['eq-1', 'eq-2', 'a.9']
     """
     match = re.search(r"^Main statements\n-+\n(.*?)(?=^\S[^\n]*\n-+\n|\Z)", doc, re.S | re.M)
@@ -535,10 +558,16 @@ def main_statement_problems(module: Any, chapter: Chapter) -> list[str]:
     """Compare a chapter module's ``Main statements`` with the claims and derivations it registers."""
     where = getattr(module, "__file__", None) or module.__name__
     listed = main_statements(module.__doc__ or "")
-    if listed is None:  # no table of contents to hold to (tests/test_contract.py requires one of every chapter of the book)
+    if (
+        listed is None
+    ):  # no table of contents to hold to (tests/test_contract.py requires one of every chapter of the book)
         return []
     registered = [i.id for i in chapter.items.values() if isinstance(i, (Claim, Derivation))]
-    out = [f"{where}: Main statements lists {p!r}, which no claim of the chapter matches" for p in listed if not fnmatch.filter(registered, p)]
+    out = [
+        f"{where}: Main statements lists {p!r}, which no claim of the chapter matches"
+        for p in listed
+        if not fnmatch.filter(registered, p)
+    ]
     missing = [i for i in registered if not any(fnmatch.fnmatchcase(i, p) for p in listed)]
     if missing:
         out.append(f"{where}: Main statements does not list {', '.join(missing)}")
@@ -561,14 +590,18 @@ class Library:
                 self.items[item.id] = item
                 if isinstance(item, Definition):
                     if item.symbol in self.definitions:
-                        raise ValueError(f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})")
+                        raise ValueError(
+                            f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})"
+                        )
                     self.definitions[item.symbol] = item
         #: memos the engine's stages keep for this library (expansions, prepared forms); they die with it
         self.memo: dict[str, Any] = {}
         self._closures: dict[str, list[str]] = {}
         self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
         #: every derivation step, as a claim, by its id (``<derivation>/step-<n>``)
-        self.steps: dict[str, Claim] = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
+        self.steps: dict[str, Claim] = {
+            c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()
+        }
         self._validate()
 
     # -- the rules every library obeys, checked where the content is written --
@@ -580,7 +613,10 @@ class Library:
             problems += self._citation_problems(item)
             for var, lo, hi in getattr(item, "ranges", ()):
                 if int(lo) > int(hi):
-                    problems.append(f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); an empty range proves nothing")
+                    problems.append(
+                        f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); "
+                        "an empty range proves nothing"
+                    )
         problems += self._naming_problems()
         problems += self._notation_problems()
         if problems:
@@ -598,7 +634,10 @@ class Library:
             if target is None:
                 out.append(self._unknown(item.source, item.id, "corrects", item.corrects))
             elif target.as_printed or target.expect is not None:
-                out.append(f"{item.source}: {item.id} corrects {item.corrects}, which is itself kept as printed; name the corrected claim")
+                out.append(
+                    f"{item.source}: {item.id} corrects {item.corrects}, which is itself kept as printed; "
+                    "name the corrected claim"
+                )
         if isinstance(item, Figure):
             out += [self._unknown(item.source, item.id, "uses", u) for u in item.uses if u not in self.items]
         if isinstance(item, Derivation):
@@ -611,8 +650,17 @@ class Library:
                     if target is None:
                         out.append(self._unknown(where, sid, "cites", cited))
                     elif target.as_printed or target.expect is not None or isinstance(target, Figure):
-                        why = "a figure" if isinstance(target, Figure) else "kept as printed" if target.as_printed else "a witness, REFUTED on purpose"
-                        out.append(f"{where}: {sid} cites {cited}, which is {why}; a step may cite only definitions and proved claims")
+                        why = (
+                            "a figure"
+                            if isinstance(target, Figure)
+                            else "kept as printed"
+                            if target.as_printed
+                            else "a witness, REFUTED on purpose"
+                        )
+                        out.append(
+                            f"{where}: {sid} cites {cited}, which is {why}; "
+                            "a step may cite only definitions and proved claims"
+                        )
         return out
 
     def _naming_problems(self) -> list[str]:
@@ -621,12 +669,20 @@ class Library:
         named: dict[str, Item] = {}
         for item in self.items.values():
             if not ID_GRAMMAR.fullmatch(item.id):
-                out.append(f"{item.source}: the id {item.id!r} is not of the form eq-5, a.9, def-K: letters and digits joined by '-' or '.'")
+                out.append(
+                    f"{item.source}: the id {item.id!r} is not of the form eq-5, a.9, def-K: "
+                    "letters and digits joined by '-' or '.'"
+                )
             if not NAME_GRAMMAR.fullmatch(item.name):
-                out.append(f"{item.source}: {item.id}: the name {item.name!r} is not words joined by single underscores")
+                out.append(
+                    f"{item.source}: {item.id}: the name {item.name!r} is not words joined by single underscores"
+                )
             other = named.setdefault(item.name, item)
             if other is not item:
-                out.append(f"{item.source}: {item.id} is named {item.name!r}, like {other.id} at {other.source}; a name states one conclusion")
+                out.append(
+                    f"{item.source}: {item.id} is named {item.name!r}, like {other.id} at {other.source}; "
+                    "a name states one conclusion"
+                )
         return out
 
     def _notation_problems(self) -> list[str]:
@@ -688,9 +744,12 @@ class Library:
             chapters.append(copy)
         return Library(chapters)
 
-    def with_definition(self, id: str, expr) -> Library:
+    def with_definition(self, id: str, expr: Basic) -> Library:
         """Return a copy of the library in which definition ``id`` says ``expr``."""
-        return self.with_item(replace(self.items[id], expr=sympify(expr)))
+        definition = self.items[id]
+        if not isinstance(definition, Definition):
+            raise TypeError(f"{id} is a {definition.kind}, not a definition")
+        return self.with_item(replace(definition, expr=sympify(expr)))
 
     def evaluate(self, expr: Basic, *, at: dict[Basic, float]) -> Any:
         """Return the value of ``expr`` at the point ``at``, in floating point, every definition computed.
@@ -706,7 +765,9 @@ class Library:
     def _remembered(self, what: str, item: Item, compute: Callable[[], Any]) -> Any:
         """Return ``compute()``, remembered per item of this library (items are frozen, so it cannot go stale)."""
         key = (what, item.id)
-        if self.items.get(item.id) is not item and self.steps.get(item.id) is not item:  # built outside the library: a mutant
+        if (
+            self.items.get(item.id) is not item and self.steps.get(item.id) is not item
+        ):  # built outside the library: a mutant
             return compute()
         if key not in self._memo:
             self._memo[key] = compute()
@@ -750,7 +811,7 @@ class Library:
         return leaves
 
     def expanded_definitions(self, claim: Claim, keep: frozenset = frozenset()) -> list[Definition]:
-        """Return the definitions the checker expands for ``claim``: reachable from its expressions, not through ``keep``."""
+        """Return the definitions the checker expands for ``claim``: reached from its expressions, not via ``keep``."""
         exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
         exprs += [x for pair in claim.where for x in pair]
         stack = [leaf for e in exprs for leaf in self.leaves(e)]
@@ -826,7 +887,7 @@ class Library:
         return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
 
     def _array_keys(self, items: Iterable[Item]) -> dict[str, str]:
-        """Return srepr of every array behind an indexed name, and the notation of every leaf, that ``items`` mention."""
+        """Return srepr of every array behind an indexed name, and the notation of each leaf, that ``items`` name."""
         out: dict[str, str] = {}
         for item in items:
             for expr in _expressions(item):

@@ -14,7 +14,9 @@ residual and the counterexample, without a traceback of the engine.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -59,7 +61,7 @@ def _library(config: pytest.Config) -> tuple[Library, Verifier]:
     return state["library"], state["verifier"]
 
 
-def pytest_collect_file(file_path: Path, parent: pytest.Collector):
+def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> ClaimsFile | None:
     """Collect each content module as a file of claims."""
     state = _state(parent.config)
     if state["dir"] is None or file_path.suffix != ".py" or file_path.name == "__init__.py":
@@ -104,7 +106,8 @@ class ClaimFailure(AssertionError):
 class ClaimsFile(pytest.File):
     """A content module: its claims and derivation steps."""
 
-    def collect(self):
+    def collect(self) -> Iterator[ClaimItem]:
+        """Yield one item per claim, per as-printed derivation, and per derivation step."""
         library, _ = _library(self.config)
         here = self.path.resolve()
         for item in library:
@@ -122,7 +125,7 @@ class ClaimsFile(pytest.File):
 class ClaimItem(pytest.Item):
     """One claim, or one derivation step, checked by the engine."""
 
-    def __init__(self, *, owner: Item, claim: Claim | None, **kwargs) -> None:
+    def __init__(self, *, owner: Item, claim: Claim | None, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.owner, self.claim = owner, claim
 
@@ -134,13 +137,13 @@ class ClaimItem(pytest.Item):
         if result.verdict != expected:
             raise ClaimFailure(self.owner, self.name, result, expected.value, self.claim)
 
-    def repr_failure(self, excinfo, style=None):
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str | Any:
         """Print the located message, not the engine's traceback."""
         if isinstance(excinfo.value, ClaimFailure):
             return excinfo.value.describe()
         return super().repr_failure(excinfo, style=style)
 
-    def reportinfo(self):
+    def reportinfo(self) -> tuple[str, int, str]:
         """Point at the content file and line, not at this plugin."""
         source = self.claim.source if self.claim is not None else self.owner.source
         return source.file, source.line - 1, f"claim {self.name}"

@@ -11,7 +11,7 @@ turns the fresh switch on everywhere. :meth:`Settings.library` puts the root
 on ``sys.path`` (once) and imports the content.
 
 Examples
-========
+--------
 >>> from pathlib import Path
 >>> s = Settings(root=Path("/book"), cache_dir=Path("/book/build/cache"))
 >>> str(s.proofs), str(s.figures)
@@ -48,7 +48,7 @@ def _plugin_options(config_file: Path) -> dict[str, Any]:
     """Return the options of the ``litproof`` plugin in ``config_file``, or {}."""
     if not config_file.is_file():
         return {}
-    data = yaml.load(config_file.read_text(encoding="utf-8"), Loader=_TolerantLoader) or {}  # noqa: S506 - a safe loader
+    data = yaml.load(config_file.read_text(encoding="utf-8"), Loader=_TolerantLoader) or {}
     for entry in data.get("plugins") or []:
         if isinstance(entry, dict) and isinstance(entry.get("litproof"), dict):
             return dict(entry["litproof"])
@@ -60,7 +60,7 @@ class Settings:
     """What the CLI, the MkDocs plugin and the pytest plugin must agree on.
 
     Parameters
-    ==========
+    ----------
     root : the project root: ``mkdocs.yml`` lives here, the content package is imported from here.
     package : the content package.
     cache_dir : the cache directory; proofs and figures are kept below it.

@@ -25,10 +25,10 @@ import random
 import sys
 import time
 from collections import Counter
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 import sympy
 
@@ -45,7 +45,11 @@ DEFAULT_CACHE_DIR = Path("build/cache")
 
 def package_digest(directory: Path) -> str:
     """Return a sha256 over the name and bytes of every source file below ``directory``."""
-    files = sorted(f for f in directory.rglob("*") if f.is_file() and f.suffix in {".py", ".cjs", ".js", ".json"} and "__pycache__" not in f.parts)
+    files = sorted(
+        f
+        for f in directory.rglob("*")
+        if f.is_file() and f.suffix in {".py", ".cjs", ".js", ".json"} and "__pycache__" not in f.parts
+    )
     digest = hashlib.sha256()
     for f in files:
         digest.update(str(f.relative_to(directory)).encode() + b"\0" + f.read_bytes() + b"\0")
@@ -65,7 +69,12 @@ def settings_key(samples: int) -> dict[str, Any]:
 
 def cache_meta(library: Library, claim: Claim, samples: int) -> dict[str, Any]:
     """Return what a cache entry must record, and match, to be served: fingerprint, engine, SymPy, settings."""
-    return {"engine": engine_digest(), "sympy": sympy.__version__, "fingerprint": library.fingerprint(claim), "settings": settings_key(samples)}
+    return {
+        "engine": engine_digest(),
+        "sympy": sympy.__version__,
+        "fingerprint": library.fingerprint(claim),
+        "settings": settings_key(samples),
+    }
 
 
 def cache_key(library: Library, claim: Claim, samples: int = 24, meta: dict[str, Any] | None = None) -> str:
@@ -125,9 +134,8 @@ class ProofCache:
 ProgressFn = Callable[[int, int, str], None]
 
 
-def progress_bar(stream=sys.stderr, width: int = 30) -> ProgressFn:
+def progress_bar(stream: TextIO = sys.stderr, width: int = 30) -> ProgressFn:
     """Return a callback that draws a one-line progress bar on ``stream``."""
-
     tty = stream.isatty()
     shown = {"last": -1}
 
@@ -159,7 +167,9 @@ class Verifier:
 
     def __post_init__(self) -> None:
         if self.samples < MIN_SAMPLES:
-            raise ValueError(f"samples={self.samples}: every PROVED claim must be confirmed at {MIN_SAMPLES} numeric points at least")
+            raise ValueError(
+                f"samples={self.samples}: every PROVED claim must be confirmed at {MIN_SAMPLES} numeric points at least"
+            )
 
     def units(self, ids: Iterable[str] | None = None) -> list[tuple[Item, list[Claim]]]:
         """Return the items to check, each with the claims that decide it."""
@@ -190,7 +200,9 @@ class Verifier:
         if hit is not None:
             why = reconfirm(self.library, claim, hit, random.Random())
             if why is not None:
-                self.warnings.append(f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh")
+                self.warnings.append(
+                    f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh"
+                )
                 return key, None
         return key, hit
 
@@ -209,11 +221,13 @@ class Verifier:
             hit.id = claim.id
             result = hit
         else:
-            result = self._store(claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples), cache)
+            result = self._store(
+                claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples), cache
+            )
         return self._cited(claim, result, lambda id: self.check_item(self.library[id], cache))
 
     def _cited(self, claim: Claim, result: Result, verdict_of: Callable[[str], Result]) -> Result:
-        """A step that cites anything but a definition or a PROVED claim is UNKNOWN, whatever its own check said."""
+        """Return UNKNOWN for a step that cites anything but a definition or a PROVED claim, whatever its check said."""
         for cited in claim.cites or ():
             target = self.library.items[cited]
             if isinstance(target, (Claim, Derivation)):
@@ -223,7 +237,8 @@ class Verifier:
                         id=claim.id,
                         verdict=Verdict.UNKNOWN,
                         seconds=result.seconds,
-                        message=f"it cites {cited}, which is {verdict.value}; a step may cite only definitions and PROVED claims",
+                        message=f"it cites {cited}, which is {verdict.value}; "
+                        "a step may cite only definitions and PROVED claims",
                     )
         return result
 
@@ -291,7 +306,7 @@ class Verifier:
             return checked[id]
         return self.check_item(item, cache)
 
-    def _check_all(self, todo: list[tuple[Claim, str]]):
+    def _check_all(self, todo: list[tuple[Claim, str]]) -> Iterator[tuple[Claim, str, Result]]:
         """Yield ``(claim, key, result)`` for each claim, on worker processes when it pays."""
         jobs = self.jobs if self.jobs is not None else min(2, os.cpu_count() or 1)
         if jobs <= 1 or len(todo) < 4 or "fork" not in multiprocessing.get_all_start_methods():
@@ -311,6 +326,7 @@ _WORKER: tuple | None = None
 
 def _check_in_worker(n: int) -> tuple[int, Result]:
     """Check claim ``n`` of the batch the parent set up before forking."""
+    assert _WORKER is not None, "set by the parent before forking"
     library, claims, timeout, samples = _WORKER
     return n, check_claim(library, claims[n], timeout=timeout, samples=samples)
 
@@ -350,7 +366,9 @@ def _entry(library: Library, item: Item, result: Result) -> dict[str, Any]:
     }
 
 
-def write_report(library: Library, results: dict[str, Result], path: Path, seconds: float, shown: dict[str, str] | None = None) -> dict[str, Any]:
+def write_report(
+    library: Library, results: dict[str, Result], path: Path, seconds: float, shown: dict[str, str] | None = None
+) -> dict[str, Any]:
     """Write ``build/report.json`` (one entry per item, steps included) and return it."""
     entries = []
     for item in library:
@@ -399,7 +417,14 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
             per_chapter[owner.chapter] = per_chapter.get(owner.chapter, 0.0) + r.seconds
     if any(v > 0 for v in per_chapter.values()):
         lines.append("proof seconds by chapter: " + ", ".join(f"{ch} {sec:.2f}" for ch, sec in per_chapter.items()))
-    ranked = sorted(((r.seconds, id) for id, r in results.items() if not r.cached and not isinstance(library.items.get(id), Derivation)), reverse=True)
+    ranked = sorted(
+        (
+            (r.seconds, id)
+            for id, r in results.items()
+            if not r.cached and not isinstance(library.items.get(id), Derivation)
+        ),
+        reverse=True,
+    )
     if ranked and ranked[0][0] > 0:
         lines.append("slowest: " + ", ".join(f"{id} {s:.2f} s" for s, id in ranked[:slowest]))
     for r in results.values():
@@ -410,7 +435,10 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
         detail = r.message or r.residual or ""
         if r.counterexample:
             detail += " counterexample: " + ", ".join(f"{k} = {v}" for k, v in r.counterexample.items())
-        lines.append(f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) {detail.strip()}  {source_of(library, r.id)}")
+        lines.append(
+            f"FAIL {r.id}: {r.verdict.value} (expected {expected_for(library, r.id).value}) "
+            f"{detail.strip()}  {source_of(library, r.id)}"
+        )
         item = library.items.get(r.id) or library.steps.get(r.id)
         if item is not None and item.doc:
             lines.append(f"     meaning: {item.doc}")

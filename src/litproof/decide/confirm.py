@@ -67,7 +67,9 @@ def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed
     return None
 
 
-def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random) -> str | None:
+def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed its own way
+    library: Library, claim: Claim, result: Result, rng: random.Random
+) -> str | None:
     """Re-confirm a cached verdict with the numeric evaluator; return None, or why it does not stand.
 
     A PROVED is evaluated at :data:`RECONFIRM_POINTS` fresh points that satisfy
@@ -94,17 +96,25 @@ def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random
         if result.verdict is Verdict.REFUTED:
             if not result.counterexample:
                 return "a cached REFUTED carries no counterexample"
-            point: dict[Symbol, float] = {}
+            at: dict[Symbol, float] = {}
             for name, value in result.counterexample.items():
-                symbol = names.get(name) or next((v for v, *_ in claim.ranges if v.name == name), None) or next((v for v in claim.permutations if v.name == name), None)
+                symbol = (
+                    names.get(name)
+                    or next((v for v, *_ in claim.ranges if v.name == name), None)
+                    or next((v for v in claim.permutations if v.name == name), None)
+                )
                 if symbol is None:
                     return f"the cached counterexample names {name!r}, which the claim does not use"
-                point[symbol] = float(Rational(value))
+                at[symbol] = float(Rational(value))
             if walks(claim):
-                return None if numeric_confirms_walked(library, claim, point) else "the cached counterexample does not refute the claim"
-            if not hypotheses_hold(library, claim, point):
+                return (
+                    None
+                    if numeric_confirms_walked(library, claim, at)
+                    else "the cached counterexample does not refute the claim"
+                )
+            if not hypotheses_hold(library, claim, at):
                 return "the cached counterexample does not satisfy the hypotheses"
-            exact = {x: Rational(result.counterexample[x.name]) for x in point}
+            exact = {x: Rational(result.counterexample[x.name]) for x in at}
             refuted = not numeric_holds(claim.statement.op, sides_at(library, claim, exact, random.Random(0)))
             return None if refuted else "the cached counterexample does not refute the claim"
     except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError) as exc:
@@ -115,7 +125,9 @@ def reconfirm(library: Library, claim: Claim, result: Result, rng: random.Random
 def _reconfirm_by_falsifier(library: Library, claim: Claim, rng: random.Random) -> str | None:
     """Re-confirm by the full falsifier, for claims whose points need the exact sampler."""
     if walks(claim):
-        symbols = sorted(set(named_symbols(library, claim).values()) - set(index_domain(claim).variables), key=lambda x: x.name)
+        symbols = sorted(
+            set(named_symbols(library, claim).values()) - set(index_domain(claim).variables), key=lambda x: x.name
+        )
         _, disagreement = falsify_walked(library, claim, symbols, rng, RECONFIRM_POINTS)
         return disagreement
     p = prepare_for_sampling(library, claim)

@@ -97,7 +97,9 @@ def uncovered_divisor(library: Library, claim: Claim) -> str | None:
     even in a claim such as ``k (s - t) w = l`` whose two sides cancel it.
     """
     keep = frozenset(claim.keep)
-    sources = [(e, claim.id) for e in (claim.statement.lhs, claim.statement.rhs)] + [(v, claim.id) for _, v in claim.where]
+    sources = [(e, claim.id) for e in (claim.statement.lhs, claim.statement.rhs)] + [
+        (v, claim.id) for _, v in claim.where
+    ]
     sources += [(d.expr, d.id) for d in library.expanded_definitions(claim, keep)]
     divisors = list(dict.fromkeys((d, origin) for e, origin in sources for d in divisors_of([e])))
     if not divisors:
@@ -106,7 +108,11 @@ def uncovered_divisor(library: Library, claim: Claim) -> str | None:
     stated = {a for a, op, b in shyps if op == "!=" and b == 0}
     where = {target: symbolic(library, value, keep) for target, value in claim.where}
     # a Jacobian rank is a statement at one point: what it divides by must be nonzero there
-    at = {x: v for j in claim.statement.lhs.atoms(JacobianRank) | claim.statement.rhs.atoms(JacobianRank) for x, v in zip(j.args[1], j.args[2], strict=True)}
+    at = {
+        x: v
+        for j in claim.statement.lhs.atoms(JacobianRank) | claim.statement.rhs.atoms(JacobianRank)
+        for x, v in zip(j.args[1], j.args[2], strict=True)
+    }
     known: list[Basic] | None = None
     for divisor, origin in divisors:
         expanded = symbolic(library, divisor, keep)
@@ -120,16 +126,21 @@ def uncovered_divisor(library: Library, claim: Claim) -> str | None:
                     return f"the divisor {divisor} (written in {origin}) is zero at the point where the rank is taken"
                 continue
         if known is None:
-            known = _nonzero_factors([(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps])
+            known = _nonzero_factors(
+                [(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps]
+            )
         num, _ = fraction(together(explicit(library, expanded, keep)))
         bad = _uncovered_denominator(expand(num), known) if num != 0 else num
         if bad is not None:
-            return f"the divisor {divisor} (written in {origin}) is not known to be nonzero: no hypothesis or assumption rules out {bad} = 0; state it"
+            return (
+                f"the divisor {divisor} (written in {origin}) is not known to be nonzero: "
+                f"no hypothesis or assumption rules out {bad} = 0; state it"
+            )
     return None
 
 
-def _nonzero_factors(hyps) -> list[Basic]:
-    out = []
+def _nonzero_factors(hyps: list[tuple[Basic, str, Basic]]) -> list[Basic]:
+    out: list[Basic] = []
     for lhs, op, rhs in hyps:
         if op in {"!=", "<", ">"} and not isinstance(lhs, ImmutableMatrix):
             num, _ = fraction(together(lhs - rhs))
@@ -182,7 +193,7 @@ def _decide_equal(p: Prepared) -> tuple[bool | None, str | None]:
     return (None, undecided) if undecided else (True, None)
 
 
-def _slack(d: Basic, hyps) -> Basic:
+def _slack(d: Basic, hyps: list[tuple[Basic, str, Basic]]) -> Basic:
     """Replace symbols by nonnegative slacks of the inequality hypotheses, one by one."""
     pending = [h for h in hyps if h[1] in {"<=", "<", ">=", ">"}]
     while pending:
@@ -194,7 +205,11 @@ def _slack(d: Basic, hyps) -> Basic:
             coeff = h.coeff(x)
             rest = expand(h - coeff * x)
             if coeff != 0 and not coeff.has(x) and not rest.has(x) and (coeff.is_positive or coeff.is_negative):
-                sigma = Symbol(f"slack_{x.name}", nonnegative=True) if op in {"<=", ">="} else Symbol(f"slack_{x.name}", positive=True)
+                sigma = (
+                    Symbol(f"slack_{x.name}", nonnegative=True)
+                    if op in {"<=", ">="}
+                    else Symbol(f"slack_{x.name}", positive=True)
+                )
                 value = (sigma - rest) / coeff
                 d = d.xreplace({x: value})
                 pending = [(a.xreplace({x: value}), o, b.xreplace({x: value})) for a, o, b in pending]
@@ -227,6 +242,7 @@ def _decide_nonzero(p: Prepared) -> tuple[bool | None, str | None]:
 
 
 def decide_exactly(p: Prepared) -> tuple[bool | None, str | None]:
+    """Decide a prepared claim exactly: (True, None), (False, residual) or (None, why undecided)."""
     if p.op == "=":
         return _decide_equal(p)
     if p.op == "!=":

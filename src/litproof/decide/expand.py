@@ -38,7 +38,7 @@ from ..algebra import INDEXED, free_components, writes_out
 from ..items import Library
 from .indices import enumerate_sum
 
-__all__ = ["Expander", "evaluated", "explicit", "expander", "resolve_indexed", "symbolic", "written_out"]
+__all__ = ["Expander", "evaluated", "expander", "explicit", "resolve_indexed", "symbolic", "written_out"]
 
 
 def written_out(e: Basic) -> Basic:
@@ -51,7 +51,11 @@ def written_out(e: Basic) -> Basic:
     explicit = [isinstance(a, ImmutableMatrix) for a in args]
     if any(explicit) and isinstance(e, (Add, MatAdd)) and all(explicit):
         return ImmutableMatrix(sum(args[1:], args[0]))
-    if any(explicit) and isinstance(e, (Mul, MatMul)) and all(x or not isinstance(a, MatrixExpr) for a, x in zip(args, explicit, strict=True)):
+    if (
+        any(explicit)
+        and isinstance(e, (Mul, MatMul))
+        and all(x or not isinstance(a, MatrixExpr) for a, x in zip(args, explicit, strict=True))
+    ):
         out = args[0]
         for a in args[1:]:
             out = out * a
@@ -86,7 +90,7 @@ def determinant(m: ImmutableMatrix) -> Basic:
 
 
 def kept(leaf: Basic) -> Basic:
-    """A kept leaf stays free: a matrix symbol becomes its matrix of entries."""
+    """Return a kept leaf as it stays free: a matrix symbol becomes its matrix of entries."""
     return free_components(leaf) if isinstance(leaf, MatrixSymbol) else leaf
 
 

@@ -26,7 +26,7 @@ Main definitions
 * :func:`leaf_value` -- the value of the surviving terms at one assignment.
 
 Examples
-========
+--------
 >>> from sympy import LeviCivita, Sum, symbols
 >>> i, j, k = symbols("i j k", integer=True)
 >>> enumerate_sum(Sum(LeviCivita(i, j, k) ** 2, (i, 1, 3), (j, 1, 3), (k, 1, 3)))
@@ -38,6 +38,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from sympy import Add, Basic, Function, Integer, Mul, Pow, S, Sum, Symbol
 
@@ -57,6 +58,7 @@ class Domain:
 
     @property
     def variables(self) -> tuple[Symbol, ...]:
+        """Return the index symbols, ranges first."""
         return tuple(v for v, _, _ in self.ranges) + self.permutations
 
     def size(self) -> int:
@@ -79,7 +81,7 @@ def grid_size(ranges: Sequence[tuple[Symbol, int, int]]) -> int:
 _MACHINE_INTS: dict[type, bool] = {}
 
 
-def _evaluate(func: type, args: tuple):
+def _evaluate(func: Any, args: tuple) -> Basic:
     """Return ``func.eval(*args)``, with machine integers where SymPy's ``eval`` takes them."""
     if all(isinstance(a, int) for a in args) and _MACHINE_INTS.get(func, True):
         try:
@@ -98,11 +100,14 @@ class _Selector:
     exp: int
     free: frozenset
 
-    def assign(self, var: Symbol, value: int):
+    def assign(self, var: Symbol, value: int):  # noqa: ANN202 - a selector, a term, or None
         """Return the selector with ``var = value``: a new selector, or its value."""
         if var not in self.free:
             return self
-        args = tuple(value if a is var else a.xreplace({var: Integer(value)}) if isinstance(a, Basic) and a.has(var) else a for a in self.args)
+        args = tuple(
+            value if a is var else a.xreplace({var: Integer(value)}) if isinstance(a, Basic) and a.has(var) else a
+            for a in self.args
+        )
         args = tuple(int(a) if isinstance(a, Basic) and a.is_Integer else a for a in args)
         out = _evaluate(self.func, args)
         if out is None:
@@ -120,7 +125,7 @@ class _Term:
     selectors: list
     rest: Basic
 
-    def assign(self, var: Symbol, value: int):
+    def assign(self, var: Symbol, value: int) -> _Term | None:
         """Return the term with ``var = value``, or None when it vanishes."""
         constant, selectors, rest = self.constant, [], self.rest
         for s in self.selectors:
@@ -211,7 +216,7 @@ def walk(terms: list[_Term], domain: Domain) -> Iterator[tuple[dict[Symbol, Inte
     bounds = {v: (lo, hi) for v, lo, hi in domain.ranges}
     order = _order(list(bounds), terms)
 
-    def rec(depth: int, assignment: dict, alive: list[_Term]):
+    def rec(depth: int, assignment: dict, alive: list[_Term]) -> Iterator[tuple[dict[Symbol, Integer], list[_Term]]]:
         if depth == len(order):
             yield dict(assignment), alive
             return

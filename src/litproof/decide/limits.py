@@ -23,7 +23,7 @@ def time_limit(seconds: float | None) -> Iterator[None]:
 
     state = {"done": False}
 
-    def handler(signum, frame):
+    def handler(signum: int, frame: object) -> None:
         if not state["done"]:
             raise CheckTimeout
 

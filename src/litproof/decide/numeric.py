@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import itertools
 import math
+import random
+from collections.abc import Sequence
 from typing import Any
 
 import mpmath
@@ -118,7 +120,7 @@ def _levi_civita(indices: list[Any]) -> Any:
 
 
 def _index(value: Any) -> Any:
-    """A 1-based index value (a number or an array of them, float or mpmath) as a 0-based integer."""
+    """Return a 1-based index value (a number or an array of them, float or mpmath) as a 0-based integer."""
     return np.rint(np.asarray(value, dtype=float)).astype(int) - 1
 
 
@@ -142,10 +144,10 @@ class NumericEvaluator:
 
     def __init__(
         self,
-        library,
+        library: Any,  # a Library (items.py sits above this module): only its ``definitions`` are read
         point: dict[Symbol, float],
         overrides: dict[Basic, Basic] | None = None,
-        rng=None,
+        rng: random.Random | None = None,
         free: frozenset = frozenset(),
         precise: bool = False,
     ) -> None:
@@ -200,10 +202,14 @@ class NumericEvaluator:
         return np.array(out.tolist(), dtype=object)
 
     def _function(self, name: str) -> Any:
-        """The function called ``name``: NumPy's, or mpmath's applied entry by entry."""
+        """Return the function called ``name``: NumPy's, or mpmath's applied entry by entry."""
         if name in {"Max", "Min"}:
             pick = max if name == "Max" else min
-            return (lambda *xs: pick(xs)) if self.precise else (lambda *xs: np.maximum.reduce(xs) if name == "Max" else np.minimum.reduce(xs))
+            return (
+                (lambda *xs: pick(xs))
+                if self.precise
+                else (lambda *xs: np.maximum.reduce(xs) if name == "Max" else np.minimum.reduce(xs))
+            )
         fn = getattr(_MP, name.lower(), None) if self.precise else getattr(np, name.lower(), None)
         if fn is None:
             raise TypeError(f"numeric evaluator has no rule for {name}")
@@ -248,7 +254,7 @@ class NumericEvaluator:
                 return np.array(entries, dtype=self.dtype)
             # entries that vary over index arrays: a batch of matrices, the batch axes first
             flat = np.broadcast_arrays(*[self._arr(x) for row in entries for x in row])
-            return np.stack(flat, axis=-1).reshape(flat[0].shape + (e.rows, e.cols))
+            return np.stack(flat, axis=-1).reshape((*flat[0].shape, e.rows, e.cols))
         if isinstance(e, NDimArray):
             return np.array([self.value(x) for x in e], dtype=self.dtype).reshape(e.shape)
         if isinstance(e, Tuple):
@@ -348,8 +354,8 @@ class NumericEvaluator:
         if isinstance(e, factorial):
             n = self.value(e.args[0])
             if np.ndim(n):
-                return np.vectorize(lambda x: float(math.factorial(int(round(x)))))(n)
-            return float(math.factorial(int(round(n))))
+                return np.vectorize(lambda x: float(math.factorial(round(x))))(n)
+            return float(math.factorial(round(n)))
         if isinstance(e, (Max, Min)):
             return self._function(type(e).__name__)(*(self.value(a) for a in e.args))
         if isinstance(e, Abs):
@@ -370,7 +376,7 @@ class NumericEvaluator:
         f, wrt, at = e.args[0], list(e.args[1]), [float(x) for x in e.args[2]]
         base = {**self.point, **dict(zip(wrt, at, strict=True))}
 
-        def value_at(point):
+        def value_at(point: Any) -> Any:
             ev = NumericEvaluator(self.library, point, self.overrides, self.rng, self.free)
             return np.asarray(ev.value(f), dtype=float).ravel()
 
@@ -382,7 +388,9 @@ class NumericEvaluator:
         jac = np.column_stack(columns)
         return float(np.linalg.matrix_rank(jac, tol=1e-6 * max(1.0, np.abs(jac).max())))
 
-    def bind(self, ranges, permutations=()) -> tuple[tuple[int, ...], dict]:
+    def bind(
+        self, ranges: Sequence[tuple[Symbol, int, int]], permutations: Sequence[Symbol] = ()
+    ) -> tuple[tuple[int, ...], dict]:
         """Bind index symbols to arrays, one axis each (a permutation block shares one axis).
 
         Return the axes used and the previous memo entries, for :meth:`unbind`.
@@ -407,7 +415,11 @@ class NumericEvaluator:
         return tuple(axes), saved
 
     def _next_slot(self) -> int:
-        used = {int(np.argmax(np.shape(v))) for v in self.memo.values() if isinstance(v, np.ndarray) and v.ndim == SLOTS and max(v.shape) > 1}
+        used = {
+            int(np.argmax(np.shape(v)))
+            for v in self.memo.values()
+            if isinstance(v, np.ndarray) and v.ndim == SLOTS and max(v.shape) > 1
+        }
         return next(n for n in range(SLOTS) if n not in used)
 
     def unbind(self, saved: dict) -> None:
@@ -418,7 +430,9 @@ class NumericEvaluator:
             else:
                 self.memo[var] = old
 
-    def over(self, e: Basic, ranges, permutations=()) -> np.ndarray:
+    def over(
+        self, e: Basic, ranges: Sequence[tuple[Symbol, int, int]], permutations: Sequence[Symbol] = ()
+    ) -> np.ndarray:
         """Return the value of ``e`` at every assignment of the index symbols, one axis each."""
         if isinstance(e, ImmutableMatrix):
             return np.stack([self.over(x, ranges, permutations) for x in e])
@@ -510,7 +524,9 @@ def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
     FLOOR. So ``x / 10**12`` and ``(x + 1) / 10**12`` differ, and ``(a + b)^2``
     and ``a^2 + 2ab + b^2`` agree however the rounding falls.
     """
-    a, b = np.broadcast_arrays(np.asarray(a, dtype=object if precise else float), np.asarray(b, dtype=object if precise else float))
+    a, b = np.broadcast_arrays(
+        np.asarray(a, dtype=object if precise else float), np.asarray(b, dtype=object if precise else float)
+    )
     d = (a - b).astype(float) if not precise else np.vectorize(lambda x: float(x), otypes=[float])(a - b)
     size = np.maximum(np.abs(a.astype(float)), np.abs(b.astype(float)))
     small = np.abs(d) <= RTOL * size + (FLOOR if precise else 0.0)
@@ -535,7 +551,12 @@ def close_each(a: Any, b: Any) -> Any:
 def close(a: Any, b: Any, rtol: float = RTOL) -> bool:
     """Return True when two numeric values agree to a relative tolerance (no floor: see :func:`judge_each`)."""
     if isinstance(a, tuple) or isinstance(b, tuple):
-        return isinstance(a, tuple) and isinstance(b, tuple) and len(a) == len(b) and all(close(x, y, rtol) for x, y in zip(a, b, strict=True))
+        return (
+            isinstance(a, tuple)
+            and isinstance(b, tuple)
+            and len(a) == len(b)
+            and all(close(x, y, rtol) for x, y in zip(a, b, strict=True))
+        )
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.shape != b.shape:
         return False

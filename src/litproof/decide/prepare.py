@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from sympy import (
@@ -42,8 +43,8 @@ from .expand import expander, explicit, symbolic
 from .indices import grid_size
 
 __all__ = [
-    "Prepared",
     "WALK_ABOVE",
+    "Prepared",
     "divides",
     "divisors_of",
     "entries_of",
@@ -63,6 +64,8 @@ __all__ = [
 
 @dataclass
 class Prepared:
+    """A claim written out: both sides, the relation, the hypotheses, the opaque inverses, the symbols."""
+
     lhs: Basic
     rhs: Basic
     op: str
@@ -81,7 +84,7 @@ def symbolic_forms(library: Library, claim: Claim) -> tuple[Basic, Basic, list[t
     return forms[key]  # type: ignore[return-value]
 
 
-def _symbolic_forms_uncached(library: Library, claim: Claim):
+def _symbolic_forms_uncached(library: Library, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
     keep = frozenset(claim.keep)
     where = {target: symbolic(library, value, keep) for target, value in claim.where}
 
@@ -103,7 +106,7 @@ def _symbolic_forms_uncached(library: Library, claim: Claim):
     return lhs, rhs, hyps
 
 
-#: A claim over more index values than this is walked (see :mod:`litproof.decide.indices`), not written out as one column.
+#: A claim over more index values than this is walked (:mod:`litproof.decide.indices`), not written out as a column.
 WALK_ABOVE = 64
 
 
@@ -122,7 +125,7 @@ def walks(claim: Claim) -> bool:
     return on_indices or grid_size(claim.ranges) > WALK_ABOVE or claim.statement.op not in {"=", "!="}
 
 
-def gridded(e: Basic, ranges) -> Basic:
+def gridded(e: Basic, ranges: Sequence[tuple[Symbol, int, int]]) -> Basic:
     """Return ``e`` for every value of the index ranges, as one column (or ``e`` itself)."""
     if not ranges:
         return e
@@ -132,7 +135,7 @@ def gridded(e: Basic, ranges) -> Basic:
 
 
 def walked_sums(e: Basic) -> bool:
-    """Return True when ``e`` has an index sum: SymPy's ``doit`` on those is slow; :mod:`litproof.decide.indices` writes them out."""
+    """Return True when ``e`` has an index sum (SymPy's ``doit`` is slow there; :mod:`.indices` writes it out)."""
     return has_index_sums(e)
 
 
@@ -166,7 +169,13 @@ def _skew_rules(e: Basic) -> Basic:
         args = list(e.args)
         for n in range(len(args) - 1):
             left, right = args[n], args[n + 1]
-            skew_left = left.args[0] if isinstance(left, Skew) else left.arg.args[0] if isinstance(left, Transpose) and isinstance(left.arg, Skew) else None
+            skew_left = (
+                left.args[0]
+                if isinstance(left, Skew)
+                else left.arg.args[0]
+                if isinstance(left, Transpose) and isinstance(left.arg, Skew)
+                else None
+            )
             if skew_left is not None and skew_left == right:
                 return ZeroMatrix(*e.shape)
             if isinstance(left, Transpose) and isinstance(right, Skew) and left.arg == right.args[0]:
@@ -179,7 +188,7 @@ def is_matrix(e: Basic) -> bool:
     return isinstance(e, (MatrixExpr, ImmutableMatrix))
 
 
-def divisors_of(exprs) -> list[Basic]:
+def divisors_of(exprs: Iterable[Basic]) -> list[Basic]:
     """Return what must be nonzero for ``exprs`` to make sense: denominators, determinants of inverses."""
     out: list[Basic] = []
     for e in exprs:
@@ -191,7 +200,7 @@ def divisors_of(exprs) -> list[Basic]:
     return list(dict.fromkeys(out))
 
 
-def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
+def _opaque_inverses(exprs: list[Basic], hyps: list[tuple[Basic, str, Basic]]) -> dict[Basic, Basic]:
     """Map ``Inverse(Q)`` to a free matrix wherever the free matrix ``Q`` occurs only inverted.
 
     An identity that holds for every matrix ``W`` holds for ``W = Q^{-1}``, so the
@@ -200,7 +209,9 @@ def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
     """
     if any(e.has(JacobianRank) for e in exprs):
         return {}  # a Jacobian is taken with respect to named entries: keep them
-    inverses = {n for e in exprs for n in preorder_traversal(e) if isinstance(n, Inverse) and isinstance(n.arg, MatrixSymbol)}
+    inverses = {
+        n for e in exprs for n in preorder_traversal(e) if isinstance(n, Inverse) and isinstance(n.arg, MatrixSymbol)
+    }
     out: dict[Basic, Basic] = {}
     for inv in inverses:
         q = inv.arg
@@ -217,11 +228,17 @@ def _opaque_inverses(exprs, hyps) -> dict[Basic, Basic]:
 
 
 def prepare_claim(library: Library, claim: Claim, opaque_inverses: bool = True) -> Prepared:
+    """Expand a claim into explicit sides, hypotheses and symbols; free matrices seen only inverted become opaque."""
     keep = frozenset(claim.keep)
     slhs, srhs, shyps = symbolic_forms(library, claim)
     slhs, srhs = simplified(slhs), simplified(srhs)
     # entries taken through components(...) come from their own expanded definitions
-    targets = {b: matrix_simplify(symbolic(library, INDEXED[b], keep)) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED}
+    targets = {
+        b: matrix_simplify(symbolic(library, INDEXED[b], keep))
+        for e in (slhs, srhs)
+        for b in e.atoms(IndexedBase)
+        if b in INDEXED
+    }
     opaque = _opaque_inverses([slhs, srhs, *targets.values()], shyps) if opaque_inverses else {}
     if targets:
         rebased = {b: components(t.xreplace(opaque)) for b, t in targets.items()}
@@ -238,12 +255,14 @@ def prepare_claim(library: Library, claim: Claim, opaque_inverses: bool = True) 
 
 
 def prepare_for_sampling(library: Library, claim: Claim) -> Prepared:
-    """What the falsifier needs once matrix algebra has decided: the symbols and the hypotheses."""
+    """Return what the falsifier needs once matrix algebra has decided: the symbols and the hypotheses."""
     keep = frozenset(claim.keep)
     slhs, srhs, shyps = symbolic_forms(library, claim)
     hyps = [(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps]
     symbols: set[Symbol] = set()
-    exprs = [slhs, srhs] + [symbolic(library, INDEXED[b], keep) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED]
+    exprs = [slhs, srhs] + [
+        symbolic(library, INDEXED[b], keep) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED
+    ]
     for e in exprs:
         symbols |= {x for x in e.free_symbols if isinstance(x, Symbol) and not str(x).endswith("__c")}
         for leaf in e.atoms(MatrixSymbol):
@@ -269,6 +288,7 @@ def numeric_leaves(e: Basic, at: dict[Basic, Basic]) -> dict[Basic, Basic]:
 
 
 def entries_of(e: Basic) -> list[Basic]:
+    """Return the entries of a matrix or tuple, or ``[e]`` for a scalar."""
     if isinstance(e, ImmutableMatrix):
         return list(e)
     if isinstance(e, (Tuple, Dims)):
@@ -277,6 +297,7 @@ def entries_of(e: Basic) -> list[Basic]:
 
 
 def shape_of(e: Basic) -> tuple:
+    """Return the shape of a matrix or tuple, or ``()`` for a scalar."""
     if isinstance(e, ImmutableMatrix):
         return tuple(e.shape)
     if isinstance(e, (Tuple, Dims)):

@@ -69,6 +69,7 @@ MIN_SAMPLES = 8
 
 
 def random_rational(rng: random.Random, s: Symbol, small: bool = False) -> Rational:
+    """Draw a random rational for ``s`` within its sign; ``small`` draws small integers, easy to read."""
     if small:  # small integers first, so that counterexamples are easy to read
         return Rational(rng.randint(1, 3)) if (s.is_positive or s.is_nonnegative) else Rational(rng.randint(-2, 3))
     q = rng.randint(1, 7)
@@ -82,6 +83,7 @@ def _is_finite(v: Basic) -> bool:
 
 
 def holds_exactly(lhs: Basic, op: str, rhs: Basic) -> bool:
+    """Return True when ``lhs op rhs`` holds for exact values (an undefined value never holds)."""
     if not (_is_finite(lhs) and _is_finite(rhs)):
         return False
     if op == "=":
@@ -93,6 +95,7 @@ def holds_exactly(lhs: Basic, op: str, rhs: Basic) -> bool:
 
 
 def value_at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
+    """Return ``e`` at ``point``, exactly, each entry cancelled."""
     out = e.xreplace(point)
     if isinstance(out, ImmutableMatrix):
         return out.applyfunc(lambda x: cancel(x) if not x.is_number else x)
@@ -112,7 +115,7 @@ def _linear_bounds(p: Prepared) -> list[tuple[Basic, str]]:
 
 
 def _bounded_rational(rng: random.Random, s: Symbol, lo: Rational | None, hi: Rational | None, small: bool) -> Rational:
-    """A random rational in ``(lo, hi)`` (either end may be open), within the symbol's sign."""
+    """Draw a random rational in ``(lo, hi)`` (either end may be open), within the symbol's sign."""
     if s.is_positive or s.is_nonnegative:
         lo = max(lo, Integer(0)) if lo is not None else Integer(0)
     if lo is None and hi is None:
@@ -125,8 +128,11 @@ def _bounded_rational(rng: random.Random, s: Symbol, lo: Rational | None, hi: Ra
 
 
 def _sample(p: Prepared, rng: random.Random, linear: list[tuple[Basic, str]], small: bool) -> dict[Symbol, Rational]:
-    """A random rational point; each symbol is drawn inside the bounds the linear hypotheses put on it,
-    given the symbols drawn before it, so that a satisfiable ``N >= 1000`` or ``x + y > 50`` is met."""
+    """Draw a random rational point inside the bounds the linear hypotheses put on each symbol.
+
+    Each symbol is drawn given the symbols drawn before it, so that a
+    satisfiable ``N >= 1000`` or ``x + y > 50`` is met.
+    """
     point: dict[Symbol, Rational] = {}
     for s in p.symbols:
         lo = hi = None
@@ -144,17 +150,26 @@ def _sample(p: Prepared, rng: random.Random, linear: list[tuple[Basic, str]], sm
                 hi = bound if hi is None else min(hi, bound)
             else:
                 lo = bound if lo is None else max(lo, bound)
-        point[s] = _bounded_rational(rng, s, lo, hi, small) if (lo is not None or hi is not None) else random_rational(rng, s, small)
+        point[s] = (
+            _bounded_rational(rng, s, lo, hi, small)
+            if (lo is not None or hi is not None)
+            else random_rational(rng, s, small)
+        )
     return point
 
 
 def sample_points(p: Prepared, rng: random.Random, wanted: int, attempts: int) -> Iterator[dict[Symbol, Rational]]:
+    """Yield up to ``wanted`` exact rational points, out of ``attempts`` draws, that satisfy the hypotheses."""
     found = 0
     polynomial = not (divides(p.lhs) or divides(p.rhs))  # defined everywhere: no need to evaluate
     linear = _linear_bounds(p)
     for n in range(attempts):
         small = n < attempts // 4
-        point = _sample(p, rng, linear, small) if linear and n % 2 == 0 else {s: random_rational(rng, s, small=small) for s in p.symbols}
+        point = (
+            _sample(p, rng, linear, small)
+            if linear and n % 2 == 0
+            else {s: random_rational(rng, s, small=small) for s in p.symbols}
+        )
         if not polynomial:
             lhs, rhs = value_at(p.lhs, point), value_at(p.rhs, point)
             if not (_is_finite(lhs) and _is_finite(rhs)):
@@ -182,12 +197,15 @@ def _zero_point(p: Prepared, rng: random.Random) -> dict[Symbol, Rational] | Non
                 if denom == 0:
                     continue
                 point[x] = -c0.xreplace(point) / denom
-                if all(holds_exactly(value_at(a, point), op, value_at(b, point)) for a, op, b in p.hyps) and _is_finite(value_at(e, point)):
+                if all(holds_exactly(value_at(a, point), op, value_at(b, point)) for a, op, b in p.hyps) and _is_finite(
+                    value_at(e, point)
+                ):
                     return point
     return None
 
 
 def refute(p: Prepared, rng: random.Random) -> dict[Symbol, Rational] | None:
+    """Return an exact point where the statement fails, or None."""
     if p.op == "!=":
         return _zero_point(p, rng)
     for point in sample_points(p, rng, wanted=400, attempts=800):
@@ -211,11 +229,17 @@ def falsify(library: Library, claim: Claim, p: Prepared, rng: random.Random, sam
     for point in points:
         sides = sides_at(library, claim, point, random.Random(rng.random()))
         if not numeric_holds(claim.statement.op, sides):
-            return len(points), f"numeric evaluation finds {p.op} false at {shown(point)}: lhs = {sides(False)[0]!r}, rhs = {sides(False)[1]!r}"
+            return (
+                len(points),
+                f"numeric evaluation finds {p.op} false at {shown(point)}: "
+                f"lhs = {sides(False)[0]!r}, rhs = {sides(False)[1]!r}",
+            )
     return len(points), None
 
 
-def sides_at(library: Library, claim: Claim, point: dict[Symbol, Any], rng: random.Random) -> Callable[[bool], tuple[Any, Any]]:
+def sides_at(
+    library: Library, claim: Claim, point: dict[Symbol, Any], rng: random.Random
+) -> Callable[[bool], tuple[Any, Any]]:
     """Return ``evaluate(precise)``: both sides of the claim at ``point``, in float64 or at PRECISE_DIGITS digits."""
     memo: dict[bool, tuple[Any, Any]] = {}
     drawn: dict[Symbol, Any] = {}  # values the evaluator draws on demand: the same in both precisions
@@ -223,8 +247,18 @@ def sides_at(library: Library, claim: Claim, point: dict[Symbol, Any], rng: rand
     def evaluate(precise: bool) -> tuple[Any, Any]:
         if precise not in memo:
             values = {**drawn, **point} if precise else {s: float(v) for s, v in point.items()}
-            ev = NumericEvaluator(library, values, dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep), precise=precise)
-            memo[precise] = (ev.value(gridded(claim.statement.lhs, claim.ranges)), ev.value(gridded(claim.statement.rhs, claim.ranges)))
+            ev = NumericEvaluator(
+                library,
+                values,
+                dict(claim.where),
+                rng=random.Random(rng.random()),
+                free=frozenset(claim.keep),
+                precise=precise,
+            )
+            memo[precise] = (
+                ev.value(gridded(claim.statement.lhs, claim.ranges)),
+                ev.value(gridded(claim.statement.rhs, claim.ranges)),
+            )
             if not precise:
                 drawn.update({k: v for k, v in ev.point.items() if k not in point})
         return memo[precise]
@@ -241,7 +275,7 @@ def numeric_holds(op: str, evaluate: Callable[[bool], tuple[Any, Any]]) -> bool:
 
 
 def _judge(op: str, lhs: Any, rhs: Any, precise: bool = False) -> bool | None:
-    """True, False, or None when float64 rounding could explain what it sees (see :func:`judge_each`)."""
+    """Return True, False, or None when float64 rounding could explain what it sees (see :func:`judge_each`)."""
     if isinstance(lhs, list):
         verdicts = [_judge(op, a, b, precise) for a, b in zip(lhs, rhs, strict=True)]
         if op == "!=":
@@ -270,11 +304,14 @@ def latex_counterexample(result: Result, point: dict[Symbol, Rational], lhs: Bas
     """Record the counterexample and both sides there as LaTeX, printed by the one printer."""
     from ..printing import paper_latex
 
-    result.counterexample_latex = {paper_latex(s): paper_latex(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
+    result.counterexample_latex = {
+        paper_latex(s): paper_latex(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)
+    }
     result.lhs_latex, result.rhs_latex = paper_latex(lhs), paper_latex(rhs)
 
 
 def shown(point: dict[Symbol, Rational]) -> dict[str, str]:
+    """Return a point as text, by symbol name, sorted."""
     return {s.name: str(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
 
 
@@ -297,11 +334,14 @@ def named_symbols(library: Library, claim: Claim) -> dict[str, Symbol]:
 
 
 def point_symbols(names: dict[str, Symbol]) -> list[Symbol]:
-    """The symbols a point gives values to: not the integer ones, which index sums and ranges bind."""
+    """Return the symbols a point gives values to: not the integer ones, which index sums and ranges bind."""
     return [x for x in names.values() if not x.is_integer]
 
 
 def hypotheses_hold(library: Library, claim: Claim, point: dict[Symbol, float]) -> bool:
     """Return True when every hypothesis, stated and inherited, holds numerically at ``point``."""
     ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
-    return all(_judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True for h in claim.hypotheses + library.inherited_hypotheses(claim))
+    return all(
+        _judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True
+        for h in claim.hypotheses + library.inherited_hypotheses(claim)
+    )

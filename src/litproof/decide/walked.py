@@ -11,6 +11,7 @@ sides at every index value at once, as NumPy arrays.
 
 from __future__ import annotations
 
+import functools
 import math
 import random
 import time
@@ -53,10 +54,13 @@ __all__ = ["check_walked", "falsify_walked", "index_domain", "numeric_confirms_w
 
 
 def index_domain(claim: Claim) -> Domain:
+    """Return the index values a claim runs over."""
     return Domain(tuple(claim.ranges), tuple(claim.permutations))
 
 
-def _walk_claim(library: Library, claim: Claim, rng: random.Random):
+def _walk_claim(  # noqa: C901 - one walk per relation, each with its early exits
+    library: Library, claim: Claim, rng: random.Random
+) -> tuple[bool | None, str | None, dict | None, Basic | None, Basic | None, list[Symbol]]:
     """Decide a claim for every index value; return (decided, detail, counterexample, lhs, rhs, symbols).
 
     ``=`` is decided entry by entry on ``lhs - rhs``, skipping the index
@@ -71,7 +75,10 @@ def _walk_claim(library: Library, claim: Claim, rng: random.Random):
     hyps = [(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps]
     if any(not (a.free_symbols | b.free_symbols) <= indices for a, _, b in hyps):
         return None, "a claim over index ranges may only assume conditions on its indices", None, None, None, []
-    symbols = sorted({x for e in (lhs, rhs) for x in e.free_symbols if isinstance(x, Symbol) and x not in indices}, key=lambda x: x.name)
+    symbols = sorted(
+        {x for e in (lhs, rhs) for x in e.free_symbols if isinstance(x, Symbol) and x not in indices},
+        key=lambda x: x.name,
+    )
     if shape_of(lhs) != shape_of(rhs):
         return False, f"shapes differ: {shape_of(lhs)} vs {shape_of(rhs)}", None, None, None, symbols
 
@@ -82,9 +89,16 @@ def _walk_claim(library: Library, claim: Claim, rng: random.Random):
         return all(holds_exactly(at(a, assignment), op, at(b, assignment)) for a, op, b in hyps)
 
     if hyps and not any(admissible(a) for a, _ in walk(split_terms(Integer(1), domain.variables), domain)):
-        return None, "the hypotheses exclude every index value; a claim about nothing proves nothing", None, None, None, symbols
+        return (
+            None,
+            "the hypotheses exclude every index value; a claim about nothing proves nothing",
+            None,
+            None,
+            None,
+            symbols,
+        )
 
-    def failure(assignment: dict):
+    def failure(assignment: dict) -> tuple[bool, None, dict, Basic, Basic, list[Symbol]]:
         point = dict(assignment)
         l, r = at(lhs, point), at(rhs, point)
         if symbols:  # a nonzero polynomial: find a rational point where it shows
@@ -119,35 +133,52 @@ def _walk_claim(library: Library, claim: Claim, rng: random.Random):
 
 
 def _rational_of(v: float) -> Rational:
-    """The exact rational a float stands for (sampled values are small rationals, so nothing is lost)."""
+    """Return the exact rational a float stands for (sampled values are small rationals, so nothing is lost)."""
     return Rational(v).limit_denominator(10**12)
 
 
-def falsify_walked(library: Library, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int) -> tuple[int, str | None]:
+def falsify_walked(
+    library: Library, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int
+) -> tuple[int, str | None]:
     """Evaluate both sides at every index value at once, with NumPy, at fresh points."""
     domain = index_domain(claim)
     count = samples if symbols else 1
     for _ in range(count):
         point = {x: float(random_rational(rng, x)) for x in symbols}
-        ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep))
-        exact = NumericEvaluator(library, {x: _rational_of(v) for x, v in point.items()}, dict(claim.where), free=frozenset(claim.keep), precise=True)
+        ev = NumericEvaluator(
+            library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep)
+        )
+        exact = NumericEvaluator(
+            library,
+            {x: _rational_of(v) for x, v in point.items()},
+            dict(claim.where),
+            free=frozenset(claim.keep),
+            precise=True,
+        )
 
         def over(e: Basic, ev: NumericEvaluator = ev) -> np.ndarray:
             return np.asarray(ev.over(e, domain.ranges, domain.permutations), dtype=ev.dtype)
 
         admissible: Any = True  # the index values where every hypothesis holds
         for h in claim.hypotheses:
-            admissible = admissible & _agree_each(h.op, over(h.lhs), over(h.rhs), lambda h=h, x=exact: (over(h.lhs, x), over(h.rhs, x)))
+            admissible = admissible & _agree_each(
+                h.op, over(h.lhs), over(h.rhs), functools.partial(_both, over, h.lhs, h.rhs, exact)
+            )
         if not np.any(admissible):
             return count, "the hypotheses exclude every index value"
         sides = [claim.statement.lhs, claim.statement.rhs]
         pairs = zip(*(list(x) if isinstance(x, ImmutableMatrix) else [x] for x in sides), strict=True)
         for a, b in pairs:  # entry by entry: each is an array over the index values, broadcast lazily
             lhs, rhs = over(a), over(b)
-            fails = ~_agree_each(claim.statement.op, lhs, rhs, lambda a=a, b=b, x=exact: (over(a, x), over(b, x))) & admissible
+            fails = ~_agree_each(claim.statement.op, lhs, rhs, functools.partial(_both, over, a, b, exact)) & admissible
             if np.any(fails):
                 return count, f"numeric evaluation finds {claim.statement.op} false at some index values, at {point}"
     return count, None
+
+
+def _both(over: Callable[[Basic, NumericEvaluator], Any], a: Basic, b: Basic, ev: NumericEvaluator) -> tuple[Any, Any]:
+    """Return both sides over the index values with evaluator ``ev`` (the precise one, when float64 cannot tell)."""
+    return over(a, ev), over(b, ev)
 
 
 def _agree_each(op: str, lhs: Any, rhs: Any, precise: Callable[[], tuple[Any, Any]] | None = None) -> Any:
@@ -163,23 +194,41 @@ def numeric_confirms_walked(library: Library, claim: Claim, point: dict) -> bool
 
     def evaluate(precise: bool) -> tuple[Any, Any]:
         values = dict(point) if precise else {s: float(v) for s, v in point.items()}
-        ev = NumericEvaluator(library, values, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep), precise=precise)
+        ev = NumericEvaluator(
+            library, values, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep), precise=precise
+        )
         return ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
 
     return not numeric_holds(claim.statement.op, evaluate)
 
 
-def check_walked(library: Library, claim: Claim, timeout: float | None, samples: int, rng: random.Random, result: Result, start: float) -> Result:
+def check_walked(
+    library: Library,
+    claim: Claim,
+    timeout: float | None,
+    samples: int,
+    rng: random.Random,
+    result: Result,
+    start: float,
+) -> Result:
+    """Decide a claim over index values by walking them, then confirm it numerically at every index value."""
     try:
         with time_limit(timeout):
             decided, detail, point, lhs, rhs, symbols = _walk_claim(library, claim, rng)
     except CheckTimeout:
         result.message = f"timed out after {timeout} s"
     except Exception as exc:
-        result.verdict, result.message = Verdict.ERROR, f"the statement could not be expanded: {type(exc).__name__}: {exc}"
+        result.verdict, result.message = (
+            Verdict.ERROR,
+            f"the statement could not be expanded: {type(exc).__name__}: {exc}",
+        )
     else:
         result.method = "walked"
-        result.walked = grid_size(claim.ranges) * math.factorial(len(claim.permutations)) if claim.ranges else math.factorial(len(claim.permutations))
+        result.walked = (
+            grid_size(claim.ranges) * math.factorial(len(claim.permutations))
+            if claim.ranges
+            else math.factorial(len(claim.permutations))
+        )
         if decided is True:
             try:
                 result.points, disagreement = falsify_walked(library, claim, symbols, rng, samples)
@@ -194,7 +243,10 @@ def check_walked(library: Library, claim: Claim, timeout: float | None, samples:
                 latex_counterexample(result, point, lhs, rhs)
             else:
                 result.verdict = Verdict.ERROR
-                result.message = f"engines disagree: exact finds a counterexample at {shown(point)}, the numeric evaluator finds the sides equal there"
+                result.message = (
+                    f"engines disagree: exact finds a counterexample at {shown(point)}, "
+                    "the numeric evaluator finds the sides equal there"
+                )
         else:
             result.message = detail
             if detail and "exclude every" in detail:
