@@ -89,7 +89,9 @@ def main() -> None:
         ("OpenCV computeCorrespondEpilines + point-line distance", opencv_one_sided, None),
         ("OpenCV, both images (symmetric)", opencv_both, None),
     ]
-    print(f"n = {args.n}, runs = {args.runs}, cores = {os.cpu_count()}, BLAS threads pinned to 1, cv2.getNumThreads() = {cv2.getNumThreads()}")
+    print(
+        f"n = {args.n}, runs = {args.runs}, cores = {os.cpu_count()}, BLAS threads pinned to 1, cv2.getNumThreads() = {cv2.getNumThreads()}"
+    )
     print(f"numpy {np.__version__}, opencv {cv2.__version__}, load average {os.getloadavg()[0]:.1f}")
     times: dict[str, list[float]] = {name: [] for name, _, _ in rows}
     for fn in (r[1] for r in rows):
@@ -111,7 +113,9 @@ def main() -> None:
     print(f"ratio OpenCV both images / reference symmetric: {both / medians['symmetric_epipolar_distance']:.2f}x")
     good, naive = digits_lost()
     lost = math.log10(naive / np.finfo(float).eps)
-    print(f"p21 near 5e6, relative error: Q2 (t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e}: {lost:.1f} digits lost against machine epsilon")
+    print(
+        f"p21 near 5e6, relative error: Q2 (t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e}: {lost:.1f} digits lost against machine epsilon"
+    )
 
 
 if __name__ == "__main__":

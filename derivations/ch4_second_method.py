@@ -13,17 +13,18 @@ Main statements
 ---------------
 * second-method            (lambda_2 u + lambda_1 n) . (u x n) = 0, step by step
 * eq-16                    p . (u x n) = 0 whenever (15) holds
-* eq-16-triple             p . (u x n) = -(p, n, u) = det(p u n); eq-16-as-printed REFUTED (sign)
+* eq-16-triple, eq-16-as-printed   p . (u x n) = -(p, n, u) = det(p u n); the printed sign REFUTED
 * triple-eq-det            (p, n, u) = det(p n u)
 * eq-17                    u_2 x n_2 = -u_2 x H_12 u_1 = -u_2 x Q_2 Q_1^-1 u_1
 * collinear-image-is-epipole   u_2 x p_21 = lambda_1 (u_2 x n_2): when (17) fails, u_2 is the epipole
 * coincident-image, eq-17-fails-of-coincident   t_1 = t_2: (17) fails for every scene point
 * eq-18, eq-19             the constraint in the two-camera notation
 * eq-20                    its component form, derivation
-* eq-21, eq-21-shape       u_2^T F u_1 = 0; eq-21-as-printed REFUTED (the printed product needs a row)
+* eq-21, eq-21-shape, eq-21-as-printed   u_2^T F u_1 = 0; the printed product REFUTED (it needs a row)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
 * det-F-eq-zero            det F = 0
+* dep-*                  departures from the print, shown in the errata chapter
 
 References
 ----------
@@ -34,8 +35,7 @@ from __future__ import annotations
 
 from sympy import Determinant, ImmutableMatrix, Inverse, LeviCivita, MatMul, Sum, Transpose, ZeroMatrix, symbols
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, eq, matrix, ne
-from litproof.algebra import Dims, Shape, Triple, components
+from litproof import Chapter, Cross, Dims, Dot, HStack, Shape, Skew, Step, Triple, components, eq, matrix, ne
 
 from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, lam1, lam2, n, n2, p, p21, q2, s, t1, t2, u, u1, u2
 from .ch3_first_method import SYSTEM, l1, l2, m

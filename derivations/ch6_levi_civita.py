@@ -17,13 +17,14 @@ Main statements
 ---------------
 * lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
-* lc-count-k*, lc-fewer                      k! nonzero components of k^k; lc-fewer-as-printed REFUTED at k = 1
+* lc-count-k*, lc-fewer, lc-fewer-k1, lc-fewer-as-printed   k! nonzero components of k^k; k! < k^k REFUTED as printed (k = 1)
 * cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
-* inv-example, inv-example-by, lc-sign-k*    inversions, and e = (-1)^N
+* inv-example, inv-example-by, inv-example-sign, lc-sign-k*   inversions, and e = (-1)^N
+* lc-cyclic-shift, a3-swap                   e_ijk = e_kij; a swap of two indices changes the sign (a.3)
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
 * a2-3x3-*, cross-components, triple-sum     (a.2) for 3x3, cross and triple products
-* a4-*, a5, a6, a7, a8, a7-a8-c, a9-*        the contraction, the constant c = 1
-* a10, a10-as-printed                        the double cross product; a sign slip in one printed line
+* a4-*, a5, a5-printed-middle, a6, a7, a8, a7-a8-c, a9-*   the contraction, the constant c = 1
+* a10, a10-vector, a10-as-printed            the double cross product; a sign slip in one printed line
 * a12-*, a13-*, a14, a15-*                   [a]_x from the symbol, against the printed matrices
 * a15-rank-two                               tr adj [a]_x != 0 for a != 0: rank 2; a15-rank-one-as-printed REFUTED
 * dep-*                                      departures from the printed wording (errata chapter)
@@ -58,8 +59,29 @@ from sympy import (
     symbols,
 )
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, Step, VStack, eq, lt, matrix, ne, scalar, vector
-from litproof.algebra import Adj, IndexMatrix, Inversions, InversionsBy, PermutationSum, Rank, components
+from litproof import (
+    Adj,
+    Chapter,
+    Cross,
+    Dot,
+    HStack,
+    IndexMatrix,
+    Inversions,
+    InversionsBy,
+    PermutationSum,
+    Rank,
+    Skew,
+    Step,
+    VStack,
+    components,
+    eq,
+    lt,
+    matrix,
+    ne,
+    scalar,
+    times,
+    vector,
+)
 
 chapter = Chapter("appendix-a")
 c = chapter
@@ -77,11 +99,6 @@ def indices(k: int) -> tuple[Symbol, ...]:
 def e(*args) -> LeviCivita:
     """The Levi-Civita symbol as written: it stays unevaluated until the checker evaluates it."""
     return LeviCivita(*args, evaluate=False)
-
-
-def times(*factors):
-    """A product kept in the order written (``e_{ijk} e_{ijk}`` stays a product, not a square)."""
-    return Mul(*factors, evaluate=False)
 
 
 def box(ix, k: int):
@@ -440,7 +457,7 @@ def component_lines(M, free: tuple, summed, table: str) -> list[str]:
                 id = f"{table}-{r}{s}"
                 term = times(e(*(x.xreplace(at) for x in (i, j, k_))), A_[v])
                 steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v], rule="the symbol is +1 at this position")]
-                c.derivation(id, components(M)[r, s], steps, name=f"entry_{r}{s}_eq_a_{v}")
+                c.derivation(id, components(M)[r, s], steps, name=f"{table.replace('-', '_')}_{r}{s}_eq_a_{v}")
                 ids.append(id)
     return ids
 

@@ -51,14 +51,18 @@ def drawn(page, image: int):
     other = page.locator(f'svg[data-image="{3 - image}"] line.lp-epi-line')
     xy = np.array([float(point.get_attribute(k)) for k in ("cx", "cy")])
     abc = np.array([float(other.get_attribute(f"data-{k}")) for k in "abc"])
-    ends = np.array([[float(other.get_attribute(k)) for k in ("x1", "y1")], [float(other.get_attribute(k)) for k in ("x2", "y2")]])
+    ends = np.array(
+        [[float(other.get_attribute(k)) for k in ("x1", "y1")], [float(other.get_attribute(k)) for k in ("x2", "y2")]]
+    )
     return xy, abc, ends
 
 
 def assert_line_matches(page, image: int) -> None:
     xy, abc, ends = drawn(page, image)
     python = ref.epipolar_lines(figure_F(), xy[None, :], which=image)[0]
-    assert np.abs(abc - python).max() <= 1e-12 * np.abs(python).max(), f"image {image} at {xy}: browser {abc}, Python {python}"
+    assert np.abs(abc - python).max() <= 1e-12 * np.abs(python).max(), (
+        f"image {image} at {xy}: browser {abc}, Python {python}"
+    )
     on_line = np.abs(ends @ python[:2] + python[2])
     assert on_line.max() <= 1e-12 * 640, f"the drawn end points {ends} are {on_line} px off the Python line"
 

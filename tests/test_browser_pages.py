@@ -129,7 +129,11 @@ def probes(built_site, server, browser):  # noqa: F811
                 page.close()
             context.close()
     timings = {
-        f"{_name(rel)} {width}px {scheme}": {"load_ms": round(p["loadMs"] or 0), "formula_layout_ms": round(p["layoutMs"], 1)} for (rel, width, scheme), p in seen.items()
+        f"{_name(rel)} {width}px {scheme}": {
+            "load_ms": round(p["loadMs"] or 0),
+            "formula_layout_ms": round(p["layoutMs"], 1),
+        }
+        for (rel, width, scheme), p in seen.items()
     }
     (SHOTS / "timings.json").write_text(json.dumps(timings, indent=1, sort_keys=True), encoding="utf-8")
     return seen
@@ -141,12 +145,16 @@ def _each(probes, key):
 
 def test_dark_scheme_follows_the_system_setting(probes):
     for (rel, _, scheme), p in probes.items():
-        assert p["scheme"] == ("slate" if scheme == "dark" else "default"), f"{rel}: palette {p['scheme']} under a {scheme} system"
+        assert p["scheme"] == ("slate" if scheme == "dark" else "default"), (
+            f"{rel}: palette {p['scheme']} under a {scheme} system"
+        )
 
 
 def test_no_page_is_wider_than_the_viewport(probes):
     wide = {
-        k: (p["scrollWidth"], p["clientWidth"], p["wide"]) for k, p in zip(_each(probes, "wide"), probes.values(), strict=True) if p["scrollWidth"] > p["clientWidth"]
+        k: (p["scrollWidth"], p["clientWidth"], p["wide"])
+        for k, p in zip(_each(probes, "wide"), probes.values(), strict=True)
+        if p["scrollWidth"] > p["clientWidth"]
     }
     assert not wide, f"pages wider than the viewport (scroll width, viewport, what sticks out): {wide}"
 
@@ -178,12 +186,15 @@ def test_every_badge_has_enough_contrast(probes):
         bad = [f"{b['text']} ({b['cls']}) {b['ratio']:.2f}:1" for b in badges if b["ratio"] < MIN_CONTRAST]
         if bad:
             low[key] = bad[:4]
-    assert sum(len(b) for b in _each(probes, "badges").values()) > 0, "no badge found; is BADGES still the badges' class?"
+    assert sum(len(b) for b in _each(probes, "badges").values()) > 0, (
+        "no badge found; is BADGES still the badges' class?"
+    )
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
 
 
 @pytest.mark.xfail(
-    strict=True, reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, 'Derivations as one aligned display') replaces that HTML"
+    strict=True,
+    reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, 'Derivations as one aligned display') replaces that HTML",
 )
 def test_no_chain_row_is_drawn_below_display_size(probes):
     small = {k: v for k, v in _each(probes, "small").items() if v}
@@ -215,7 +226,9 @@ def test_paper_numbers_are_found(built_site):
     assert {"1", "7", "23", "24", "a.5"} <= set(numbers), sorted(numbers)
 
 
-@pytest.mark.xfail(strict=True, reason="(6) still tags several claims; another branch relabels them (6a), (6b)... in derivations/")
+@pytest.mark.xfail(
+    strict=True, reason="(6) still tags several claims; another branch relabels them (6a), (6b)... in derivations/"
+)
 def test_each_paper_number_tags_one_statement(built_site):
     repeated = {n: pages for n, pages in _paper_numbers(built_site).items() if len(pages) > 1}
     assert not repeated, f"paper numbers printed on more than one statement: {repeated}"
@@ -227,14 +240,20 @@ def test_search_finds_a_claim_by_id_number_and_word(built_site):
     claim = docs.get("second-method/#eq-16")
     assert claim is not None, "eq-16 has no search entry of its own"
     assert "eq-16" in claim["title"] and "(16)" in claim["title"]
-    assert any("epipole" in (d["title"] + d["text"]).lower() and "#" in d["location"] for d in index["docs"] if d["location"].startswith("epipolar/#"))
+    assert any(
+        "epipole" in (d["title"] + d["text"]).lower() and "#" in d["location"]
+        for d in index["docs"]
+        if d["location"].startswith("epipolar/#")
+    )
     gaps = [d["location"] for d in index["docs"] if re.search(r"\b(Provided|where) ;|\( \)|\s[,;]\s[,;]", d["text"])]
     assert not gaps, f"search text with gaps where formulas were: {gaps[:5]}"
 
 
 def test_figures_have_alt_text_in_words(built_site):
     for page in built_site.rglob("index.html"):
-        for alt in re.findall(r'<figure class="lp-figure".*?<img [^>]*alt="([^"]*)"', page.read_text(encoding="utf-8"), re.DOTALL):
+        for alt in re.findall(
+            r'<figure class="lp-figure".*?<img [^>]*alt="([^"]*)"', page.read_text(encoding="utf-8"), re.DOTALL
+        ):
             assert alt.strip() and "\\" not in alt and "$" not in alt, f"{page}: alt text {alt[:80]!r}"
 
 

@@ -192,7 +192,13 @@ def typed_relations(texts: list[str]) -> list[str]:
 
 def test_the_words_of_the_reading_and_the_departures_type_no_relation():
     words = [row.get(k) or "" for row in READING for k in ("says", "why")]
-    words += [v for x in LIBRARY if isinstance(x, Departure) for v in (x.printed, x.used, x.why, x.title) if isinstance(v, str)]
+    words += [
+        v
+        for x in LIBRARY
+        if isinstance(x, Departure)
+        for v in (x.printed, x.used, x.why, x.title)
+        if isinstance(v, str)
+    ]
     assert typed_relations(words) == []
     assert typed_relations(["fine $g_f$", "typed $g_f \\le 1/2$"]) == ["$g_f \\le 1/2$"]
 

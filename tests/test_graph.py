@@ -43,7 +43,11 @@ def href(id):
 
 
 def test_reduction_keeps_the_road_and_drops_implied_edges():
-    assert reduce_edges({("a", "b"), ("b", "c"), ("a", "c"), ("c", "d"), ("a", "d")}) == [("a", "b"), ("b", "c"), ("c", "d")]
+    assert reduce_edges({("a", "b"), ("b", "c"), ("a", "c"), ("c", "d"), ("a", "d")}) == [
+        ("a", "b"),
+        ("b", "c"),
+        ("c", "d"),
+    ]
     assert sorted(reduce_edges({("a", "b"), ("b", "a")})) == [("a", "b"), ("b", "a")]  # a cycle stays as it is
 
 
@@ -51,10 +55,16 @@ def test_paper_graph_collapses_steps_and_families_and_clusters_by_chapter(book):
     _, report = book
     g = paper_graph(report, href, {"one": "1. One", "two": "2. Two"})
     assert "chain" in g.nodes and not any("/step-" in n for n in g.nodes)
-    assert [n for n in g.nodes if "fam" in n] == ["two/fam-k/proved"] and g.nodes["two/fam-k/proved"].label == "fam-k1…3"
+    assert [n for n in g.nodes if "fam" in n] == ["two/fam-k/proved"] and g.nodes[
+        "two/fam-k/proved"
+    ].label == "fam-k1…3"
     assert "var-x" not in g.nodes
     assert {n.cluster for n in g.nodes.values()} == {"one", "two"} and g.clusters == {"one": "1. One", "two": "2. Two"}
-    assert g.nodes["printed"].category == "printed" and g.nodes["def-a"].category == "definition" and g.nodes["good"].category == "proved"
+    assert (
+        g.nodes["printed"].category == "printed"
+        and g.nodes["def-a"].category == "definition"
+        and g.nodes["good"].category == "proved"
+    )
     assert ("def-a", "good") in g.edges and ("good", "chain") in g.edges
     assert ("def-a", "chain") not in g.edges  # implied by def-a -> good -> chain
     assert all(n.url and n.url.startswith("../page/#") for n in g.nodes.values())
@@ -70,7 +80,8 @@ def test_chapter_graph_shows_steps_in_their_chain_and_outsiders_dashed(book):
     listed = as_list(g, STRINGS)
     assert listed.startswith('<details class="lp-graph-list">') and "2. Two" in listed
     assert re.search(
-        r'href="../page/#chain-step-2">step 2</a> <span[^>]*>PROVED</span>; uses <a href="../page/#chain-step-1">step 1</a>, <a href="../page/#good">', listed
+        r'href="../page/#chain-step-2">step 2</a> <span[^>]*>PROVED</span>; uses <a href="../page/#chain-step-1">step 1</a>, <a href="../page/#good">',
+        listed,
     )
 
 
@@ -86,7 +97,11 @@ def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, re
     dot = to_dot(paper_graph(report, href, {"one": "1. One", "two": "2. Two"}))
     svg = clean_svg(renderer.render_dot(dot), "The graph")
     assert svg.startswith('<svg role="img" aria-label="The graph" class="lp-graph-svg"')
-    assert re.search(r'class="node lp-g-proved"', svg) and 'class="node lp-g-printed"' in svg and 'class="cluster lp-g-cluster"' in svg
+    assert (
+        re.search(r'class="node lp-g-proved"', svg)
+        and 'class="node lp-g-printed"' in svg
+        and 'class="cluster lp-g-cluster"' in svg
+    )
     assert 'xlink:href="../page/#good"' in svg
     assert " id=" not in svg and "<!--" not in svg  # nothing that could clash with the page's anchors
     renderer.render_many([("x", False)])  # the same process still renders math afterwards
@@ -103,7 +118,13 @@ def test_every_node_is_drawn_even_when_a_derivation_shares_its_chapters_id(tmp_p
     a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def")
     ch.derivation("same", a, [Step(x + y, by=("def-a",))], name="a_chain")
     lib = Library([ch])
-    report = write_report(lib, Verifier(lib, cache_dir=tmp_path).run(), tmp_path / "r.json", 0.1, shown={"def-a": "p.md", "same": "p.md", "same/step-1": "p.md"})
+    report = write_report(
+        lib,
+        Verifier(lib, cache_dir=tmp_path).run(),
+        tmp_path / "r.json",
+        0.1,
+        shown={"def-a": "p.md", "same": "p.md", "same/step-1": "p.md"},
+    )
     g = chapter_graph(report, lib, "same", href, "step", {"same": "Same"})
     dot = to_dot(g)
     for node in g.nodes:

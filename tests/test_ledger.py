@@ -31,14 +31,23 @@ def book(tmp_path):
     ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="add in the other order")], name="a_chain")
     lib = Library([ch])
     results = Verifier(lib, cache_dir=tmp_path / "cache").run()
-    shown = {i: "t.md" for i in ("var-x", "def-a", "good", "printed", "witness", "chain", "chain/step-1", "chain/step-2")}
+    shown = {
+        i: "t.md" for i in ("var-x", "def-a", "good", "printed", "witness", "chain", "chain/step-1", "chain/step-2")
+    }
     report = write_report(lib, results, tmp_path / "report.json", 0.1, shown=shown)
     return lib, results, report
 
 
 def _ledger(report, meaning=None):
     href = lambda id: f"../t/#{id}"  # noqa: E731
-    return Ledger(STRINGS, href, page_title={"t.md": "The chapter"}, page_href={"t.md": "../t/"}, meaning=meaning or {}, links={"pdf": "notes.pdf"})
+    return Ledger(
+        STRINGS,
+        href,
+        page_title={"t.md": "The chapter"},
+        page_href={"t.md": "../t/"},
+        meaning=meaning or {},
+        links={"pdf": "notes.pdf"},
+    )
 
 
 def test_every_ledger_string_is_in_the_english_file():
@@ -84,7 +93,9 @@ def test_category_refuses_a_verdict_that_is_not_as_expected():
 
 def test_claim_block_prints_used_by_links_only_to_shown_items(book):
     lib, results, report = book
-    ctx = PageContext(lib, results, STRINGS, "t.md", anchors={"good": "", "chain": "", "def-a": ""}, used_by=used_by(report["items"]))
+    ctx = PageContext(
+        lib, results, STRINGS, "t.md", anchors={"good": "", "chain": "", "def-a": ""}, used_by=used_by(report["items"])
+    )
     out, _ = render_page("```claim\ndef-a\n```\n", ctx)
     line = re.search(r'<p class="lp-used-by">(.*?)</p>', out).group(1)
     assert line.startswith(STRINGS["used_by"])
@@ -100,7 +111,11 @@ def test_meanings_come_from_the_page_then_the_module_then_the_rule(book):
     assert found["var-x"] == "the unknown, $x$"
     assert found["chain/step-2"] == "add in the other order"
     doc = '"""T.\n\nMain statements\n---------------\n* good, printed   a + b, both ways\n* lc-*   rank by rank\n"""\n'
-    assert docstring_glosses(doc, ["good", "printed", "lc-k1", "var-x"]) == {"good": "a + b, both ways", "printed": "a + b, both ways", "lc-k1": "rank by rank"}
+    assert docstring_glosses(doc, ["good", "printed", "lc-k1", "var-x"]) == {
+        "good": "a + b, both ways",
+        "printed": "a + b, both ways",
+        "lc-k1": "rank by rank",
+    }
 
 
 def test_report_schema_describes_every_key_the_report_writes(book):
@@ -108,7 +123,15 @@ def test_report_schema_describes_every_key_the_report_writes(book):
     schema = json.loads((ROOT / "src" / "litproof" / "report.schema.json").read_text())
     assert set(schema["required"]) <= set(report)
     item = schema["properties"]["items"]["items"]
-    types = {"string": str, "number": (int, float), "integer": int, "boolean": bool, "object": dict, "array": list, "null": type(None)}
+    types = {
+        "string": str,
+        "number": (int, float),
+        "integer": int,
+        "boolean": bool,
+        "object": dict,
+        "array": list,
+        "null": type(None),
+    }
     for entry in report["items"]:
         assert set(item["required"]) <= set(entry), entry["id"]
         for key, value in entry.items():
@@ -118,4 +141,6 @@ def test_report_schema_describes_every_key_the_report_writes(book):
                 assert value in spec["enum"], (entry["id"], key, value)
             else:
                 allowed = spec["type"] if isinstance(spec["type"], list) else [spec["type"]]
-                assert isinstance(value, tuple(t for a in allowed for t in (types[a] if isinstance(types[a], tuple) else (types[a],)))), (entry["id"], key, value)
+                assert isinstance(
+                    value, tuple(t for a in allowed for t in (types[a] if isinstance(types[a], tuple) else (types[a],)))
+                ), (entry["id"], key, value)

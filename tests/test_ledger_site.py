@@ -48,7 +48,9 @@ def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, 
     form.locator('select[name="category"]').select_option("")
     form.locator('select[name="chapter"]').select_option("")
     form.locator(".lp-ledger-sort").click()
-    seconds = page.locator("table.lp-ledger tbody tr").evaluate_all("rows => rows.map(r => parseFloat(r.dataset.seconds))")
+    seconds = page.locator("table.lp-ledger tbody tr").evaluate_all(
+        "rows => rows.map(r => parseFloat(r.dataset.seconds))"
+    )
     assert seconds == sorted(seconds, reverse=True) and seconds[0] > 0
     page.close()
 

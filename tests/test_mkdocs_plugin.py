@@ -74,7 +74,10 @@ def test_soundness_fence_unknown_id_inside_an_admonition_fails_with_page_and_lin
 
 
 def test_soundness_fence_a_block_that_markdown_reads_as_code_is_caught_with_its_line(ctx):
-    for text, start in (("para\n\n    ```claim\n    good\n    ```\n", 3), ("!!! note\n\n        ```claim\n        good\n        ```\n", 3)):
+    for text, start in (
+        ("para\n\n    ```claim\n    good\n    ```\n", 3),
+        ("!!! note\n\n        ```claim\n        good\n        ```\n", 3),
+    ):
         html, fences = convert(text, ctx)  # an indented code block, at the top or inside an admonition
         assert [(f.kind, f.start) for f in unrendered(fences, html)] == [("claim", start)]
 
@@ -83,7 +86,12 @@ def test_scan_fences_sees_every_form_with_lines():
     text = "a\n\n```claim\neq-1\n```\n\n> ```figure\n> fig-1 | c\n> ```\n\n!!! note\n\n    ~~~vocabulary\n    var-x | an x\n    ~~~\n\n"
     text += "````markdown\n```claim\nnot-a-block\n```\n````\n"
     found = [(f.kind, f.body, f.line) for f in scan_fences(text)]
-    assert found == [("claim", "eq-1", 4), ("figure", "fig-1 | c", 8), ("vocabulary", "var-x | an x", 14), ("markdown", "```claim\nnot-a-block\n```", 18)]
+    assert found == [
+        ("claim", "eq-1", 4),
+        ("figure", "fig-1 | c", 8),
+        ("vocabulary", "var-x | an x", 14),
+        ("markdown", "```claim\nnot-a-block\n```", 18),
+    ]
 
 
 TINY = """
@@ -120,7 +128,14 @@ def _site(tmp_path: Path, page: str) -> subprocess.CompletedProcess:
     }
     (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(config), encoding="utf-8")
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1", "PYTHONPATH": str(tmp_path)}
-    return subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in_an_admonition(tmp_path):

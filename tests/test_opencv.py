@@ -69,9 +69,13 @@ def test_opencv_find_fundamental_mat_8point_eq_site_F_up_to_scale():
         F = as_float(values["F_pixels"])
         angle = ref.mismatch(F_cv, F) ** 0.5
         worst = max(worst, angle)
-        assert ref.same_up_to_scale(F_cv, F, rtol=1e-5), f"{name}: sin(angle) between OpenCV's F and ours is {angle:.2e}"
+        assert ref.same_up_to_scale(F_cv, F, rtol=1e-5), (
+            f"{name}: sin(angle) between OpenCV's F and ours is {angle:.2e}"
+        )
         if not ref.same_up_to_scale(F.T, F, rtol=1e-2):  # 'sideways': F is antisymmetric, F^T = -F
-            assert not ref.same_up_to_scale(F_cv.T, F, rtol=1e-2), f"{name}: the transposed F must not match: OpenCV's orientation is x2^T F x1"
+            assert not ref.same_up_to_scale(F_cv.T, F, rtol=1e-2), (
+                f"{name}: the transposed F must not match: OpenCV's orientation is x2^T F x1"
+            )
     print(f"\nfindFundamentalMat (8-point, float32 points): worst sin(angle) {worst:.1e}", end=" ")
 
 
@@ -94,7 +98,9 @@ def test_opencv_sampson_distance_is_the_squared_reference_distance(pair):
         theirs = cv2.sampsonDistance(a, b, F)
         ours = ref.sampson_distance(F, a[None, :2], b[None, :2])[0]
         exact = float(Fraction(str(row["sampson"])))
-        assert abs(theirs - ours) <= 1e-12 * max(exact, 1e-30) + 1e-24, f"{p.name}: OpenCV {theirs!r}, reference {ours!r}"
+        assert abs(theirs - ours) <= 1e-12 * max(exact, 1e-30) + 1e-24, (
+            f"{p.name}: OpenCV {theirs!r}, reference {ours!r}"
+        )
         assert abs(ours - exact) <= 1e-9 * max(exact, 1e-30) + 1e-24, f"{p.name}: reference {ours!r}, exact {exact!r}"
 
 
@@ -105,7 +111,9 @@ def test_opencv_project_points_eq_site_pixels_tvec_eq_neg_R_t(pair):
         rvec, _ = cv2.Rodrigues(R)
         projected, _ = cv2.projectPoints(scene, rvec, -R @ t, K, None)
         worst = np.abs(projected.reshape(-1, 2) - pts).max()
-        scale = 1e-9 if p.name != "far" else 1e-3  # 'far': R t is 5e6 in size, so rvec's rounding moves points by ~1e-4 px
+        scale = (
+            1e-9 if p.name != "far" else 1e-3
+        )  # 'far': R t is 5e6 in size, so rvec's rounding moves points by ~1e-4 px
         assert worst <= scale, f"{p.name}, camera {n}: projectPoints differs from the site's pixels by {worst:.1e} px"
 
 
@@ -124,7 +132,9 @@ def test_opencv_recover_pose_eq_relative_pose():
         inliers, R_cv, t_cv, _ = cv2.recoverPose(E, n1[:, :2] / n1[:, 2:], n2[:, :2] / n2[:, 2:])
         assert inliers == len(x1), f"{name}: cheirality rejected {len(x1) - inliers} points"
         assert np.abs(R_cv - R).max() <= 1e-9, f"{name}: recoverPose R differs from R2 R1^T"
-        assert np.abs(t_cv.ravel() - t / np.linalg.norm(t)).max() <= 1e-9, f"{name}: recoverPose t is not +R2 (t1 - t2)/|.|"
+        assert np.abs(t_cv.ravel() - t / np.linalg.norm(t)).max() <= 1e-9, (
+            f"{name}: recoverPose t is not +R2 (t1 - t2)/|.|"
+        )
 
 
 def test_opencv_silently_returns_an_F_for_coincident_centres():

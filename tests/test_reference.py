@@ -48,8 +48,16 @@ def assert_exact(code, model, what: str) -> None:
     assert code.shape == model.shape, f"{what}: shape {code.shape} != proved {model.shape}"
     for index in np.ndindex(code.shape):
         a, b = code[index], model[index]
-        assert isinstance(a, (Fraction, int, sympy.Basic)), f"{what}{list(index)}: {a!r} is not exact ({type(a).__name__})"
-        if sympy.simplify(sympy.sympify(str(a) if isinstance(a, Fraction) else a) - sympy.sympify(str(b) if isinstance(b, Fraction) else b)) != 0:
+        assert isinstance(a, (Fraction, int, sympy.Basic)), (
+            f"{what}{list(index)}: {a!r} is not exact ({type(a).__name__})"
+        )
+        if (
+            sympy.simplify(
+                sympy.sympify(str(a) if isinstance(a, Fraction) else a)
+                - sympy.sympify(str(b) if isinstance(b, Fraction) else b)
+            )
+            != 0
+        ):
             raise AssertionError(f"{what}{list(index)}: reference gives {a}, the proved formula gives {b}")
 
 
@@ -98,7 +106,9 @@ def test_epipoles_are_the_proved_epipoles(pair):
     e1, e2 = ref.epipoles(F)
     adj = ref.adjugate3(F)
     H = vectors.model_value(two.H, cameras(c1, c2))
-    assert_exact(adj, rationals(-H.det() * values["e1"] * values["e2"].T), f"{p.name}: adj F (adj-skew-mul, impl-adj-H-epipole)")
+    assert_exact(
+        adj, rationals(-H.det() * values["e1"] * values["e2"].T), f"{p.name}: adj F (adj-skew-mul, impl-adj-H-epipole)"
+    )
     for code, model, name in ((e1, values["e1"], "e1 (def-e1)"), (e2, values["e2"], "e2 (def-e2)")):
         assert_exact(ref._cross(code, rationals(model)), np.zeros(3, dtype=object), f"{p.name}: {name} direction")
         assert sympy.simplify(sum(x**2 for x in code)) == 1, f"{p.name}: {name} is not a unit vector"
@@ -128,7 +138,10 @@ def test_epipolar_lines_are_unit_and_eq_proved_lines(pair):
     p, values, c1, c2 = pair
     rows = values["correspondences"]
     F = rationals(values["F_pixels"])
-    for which, key, proved in ((1, "x1", lambda x: values["F_pixels"] * x), (2, "x2", lambda x: values["F_pixels"].T * x)):
+    for which, key, proved in (
+        (1, "x1", lambda x: values["F_pixels"] * x),
+        (2, "x2", lambda x: values["F_pixels"].T * x),
+    ):
         pts = np.array([rationals(r[key])[:2] for r in rows[:3]], dtype=object)
         lines = ref.epipolar_lines(F, pts, which=which)
         for line, r in zip(lines, rows[:3], strict=True):
@@ -142,7 +155,10 @@ def test_mismatch_eq_proved_gap_and_is_scale_free():
     G = F.copy()
     G[0, 1] += Fraction(1, 1000)
     f, g = impl.f, impl.g
-    at = {f: ImmutableMatrix([sympy.Rational(str(x)) for x in F.reshape(-1)]), g: ImmutableMatrix([sympy.Rational(str(x)) for x in G.reshape(-1)])}
+    at = {
+        f: ImmutableMatrix([sympy.Rational(str(x)) for x in F.reshape(-1)]),
+        g: ImmutableMatrix([sympy.Rational(str(x)) for x in G.reshape(-1)]),
+    }
     gap = vectors.model_value(impl.chapter.items["impl-scale-gap"].statement.lhs, at)
     norms = vectors.model_value(sympy.Mul(2, impl.Dot(f, f), impl.Dot(g, g)), at)
     assert ref.mismatch(F, G) == frac(gap / norms)
@@ -172,15 +188,25 @@ def test_binding_catches_a_planted_fault():
         return ref.skew(Q2 @ (t2 - t1)) @ Q2 @ ref._inv3(Q1)  # baseline the wrong way round
 
     with pytest.raises(AssertionError, match=r"general: F \(def-F\)\[0, 0\]: reference gives"):
-        assert_exact(swapped(frac(c1["Q"]), frac(c1["t"]), frac(c2["Q"]), frac(c2["t"])), frac(values["F"]), "general: F (def-F)")
+        assert_exact(
+            swapped(frac(c1["Q"]), frac(c1["t"]), frac(c2["Q"]), frac(c2["t"])), frac(values["F"]), "general: F (def-F)"
+        )
     with pytest.raises(AssertionError, match="is not exact"):
-        assert_exact(ref.fundamental_from_cameras(*(np.array(frac(x), dtype=float) for x in (c1["Q"], c1["t"], c2["Q"], c2["t"]))), frac(values["F"]), "float")
+        assert_exact(
+            ref.fundamental_from_cameras(
+                *(np.array(frac(x), dtype=float) for x in (c1["Q"], c1["t"], c2["Q"], c2["t"]))
+            ),
+            frac(values["F"]),
+            "float",
+        )
     rows = values["correspondences"]
     x1 = np.array([frac(r["x1"])[:2] for r in rows], dtype=object)
     x2 = np.array([frac(r["x2"])[:2] for r in rows], dtype=object)
     F = frac(values["F_pixels"])
     l2 = ref._apply(F, x1)
-    one_sided = ref.algebraic_residual(F, x1, x2) ** 2 / (l2[:, 0] ** 2 + l2[:, 1] ** 2)  # a Sampson with one line's terms dropped
+    one_sided = ref.algebraic_residual(F, x1, x2) ** 2 / (
+        l2[:, 0] ** 2 + l2[:, 1] ** 2
+    )  # a Sampson with one line's terms dropped
     model = np.array([frac(r["sampson"]) for r in rows], dtype=object)
     with pytest.raises(AssertionError, match=r"sampson\[8\]"):
         assert_exact(one_sided, model, "sampson")
@@ -211,7 +237,12 @@ def test_float_path_agrees_with_the_exact_vectors(pair):
     f = [np.array(frac(x), dtype=float) for x in (c1["Q"], c1["t"], c2["Q"], c2["t"])]
     F = ref.fundamental_from_cameras(*f)
     # exact F of the rounded inputs: the error of the formula, not of rounding 5e6 + 1/5 to a double
-    exact = np.array(ref.fundamental_from_cameras(*(np.array([Fraction(x) for x in a.reshape(-1)], dtype=object).reshape(a.shape) for a in f)), dtype=float)
+    exact = np.array(
+        ref.fundamental_from_cameras(
+            *(np.array([Fraction(x) for x in a.reshape(-1)], dtype=object).reshape(a.shape) for a in f)
+        ),
+        dtype=float,
+    )
     assert np.linalg.norm(F - exact) <= 1e-14 * np.linalg.norm(exact), p.name
 
 
@@ -236,7 +267,9 @@ def test_well_conditioned_form_keeps_the_digits_the_naive_form_loses():
     good, naive = digits_lost()
     assert good < 1e-14, f"Q2 (t1 - t2) lost digits: {good:.2e}"
     assert naive > 1e3 * max(good, 1e-17), f"q2 - H12 q1 should lose digits near 5e6: {naive:.2e} vs {good:.2e}"
-    print(f"\np21 relative error near 5e6: Q2(t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e} ({math.log10(naive / max(good, 1e-17)):.1f} digits)")
+    print(
+        f"\np21 relative error near 5e6: Q2(t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e} ({math.log10(naive / max(good, 1e-17)):.1f} digits)"
+    )
 
 
 def test_coincident_centres_raise():
@@ -277,4 +310,6 @@ def test_epipole_at_infinity_is_returned_without_dividing():
 
 def test_skew_of_the_model_eq_litproof_skew():
     a = ImmutableMatrix([1, -2, 5])
-    assert_exact(ref.skew(rationals(a)), rationals(MatMul(Skew(a), ImmutableMatrix.eye(3)).doit().as_explicit()), "skew vs Skew")
+    assert_exact(
+        ref.skew(rationals(a)), rationals(MatMul(Skew(a), ImmutableMatrix.eye(3)).doit().as_explicit()), "skew vs Skew"
+    )

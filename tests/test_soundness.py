@@ -24,8 +24,8 @@ from sympy import Determinant, Integer, Inverse, KroneckerDelta, LeviCivita, Mat
 from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix, ne, scalar, vector
 from litproof.algebra import INDEXED, components
 from litproof.checker import check, check_claim
+from litproof.decide.numeric import judge_each
 from litproof.items import LibraryError
-from litproof.numeric import judge_each
 from litproof.verify import Verifier, cache_key, cache_meta, package_digest, summary_table
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -165,7 +165,9 @@ def test_soundness_an_inverted_matrix_needs_a_hypothesis():
 
     def build(ch, hyps=()):
         ch.variable("var-Qs", Q, name="block")
-        ch.claim("inv", eq(MatMul(Q, Inverse(Q)), MatMul(Inverse(Q), Q)), name="inverse_commutes", hypotheses=list(hyps))
+        ch.claim(
+            "inv", eq(MatMul(Q, Inverse(Q)), MatMul(Inverse(Q), Q)), name="inverse_commutes", hypotheses=list(hyps)
+        )
 
     lib = lib_of(build)
     assert check_claim(lib, lib["inv"]).verdict is Verdict.UNKNOWN
@@ -218,7 +220,20 @@ CHAPTER = """
 
 def run_cli(root: Path, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "litproof", "verify", "--package", "content", "--quiet", "--report", str(root / "report.json"), "--cache", str(root / "cache"), *args],
+        [
+            sys.executable,
+            "-m",
+            "litproof",
+            "verify",
+            "--package",
+            "content",
+            "--quiet",
+            "--report",
+            str(root / "report.json"),
+            "--cache",
+            str(root / "cache"),
+            *args,
+        ],
         cwd=root,
         capture_output=True,
         text=True,
@@ -241,7 +256,13 @@ def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
 
 
 def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path):
-    write_package(tmp_path, {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2")})
+    write_package(
+        tmp_path,
+        {
+            "content/__init__.py": "",
+            "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2"),
+        },
+    )
     run = run_cli(tmp_path, "--only", "sqare-id")
     assert run.returncode == 2
     assert "no item 'sqare-id'" in run.stderr and "square-id" in run.stderr
@@ -279,7 +300,10 @@ def test_soundness_citing_a_refuted_claim_makes_the_step_unknown(tmp_path):
     lib = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a", "wrong"))))
     results = Verifier(lib, cache_dir=tmp_path).run()
     assert results["wrong"].verdict is Verdict.REFUTED
-    assert results["d/step-1"].verdict is Verdict.UNKNOWN and "cites wrong, which is REFUTED" in results["d/step-1"].message
+    assert (
+        results["d/step-1"].verdict is Verdict.UNKNOWN
+        and "cites wrong, which is REFUTED" in results["d/step-1"].message
+    )
     assert results["d"].verdict is not Verdict.PROVED
 
 
@@ -343,7 +367,11 @@ def test_soundness_sampling_satisfies_linear_hypotheses():
 
 
 def test_soundness_the_walked_numeric_check_honours_index_hypotheses():
-    lib = lib_of(lambda ch: ch.claim("off", eq(KroneckerDelta(j, 1), 0), name="off_diagonal", ranges=[(j, 1, 3)], hypotheses=[ge(j, 2)]))
+    lib = lib_of(
+        lambda ch: ch.claim(
+            "off", eq(KroneckerDelta(j, 1), 0), name="off_diagonal", ranges=[(j, 1, 3)], hypotheses=[ge(j, 2)]
+        )
+    )
     assert check_claim(lib, lib["off"]).verdict is Verdict.PROVED
 
 
@@ -376,7 +404,11 @@ def test_soundness_a_failing_step_is_reported_at_its_own_line(tmp_path):
 
     lib = lib_of(build)
     results = Verifier(lib, cache_dir=tmp_path).run()
-    line = next(n for n, text in enumerate(Path(__file__).read_text().splitlines(), 1) if "the line the report must name" in text)
+    line = next(
+        n
+        for n, text in enumerate(Path(__file__).read_text().splitlines(), 1)
+        if "the line the report must name" in text
+    )
     table = summary_table(lib, results, 0.0)
     assert "FAIL d/step-2: REFUTED" in table and f"tests/{HERE}:{line}" in table
 
@@ -436,7 +468,9 @@ def test_soundness_poles_of_tan_and_log_need_hypotheses():
     result = check_claim(lib, lib["tan"])
     assert result.verdict is Verdict.UNKNOWN and "cos(x)" in result.message
     # true wherever both sides are defined: never REFUTED at x = 0, where both are undefined
-    undefined = lib_of(lambda ch: ch.claim("log", eq(x * log(x**2), 2 * x * log(abs(x))), name="log_abs", hypotheses=[ne(x)]))
+    undefined = lib_of(
+        lambda ch: ch.claim("log", eq(x * log(x**2), 2 * x * log(abs(x))), name="log_abs", hypotheses=[ne(x)])
+    )
     assert check_claim(undefined, undefined["log"]).verdict is not Verdict.REFUTED
 
 
@@ -445,7 +479,12 @@ def test_soundness_leaves_no_definition_declares_must_not_print_alike():
     with pytest.raises(LibraryError, match="a reader could not tell them apart"):
         lib_of(lambda ch: ch.claim("c", lt(xr, xp + 1), name="c"))
     with pytest.raises(LibraryError, match="a reader could not tell them apart"):
-        lib_of(lambda ch: (ch.variable("var-a1", scalar("al1", r"\alpha"), name="a1"), ch.variable("var-a2", scalar("al2", r"{\alpha}"), name="a2")))
+        lib_of(
+            lambda ch: (
+                ch.variable("var-a1", scalar("al1", r"\alpha"), name="a1"),
+                ch.variable("var-a2", scalar("al2", r"{\alpha}"), name="a2"),
+            )
+        )
 
 
 def test_soundness_two_ids_with_one_page_anchor_are_an_error():
@@ -461,7 +500,10 @@ def test_soundness_two_ids_with_one_page_anchor_are_an_error():
 def test_soundness_a_module_in_a_folder_without_init_is_an_error(tmp_path):
     write_package(
         tmp_path,
-        {"content/__init__.py": "", "content/extra/hidden.py": CHAPTER.format(name="hidden", id="hidden-false", rhs="x**2 + y**2")},
+        {
+            "content/__init__.py": "",
+            "content/extra/hidden.py": CHAPTER.format(name="hidden", id="hidden-false", rhs="x**2 + y**2"),
+        },
     )
     run = run_cli(tmp_path)
     assert run.returncode == 2 and "content/extra/hidden.py:1" in run.stderr and "never imported" in run.stderr
@@ -480,7 +522,10 @@ def test_soundness_a_chapter_whose_name_is_rebound_is_still_checked():
 
 
 def test_soundness_an_empty_only_or_chapter_exits_non_zero(tmp_path):
-    write_package(tmp_path, {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="sq", rhs="x**2 + 2*x*y + y**2")})
+    write_package(
+        tmp_path,
+        {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="sq", rhs="x**2 + 2*x*y + y**2")},
+    )
     for args in (["--only"], ["--chapter", ""], ["--chapter", "one", "--only", "sq"]):
         assert run_cli(tmp_path, *args).returncode == 2, args
 
@@ -491,20 +536,31 @@ def test_soundness_a_mistyped_placeholder_in_the_strings_is_located(tmp_path):
     from litproof.mkdocs_plugin import load_strings
 
     text = (ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8")
-    for good, bad, why in [("{seconds}", "{secs}", "no field {secs}"), ("at {points} ", "at every ", "it must show {points}")]:
+    for good, bad, why in [
+        ("{seconds}", "{secs}", "no field {secs}"),
+        ("at {points} ", "at every ", "it must show {points}"),
+    ]:
         key = "checked" if good == "{seconds}" else "falsifier"
         line = next(n for n, t in enumerate(text.splitlines(), 1) if t.startswith(f"{key}:"))
         broken = tmp_path / "en.yml"
-        broken.write_text("\n".join(t.replace(good, bad) if t.startswith(f"{key}:") else t for t in text.splitlines()), encoding="utf-8")
+        broken.write_text(
+            "\n".join(t.replace(good, bad) if t.startswith(f"{key}:") else t for t in text.splitlines()),
+            encoding="utf-8",
+        )
         with pytest.raises(PluginError, match=rf"en.yml:{line}: the string '{key}': {re.escape(why)}"):
             load_strings(str(broken))
 
 
 def test_soundness_a_forged_proved_of_a_claim_false_at_zero_is_caught(tmp_path):
-    lib = lib_of(lambda ch: ch.claim("nz", ne(x * y, 0), name="product_nonzero"), lambda ch: ch.claim("pos", gt(x**2, 0), name="square_positive"))
+    lib = lib_of(
+        lambda ch: ch.claim("nz", ne(x * y, 0), name="product_nonzero"),
+        lambda ch: ch.claim("pos", gt(x**2, 0), name="square_positive"),
+    )
     for id in ("nz", "pos"):
         key, meta = cache_key(lib, lib[id]), cache_meta(lib, lib[id], 24)
-        (tmp_path / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": {"id": id, "verdict": "PROVED", "points": 24}}))
+        (tmp_path / f"{key}.json").write_text(
+            json.dumps({"key": key, "meta": meta, "result": {"id": id, "verdict": "PROVED", "points": 24}})
+        )
     results = Verifier(lib, cache_dir=tmp_path).run()
     assert results["nz"].verdict is Verdict.REFUTED and results["pos"].verdict is Verdict.REFUTED
 
@@ -512,8 +568,18 @@ def test_soundness_a_forged_proved_of_a_claim_false_at_zero_is_caught(tmp_path):
 def test_soundness_a_forged_walked_refutation_outside_its_hypotheses_is_rechecked(tmp_path):
     i = symbols("wi", integer=True)
     lib = lib_of(
-        lambda ch: ch.claim("ok", eq(KroneckerDelta(i, j), KroneckerDelta(j, i)), name="sym", ranges=[(i, 1, 3), (j, 1, 3)]),
-        lambda ch: ch.claim("off", eq(KroneckerDelta(i, j), 0), name="off", ranges=[(i, 1, 3), (j, 1, 3)], hypotheses=[ne(i, j)], as_printed=True, corrects="ok"),
+        lambda ch: ch.claim(
+            "ok", eq(KroneckerDelta(i, j), KroneckerDelta(j, i)), name="sym", ranges=[(i, 1, 3), (j, 1, 3)]
+        ),
+        lambda ch: ch.claim(
+            "off",
+            eq(KroneckerDelta(i, j), 0),
+            name="off",
+            ranges=[(i, 1, 3), (j, 1, 3)],
+            hypotheses=[ne(i, j)],
+            as_printed=True,
+            corrects="ok",
+        ),
     )
     key, meta = cache_key(lib, lib["off"]), cache_meta(lib, lib["off"], 24)
     forged = {"id": "off", "verdict": "REFUTED", "counterexample": {"wi": "1", "j": "1"}}
@@ -523,12 +589,20 @@ def test_soundness_a_forged_walked_refutation_outside_its_hypotheses_is_rechecke
 
 def test_soundness_cancellation_in_float64_is_not_an_engine_disagreement():
     big = Integer(10) ** 20
-    lib = lib_of(lambda ch: ch.claim("big", eq((big * x + 1) ** 2 - (big * x) ** 2, 2 * big * x + 1), name="cancel_big"))
+    lib = lib_of(
+        lambda ch: ch.claim("big", eq((big * x + 1) ** 2 - (big * x) ** 2, 2 * big * x + 1), name="cancel_big")
+    )
     assert check_claim(lib, lib["big"]).verdict is Verdict.PROVED
 
 
 def test_soundness_derivation_ranges_may_be_a_list():
     def build(ch):
-        ch.derivation("d", KroneckerDelta(j, j), [Step(Integer(1), rule="a delta on its diagonal")], name="diag", ranges=[(j, 1, 3)])
+        ch.derivation(
+            "d",
+            KroneckerDelta(j, j),
+            [Step(Integer(1), rule="a delta on its diagonal")],
+            name="diag",
+            ranges=[(j, 1, 3)],
+        )
 
     assert check(lib_of(build), lib_of(build)["d"]).verdict is Verdict.PROVED

@@ -7,11 +7,34 @@ UNKNOWN); :func:`paper_latex` prints the very objects that were checked; the
 MkDocs plugin shows them and the pytest plugin runs them as tests.
 """
 
-__version__ = "0.1.0"
-
-from .algebra import Cross, Dot, HStack, Skew, VStack, matrix, scalar, vector  # noqa: E402
-from .checker import Result, Verdict, check, check_claim  # noqa: E402
-from .items import (  # noqa: E402
+from ._version import __version__
+from .algebra import (
+    Adj,
+    Cross,
+    Dims,
+    Dot,
+    HStack,
+    IndexMatrix,
+    Inversions,
+    InversionsBy,
+    JacobianRank,
+    PermutationSum,
+    Rank,
+    Shape,
+    Skew,
+    Triple,
+    VStack,
+    components,
+    free_components,
+    indexed,
+    matrix,
+    plus,
+    scalar,
+    times,
+    vector,
+)
+from .checker import Result, Verdict, check, check_claim
+from .items import (
     Chapter,
     Claim,
     Definition,
@@ -27,37 +50,52 @@ from .items import (  # noqa: E402
     lt,
     ne,
 )
-from .printing import paper_latex  # noqa: E402
-from .verify import Verifier  # noqa: E402
+from .printing import paper_latex
+from .verify import Verifier
 
 __all__ = [
+    "Adj",
     "Chapter",
     "Claim",
     "Cross",
     "Definition",
     "Derivation",
+    "Dims",
     "Dot",
     "Figure",
+    "HStack",
+    "IndexMatrix",
+    "Inversions",
+    "InversionsBy",
+    "JacobianRank",
     "Library",
+    "PermutationSum",
+    "Rank",
     "Relation",
     "Result",
+    "Shape",
     "Skew",
-    "HStack",
-    "VStack",
     "Step",
+    "Triple",
+    "VStack",
     "Verdict",
     "Verifier",
     "__version__",
     "check",
     "check_claim",
+    "components",
     "eq",
+    "free_components",
     "ge",
     "gt",
+    "indexed",
     "le",
     "lt",
     "matrix",
     "ne",
     "paper_latex",
+    "plus",
     "scalar",
+    "times",
     "vector",
 ]

@@ -1,4 +1,4 @@
-"""Symbols and unevaluated vector operations that print like the paper.
+r"""Symbols and unevaluated vector operations that print like the paper.
 
 Explanation
 ===========
@@ -14,7 +14,7 @@ A vector or matrix that no definition gives a value is *free*: the checker
 replaces it by a matrix of fresh scalar symbols, see :func:`free_components`.
 
 Examples
-========
+--------
 >>> a, b = vector("a", r"\\mathbf{a}"), vector("b", r"\\mathbf{b}")
 >>> Cross(a, b).shape
 (3, 1)
@@ -22,6 +22,8 @@ Examples
 """
 
 from __future__ import annotations
+
+from typing import Any, ClassVar
 
 from sympy import (
     Add,
@@ -32,6 +34,8 @@ from sympy import (
     IndexedBase,
     Integer,
     MatrixSymbol,
+    Mul,
+    Sum,
     Symbol,
     Tuple,
     sympify,
@@ -41,31 +45,38 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.printing.precedence import PRECEDENCE, precedence_traditional
 
 __all__ = [
-    "NOTATION",
     "COMPONENT",
     "INDEXED",
+    "NOTATION",
+    "OPERATIONS",
     "Adj",
     "Cross",
     "Dims",
+    "Dot",
+    "HStack",
     "IndexMatrix",
     "Inversions",
     "InversionsBy",
-    "PermutationSum",
     "JacobianRank",
+    "Operation",
+    "PermutationSum",
     "Rank",
+    "Shape",
+    "Skew",
     "Triple",
+    "VStack",
     "component_latex",
     "components",
-    "Dot",
-    "Shape",
-    "HStack",
-    "Skew",
-    "VStack",
     "free_components",
+    "has_index_sums",
+    "indexed",
     "is_explicit",
     "matrix",
+    "plus",
     "scalar",
+    "times",
     "vector",
+    "writes_out",
 ]
 
 #: LaTeX for every leaf created through :func:`scalar`, :func:`vector`, :func:`matrix`.
@@ -82,7 +93,10 @@ def scalar(name: str, latex: str | None = None, **assumptions: bool) -> Symbol:
 def _declare(name: str, latex: str) -> None:
     """Record how the leaf ``name`` prints; declaring it again with other TeX would reprint every earlier use."""
     if NOTATION.get(name, latex) != latex:
-        raise ValueError(f"the symbol {name!r} already prints as {NOTATION[name]!r}; declaring it again as {latex!r} would change every earlier use")
+        raise ValueError(
+            f"the symbol {name!r} already prints as {NOTATION[name]!r}; "
+            f"declaring it again as {latex!r} would change every earlier use"
+        )
     NOTATION[name] = latex
 
 
@@ -137,6 +151,28 @@ def components(m: Basic) -> IndexedBase:
     return base
 
 
+def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
+    """Return an indexed name: entry ``[i, j, ...]`` is entry (i, j, ...) of ``value``, from 1; printed as ``latex``.
+
+    ``value`` is an explicit array or matrix, such as a tensor of symbols; the
+    checker reads an entry with integer indices off ``value`` itself.
+    """
+    base = IndexedBase(name)
+    INDEXED[base] = value
+    NOTATION[name] = latex
+    return base
+
+
+def times(*factors: Basic) -> Basic:
+    """Return a product that keeps its factors as written, in order (``e e`` stays a product, not a square)."""
+    return Mul(*factors, evaluate=False)
+
+
+def plus(*terms: Basic) -> Basic:
+    """Return a sum that keeps its terms as written, in order."""
+    return Add(*terms, evaluate=False)
+
+
 _FREE: dict[MatrixSymbol, ImmutableMatrix] = {}
 
 
@@ -163,7 +199,40 @@ def written_out(m: Basic) -> Basic:
 
 def is_explicit(m: Basic) -> bool:
     """Return True when ``m`` is an explicit matrix (entries known)."""
-    return isinstance(m, ImmutableMatrix) or getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr)
+    return isinstance(m, ImmutableMatrix) or (getattr(m, "is_Matrix", False) and not isinstance(m, MatrixExpr))
+
+
+class Operation:
+    """What the checker needs to know about an operation class, carried by the class itself.
+
+    ``writes_out``: the expander (:mod:`litproof.decide.expand`) writes it out
+    into an explicit matrix or number once its arguments are explicit.
+    ``walked``: an index sum, written out by :mod:`litproof.decide.indices`
+    (SymPy's ``doit`` on it is slow), so matrix algebra leaves it alone.
+    Every subclass is registered in :data:`OPERATIONS`.
+    """
+
+    __slots__ = ()
+    writes_out: ClassVar[bool] = False
+    walked: ClassVar[bool] = False
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        OPERATIONS.append(cls)
+
+
+#: Every operation class, in the order defined.
+OPERATIONS: list[type[Operation]] = []
+
+
+def writes_out(e: Basic) -> bool:
+    """Return True when ``e`` holds what the expander writes out: a matrix expression, a sum, a flagged operation."""
+    return e.has(MatrixExpr, Sum, *(c for c in OPERATIONS if c.writes_out))
+
+
+def has_index_sums(e: object) -> bool:
+    """Return True when ``e`` has an index sum: a SymPy ``Sum`` or an operation that is walked."""
+    return isinstance(e, Basic) and e.has(Sum, *(c for c in OPERATIONS if c.walked))
 
 
 def _wrap(printer, arg: Basic, level: int = PRECEDENCE["Mul"] - 1) -> str:
@@ -191,7 +260,13 @@ def entry_pick(m: Basic) -> tuple[Basic, int, int] | None:
     if not (isinstance(m, MatMul) and len(m.args) == 3):
         return None
     left, x, right = m.args
-    left = left.arg if isinstance(left, Transpose) else left.T if isinstance(left, ImmutableMatrix) and left.shape[0] == 1 else None
+    left = (
+        left.arg
+        if isinstance(left, Transpose)
+        else left.T
+        if isinstance(left, ImmutableMatrix) and left.shape[0] == 1
+        else None
+    )
     unit = []
     for v in (left, right):
         if not isinstance(v, ImmutableMatrix) or v.shape[1] != 1 or sorted(v) != [0] * (v.shape[0] - 1) + [1]:
@@ -200,7 +275,7 @@ def entry_pick(m: Basic) -> tuple[Basic, int, int] | None:
     return x, unit[0], unit[1]
 
 
-class Cross(MatrixExpr):
+class Cross(Operation, MatrixExpr):
     """The cross product ``a x b`` of two 3-vectors, kept unevaluated."""
 
     def __new__(cls, a, b):
@@ -226,8 +301,10 @@ class Cross(MatrixExpr):
         return rf"{_wrap(printer, a)} \times {_wrap(printer, b)}"
 
 
-class Dot(Expr):
+class Dot(Operation, Expr):
     """The scalar product ``a . b`` of two column vectors, kept unevaluated."""
+
+    writes_out = True
 
     is_commutative = True
 
@@ -245,7 +322,7 @@ class Dot(Expr):
         return rf"{_wrap(printer, a)} \cdot {_wrap(printer, b)}"
 
 
-class Skew(MatrixExpr):
+class Skew(Operation, MatrixExpr):
     """The cross-product matrix ``[a]_x`` of a 3-vector: ``[a]_x b = a x b``."""
 
     def __new__(cls, a):
@@ -271,7 +348,7 @@ class Skew(MatrixExpr):
         return rf"\left[{printer._print(self.args[0])}\right]_\times"
 
 
-class _Stack(MatrixExpr):
+class _Stack(Operation, MatrixExpr):
     """Blocks side by side (:class:`HStack`) or on top of each other (:class:`VStack`)."""
 
     axis = 1
@@ -284,7 +361,7 @@ class _Stack(MatrixExpr):
         return self.args
 
     @staticmethod
-    def _dims(block):
+    def _dims(block: Basic) -> tuple[int, int]:
         return tuple(block.shape) if hasattr(block, "shape") else (Integer(1), Integer(1))
 
     @property
@@ -333,22 +410,25 @@ class VStack(_Stack):
         scalars = all(not hasattr(b, "shape") or tuple(b.shape) == (1, 1) for b in self.blocks)
         if scalars and len(self.blocks) > 3:  # a long column of numbers: vec X, or a transposed row
             picks = [entry_pick(b) for b in self.blocks]
-            if all(picks) and len({p[0] for p in picks}) == 1:
-                x = picks[0][0]
+            found = [p for p in picks if p is not None]
+            if len(found) == len(picks) and len({p[0] for p in found}) == 1:
+                x = found[0][0]
                 rows, cols = (int(d) for d in x.shape)
-                if [(p[1], p[2]) for p in picks] == [(r, c) for c in range(1, cols + 1) for r in range(1, rows + 1)]:
+                if [(p[1], p[2]) for p in found] == [(r, c) for c in range(1, cols + 1) for r in range(1, rows + 1)]:
                     return rf"\operatorname{{vec}} {printer.parenthesize(x, PRECEDENCE['Pow'], strict=True)}"
             return rf"{self._row(printer)}^{{T}}"
-        rows = r" \\ ".join(printer._print(b) for b in self.blocks)
-        return rf"\begin{{pmatrix}} {rows} \end{{pmatrix}}"
+        column = r" \\ ".join(printer._print(b) for b in self.blocks)
+        return rf"\begin{{pmatrix}} {column} \end{{pmatrix}}"
 
     def _row(self, printer) -> str:
         """Print the column's entries as one row: ``(a, b, ...)``."""
         return r"\left(" + ", ".join(printer._print(b) for b in self.blocks) + r"\right)"
 
 
-class Shape(Expr):
+class Shape(Operation, Expr):
     """The shape of a matrix expression, compared with :class:`Dims` in claims."""
+
+    writes_out = True
 
     def __new__(cls, m):
         return Expr.__new__(cls, sympify(m))
@@ -362,7 +442,7 @@ class Shape(Expr):
         return printer._print(self.args[0])
 
 
-class Dims(Expr):
+class Dims(Operation, Expr):
     """A matrix space ``R^(n x m)``, the value of :class:`Shape`."""
 
     def __new__(cls, *dims):
@@ -373,8 +453,10 @@ class Dims(Expr):
         return rf"\mathbb{{R}}^{{{inner}}}"
 
 
-class Triple(Expr):
+class Triple(Operation, Expr):
     """The triple product ``(a, b, c) = a . (b x c)``, kept unevaluated."""
+
+    writes_out = True
 
     is_commutative = True
 
@@ -391,7 +473,7 @@ class Triple(Expr):
         return r"\left(" + ", ".join(printer._print(x) for x in self.args) + r"\right)"
 
 
-class Adj(MatrixExpr):
+class Adj(Operation, MatrixExpr):
     """The adjugate (classical adjoint) of a square matrix: ``adj(M) M = det(M) I``."""
 
     def __new__(cls, m):
@@ -412,8 +494,10 @@ class Adj(MatrixExpr):
         return prefix_latex(printer, r"\operatorname{adj}", self.args[0], followed)
 
 
-class Rank(Expr):
+class Rank(Operation, Expr):
     """The rank of a matrix with numeric entries (stays unevaluated while entries are symbols)."""
+
+    writes_out = True
 
     def __new__(cls, m):
         m = sympify(m)
@@ -431,11 +515,13 @@ class Rank(Expr):
         return prefix_latex(printer, r"\operatorname{rank}", self.args[0], followed)
 
 
-class JacobianRank(Expr):
+class JacobianRank(Operation, Expr):
     """The rank of the Jacobian of ``f`` with respect to ``wrt`` at the point ``at``.
 
     ``theta`` is only a name for the parameter vector, used when printing.
     """
+
+    writes_out = True
 
     def __new__(cls, f, wrt, at, theta):
         return Expr.__new__(cls, sympify(f), Tuple(*wrt), Tuple(*at), sympify(theta))
@@ -470,7 +556,7 @@ def _permutation_of(args) -> list[int] | None:
     return [v - 1 for v in values] if sorted(values) == list(range(1, len(values) + 1)) else None
 
 
-class Inversions(Function):
+class Inversions(Operation, Function):
     """``N(i_1, ..., i_n)``: the number of pairs that stand out of order in a permutation.
 
     Evaluated by SymPy's :meth:`sympy.combinatorics.Permutation.inversions` once
@@ -491,7 +577,7 @@ class Inversions(Function):
         return "N(" + ", ".join(printer._print(a) for a in self.args) + ")"
 
 
-class InversionsBy(Function):
+class InversionsBy(Operation, Function):
     """The number of smaller entries standing to the right of entry ``x`` of a permutation.
 
     Evaluated by SymPy's :meth:`~sympy.combinatorics.Permutation.inversion_vector`.
@@ -514,7 +600,7 @@ class InversionsBy(Function):
         return rf"N_{{{printer._print(x)}}}(" + ", ".join(printer._print(a) for a in perm) + ")"
 
 
-class PermutationSum(Expr):
+class PermutationSum(Operation, Expr):
     """The sum of ``f`` over every permutation ``(i_1, ..., i_n)`` of ``1 .. n``.
 
     >>> from sympy import symbols
@@ -522,6 +608,9 @@ class PermutationSum(Expr):
     >>> PermutationSum(i * 10 + j, (i, j)).doit()
     33
     """
+
+    writes_out = True
+    walked = True
 
     def __new__(cls, f, variables):
         return Expr.__new__(cls, sympify(f), Tuple(*variables))
@@ -542,7 +631,10 @@ class PermutationSum(Expr):
         import itertools
 
         f, names = self.function, self.variables
-        terms = [f.xreplace({v: Integer(x) for v, x in zip(names, perm, strict=True)}) for perm in itertools.permutations(range(1, len(names) + 1))]
+        terms = [
+            f.xreplace({v: Integer(x) for v, x in zip(names, perm, strict=True)})
+            for perm in itertools.permutations(range(1, len(names) + 1))
+        ]
         return Add(*terms)
 
     def _latex(self, printer):
@@ -553,11 +645,14 @@ class PermutationSum(Expr):
         return rf"\sum_{{({under})}} {body}"
 
 
-class IndexMatrix(Expr):
+class IndexMatrix(Operation, Expr):
     """The matrix whose entry ``(r, c)`` is ``f`` with row index ``r`` and column index ``c``, from 1.
 
     Printed as the paper writes it, ``(e_{ijk} a_j)_{ik}``.
     """
+
+    writes_out = True
+    walked = True
 
     def __new__(cls, f, row, col, n=3, m=3):
         return Expr.__new__(cls, sympify(f), sympify(row), sympify(col), Integer(n), Integer(m))

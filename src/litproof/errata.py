@@ -87,7 +87,9 @@ def _words(ctx, key: str) -> str:
     from .render import RenderError
 
     if key not in ctx.strings:
-        raise RenderError(ctx.page, 0, f"the strings lack {key!r}; add it (every key of litproof.errata.STRING_KEYS is needed)")
+        raise RenderError(
+            ctx.page, 0, f"the strings lack {key!r}; add it (every key of litproof.errata.STRING_KEYS is needed)"
+        )
     return ctx.strings[key]
 
 
@@ -213,11 +215,16 @@ def render_errata(ctx, body: str, first_line: int) -> str:
     items = errata_items(ctx.library)
     stray = [x.id for x in items if section_of(x) not in known]
     if stray:
-        raise RenderError(ctx.page, first_line, f"errata items in no listed section: {stray}; add their sections to the block")
+        raise RenderError(
+            ctx.page, first_line, f"errata items in no listed section: {stray}; add their sections to the block"
+        )
     out = []
     for key, words, line in sections:
         entries = [x for x in items if section_of(x) == key]
-        html_entries = [_departure_entry(ctx, x, line) if isinstance(x, Departure) else _printed_entry(ctx, x, line) for x in entries]
+        html_entries = [
+            _departure_entry(ctx, x, line) if isinstance(x, Departure) else _printed_entry(ctx, x, line)
+            for x in entries
+        ]
         out.append(f'<h2 id="errata-section-{html.escape(key)}">{_inline_markdown(words)}</h2>' + "".join(html_entries))
     return "\n\n".join(out)
 
@@ -234,7 +241,9 @@ def back_links(ctx, item: Item) -> str:
     ids += [x.id for x in ctx.library if isinstance(x, Departure) and item.id in x.uses]
     if not ids:
         return ""
-    links = ", ".join(f'<a href="{_entry_href(ctx, i)}">{html.escape(_title(ctx.library[i]))}</a>' for i in dict.fromkeys(ids))
+    links = ", ".join(
+        f'<a href="{_entry_href(ctx, i)}">{html.escape(_title(ctx.library[i]))}</a>' for i in dict.fromkeys(ids)
+    )
     return f'<p class="lp-errata-back">{_words(ctx, "errata_see")} {links}</p>'
 
 

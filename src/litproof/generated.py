@@ -27,7 +27,7 @@ from .items import Library
 from .ledger import LEDGER_KEYS, Ledger, chapter_pages, ledger_markdown, meanings
 from .render import anchor
 
-__all__ = ["GENERATED_KEYS", "LEDGER_PAGE", "GRAPH_PAGE", "SCHEMA", "add_nav", "generated_files", "nav_titles"]
+__all__ = ["GENERATED_KEYS", "GRAPH_PAGE", "LEDGER_PAGE", "SCHEMA", "add_nav", "generated_files", "nav_titles"]
 
 GENERATED_KEYS = LEDGER_KEYS
 LEDGER_PAGE = "claims.md"
@@ -61,7 +61,9 @@ def add_nav(config: Any, strings: Mapping[str, str]) -> None:
             nav.append({title: page})
 
 
-def _hrefs(report: Mapping[str, Any], shown: Mapping[str, str], page_urls: Mapping[str, str], here: str) -> Callable[[str], str | None]:
+def _hrefs(
+    report: Mapping[str, Any], shown: Mapping[str, str], page_urls: Mapping[str, str], here: str
+) -> Callable[[str], str | None]:
     """Return a function giving the link from page URL ``here`` to an item's anchor (None: no page shows it)."""
 
     def href(id: str) -> str | None:
@@ -73,11 +75,15 @@ def _hrefs(report: Mapping[str, Any], shown: Mapping[str, str], page_urls: Mappi
     return href
 
 
-def _graph_page(title: str, intro: str, svg: str, graph: Graph, strings: Mapping[str, str], extra: str = "", external: bool = False) -> str:
+def _graph_page(
+    title: str, intro: str, svg: str, graph: Graph, strings: Mapping[str, str], extra: str = "", external: bool = False
+) -> str:
     cats = ["proved", "printed", "witness", "definition"]
     legend_html = legend(strings, cats)
     if external:
-        legend_html = legend_html.replace("</ul>", f'<li><span class="lp-swatch lp-g-external"></span>{strings["graph_external"]}</li></ul>')
+        legend_html = legend_html.replace(
+            "</ul>", f'<li><span class="lp-swatch lp-g-external"></span>{strings["graph_external"]}</li></ul>'
+        )
     body = "\n".join(line for line in svg.splitlines() if line.strip())
     return "\n\n".join(
         [
@@ -124,21 +130,37 @@ def generated_files(
     )
     out.append(File.generated(config, LEDGER_PAGE, content=ledger_markdown(report, ledger)))
 
-    chapters = [ch for ch in chapter_page if any(e["chapter"] == ch and e["kind"] != "variable" for e in report["items"])]
+    chapters = [
+        ch for ch in chapter_page if any(e["chapter"] == ch and e["kind"] != "variable" for e in report["items"])
+    ]
     graph_here = "graphs/" if config.get("use_directory_urls", True) else "graphs/index.html"
     whole = paper_graph(report, _hrefs(report, shown, page_urls, graph_here), chapter_title, meaning)
     svg = clean_svg(render_dot(to_dot(whole)), html.escape(strings["graph_title"]))
     links = "\n".join(f"- [{chapter_title[ch]}]({ch}.md)" for ch in chapters)
     intro = strings["graph_intro"].format(ledger="../claims.md")
-    out.append(File.generated(config, GRAPH_PAGE, content=_graph_page(strings["graph_title"], intro, svg, whole, strings, f"## {strings['graph_chapters']}\n\n{links}")))
+    out.append(
+        File.generated(
+            config,
+            GRAPH_PAGE,
+            content=_graph_page(
+                strings["graph_title"], intro, svg, whole, strings, f"## {strings['graph_chapters']}\n\n{links}"
+            ),
+        )
+    )
 
     for ch in chapters:
         page_here = f"graphs/{ch}/" if config.get("use_directory_urls", True) else f"graphs/{ch}.html"
-        g = chapter_graph(report, library, ch, _hrefs(report, shown, page_urls, page_here), strings["step"], chapter_title, meaning)
+        g = chapter_graph(
+            report, library, ch, _hrefs(report, shown, page_urls, page_here), strings["step"], chapter_title, meaning
+        )
         title = strings["graph_chapter_title"].format(chapter=chapter_title[ch])
         svg = clean_svg(render_dot(to_dot(g)), html.escape(title))
-        intro = strings["graph_chapter_intro"].format(chapter=f"../{chapter_page[ch]}", whole="index.md", ledger="../claims.md")
-        out.append(File.generated(config, f"graphs/{ch}.md", content=_graph_page(title, intro, svg, g, strings, external=True)))
+        intro = strings["graph_chapter_intro"].format(
+            chapter=f"../{chapter_page[ch]}", whole="index.md", ledger="../claims.md"
+        )
+        out.append(
+            File.generated(config, f"graphs/{ch}.md", content=_graph_page(title, intro, svg, g, strings, external=True))
+        )
 
     out.append(File.generated(config, "report.json", content=json.dumps(report, indent=2, ensure_ascii=False) + "\n"))
     out.append(File.generated(config, "report.schema.json", content=SCHEMA.read_text(encoding="utf-8")))

@@ -19,7 +19,7 @@ item. The layout itself is Graphviz's, run by
 output fit to inline in a page.
 
 Examples
-========
+--------
 >>> reduce_edges({("a", "b"), ("b", "c"), ("a", "c")})
 [('a', 'b'), ('b', 'c')]
 >>> family("lc-count-k3"), family("a12-entry-31"), family("eq-10-1")
@@ -154,9 +154,18 @@ def paper_graph(
             merged[e["id"]] = node_id
             if node_id not in g.nodes:
                 first = members[0]
-                g.nodes[node_id] = Node(node_id, _group_label(key[1], members), category(e), href(first["id"]), meaning.get(first["id"], first["name"]), e["chapter"])
+                g.nodes[node_id] = Node(
+                    node_id,
+                    _group_label(key[1], members),
+                    category(e),
+                    href(first["id"]),
+                    meaning.get(first["id"], first["name"]),
+                    e["chapter"],
+                )
             continue
-        g.nodes[e["id"]] = Node(e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), e["chapter"])
+        g.nodes[e["id"]] = Node(
+            e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), e["chapter"]
+        )
     for e in entries:
         g.clusters.setdefault(e["chapter"], chapter_title.get(e["chapter"], e["chapter"]))
     edges = set()
@@ -182,7 +191,11 @@ def chapter_graph(
     """Return one chapter's graph: its items, each derivation's steps in a box, and what it uses from elsewhere."""
     meaning = meaning or {}
     by_id = {e["id"]: e for e in report["items"]}
-    mine = [e for e in report["items"] if e["chapter"] == chapter and e["kind"] in {"definition", "claim", "derivation", "step"}]
+    mine = [
+        e
+        for e in report["items"]
+        if e["chapter"] == chapter and e["kind"] in {"definition", "claim", "derivation", "step"}
+    ]
     g = Graph()
     home = f"chapter:{chapter}"  # cluster keys are prefixed: a derivation may share its chapter's id
     g.clusters[home] = chapter_title.get(chapter, chapter)
@@ -199,7 +212,9 @@ def chapter_graph(
         if e is None or e["kind"] == "variable":
             return None
         if e["chapter"] != chapter:
-            g.nodes.setdefault(e["id"], Node(e["id"], _label(e), "external", href(e["id"]), meaning.get(e["id"], e["name"]), None))
+            g.nodes.setdefault(
+                e["id"], Node(e["id"], _label(e), "external", href(e["id"]), meaning.get(e["id"], e["name"]), None)
+            )
             return e["id"]
         return None
 
@@ -209,13 +224,22 @@ def chapter_graph(
             g.inner[f"derivation:{e['id']}"] = home
         elif e["kind"] == "step":
             n = e["id"].rsplit("/step-", 1)[1]
-            g.nodes[e["id"]] = Node(e["id"], f"{step_word} {n}", category(e), href(e["id"]), meaning.get(e["id"], ""), f"derivation:{owner(e['id'])}")
+            g.nodes[e["id"]] = Node(
+                e["id"],
+                f"{step_word} {n}",
+                category(e),
+                href(e["id"]),
+                meaning.get(e["id"], ""),
+                f"derivation:{owner(e['id'])}",
+            )
             previous = f"{owner(e['id'])}/step-{int(n) - 1}"
             if previous in g.nodes:
                 edges.add((previous, e["id"]))
             last_step[owner(e["id"])] = e["id"]
         else:
-            g.nodes[e["id"]] = Node(e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), home)
+            g.nodes[e["id"]] = Node(
+                e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), home
+            )
     for e in mine:
         if e["kind"] == "derivation":
             continue
@@ -240,7 +264,13 @@ def _q(text: str) -> str:
 def _node_dot(node: Node) -> str:
     fill, border = COLOURS[node.category]
     style = "rounded,filled,dashed" if node.category == "external" else "rounded,filled"
-    attrs = [f"label={_q(node.label)}", f'class="lp-g-{node.category}"', f"fillcolor={_q(fill)}", f"color={_q(border)}", f'style="{style}"']
+    attrs = [
+        f"label={_q(node.label)}",
+        f'class="lp-g-{node.category}"',
+        f"fillcolor={_q(fill)}",
+        f"color={_q(border)}",
+        f'style="{style}"',
+    ]
     if node.url:
         attrs += [f"URL={_q(node.url)}", 'target="_top"', f"tooltip={_q(node.tooltip or node.label)}"]
     return f"  {_q(node.id)} [{', '.join(attrs)}];"
@@ -267,7 +297,10 @@ def to_dot(graph: Graph, rankdir: str = "TB", row: int = 6) -> str:
     ]
 
     def cluster(cid: str, indent: str) -> list[str]:
-        out = [f"{indent}subgraph {_q('cluster_' + cid)} {{", f'{indent}  label={_q(graph.clusters[cid])}; class="lp-g-cluster"; color="#b0bec5"; style="rounded";']
+        out = [
+            f"{indent}subgraph {_q('cluster_' + cid)} {{",
+            f'{indent}  label={_q(graph.clusters[cid])}; class="lp-g-cluster"; color="#b0bec5"; style="rounded";',
+        ]
         out += [indent + _node_dot(n) for n in graph.nodes.values() if n.cluster == cid]
         for inner, parent in graph.inner.items():
             if parent == cid:
@@ -306,14 +339,22 @@ def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
         return f'<a href="{html.escape(node.url)}">{text}</a>' if node.url else text
 
     def item(node: Node) -> str:
-        badge = "" if node.category == "external" else f' <span class="lp-ledger-cat lp-cat-{node.category}">{html.escape(strings["cat_" + node.category])}</span>'
+        badge = (
+            ""
+            if node.category == "external"
+            else f' <span class="lp-ledger-cat lp-cat-{node.category}">{html.escape(strings["cat_" + node.category])}</span>'
+        )
         used = ", ".join(link(graph.nodes[u]) for u in uses.get(node.id, []) if u in graph.nodes)
         tail = f"; {strings['graph_uses']} {used}" if used else ""
         return f"<li>{link(node)}{badge}{tail}</li>"
 
     def cluster(cid: str) -> str:
         inner = "".join(item(n) for n in graph.nodes.values() if n.cluster == cid)
-        inner += "".join(f"<li>{html.escape(graph.clusters[c])}{cluster(c)}</li>" for c, parent in graph.inner.items() if parent == cid)
+        inner += "".join(
+            f"<li>{html.escape(graph.clusters[c])}{cluster(c)}</li>"
+            for c, parent in graph.inner.items()
+            if parent == cid
+        )
         return f"<ul>{inner}</ul>"
 
     parts = [f"<h3>{html.escape(graph.clusters[c])}</h3>{cluster(c)}" for c in graph.clusters if c not in graph.inner]

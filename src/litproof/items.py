@@ -21,41 +21,30 @@ from __future__ import annotations
 
 import ast
 import difflib
+import fnmatch
 import functools
 import hashlib
 import importlib
 import json
 import pkgutil
+import re
 import sys
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import KW_ONLY, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from sympy import (
-    Add,
     Basic,
-    Determinant,
-    Function,
-    ImmutableMatrix,
-    Indexed,
     IndexedBase,
-    Inverse,
-    MatAdd,
-    MatMul,
     MatrixSymbol,
-    Mul,
-    Sum,
     Symbol,
-    Transpose,
     srepr,
     sympify,
 )
-from sympy.matrices.expressions.matexpr import MatrixExpr
-from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, NOTATION, Dot, IndexMatrix, JacobianRank, PermutationSum, Rank, Shape, Triple, free_components
-from .indices import enumerate_sum
+from .algebra import INDEXED, NOTATION
+from .decide.numeric import NumericEvaluator
 
 __all__ = [
     "Chapter",
@@ -79,6 +68,11 @@ __all__ = [
 
 OPS = ("=", "!=", "<=", "<", ">=", ">")
 
+#: An item id: letters and digits, joined by single hyphens or dots (``eq-5``, ``a.9``, ``def-K``, ``lc-count-k3``).
+ID_GRAMMAR = re.compile(r"[A-Za-z0-9]+(?:[.-][A-Za-z0-9]+)*")
+#: An item name: words joined by single underscores, stating the conclusion (``det_fundamental_eq_zero``).
+NAME_GRAMMAR = re.compile(r"[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*")
+
 
 @dataclass(frozen=True)
 class Relation:
@@ -97,32 +91,32 @@ class Relation:
         return f"{srepr(self.lhs)} {self.op} {srepr(self.rhs)}"
 
 
-def eq(lhs, rhs) -> Relation:
+def eq(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs = rhs``."""
     return Relation(sympify(lhs), "=", sympify(rhs))
 
 
-def ne(lhs, rhs=0) -> Relation:
+def ne(lhs: Any, rhs: Any = 0) -> Relation:
     """Return the relation ``lhs != rhs``."""
     return Relation(sympify(lhs), "!=", sympify(rhs))
 
 
-def le(lhs, rhs) -> Relation:
+def le(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs <= rhs``."""
     return Relation(sympify(lhs), "<=", sympify(rhs))
 
 
-def lt(lhs, rhs) -> Relation:
+def lt(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs < rhs``."""
     return Relation(sympify(lhs), "<", sympify(rhs))
 
 
-def ge(lhs, rhs) -> Relation:
+def ge(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs >= rhs``."""
     return Relation(sympify(lhs), ">=", sympify(rhs))
 
 
-def gt(lhs, rhs) -> Relation:
+def gt(lhs: Any, rhs: Any) -> Relation:
     """Return the relation ``lhs > rhs``."""
     return Relation(sympify(lhs), ">", sympify(rhs))
 
@@ -137,7 +131,7 @@ def _leaf_latex_cached(printer: Callable[[Basic], str], leaf: Basic, notation: s
 
 
 def _tex_key(tex: str) -> str:
-    """TeX up to grouping braces and spaces: ``{\\alpha}`` and ``\\alpha`` print alike."""
+    r"""TeX up to grouping braces and spaces: ``{\alpha}`` and ``\alpha`` print alike."""
     return "".join(ch for ch in tex if ch not in "{} ")
 
 
@@ -187,7 +181,7 @@ def _statement_text(file: str, line: int) -> str:
 
 @functools.lru_cache(maxsize=16384)
 def _atoms(expr: Basic) -> tuple[frozenset[Basic], frozenset[Basic]]:
-    """The symbols and the indexed bases of ``expr`` (a pure function of the expression: remembered)."""
+    """Return the symbols and the indexed bases of ``expr`` (a pure function of the expression: remembered)."""
     return frozenset(expr.atoms(Symbol, MatrixSymbol)), frozenset(expr.atoms(IndexedBase))
 
 
@@ -210,12 +204,12 @@ def _caller(depth: int = 2) -> Source:
     return Source(frame.f_code.co_filename, frame.f_lineno)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Item:
     """What every item has: identity, provenance and errata status.
 
     Parameters
-    ==========
+    ----------
     id : the stable id, tied to the paper (``eq-5``, ``a.9``) or descriptive.
     name : a snake_case name that states the conclusion.
     label : the paper's equation label, such as ``(5)``, or ``None``.
@@ -223,6 +217,9 @@ class Item:
         expected to be REFUTED; ``corrects`` then names the corrected claim.
     expect : ``"REFUTED"`` for a witness: a statement shown false on purpose,
         to prove that a hypothesis elsewhere is needed.
+    doc : one sentence of meaning, in the reader's words (mathlib's ``/-- -/``);
+        repeated in failure messages. It is not part of what the item says, so
+        editing it re-checks nothing.
     """
 
     id: str
@@ -233,29 +230,40 @@ class Item:
     as_printed: bool = False
     corrects: str | None = None
     expect: str | None = None
+    doc: str | None = None
 
-    kind = "item"
+    kind: ClassVar[str] = "item"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Definition(Item):
     """A symbol and the expression that defines it (``expr is None``: a free variable)."""
 
-    symbol: Basic = None
+    symbol: Basic
     expr: Basic | None = None
     hypotheses: tuple[Relation, ...] = ()
 
     @property
     def kind(self) -> str:  # type: ignore[override]
+        """Return ``variable`` for a free symbol, ``definition`` otherwise."""
         return "variable" if self.expr is None else "definition"
 
     def key(self) -> str:
         """Return a canonical text form of what this definition says."""
         hyps = [h.key() for h in self.hypotheses]
-        return json.dumps([srepr(self.symbol), srepr(self.expr), hyps, self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {}], sort_keys=True, default=str)
+        return json.dumps(
+            [
+                srepr(self.symbol),
+                srepr(self.expr),
+                hyps,
+                self.symbol.assumptions0 if isinstance(self.symbol, Symbol) else {},
+            ],
+            sort_keys=True,
+            default=str,
+        )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Claim(Item):
     """A statement ``lhs op rhs`` under explicit hypotheses.
 
@@ -271,14 +279,14 @@ class Claim(Item):
     defined symbol stays opaque. ``None`` (a plain claim) expands every definition.
     """
 
-    statement: Relation = None
+    statement: Relation
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
     keep: tuple[Basic, ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
     permutations: tuple[Symbol, ...] = ()
     cites: tuple[str, ...] | None = None
-    kind = "claim"
+    kind: ClassVar[str] = "claim"
 
     def key(self) -> str:
         """Return a canonical text form of what this claim says."""
@@ -307,6 +315,7 @@ class Step:
     """
 
     expr: Basic
+    _: KW_ONLY
     by: tuple[str, ...] = ()
     rule: str | None = None
     op: str = "="
@@ -321,16 +330,16 @@ class Step:
             object.__setattr__(self, "source", _caller(3))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Derivation(Item):
     """An ordered chain of expressions; PROVED only when every step is."""
 
-    start: Basic = None
+    start: Basic
     steps: tuple[Step, ...] = ()
     hypotheses: tuple[Relation, ...] = ()
     where: tuple[tuple[Basic, Basic], ...] = ()
     ranges: tuple[tuple[Symbol, int, int], ...] = ()
-    kind = "derivation"
+    kind: ClassVar[str] = "derivation"
 
     def step_claims(self) -> list[Claim]:
         """Return one claim per step, with ids ``<id>/step-<n>`` (the same objects on every call)."""
@@ -349,10 +358,12 @@ class Derivation(Item):
                     label=self.label,
                     as_printed=self.as_printed,
                     statement=Relation(lhs, step.op, step.expr),
-                    hypotheses=self.hypotheses + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
+                    hypotheses=self.hypotheses
+                    + ((Relation(step.factor, "!=", sympify(0)),) if step.factor is not None else ()),
                     where=self.where,
                     ranges=self.ranges,
                     cites=tuple(step.by),
+                    doc=self.doc,
                 )
             )
             previous = step.expr
@@ -364,13 +375,13 @@ def _step_claims(derivation: Derivation) -> tuple[Claim, ...]:
     return tuple(derivation._make_step_claims())
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Figure(Item):
     """A picture drawn at build time by ``draw(path)`` from the chapter's definitions."""
 
-    draw: Callable[[Path], None] = None
+    draw: Callable[[Path], None]
     uses: tuple[str, ...] = ()
-    kind = "figure"
+    kind: ClassVar[str] = "figure"
 
 
 #: Every chapter ever created, with the module that created it (:meth:`Library.from_modules` reads it).
@@ -392,14 +403,53 @@ class Chapter:
         self.items[item.id] = item
         return item
 
-    def variable(self, id: str, symbol: Basic, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+    def variable(
+        self,
+        id: str,
+        symbol: Basic,
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Basic:
         """Register a free symbol of the vocabulary and return it."""
-        self._add(Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, hypotheses=tuple(hypotheses), **kw))
+        item = Definition(
+            id=id,
+            name=name,
+            chapter=self.id,
+            source=_caller(),
+            symbol=symbol,
+            hypotheses=tuple(hypotheses),
+            label=label,
+            doc=doc,
+        )
+        self._add(item)
         return symbol
 
-    def define(self, id: str, symbol: Basic, expr, *, name: str, hypotheses: Iterable[Relation] = (), **kw: Any) -> Basic:
+    def define(
+        self,
+        id: str,
+        symbol: Basic,
+        expr: Basic,
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Basic:
         """Register ``symbol := expr`` and return the symbol."""
-        item = Definition(id=id, name=name, chapter=self.id, source=_caller(), symbol=symbol, expr=sympify(expr), hypotheses=tuple(hypotheses), **kw)
+        item = Definition(
+            id=id,
+            name=name,
+            chapter=self.id,
+            source=_caller(),
+            symbol=symbol,
+            expr=sympify(expr),
+            hypotheses=tuple(hypotheses),
+            label=label,
+            doc=doc,
+        )
         self._add(item)
         return symbol
 
@@ -410,11 +460,15 @@ class Chapter:
         *,
         name: str,
         hypotheses: Iterable[Relation] = (),
-        where: dict | None = None,
+        where: dict[Basic, Basic] | None = None,
         keep: Iterable[Basic] = (),
         ranges: Iterable[tuple[Symbol, int, int]] = (),
         permutations: Iterable[Symbol] = (),
-        **kw: Any,
+        label: str | None = None,
+        as_printed: bool = False,
+        corrects: str | None = None,
+        expect: str | None = None,
+        doc: str | None = None,
     ) -> Claim:
         """Register the claim ``statement`` under ``hypotheses`` and return it."""
         item = Claim(
@@ -428,11 +482,30 @@ class Chapter:
             keep=tuple(keep),
             ranges=tuple(ranges),
             permutations=tuple(permutations),
-            **kw,
+            label=label,
+            as_printed=as_printed,
+            corrects=corrects,
+            expect=expect,
+            doc=doc,
         )
-        return self._add(item)
+        self._add(item)
+        return item
 
-    def derivation(self, id: str, start, steps: Iterable[Step], *, name: str, hypotheses: Iterable[Relation] = (), where: dict | None = None, **kw: Any) -> Derivation:
+    def derivation(
+        self,
+        id: str,
+        start: Basic,
+        steps: Iterable[Step],
+        *,
+        name: str,
+        hypotheses: Iterable[Relation] = (),
+        where: dict[Basic, Basic] | None = None,
+        ranges: Iterable[tuple[Symbol, int, int]] = (),
+        label: str | None = None,
+        as_printed: bool = False,
+        corrects: str | None = None,
+        doc: str | None = None,
+    ) -> Derivation:
         """Register a chain ``start = steps[0].expr = ...`` and return it."""
         item = Derivation(
             id=id,
@@ -443,66 +516,75 @@ class Chapter:
             steps=tuple(steps),
             hypotheses=tuple(hypotheses),
             where=tuple((where or {}).items()),
-            **{k: tuple(v) if k == "ranges" else v for k, v in kw.items()},
+            ranges=tuple(ranges),
+            label=label,
+            as_printed=as_printed,
+            corrects=corrects,
+            doc=doc,
         )
-        return self._add(item)
+        self._add(item)
+        return item
 
-    def figure(self, id: str, draw: Callable[[Path], None], *, name: str, uses: Iterable[str] = (), **kw: Any) -> Figure:
+    def figure(
+        self,
+        id: str,
+        draw: Callable[[Path], None],
+        *,
+        name: str,
+        uses: Iterable[str] = (),
+        label: str | None = None,
+        doc: str | None = None,
+    ) -> Figure:
         """Register a figure drawn by ``draw(path)`` and return it."""
-        return self._add(Figure(id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), **kw))
+        item = Figure(
+            id=id, name=name, chapter=self.id, source=_caller(), draw=draw, uses=tuple(uses), label=label, doc=doc
+        )
+        self._add(item)
+        return item
 
 
-_WRITABLE = (MatrixExpr, Dot, Shape, Sum, Triple, Rank, JacobianRank, PermutationSum, IndexMatrix)
+def main_statements(doc: str) -> list[str] | None:
+    r"""Return the ids (or patterns) listed in a docstring's ``Main statements`` section, or None without one.
+
+    Each entry is a line ``* id[, id ...]  gloss``; the ids end at two spaces or at `` : ``.
+
+    Examples
+    --------
+    >>> doc = "Title.\\n\\nMain statements\\n---------------\\n"
+    >>> main_statements(doc + "* eq-1, eq-2   two facts\\n* a.9 : one more\\n")
+    ['eq-1', 'eq-2', 'a.9']
+    """
+    match = re.search(r"^Main statements\n-+\n(.*?)(?=^\S[^\n]*\n-+\n|\Z)", doc, re.S | re.M)
+    if match is None:
+        return None
+    out = []
+    for line in match.group(1).splitlines():
+        if line.startswith("* "):
+            head = re.split(r"\s{2,}|\s:\s", line[2:].strip(), maxsplit=1)[0]
+            out += [x.strip() for x in head.split(",") if x.strip()]
+    return out
 
 
-def _written_out(e: Basic) -> Basic:
-    """Evaluate bottom-up every matrix expression whose entries are all known."""
-    if not e.args or not e.has(*_WRITABLE):
-        return e
-    if isinstance(e, ImmutableMatrix):
-        return e.applyfunc(_written_out) if any(x.has(*_WRITABLE) for x in e) else e
-    args = [_written_out(a) for a in e.args]
-    explicit = [isinstance(a, ImmutableMatrix) for a in args]
-    if any(explicit) and isinstance(e, (Add, MatAdd)) and all(explicit):
-        return ImmutableMatrix(sum(args[1:], args[0]))
-    if any(explicit) and isinstance(e, (Mul, MatMul)) and all(x or not isinstance(a, MatrixExpr) for a, x in zip(args, explicit, strict=True)):
-        out = args[0]
-        for a in args[1:]:
-            out = out * a
-        return ImmutableMatrix(out)
-    if isinstance(e, Inverse) and explicit[0]:
-        m = args[0]  # adj/det keeps the entries polynomial over one denominator
-        return ImmutableMatrix(m.adjugate(method="berkowitz")) / m.det(method="berkowitz")
-    if isinstance(e, Transpose) and explicit[0]:
-        return args[0].T
-    if isinstance(e, Determinant) and explicit[0]:
-        return _determinant(args[0])
-    rebuilt = e.func(*args)
-    if isinstance(rebuilt, Sum):
-        return enumerate_sum(rebuilt)
-    if isinstance(rebuilt, MatrixExpr) and not rebuilt.atoms(MatrixSymbol):
-        return ImmutableMatrix(rebuilt.doit().as_explicit())
-    return rebuilt.doit()
-
-
-def _evaluated(e: Basic) -> Basic:
-    """Evaluate functions written with ``evaluate=False`` once all their arguments are numbers."""
-    if not isinstance(e, Basic) or not e.has(Function):
-        return e
-    ready = {f: f.func(*f.args) for f in e.atoms(Function) if f.args and all(a.is_number for a in f.args)}
-    return e.xreplace(ready) if ready else e
-
-
-_DETERMINANTS: dict[ImmutableMatrix, Basic] = {}
-
-
-def _determinant(m: ImmutableMatrix) -> Basic:
-    """SymPy's determinant: cofactor expansion up to 6 x 6 (fast on symbols), Berkowitz above; remembered."""
-    if m not in _DETERMINANTS:
-        if len(_DETERMINANTS) > 32:
-            _DETERMINANTS.clear()
-        _DETERMINANTS[m] = m.det(method="laplace" if m.rows <= 6 else "berkowitz")
-    return _DETERMINANTS[m]
+def main_statement_problems(module: Any, chapter: Chapter) -> list[str]:
+    """Compare a chapter module's ``Main statements`` with the claims and derivations it registers."""
+    where = getattr(module, "__file__", None) or module.__name__
+    listed = main_statements(module.__doc__ or "")
+    if (
+        listed is None
+    ):  # no table of contents to hold to (tests/test_contract.py requires one of every chapter of the book)
+        return []
+    registered = [
+        i.id for i in chapter.items.values() if not isinstance(i, (Definition, Figure))
+    ]  # claims, derivations, departures
+    out = [
+        f"{where}: Main statements lists {p!r}, which no claim of the chapter matches"
+        for p in listed
+        if not fnmatch.filter(registered, p)
+    ]
+    missing = [i for i in registered if not any(fnmatch.fnmatchcase(i, p) for p in listed)]
+    if missing:
+        out.append(f"{where}: Main statements does not list {', '.join(missing)}")
+    return out
 
 
 @dataclass
@@ -521,12 +603,18 @@ class Library:
                 self.items[item.id] = item
                 if isinstance(item, Definition):
                     if item.symbol in self.definitions:
-                        raise ValueError(f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})")
+                        raise ValueError(
+                            f"{item.source}: {item.symbol} is defined twice (also {self.definitions[item.symbol].id})"
+                        )
                     self.definitions[item.symbol] = item
-        self._explicit: dict[Basic, Basic] = {}
-        self._explicit_kept: dict[tuple[Basic, frozenset], Basic] = {}
+        #: memos the engine's stages keep for this library (expansions, prepared forms); they die with it
+        self.memo: dict[str, Any] = {}
+        self._closures: dict[str, list[str]] = {}
         self._memo: dict[tuple[str, str], Any] = {}  # per item: dependencies, keys, fingerprints
-        self._steps = {c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()}
+        #: every derivation step, as a claim, by its id (``<derivation>/step-<n>``)
+        self.steps: dict[str, Claim] = {
+            c.id: c for item in self.items.values() if isinstance(item, Derivation) for c in item.step_claims()
+        }
         self._validate()
 
     # -- the rules every library obeys, checked where the content is written --
@@ -538,7 +626,11 @@ class Library:
             problems += self._citation_problems(item)
             for var, lo, hi in getattr(item, "ranges", ()):
                 if int(lo) > int(hi):
-                    problems.append(f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); an empty range proves nothing")
+                    problems.append(
+                        f"{item.source}: {item.id}: the range of {var} is empty ({lo} .. {hi}); "
+                        "an empty range proves nothing"
+                    )
+        problems += self._naming_problems()
         problems += self._cycle_problems()
         problems += self._notation_problems()
         problems += self._anchor_problems()
@@ -557,7 +649,10 @@ class Library:
             if target is None:
                 out.append(self._unknown(item.source, item.id, "corrects", item.corrects))
             elif target.as_printed or target.expect is not None:
-                out.append(f"{item.source}: {item.id} corrects {item.corrects}, which is itself kept as printed; name the corrected claim")
+                out.append(
+                    f"{item.source}: {item.id} corrects {item.corrects}, which is itself kept as printed; "
+                    "name the corrected claim"
+                )
         if isinstance(item, Figure):
             out += [self._unknown(item.source, item.id, "uses", u) for u in item.uses if u not in self.items]
         if isinstance(item, Derivation):
@@ -570,15 +665,30 @@ class Library:
                     if target is None:
                         out.append(self._unknown(where, sid, "cites", cited))
                     elif target.as_printed or target.expect is not None or isinstance(target, Figure):
-                        why = "a figure" if isinstance(target, Figure) else "kept as printed" if target.as_printed else "a witness, REFUTED on purpose"
-                        out.append(f"{where}: {sid} cites {cited}, which is {why}; a step may cite only definitions and proved claims")
+                        why = (
+                            "a figure"
+                            if isinstance(target, Figure)
+                            else "kept as printed"
+                            if target.as_printed
+                            else "a witness, REFUTED on purpose"
+                        )
+                        out.append(
+                            f"{where}: {sid} cites {cited}, which is {why}; "
+                            "a step may cite only definitions and proved claims"
+                        )
                     elif cited == item.id:
-                        out.append(f"{where}: {sid} cites its own derivation {item.id}; a chain cannot be its own reason")
+                        out.append(
+                            f"{where}: {sid} cites its own derivation {item.id}; a chain cannot be its own reason"
+                        )
         return out
 
     def _cycle_problems(self) -> list[str]:
         """Return a located error for each citation cycle: A's step cites B, and B's step cites A."""
-        cites = {d.id: {c for s in d.steps for c in s.by if c in self.items} for d in self.items.values() if isinstance(d, Derivation)}
+        cites = {
+            d.id: {c for s in d.steps for c in s.by if c in self.items}
+            for d in self.items.values()
+            if isinstance(d, Derivation)
+        }
         out, done = [], set()
         for start in cites:
             stack, path = [(start, iter(sorted(cites[start])))], [start]
@@ -590,12 +700,36 @@ class Library:
                     path.pop()
                     continue
                 if child in path and child != node and child not in done:
-                    loop = path[path.index(child) :] + [child]
-                    out.append(f"{self.items[start].source}: the derivations cite each other in a cycle: {' -> '.join(loop)}")
+                    loop = [*path[path.index(child) :], child]
+                    out.append(
+                        f"{self.items[start].source}: the derivations cite each other in a cycle: {' -> '.join(loop)}"
+                    )
                     done.update(loop)
                 elif child in cites and child not in path and child not in done:
                     stack.append((child, iter(sorted(cites[child]))))
                     path.append(child)
+        return out
+
+    def _naming_problems(self) -> list[str]:
+        """Every id follows :data:`ID_GRAMMAR`; every name is a snake_case name used once."""
+        out = []
+        named: dict[str, Item] = {}
+        for item in self.items.values():
+            if not ID_GRAMMAR.fullmatch(item.id):
+                out.append(
+                    f"{item.source}: the id {item.id!r} is not of the form eq-5, a.9, def-K: "
+                    "letters and digits joined by '-' or '.'"
+                )
+            if not NAME_GRAMMAR.fullmatch(item.name):
+                out.append(
+                    f"{item.source}: {item.id}: the name {item.name!r} is not words joined by single underscores"
+                )
+            other = named.setdefault(item.name, item)
+            if other is not item:
+                out.append(
+                    f"{item.source}: {item.id} is named {item.name!r}, like {other.id} at {other.source}; "
+                    "a name states one conclusion"
+                )
         return out
 
     def _notation_problems(self) -> list[str]:
@@ -616,7 +750,8 @@ class Library:
             if other != leaf:
                 first = owners[other]
                 out.append(
-                    f"{owner.source}: {owner.id} ({leaf!r}) prints as {tex}, the same as {first.id} ({other!r}) at {first.source}; a reader could not tell them apart"
+                    f"{owner.source}: {owner.id} ({leaf!r}) prints as {tex}, the same as {first.id} ({other!r}) "
+                    f"at {first.source}; a reader could not tell them apart"
                 )
         return out
 
@@ -624,10 +759,10 @@ class Library:
         """Two ids whose page anchors coincide (``d-step-1`` and the step ``d/step-1``) are an error."""
         seen: dict[str, str] = {}
         out = []
-        for id in list(self.items) + list(self._steps):
+        for id in list(self.items) + list(self.steps):
             key = id.replace("/", "-")
             if seen.setdefault(key, id) != id:
-                item = self.items.get(id) or self._steps[id]
+                item = self.items.get(id) or self.steps[id]
                 out.append(f"{item.source}: {id} has the same page anchor as {seen[key]}; rename one")
         return out
 
@@ -639,23 +774,41 @@ class Library:
         infos = pkgutil.walk_packages(root.__path__, prefix=f"{package}.")
         for info in sorted(infos, key=lambda i: i.name):
             modules.append(importlib.import_module(info.name))
-        loaded = {Path(m.__file__).resolve() for m in modules if getattr(m, "__file__", None)}
+        loaded = {Path(str(m.__file__)).resolve() for m in modules if getattr(m, "__file__", None)}
         for directory in (Path(d) for d in root.__path__):
-            stray = [f for f in sorted(directory.rglob("*.py")) if f.resolve() not in loaded and "__pycache__" not in f.parts and not f.name.startswith("test_")]
+            stray = [
+                f
+                for f in sorted(directory.rglob("*.py"))
+                if f.resolve() not in loaded and "__pycache__" not in f.parts and not f.name.startswith("test_")
+            ]
             if stray:
-                raise LibraryError(f"{stray[0]}:1: this module of {package!r} is never imported (its folder has no __init__.py); add one, or move the file")
+                raise LibraryError(
+                    f"{stray[0]}:1: this module of {package!r} is never imported "
+                    "(its folder has no __init__.py); add one, or move the file"
+                )
         return cls.from_modules(modules)
 
     @classmethod
     def from_modules(cls, modules: Iterable[Any]) -> Library:
-        """Gather every :class:`Chapter` found at module level in ``modules``."""
+        """Gather every :class:`Chapter` found at module level in ``modules``.
+
+        A module whose docstring has a ``Main statements`` section must list
+        there exactly the claims and derivations it registers (a pattern such
+        as ``lc-count-k*`` stands for a family).
+        """
         chapters: list[Chapter] = []
+        problems: list[str] = []
         for module in modules:
             # every chapter the module created, even one whose name was later rebound
-            found = [c for c in _CREATED if c.module == module.__name__] + [v for v in vars(module).values() if isinstance(v, Chapter)]
+            found = [c for c in _CREATED if c.module == module.__name__] + [
+                v for v in vars(module).values() if isinstance(v, Chapter)
+            ]
             for value in found:
                 if value not in chapters:
                     chapters.append(value)
+                    problems += main_statement_problems(module, value)
+        if problems:
+            raise LibraryError("\n".join(problems))
         return cls(chapters)
 
     def __getitem__(self, id: str) -> Item:
@@ -673,86 +826,30 @@ class Library:
             chapters.append(copy)
         return Library(chapters)
 
-    def with_definition(self, id: str, expr) -> Library:
+    def with_definition(self, id: str, expr: Basic) -> Library:
         """Return a copy of the library in which definition ``id`` says ``expr``."""
-        return self.with_item(replace(self.items[id], expr=sympify(expr)))
+        definition = self.items[id]
+        if not isinstance(definition, Definition):
+            raise TypeError(f"{id} is a {definition.kind}, not a definition")
+        return self.with_item(replace(definition, expr=sympify(expr)))
 
-    # -- expansion ---------------------------------------------------------
+    def evaluate(self, expr: Basic, *, at: dict[Basic, float]) -> Any:
+        """Return the value of ``expr`` at the point ``at``, in floating point, every definition computed.
 
-    def explicit(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return ``expr`` with every definition expanded, as an explicit SymPy object.
-
-        Leaves in ``keep`` stay free: a claim about them then holds for every value.
+        For figures: the numbers a picture is drawn from come from the same
+        definitions the checker proves things about. A leaf that ``at`` leaves
+        out and no definition fixes is 0.5.
         """
-        leaves = expr.atoms(Symbol, MatrixSymbol)
-        mapping = {leaf: (self._kept(leaf) if leaf in keep else self.explicit_leaf(leaf, keep)) for leaf in leaves}
-        out = _written_out(expr.xreplace({k: v for k, v in mapping.items() if k != v}))
-        if isinstance(out, MatrixExpr) and not isinstance(out, ImmutableMatrix):
-            out = ImmutableMatrix(out.as_explicit())
-        return _evaluated(self._resolve_indexed(out, keep))
-
-    @staticmethod
-    def _kept(leaf: Basic) -> Basic:
-        """A kept leaf stays free: a matrix symbol becomes its matrix of entries."""
-        return free_components(leaf) if isinstance(leaf, MatrixSymbol) else leaf
-
-    def _resolve_indexed(self, e: Basic, keep: frozenset) -> Basic:
-        """Replace ``components(v)[i]`` with integer indices by the entry of ``v``."""
-        if not e.has(Indexed):
-            return e
-        matrices: dict[Basic, Basic] = {}
-        mapping = {}
-        for x in e.atoms(Indexed):
-            leaf = INDEXED.get(x.base)
-            if leaf is None or not all(i.is_Integer for i in x.indices):
-                continue
-            if leaf not in matrices:
-                matrices[leaf] = self.explicit(leaf, keep)
-            rows = [int(i) - 1 for i in x.indices]
-            m = matrices[leaf]
-            mapping[x] = m[tuple(rows)] if isinstance(m, NDimArray) else m[rows[0], rows[1] if len(rows) > 1 else 0]
-        return e.xreplace(mapping) if mapping else e
-
-    def symbolic(self, expr: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return ``expr`` with definitions expanded at the level of symbols, not components.
-
-        Matrix symbols of free variables stay whole, so that matrix algebra
-        (``Q^{-1} Q = I``, distributing products) can act before any entry is written out.
-        """
-        for _ in range(100):
-            leaves = {}
-            for leaf in expr.atoms(Symbol, MatrixSymbol):
-                definition = self.definitions.get(leaf)
-                if leaf not in keep and definition is not None and definition.expr is not None:
-                    leaves[leaf] = definition.expr
-            if not leaves:
-                return expr
-            expr = expr.xreplace(leaves)
-        raise RecursionError("definitions refer to each other in a cycle")
-
-    def explicit_leaf(self, leaf: Basic, keep: frozenset = frozenset()) -> Basic:
-        """Return the explicit value of one leaf: its definition, or its free form."""
-        definition = self.definitions.get(leaf)
-        if keep and definition is not None and definition.expr is not None:
-            key = (leaf, keep)
-            if key not in self._explicit_kept:
-                self._explicit_kept[key] = self.explicit(definition.expr, keep)
-            return self._explicit_kept[key]
-        if leaf not in self._explicit:
-            if definition is not None and definition.expr is not None:
-                self._explicit[leaf] = self.explicit(definition.expr)
-            elif isinstance(leaf, MatrixSymbol):
-                self._explicit[leaf] = free_components(leaf)
-            else:
-                self._explicit[leaf] = leaf
-        return self._explicit[leaf]
+        return NumericEvaluator(self, dict(at)).value(sympify(expr))
 
     # -- dependencies ------------------------------------------------------
 
     def _remembered(self, what: str, item: Item, compute: Callable[[], Any]) -> Any:
         """Return ``compute()``, remembered per item of this library (items are frozen, so it cannot go stale)."""
         key = (what, item.id)
-        if self.items.get(item.id) is not item and self._steps.get(item.id) is not item:  # built outside the library: a mutant
+        if (
+            self.items.get(item.id) is not item and self.steps.get(item.id) is not item
+        ):  # built outside the library: a mutant
             return compute()
         if key not in self._memo:
             self._memo[key] = compute()
@@ -778,28 +875,28 @@ class Library:
         elif isinstance(item, Figure):
             ids = list(item.uses)
         for expr in exprs:
-            for leaf in sorted(self._leaves(expr), key=str):
+            for leaf in sorted(self.leaves(expr), key=str):
                 definition = self.definitions.get(leaf)
                 if definition is not None and definition.id != item.id:
                     ids.append(definition.id)
         return list(dict.fromkeys(ids))
 
     @staticmethod
-    def _leaves(expr: Basic) -> set[Basic]:
+    def leaves(expr: Basic) -> set[Basic]:
         """Return the symbols of ``expr``, and those of the arrays its indexed names stand for."""
         symbols, bases = _atoms(expr)
         leaves = set(symbols)
         for base in bases:
             target = INDEXED.get(base)
             if target is not None:
-                leaves |= {target} if isinstance(target, MatrixSymbol) else Library._leaves(target)
+                leaves |= {target} if isinstance(target, MatrixSymbol) else Library.leaves(target)
         return leaves
 
     def expanded_definitions(self, claim: Claim, keep: frozenset = frozenset()) -> list[Definition]:
-        """Return the definitions the checker expands for ``claim``: reachable from its expressions, not through ``keep``."""
+        """Return the definitions the checker expands for ``claim``: reached from its expressions, not via ``keep``."""
         exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
         exprs += [x for pair in claim.where for x in pair]
-        stack = [leaf for e in exprs for leaf in self._leaves(e)]
+        stack = [leaf for e in exprs for leaf in self.leaves(e)]
         seen: dict[Basic, Definition] = {}
         while stack:
             leaf = stack.pop()
@@ -807,8 +904,8 @@ class Library:
             if leaf in keep or leaf in seen or definition is None or definition.expr is None:
                 continue
             seen[leaf] = definition
-            stack.extend(self._leaves(definition.expr))
-            stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self._leaves(side))
+            stack.extend(self.leaves(definition.expr))
+            stack.extend(x for h in definition.hypotheses for side in (h.lhs, h.rhs) for x in self.leaves(side))
         return sorted(seen.values(), key=lambda d: d.id)
 
     def citation_closure(self, ids: Iterable[str], about: Claim | None = None) -> set[str]:
@@ -821,17 +918,21 @@ class Library:
         ``q`` does not let a step about ``s`` unfold what ``q`` is made of.
         """
         out: set[str] = set()
-        step_leaves = {leaf for e in _expressions(about) for leaf in self._leaves(e)} if about is not None else set()
+        step_leaves = {leaf for e in _expressions(about) for leaf in self.leaves(e)} if about is not None else set()
         for id in ids:
             item = self.items[id]
             if isinstance(item, Definition):
-                out.update(self._remembered("grants", item, lambda item=item: [item.id, *self.all_dependencies(item)]))
+                out.update(self._grants(item))
                 continue
             named = [d for d in self.direct_dependencies(item) if isinstance(self.items.get(d), Definition)]
             out.update([id, *named])
-            if step_leaves & {leaf for e in _expressions(item) for leaf in self._leaves(e)}:
+            if step_leaves & {leaf for e in _expressions(item) for leaf in self.leaves(e)}:
                 out.update(self.all_dependencies(item))
         return out
+
+    def _grants(self, definition: Definition) -> list[str]:
+        """A cited definition grants itself and every definition it is written in terms of."""
+        return list(self._remembered("grants", definition, lambda: [definition.id, *self.all_dependencies(definition)]))
 
     def opaque_for(self, claim: Claim) -> tuple[Basic, ...]:
         """Return the defined symbols a derivation step may not expand: those no citation reaches."""
@@ -878,7 +979,9 @@ class Library:
     def _fingerprint(self, item: Item) -> str:
         deps = self.all_dependencies(item)
         if isinstance(item, Claim) and item.cites:  # what a step may expand depends on what its citations say
-            deps = sorted(set(deps) | set(item.cites) | {d for c in item.cites for d in self.all_dependencies(self.items[c])})
+            deps = sorted(
+                set(deps) | set(item.cites) | {d for c in item.cites for d in self.all_dependencies(self.items[c])}
+            )
         parts = {
             "item": self._own_key(item),
             "deps": {d: self._own_key(self.items[d]) for d in deps},
@@ -887,14 +990,14 @@ class Library:
         return hashlib.sha256(json.dumps(parts, sort_keys=True).encode()).hexdigest()
 
     def _array_keys(self, items: Iterable[Item]) -> dict[str, str]:
-        """Return srepr of every array behind an indexed name, and the notation of every leaf, that ``items`` mention."""
+        """Return srepr of every array behind an indexed name, and the notation of each leaf, that ``items`` name."""
         out: dict[str, str] = {}
         for item in items:
             for expr in _expressions(item):
                 for base in expr.atoms(IndexedBase):
                     target = INDEXED.get(base)
                     out[srepr(base)] = srepr(target) if target is not None else "unbound"
-                for leaf in self._leaves(expr):
+                for leaf in self.leaves(expr):
                     out[f"notation:{leaf}"] = NOTATION.get(getattr(leaf, "name", ""), "")
         return out
 
@@ -931,7 +1034,7 @@ class Departure(Item):
     printed like every other formula.
 
     Parameters
-    ==========
+    ----------
     title : a short heading for the entry, in words.
     printed : what the paper prints (words, a SymPy object or a :class:`Relation`).
     used : what the notes use instead (words, a SymPy object or a :class:`Relation`).

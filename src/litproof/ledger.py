@@ -16,7 +16,7 @@ camera 1``), then the gloss its content module gives it under ``Main
 statements`` or ``Main definitions``, then a step's rule.
 
 Examples
-========
+--------
 >>> entries = [{"id": "d", "depends_on": []}, {"id": "c/step-1", "depends_on": ["d"]}, {"id": "e", "depends_on": ["d"]}]
 >>> used_by(entries)
 {'d': ['c', 'e']}
@@ -37,7 +37,17 @@ from typing import Any
 from .items import Derivation, Library
 from .render import BLOCK, anchor, expand_ids
 
-__all__ = ["CATEGORIES", "LEDGER_KEYS", "Ledger", "category", "docstring_glosses", "ledger_markdown", "meanings", "owner", "used_by"]
+__all__ = [
+    "CATEGORIES",
+    "LEDGER_KEYS",
+    "Ledger",
+    "category",
+    "docstring_glosses",
+    "ledger_markdown",
+    "meanings",
+    "owner",
+    "used_by",
+]
 
 #: Colours of status, in the order of the legend.
 CATEGORIES = ("proved", "printed", "witness", "definition", "figure", "other")
@@ -142,7 +152,11 @@ def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
         ids, rest = _split_ids(bullet, set(known))
         gloss = re.sub(r"^\w+ : ", "", rest).strip()
         # a clause that names other ids ("; eq-2-v-as-printed REFUTED") is about them, not about these
-        gloss = "; ".join(part for part in gloss.split("; ") if not any(re.search(rf"(?<![\w-]){re.escape(k)}(?![\w-])", part) for k in known))
+        gloss = "; ".join(
+            part
+            for part in gloss.split("; ")
+            if not any(re.search(rf"(?<![\w-]){re.escape(k)}(?![\w-])", part) for k in known)
+        )
         if not gloss:
             continue
         for pattern in ids:
@@ -266,7 +280,11 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
         url = ledger.href(id)
         name = f'<a href="{html.escape(url)}">{html.escape(id)}</a>' if url else html.escape(id)
         page = e.get("shown_on") or ""
-        shown = f'<a href="{html.escape(ledger.page_href[page])}">{html.escape(ledger.page_title.get(page, page))}</a>' if page in ledger.page_href else "—"
+        shown = (
+            f'<a href="{html.escape(ledger.page_href[page])}">{html.escape(ledger.page_title.get(page, page))}</a>'
+            if page in ledger.page_href
+            else "—"
+        )
         deps = [d for d in e["depends_on"] if d != owner(id)]
         step = ' class="lp-ledger-step"' if e["kind"] == "step" else ""
         cells = [
@@ -279,7 +297,9 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
             ("depends_on", "lp-ledger-ids", _id_links(ledger, deps)),
             ("used_by", "lp-ledger-ids", _id_links(ledger, users.get(id, []))),
         ]
-        tds = "".join(f'<td class="{cls}" data-label="{html.escape(ledger.s(key))}">{body}</td>' for key, cls, body in cells)
+        tds = "".join(
+            f'<td class="{cls}" data-label="{html.escape(ledger.s(key))}">{body}</td>' for key, cls, body in cells
+        )
         data = f'data-chapter="{html.escape(_chapter_of(e, chapter_page))}" data-category="{cat}" data-seconds="{e["seconds"]}"'
         rows.append(f'<tr id="ledger-{anchor(id)}" {data}{step}>{tds}</tr>')
     return rows
@@ -308,7 +328,10 @@ def ledger_markdown(report: Mapping[str, Any], ledger: Ledger) -> str:
     counts = {c: sum(1 for e in entries if category(e) == c) for c in CATEGORIES}
     summary = ledger.s("ledger_counts", total=len(entries), **counts)
     seconds = sum(e["seconds"] for e in entries if e["kind"] != "derivation")
-    head = "".join(f"<th>{ledger.s(k)}</th>" for k in ("item", "number", "meaning", "verdict", "seconds", "shown_on", "depends_on", "used_by"))
+    head = "".join(
+        f"<th>{ledger.s(k)}</th>"
+        for k in ("item", "number", "meaning", "verdict", "seconds", "shown_on", "depends_on", "used_by")
+    )
     body = "".join(ledger_rows(report, ledger))
     table = f'<div class="lp-ledger-wrap" markdown="0"><table class="lp-ledger"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>'
     links = ledger.links

@@ -101,6 +101,10 @@ class MathRenderer:
 
     def _start(self) -> subprocess.Popen:
         if self.process is None or self.process.poll() is not None:
+            if self.process is not None:  # it died (a TeX error can end it): close its pipes before the next one
+                for pipe in (self.process.stdin, self.process.stdout):
+                    if pipe is not None:
+                        pipe.close()
             if not (self.node_modules / "mathjax").is_dir():
                 raise FileNotFoundError(f"MathJax is not installed under {self.node_modules}; run `npm ci`")
             self.process = subprocess.Popen(

@@ -21,7 +21,13 @@ from collections.abc import Iterable
 from html.parser import HTMLParser
 from pathlib import Path
 
-__all__ = ["add_search_entries", "break_names_at_underscores", "claim_entries", "figure_alt_in_words", "unique_heading_ids"]
+__all__ = [
+    "add_search_entries",
+    "break_names_at_underscores",
+    "claim_entries",
+    "figure_alt_in_words",
+    "unique_heading_ids",
+]
 
 _ID = re.compile(r'\sid="([^"]+)"')
 _HEADING = re.compile(r'<(h[1-6]) id="([^"]+)"')
@@ -46,7 +52,13 @@ def unique_heading_ids(page_html: str, toc=None) -> str:
             renames[id] = f"{id}_{n}"
             taken.add(renames[id])
     for old, new in renames.items():
-        page_html = re.sub(rf'(<h[1-6] id="){re.escape(old)}(">.*?href="#){re.escape(old)}"', rf'\g<1>{new}\g<2>{new}"', page_html, count=1, flags=re.DOTALL)
+        page_html = re.sub(
+            rf'(<h[1-6] id="){re.escape(old)}(">.*?href="#){re.escape(old)}"',
+            rf'\g<1>{new}\g<2>{new}"',
+            page_html,
+            count=1,
+            flags=re.DOTALL,
+        )
         for item in _toc_items(toc):
             if item.id == old:
                 item.id = new  # its url is derived from the id
@@ -54,7 +66,10 @@ def unique_heading_ids(page_html: str, toc=None) -> str:
 
 
 _NAME = re.compile(r"(<code[^>]*>)([A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+)(</code>)")
-_FIGURE = re.compile(r'(<figure class="lp-figure"[^>]*>\s*<img [^>]*?alt=")([^"]*)("[^>]*>\s*<figcaption>)(.*?)(</figcaption>)', re.DOTALL)
+_FIGURE = re.compile(
+    r'(<figure class="lp-figure"[^>]*>\s*<img [^>]*?alt=")([^"]*)("[^>]*>\s*<figcaption>)(.*?)(</figcaption>)',
+    re.DOTALL,
+)
 _SPOKEN = re.compile(r'<mjx-container[^>]*?aria-label="([^"]*)".*?</mjx-container>', re.DOTALL)
 
 
@@ -87,7 +102,9 @@ def _first_sentence(text: str) -> str:
 class _Reader(HTMLParser):
     """Walk a finished page: prose paragraphs, headings, spoken formulas and the blocks with a claim anchor."""
 
-    VOID = frozenset({"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"})
+    VOID = frozenset(
+        {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"}
+    )
 
     def __init__(self, anchors: set[str]) -> None:
         super().__init__(convert_charrefs=True)

@@ -88,7 +88,13 @@ def load_chapters(config_file: Path, site_dir: Path) -> tuple[list[Chapter], Map
             raise ValueError(f"{built}: no <article> with the page's content")
         h1 = _H1.search(m.group(1))
         chapters.append(
-            Chapter(url, title, re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home", m.group(1), _text(_HEADERLINK.sub("", h1.group(1))) if h1 else title)
+            Chapter(
+                url,
+                title,
+                re.sub(r"[^a-z0-9]+", "-", stem.lower()).strip("-") or "home",
+                m.group(1),
+                _text(_HEADERLINK.sub("", h1.group(1))) if h1 else title,
+            )
         )
     return chapters, config
 
@@ -123,9 +129,14 @@ def book_html(
         text = _HEADERLINK.sub("", c.html)
         text = _ID.sub(lambda m, c=c: f'id="{rename[(c.url, m.group(1))]}"', text)
         text = text.replace("<details ", "<details open ")
-        text = _SRC.sub(lambda m, c=c: m.group(1) + urljoin((site_dir / c.url).as_uri() + "/", m.group(2)) + m.group(3), text)
+        text = _SRC.sub(
+            lambda m, c=c: m.group(1) + urljoin((site_dir / c.url).as_uri() + "/", m.group(2)) + m.group(3), text
+        )
         text = _HREF.sub(lambda m, c=c: _link(m, c, urls, rename, owner_of, pages, strings), text)
-        text = _TAG.sub(lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}', text)
+        text = _TAG.sub(
+            lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}',
+            text,
+        )
         body.append(f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>')
     toc = "".join(
         f'<li><a href="#ch-{c.slug}">{html.escape(c.title)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{pages.get("ch-" + c.slug, "")}</span></li>'
@@ -136,7 +147,9 @@ def book_html(
         f'<!doctype html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>{styles}<style>{PRINT_CSS}</style></head>'
         '<body data-md-color-scheme="default" data-md-color-primary="indigo"><div class="md-typeset lp-print">'
         f'<section class="lp-print-title"><h1>{html.escape(title)}</h1><p>{html.escape(subtitle)}</p></section>'
-        f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>' + "".join(body) + "</div></body></html>"
+        f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>'
+        + "".join(body)
+        + "</div></body></html>"
     )
 
 
@@ -217,7 +230,9 @@ def build_pdf(
     work.mkdir(parents=True, exist_ok=True)
     source = work / "notes.html"
     browser_path = chromium or shutil.which("chromium") or "/usr/bin/chromium"
-    footer = '<div style="width:100%;font-size:8px;text-align:center;color:#666;"><span class="pageNumber"></span></div>'
+    footer = (
+        '<div style="width:100%;font-size:8px;text-align:center;color:#666;"><span class="pageNumber"></span></div>'
+    )
     pages: dict[str, int] = {}
     passes = 0
     with sync_playwright() as p:
@@ -225,7 +240,12 @@ def build_pdf(
         page = browser.new_page()
         while passes < max_passes:
             passes += 1
-            source.write_text(book_html(chapters, site_dir, config["site_name"], config.get("site_description") or "", strings, pages), encoding="utf-8")
+            source.write_text(
+                book_html(
+                    chapters, site_dir, config["site_name"], config.get("site_description") or "", strings, pages
+                ),
+                encoding="utf-8",
+            )
             page.goto(source.as_uri(), wait_until="load")
             page.pdf(
                 path=str(out),
@@ -243,4 +263,6 @@ def build_pdf(
             pages = found
         browser.close()
     count = len(PdfReader(str(out)).pages)
-    return PdfResult(out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters})
+    return PdfResult(
+        out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters}
+    )

@@ -21,7 +21,21 @@ from __future__ import annotations
 
 import re
 
-from sympy import Basic, Determinant, ImmutableMatrix, Inverse, KroneckerDelta, LeviCivita, MatMul, MatPow, MatrixSymbol, Mul, Pow, Rel, Transpose
+from sympy import (
+    Basic,
+    Determinant,
+    ImmutableMatrix,
+    Inverse,
+    KroneckerDelta,
+    LeviCivita,
+    MatMul,
+    MatPow,
+    MatrixSymbol,
+    Mul,
+    Pow,
+    Rel,
+    Transpose,
+)
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.tensor.array import NDimArray

@@ -14,12 +14,15 @@ residual and the counterexample, without a traceback of the engine.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from .checker import Result, expected_verdict
 from .items import Claim, Derivation, Item, Library, LibraryError
+from .settings import Settings
 from .verify import Verifier
 
 __all__ = ["ClaimFailure", "ClaimItem", "ClaimsFile"]
@@ -48,20 +51,17 @@ def _state(config: pytest.Config) -> dict:
 def _library(config: pytest.Config) -> tuple[Library, Verifier]:
     state = _state(config)
     if state["library"] is None:
-        import sys
-
-        sys.path.insert(0, str(config.rootpath))
+        fresh = config.getoption("--litproof-fresh") or None
+        settings = Settings.load(Path(str(config.rootpath)), package=state["package"], fresh=fresh)
         try:
-            library = Library.from_package(state["package"])
+            library = settings.library()
         except LibraryError as exc:
             raise pytest.UsageError(f"litproof: the content breaks the library's rules:\n{exc}") from None
-        fresh = config.getoption("--litproof-fresh") or os.environ.get("LITPROOF_FRESH") == "1"
-        cache = Path(str(config.rootpath)) / "build" / "cache" / "proofs"
-        state["library"], state["verifier"] = library, Verifier(library, cache_dir=cache, use_cache=not fresh)
+        state["library"], state["verifier"] = library, settings.verifier(library)
     return state["library"], state["verifier"]
 
 
-def pytest_collect_file(file_path: Path, parent: pytest.Collector):
+def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> ClaimsFile | None:
     """Collect each content module as a file of claims."""
     state = _state(parent.config)
     if state["dir"] is None or file_path.suffix != ".py" or file_path.name == "__init__.py":
@@ -86,6 +86,9 @@ class ClaimFailure(AssertionError):
             f"claim {self.claim_id} ({self.item.name}) is {r.verdict.value}, expected {self.expected}",
             f"  defined at {source.relative}:{source.line}",
         ]
+        doc = (self.claim.doc if self.claim is not None else None) or self.item.doc
+        if doc:
+            lines.insert(1, f"  meaning: {doc}")
         if r.residual:
             lines.append(f"  residual: {r.residual}")
         if r.counterexample is not None:
@@ -103,7 +106,8 @@ class ClaimFailure(AssertionError):
 class ClaimsFile(pytest.File):
     """A content module: its claims and derivation steps."""
 
-    def collect(self):
+    def collect(self) -> Iterator[ClaimItem]:
+        """Yield one item per claim, per as-printed derivation, and per derivation step."""
         library, _ = _library(self.config)
         here = self.path.resolve()
         for item in library:
@@ -121,7 +125,7 @@ class ClaimsFile(pytest.File):
 class ClaimItem(pytest.Item):
     """One claim, or one derivation step, checked by the engine."""
 
-    def __init__(self, *, owner: Item, claim: Claim | None, **kwargs) -> None:
+    def __init__(self, *, owner: Item, claim: Claim | None, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.owner, self.claim = owner, claim
 
@@ -133,13 +137,13 @@ class ClaimItem(pytest.Item):
         if result.verdict != expected:
             raise ClaimFailure(self.owner, self.name, result, expected.value, self.claim)
 
-    def repr_failure(self, excinfo, style=None):
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str | Any:
         """Print the located message, not the engine's traceback."""
         if isinstance(excinfo.value, ClaimFailure):
             return excinfo.value.describe()
         return super().repr_failure(excinfo, style=style)
 
-    def reportinfo(self):
+    def reportinfo(self) -> tuple[str, int, str]:
         """Point at the content file and line, not at this plugin."""
         source = self.claim.source if self.claim is not None else self.owner.source
         return source.file, source.line - 1, f"claim {self.name}"
