@@ -931,7 +931,7 @@ class Library:
         return out
 
     def _grants(self, definition: Definition) -> list[str]:
-        """A cited definition grants itself and every definition it is written in terms of."""
+        """Return what a cited definition grants: itself and every definition it is written in terms of."""
         return list(self._remembered("grants", definition, lambda: [definition.id, *self.all_dependencies(definition)]))
 
     def opaque_for(self, claim: Claim) -> tuple[Basic, ...]:
