@@ -61,8 +61,7 @@ from __future__ import annotations
 
 from sympy import Determinant, ImmutableMatrix, Integer, Inverse, MatMul, Rational, Trace, Transpose, ZeroMatrix
 
-from litproof import Chapter, Cross, Dot, HStack, Skew, VStack, eq, matrix, ne, scalar, vector
-from litproof.algebra import Adj, components
+from litproof import Adj, Chapter, Cross, Dot, HStack, Skew, VStack, components, eq, matrix, ne, scalar, vector
 
 from . import ch1_pinhole as pinhole
 from .ch2_fundamental import Q1, Q2, H, invertible, lam1, lam2, p21, q1, s, t1, t2, u1, u2
@@ -204,7 +203,7 @@ c.claim(
     eq(MatMul(Adj(H), p21), -Determinant(H) * e1),
     name="adj_homography_mul_p21_eq_neg_det_mul_epipole_1",
     where=BY_INVERSE,
-    hypotheses=invertible,
+    hypotheses=[*invertible, ne(Determinant(W1))],
 )
 c.claim("impl-F-mul-adj", eq(MatMul(F, Adj(F)), Determinant(F) * ImmutableMatrix.eye(3)), name="fundamental_mul_adj_eq_det_mul_one", keep=[F])
 c.claim("impl-adj-mul-F", eq(MatMul(Adj(F), F), Determinant(F) * ImmutableMatrix.eye(3)), name="adj_mul_fundamental_eq_det_mul_one", keep=[F])

@@ -87,8 +87,7 @@ STEPS = [(d.id, n) for d in LIBRARY if isinstance(d, Derivation) and not d.as_pr
 def off_by_one(expr):
     """Return ``expr + 1`` (entry by entry for a matrix): unlike a sign flip, never equal to ``expr``."""
     if isinstance(expr, (MatrixExpr, ImmutableMatrix)):  # an Indexed entry has a shape that raises: test types
-        explicit = expr if isinstance(expr, ImmutableMatrix) else ImmutableMatrix(expr.as_explicit())
-        return explicit + ImmutableMatrix.ones(*expr.shape)
+        return expr + ImmutableMatrix.ones(*expr.shape)
     return expr + 1
 
 

@@ -14,7 +14,7 @@ x, y = symbols("x y", real=True)
 
 def library():
     ch = Chapter("t")
-    a = ch.define("def-a", scalar("va"), x + y, name="a_def")
+    a = ch.define("def-a", scalar("va_verify"), x + y, name="a_def")
     ch.claim("uses-a", eq(2 * a, 2 * x + 2 * y), name="two_a")
     ch.claim("no-a", eq(x * y, y * x), name="commute")
     ch.claim("printed", eq(x + x, 3 * x), name="wrong", as_printed=True, corrects="no-a")

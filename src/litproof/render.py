@@ -86,6 +86,17 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "step_mark": frozenset({"n", "verdict"}),
     "for_permutations": frozenset({"indices", "n"}),
     "jacobian_at": frozenset({"theta", "point", "blocks"}),
+    # the ledger, the graphs and the PDF edition (filter_shown is filled in by the ledger's script)
+    "ledger_intro": frozenset({"graph", "seconds"}),
+    "ledger_counts": frozenset({"definition", "figure", "printed", "proved", "total", "witness"}),
+    "ledger_machine": frozenset({"report", "schema"}),
+    "ledger_pdf": frozenset({"pdf"}),
+    "filter_shown": frozenset({"shown", "total"}),
+    "graph_intro": frozenset({"ledger"}),
+    "graph_chapter_title": frozenset({"chapter"}),
+    "graph_chapter_intro": frozenset({"chapter", "ledger", "whole"}),
+    "page_ref": frozenset({"page"}),
+    "ledger_more": frozenset({"n"}),
 }
 
 STRING_KEYS = (

@@ -82,6 +82,28 @@ from ..algebra import (
 __all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "close_each", "judge_each"]
 
 
+def _elimination_det(rows: list[list[Any]]) -> Any:
+    """Return the determinant by Gaussian elimination with partial pivoting (zero for a singular matrix).
+
+    mpmath's own ``det`` fails on a matrix with a zero column; this one does not.
+    """
+    a = [list(r) for r in rows]
+    n, det = len(a), _MP.mpf(1)
+    for c in range(n):
+        p = max(range(c, n), key=lambda r: abs(a[r][c]))
+        if a[p][c] == 0:
+            return _MP.mpf(0)
+        if p != c:
+            a[c], a[p] = a[p], a[c]
+            det = -det
+        det *= a[c][c]
+        for r in range(c + 1, n):
+            f = a[r][c] / a[c][c]
+            for k in range(c, n):
+                a[r][k] -= f * a[c][k]
+    return det
+
+
 def _adjugate(m: np.ndarray, det: Any = np.linalg.det) -> np.ndarray:
     """Return the adjugate by cofactors (defined for singular matrices too)."""
     n = m.shape[0]
@@ -192,7 +214,7 @@ class NumericEvaluator:
             return out if np.ndim(out) else float(out)
         if m.ndim > 2:
             return np.array([self._det(x) for x in m.reshape((-1, *m.shape[-2:]))], dtype=object).reshape(m.shape[:-2])
-        return _MP.det(_MP.matrix(m.tolist())) if m.size else _MP.mpf(1)
+        return _elimination_det(m.tolist()) if m.size else _MP.mpf(1)
 
     def _inv(self, m: Any) -> Any:
         m = self._arr(m)
