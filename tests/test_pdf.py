@@ -22,11 +22,12 @@ def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(
     text = " ".join(pages)
     chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
     assert len(chapters) >= 7 and result.pages == len(reader.pages) > len(chapters)
+    contents = " ".join(pages[1 : min(result.chapter_pages.values()) - 1])
     for chapter in chapters:
-        assert chapter.title in pages[1], f"{chapter.title!r} is not in the table of contents"
+        assert chapter.title in contents, f"{chapter.title!r} is not in the table of contents"
         start = result.chapter_pages[chapter.title]
         assert chapter.heading in pages[start - 1], f"{chapter.heading!r} does not start on page {start}, as the contents say"
-        assert re.search(re.escape(chapter.title) + r" \.*\s*" + str(start) + r"\b", pages[1]), f"the contents give no page {start} for {chapter.title!r}"
+        assert re.search(re.escape(chapter.title) + r" \.*\s*" + str(start) + r"\b", contents), f"the contents give no page {start} for {chapter.title!r}"
     missing = [n for n in NUMBERS if n not in text]
     assert not missing, f"paper numbers missing from the PDF's text: {missing}"
     assert text.count(strings["rerun"]) > 100, "the proof drawers are not open"

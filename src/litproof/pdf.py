@@ -36,6 +36,7 @@ _ID = re.compile(r'\bid="((?!MJX-)[^"]+)"')  # MathJax's glyph ids name the glyp
 _HREF = re.compile(r'<a ([^>]*?)href="([^"]*)"([^>]*)>(.*?)</a>', re.DOTALL)
 _SRC = re.compile(r'(<img [^>]*?src=")([^"]+)(")')
 _H1 = re.compile(r"<h1[^>]*>(.*?)</h1>", re.DOTALL)
+_H2 = re.compile(r'<h2 id="([^"]+)"[^>]*>(.*?)</h2>', re.DOTALL)
 _TAG = re.compile(r'(<mjx-container [^>]*display="true"[^>]*>)(<svg .*?data-latex="[^"]*?\\tag\{([^}]*)\})')
 _STYLES = re.compile(r'<link rel="stylesheet" href="([^"]+)"')
 
@@ -127,10 +128,7 @@ def book_html(
         text = _HREF.sub(lambda m, c=c: _link(m, c, urls, rename, owner_of, pages, strings), text)
         text = _TAG.sub(lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}', text)
         body.append(f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>')
-    toc = "".join(
-        f'<li><a href="#ch-{c.slug}">{html.escape(c.title)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{pages.get("ch-" + c.slug, "")}</span></li>'
-        for c in chapters
-    )
+    toc = "".join(_toc_entry(c, rename, pages) for c in chapters)
     styles = "".join(f'<link rel="stylesheet" href="{html.escape(s)}">' for s in _styles(site_dir, chapters[0].url))
     return (
         f'<!doctype html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>{styles}<style>{PRINT_CSS}</style></head>'
@@ -138,6 +136,17 @@ def book_html(
         f'<section class="lp-print-title"><h1>{html.escape(title)}</h1><p>{html.escape(subtitle)}</p></section>'
         f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>' + "".join(body) + "</div></body></html>"
     )
+
+
+def _toc_entry(c: Chapter, rename: Mapping[tuple[str, str], str], pages: Mapping[str, int]) -> str:
+    """One chapter of the contents, with its sections (the page's h2 headings) and their pages."""
+
+    def line(target: str, words: str) -> str:
+        return f'<a href="#{target}">{html.escape(words)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{pages.get(target, "")}</span>'
+
+    sections = [(rename.get((c.url, id), id), _text(_HEADERLINK.sub("", words))) for id, words in _H2.findall(c.html)]
+    inner = "".join(f'<li class="lp-toc-section">{line(target, words)}</li>' for target, words in sections)
+    return f'<li class="lp-toc-chapter">{line("ch-" + c.slug, c.title)}</li>{inner}'
 
 
 def _link(m: re.Match, c: Chapter, urls, rename, owner_of, pages, strings) -> str:
@@ -166,7 +175,9 @@ body { margin: 0; font-family: -apple-system, "Segoe UI", Roboto, Helvetica, Ari
 .lp-print-title h1 { font-size: 2rem; font-weight: 700; color: inherit; }
 .lp-print-toc { break-before: page; }
 .lp-print-toc ol { list-style: none; padding: 0; margin: 0 !important; }
-.lp-print-toc li { display: flex; align-items: baseline; margin: .4rem 0 !important; }
+.lp-print-toc li { display: flex; align-items: baseline; margin: .1rem 0 !important; font-size: .7rem; }
+.lp-print-toc li.lp-toc-chapter { font-weight: 700; margin-top: .6rem !important; font-size: .75rem; }
+.lp-print-toc li.lp-toc-section { padding-left: 1.2rem; }
 .lp-print-toc li a { color: inherit; text-decoration: none; }
 .lp-toc-dots { flex: 1; border-bottom: 1px dotted #999; margin: 0 .4rem; }
 .lp-print-chapter { break-before: page; }
