@@ -88,7 +88,7 @@ def test_claim_block_prints_used_by_links_only_to_shown_items(book):
     out, _ = render_page("```claim\ndef-a\n```\n", ctx)
     line = re.search(r'<p class="lp-used-by">(.*?)</p>', out).group(1)
     assert line.startswith(STRINGS["used_by"])
-    assert 'href="#good"' in line and 'href="#chain"' in line
+    assert '<a href="#good">(2)</a>' in line and '<a href="#chain">chain</a>' in line
     assert "witness" not in line  # not shown on any page: no dead link
     out, _ = render_page("```claim\ngood\n```\n", ctx)
     assert "lp-used-by" not in out  # nothing uses it: no line

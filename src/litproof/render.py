@@ -324,8 +324,12 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
 
 def _used_by(ctx: PageContext, item: Item) -> str:
     """The reverse dependencies under a claim block, as blueprints show them: the shown items that use this one."""
-    users = [u for u in ctx.used_by.get(item.id, []) if u in ctx.anchors]
-    return f'<p class="lp-used-by">{ctx.s("used_by")} {_links(ctx, users)}</p>' if users else ""
+    users = [ctx.library[u] for u in ctx.used_by.get(item.id, []) if u in ctx.anchors and u in ctx.library.items]
+    labels = [u.label for u in users]
+    # a paper number names a user only when no other user shares it: eq-21 and eq-21-shape are both (21)
+    words = [u.label if u.label and labels.count(u.label) == 1 else u.id for u in users]
+    links = ", ".join(f'<a href="{ctx.href(u.id)}">{html.escape(w)}</a>' for u, w in zip(users, words, strict=True))
+    return f'<p class="lp-used-by">{ctx.s("used_by")} {links}</p>' if users else ""
 
 
 def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str]]) -> str:
