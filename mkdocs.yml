@@ -33,6 +33,8 @@ markdown_extensions:
   - pymdownx.arithmatex:
       generic: true
   - pymdownx.details
+  # the claim, vocabulary, figure, table and timing blocks are superfences custom fences;
+  # the litproof plugin registers them, so they work wherever a fence works
   - pymdownx.superfences
   - pymdownx.highlight:
       use_pygments: true

@@ -139,3 +139,24 @@ def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in
     run = _site(tmp_path, page)
     assert run.returncode != 0
     assert "index.md:7: unknown id 'nope'" in run.stdout + run.stderr
+
+
+@pytest.mark.parametrize(
+    ("page", "where"),
+    [
+        ("# Tiny\n\nwords\n\nso that $a \\lt b$ holds\n", "index.md:5: inline math states a relation"),
+        ("# Tiny\n\nsee [(3)](claim:good)\n", "index.md:3: link text '(3)' shows (3), but good is labelled (2)"),
+        ("# Tiny\n\npara\n\n    ```claim\n    good\n    ```\n", "index.md:5: this claim block was not rendered"),
+    ],
+)
+def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, page, where):
+    run = _site(tmp_path, page)
+    assert run.returncode != 0
+    assert where in run.stdout + run.stderr
+
+
+def test_a_good_tiny_site_builds_and_shows_its_block_inside_an_admonition(tmp_path):
+    run = _site(tmp_path, '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    good\n    ~~~\n')
+    assert run.returncode == 0, run.stdout + run.stderr
+    html = (tmp_path / "site" / "index.html").read_text(encoding="utf-8")
+    assert 'id="good"' in html and "lp-badge-proved" in html and "<mjx-container" in html

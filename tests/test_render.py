@@ -172,3 +172,16 @@ def test_a_table_refuses_a_row_with_the_wrong_verdict(tmp_path):
     ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
     with pytest.raises(RenderError, match="page.md:2: wrong is REFUTED"):
         render_page("```table\nwrong\n```\n", ctx)
+
+
+def test_values_print_as_maths_never_as_python():
+    from litproof.render import _group_entries, _value_tex
+
+    assert _value_tex("Matrix([[2], [-3], [-1]])") == r"\left(\begin{matrix}2\\-3\\-1\end{matrix}\right)"
+    assert _value_tex("Dims(3, 4)") == r"\mathbb{R}^{3 \times 4}"
+    assert _value_tex("-9/10") == r"- \frac{9}{10}"
+    from litproof.algebra import free_components, vector
+
+    v = vector("cex_v", r"\mathbf{v}")
+    names = [str(e) for e in free_components(v)]
+    assert _group_entries({names[0]: "1", names[1]: "2", names[2]: "3"}) == [(r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")]
