@@ -79,7 +79,7 @@ from ..algebra import (
     free_components,
 )
 
-__all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "close_each", "judge_each"]
+__all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "close_each", "holds", "judge_each"]
 
 
 def _adjugate(m: np.ndarray, det: Any = np.linalg.det) -> np.ndarray:
@@ -512,6 +512,29 @@ _MP = mpmath.MPContext()
 _MP.dps = PRECISE_DIGITS
 
 
+def holds(op: str, d: Any, margin: Any = 0) -> Any:
+    """Return whether ``d = lhs - rhs`` satisfies the order relation ``op``, within ``margin``: the one relation table.
+
+    A strict relation needs ``d`` beyond the margin, so ``<`` never accepts equal
+    values; exact values use ``margin = 0``. Works on numbers, NumPy arrays and
+    SymPy numbers alike.
+
+    Examples
+    --------
+    >>> holds("<", 0.0), holds("<=", 0.0), holds("<", -1e-12, margin=1e-9), holds(">=", -1e-12, margin=1e-9)
+    (False, True, False, True)
+    """
+    if op == "<=":
+        return d <= margin
+    if op == "<":
+        return d < -margin
+    if op == ">=":
+        return d >= -margin
+    if op == ">":
+        return d > margin
+    raise ValueError(f"{op!r} is not an order relation")
+
+
 def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
     """Decide ``a op b`` entry by entry: 1 holds, 0 fails, -1 cannot tell (float64 rounding could explain it).
 
@@ -537,8 +560,7 @@ def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
         out = np.where(small, 0, 1)
     else:
         margin = RTOL * size + (FLOOR if precise else 0.0)
-        ok = {"<=": d <= margin, "<": d < -margin, ">=": d >= -margin, ">": d > margin}[op]
-        out = np.where(ok, 1, 0)
+        out = np.where(holds(op, d, margin), 1, 0)
         unsure = np.zeros(d.shape, dtype=bool) if precise else (np.abs(d) <= 1e-6 * (1.0 + size))
     return np.where(unsure, -1, out)
 

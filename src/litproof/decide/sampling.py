@@ -36,7 +36,7 @@ from sympy import (
 from ..algebra import free_components
 from ..items import Claim, Library
 from ..verdict import Result
-from .numeric import NumericEvaluator, judge_each
+from .numeric import NumericEvaluator, holds, judge_each
 from .prepare import (
     Prepared,
     divides,
@@ -91,7 +91,7 @@ def holds_exactly(lhs: Basic, op: str, rhs: Basic) -> bool:
     if op == "!=":
         return any(a != b for a, b in zip(entries_of(lhs), entries_of(rhs), strict=True))
     d = lhs - rhs
-    return bool({"<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0}[op])
+    return bool(holds(op, d))
 
 
 def value_at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
