@@ -258,43 +258,63 @@ def figure_1_values():
 
 
 def draw_figure_1(path: Path) -> None:
-    """Draw the world frame, the camera frame, the image plane, a scene point and its image."""
+    """Draw the world frame, the camera frame, the image plane, a scene point and its image, labels clear of each other."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
+    from matplotlib.transforms import Bbox
+    from mpl_toolkits.mplot3d import proj3d
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     (fi, fj, fk), centre, scene, image, focal, (width, height) = figure_1_values()
     fig = plt.figure(figsize=(7, 7))
-    ax = fig.add_subplot(projection="3d")
-    for axis, name in zip(np.eye(3), ("x", "y", "z"), strict=True):
-        ax.quiver(0, 0, 0, *axis, color="0.35", arrow_length_ratio=0.12)
-        ax.text(*(axis * 1.15), name, color="0.35")
-    for axis, name, colour in zip((fi, fj, fk), (r"$\mathbf{i}_f$", r"$\mathbf{j}_f$", r"$\mathbf{k}_f$"), ("tab:red", "tab:green", "tab:blue"), strict=True):
-        ax.quiver(*centre, *axis, color=colour, arrow_length_ratio=0.12)
-        ax.text(*(centre + axis * 1.2), name, color=colour)
+    ax = fig.add_axes((0, 0, 1, 1), projection="3d")
+    ax.set_proj_type("ortho")
     middle = centre + focal * fk
-    corners = [middle + a * width / 2 * fi + b * height / 2 * fj for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1), (-1, -1))]
-    xs, ys, zs = zip(*corners, strict=True)
-    ax.plot(xs, ys, zs, color="tab:purple")
-    ax.plot(*zip(centre, scene, strict=True), color="0.2", linestyle="--", linewidth=1)
-    ax.scatter(*centre, color="black")
-    ax.scatter(*scene, color="tab:orange", s=30)
-    ax.scatter(*image, color="tab:purple", s=30)
-    ax.text(*centre, r"  $\mathbf{t}_f$")
-    ax.text(*scene, r"  $\mathbf{s}_p$")
-    ax.text(*image, r"  $(\tilde u_{fp}, \tilde v_{fp})$")
-    ax.text(*corners[2], "  image plane", color="tab:purple")
-    cloud = np.array([np.zeros(3), centre, scene, *corners, centre + 1.2 * fk])
+    corners = [middle + a * width / 2 * fi + b * height / 2 * fj for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    ax.add_collection3d(Poly3DCollection([corners], facecolor=(0.58, 0.4, 0.74, 0.15), edgecolor="tab:purple", linewidth=1.5))
+    for axis in np.eye(3):
+        ax.quiver(0, 0, 0, *axis, color="0.45", arrow_length_ratio=0.15, linewidth=1.5)
+    frame_colours = ("tab:red", "tab:green", "tab:blue")
+    for axis, colour in zip((fi, fj, fk), frame_colours, strict=True):
+        ax.quiver(*centre, *axis, color=colour, arrow_length_ratio=0.15, linewidth=2)
+    ax.plot(*zip(centre, scene, strict=True), color="0.25", linestyle="--", linewidth=1.2)
+    ax.scatter(*centre, color="black", s=30, depthshade=False)
+    ax.scatter(*scene, color="tab:orange", s=50, depthshade=False)
+    ax.scatter(*image, color="tab:purple", s=40, depthshade=False)
+    cloud = np.array([np.zeros(3), np.eye(3)[2], centre, scene, *corners, centre + fi, centre + fj])
     low, high = cloud.min(axis=0) - 0.3, cloud.max(axis=0) + 0.3
-    half = (high - low).max() / 2
-    for setter, mid in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), (low + high) / 2, strict=True):
-        setter(mid - half, mid + half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=24, azim=40)
+    for setter, lo, hi in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), low, high, strict=True):
+        setter(lo, hi)
+    ax.set_box_aspect(high - low, zoom=1.0)
+    ax.view_init(elev=20, azim=35)
     ax.set_axis_off()
-    fig.savefig(path, format="svg", bbox_inches="tight", pad_inches=0.05, metadata={"Date": None})
+    fig.canvas.draw()
+
+    labels = []
+
+    def label(point, text, offset, colour="black", **kw):
+        x, y, _ = proj3d.proj_transform(*point, ax.get_proj())
+        labels.append(ax.annotate(text, xy=(x, y), xytext=offset, textcoords="offset points", color=colour, ha="center", va="center", fontsize=14, **kw))
+
+    for axis, name, off in zip(np.eye(3), "xyz", ((-8, -10), (10, -8), (0, 10)), strict=True):
+        label(axis * 1.05, name, off, "0.35")
+    for axis, name, colour, off in zip((fi, fj, fk), ("i", "j", "k"), frame_colours, ((-2, 12), (14, -4), (6, -14)), strict=True):
+        label(centre + axis, rf"$\mathbf{{{name}}}_f$", off, colour)
+    label(centre, r"$\mathbf{t}_f$", (-16, -4))
+    label(scene, r"$\mathbf{s}_p$", (-4, 16))
+    label(image, r"$(\tilde u_{fp}, \tilde v_{fp})$", (34, 16), "tab:purple")
+    bottom = min(corners, key=lambda p: proj3d.proj_transform(*p, ax.get_proj())[1])
+    label(bottom, "image plane", (30, -6), "tab:purple")
+    # crop to what is drawn, the projected points and the labels, so the picture fills its frame
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    xy = [ax.transData.transform(proj3d.proj_transform(*p, ax.get_proj())[:2]) for p in cloud]
+    boxes = [Bbox.from_extents(*np.min(xy, axis=0), *np.max(xy, axis=0))] + [t.get_window_extent(renderer) for t in labels]
+    frame = Bbox.union(boxes).transformed(fig.dpi_scale_trans.inverted()).padded(0.08)
+    fig.savefig(path, format="svg", bbox_inches=frame, metadata={"Date": None})
     plt.close(fig)
 
 

@@ -180,8 +180,22 @@ c.claim(
 # -- Figure 2 ----------------------------------------------------------------------------------
 
 
+#: Figure 2's convergent pair: both optical axes pass through the origin, camera 2 stands further back
+#: and to the side, so each camera sees the other's centre inside its picture (the epipoles).
+FIGURE_2_CENTRES = ((0.0, 0.0, -5.0), (1.6, 0.35, -10.0))
+FIGURE_2_SCENE = ((0.0, 0.0, 0.0), (1.1, 0.7, 0.4), (-1.0, 0.8, -0.5), (0.8, -0.9, 0.7), (-0.7, -0.6, 0.3), (0.3, 1.0, -0.8))
+
+
+def _looking_at_origin(centre):
+    """Return the unnormalised quaternion that turns the z axis to look from ``centre`` at the origin."""
+    import numpy as np
+
+    k = -np.asarray(centre) / np.linalg.norm(centre)
+    return (1.0 + k[2], -k[1], k[0], 0.0)  # the shortest rotation taking e_3 to k
+
+
 def figure_2_values():
-    """Return both images of a few scene points, their epipolar lines and the epipoles, from (23)."""
+    """Return both images of a few scene points, the fundamental matrix (23) and the epipoles, all from the definitions."""
     import numpy as np
 
     from litproof.items import Library
@@ -193,23 +207,24 @@ def figure_2_values():
     from . import ch4_second_method as second
 
     library = Library([pinhole.chapter, fundamental.chapter, first.chapter, second.chapter, chapter])
-    blocks, centres = [], [np.array([-1.5, 0.2, -6.0]), np.array([1.5, -0.2, -6.0])]
-    for quaternion in ((1.0, 0.0, 0.12, 0.0), (1.0, 0.02, -0.12, 0.01)):
-        point = dict(zip((pinhole.qw, pinhole.qx, pinhole.qy, pinhole.qz), quaternion, strict=True))
+    centres = [np.array(x) for x in FIGURE_2_CENTRES]
+    blocks = []
+    for centre in centres:
+        point = dict(zip((pinhole.qw, pinhole.qx, pinhole.qy, pinhole.qz), _looking_at_origin(centre), strict=True))
         point.update({pinhole.l: 1.0, pinhole.ue: 1 / 640, pinhole.ve: 1 / 640, pinhole.N: 640.0})
         blocks.append(NumericEvaluator(library, point).value(pinhole.Q))
     point = {}
     for leaf, value in ((Q1, blocks[0]), (Q2, blocks[1]), (t1, centres[0]), (t2, centres[1])):
         point.update(dict(zip(free_components(leaf), np.ravel(value), strict=True)))
     ev = NumericEvaluator(library, point)
-    fundamental_matrix, epipole_2, epipole_1 = ev.value(F), ev.value(e2).ravel(), ev.value(e1).ravel()
-    scene = [np.array(x) for x in ((0, 0, 0), (0.8, 0.5, 0.3), (-0.7, 0.6, -0.4), (0.5, -0.7, 0.6), (-0.4, -0.5, 0.2))]
+    fundamental_matrix, epipole_1, epipole_2 = ev.value(F), ev.value(e1).ravel(), ev.value(e2).ravel()
+    scene = [np.array(x) for x in FIGURE_2_SCENE]
     images = [[b @ (x - c) for x in scene] for b, c in zip(blocks, centres, strict=True)]
     return fundamental_matrix, images, (epipole_1, epipole_2)
 
 
 def draw_figure_2(path: Path) -> None:
-    """Draw the two images side by side, each point with its epipolar line in the other image."""
+    """Draw the two images one above the other: numbered points, each one's epipolar line from its partner, the epipoles."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -217,25 +232,34 @@ def draw_figure_2(path: Path) -> None:
     import numpy as np
 
     fundamental_matrix, (first, second), epipoles = figure_2_values()
-    fig, axes = plt.subplots(1, 2, figsize=(9, 4.2))
+    half_width, half_height = 0.5, 0.375  # u in [-1/2, 1/2]; a 640 x 480 sensor
+    fig, axes = plt.subplots(2, 1, figsize=(5.2, 7.6))
     colours = plt.cm.tab10(np.arange(len(first)))
-    xs = np.linspace(-0.5, 0.5, 2)
-    for n, (ax, own, other, transpose) in enumerate(((axes[0], first, second, True), (axes[1], second, first, False))):
-        for colour, x_own, x_other in zip(colours, own, other, strict=True):
-            line = fundamental_matrix.T @ x_other if transpose else fundamental_matrix @ x_other
-            ax.plot(xs, -(line[0] * xs + line[2]) / line[1], color=colour, linewidth=1)
-            ax.scatter(x_own[0] / x_own[2], x_own[1] / x_own[2], color=colour, s=25, zorder=3)
+    us = np.linspace(-half_width, half_width, 2)
+    for n, (ax, own, other) in enumerate(((axes[0], first, second), (axes[1], second, first))):
+        for number, (colour, x_own, x_other) in enumerate(zip(colours, own, other, strict=True), start=1):
+            line = fundamental_matrix.T @ x_other if n == 0 else fundamental_matrix @ x_other
+            ax.plot(us, -(line[0] * us + line[2]) / line[1], color=colour, linewidth=1.3)
+            u, v = x_own[0] / x_own[2], x_own[1] / x_own[2]
+            ax.scatter(u, v, color=colour, s=36, zorder=3, edgecolor="white", linewidth=0.8)
+            ax.annotate(str(number), (u, v), xytext=(5, 5), textcoords="offset points", fontsize=13, color=colour, fontweight="bold")
         e = epipoles[n]
-        if abs(e[0] / e[2]) < 0.5 and abs(e[1] / e[2]) < 0.4:
-            ax.scatter(e[0] / e[2], e[1] / e[2], marker="x", color="black")
-        ax.set_xlim(-0.5, 0.5)
-        ax.set_ylim(-0.4, 0.4)
+        eu, ev = e[0] / e[2], e[1] / e[2]
+        if abs(eu) <= half_width and abs(ev) <= half_height:
+            ax.scatter(eu, ev, marker="x", s=70, color="black", zorder=4, linewidth=2)
+            ax.annotate(rf"$\bar{{\mathbf{{e}}}}_{n + 1}$", (eu, ev), xytext=(8, -16), textcoords="offset points", fontsize=14)
+        ax.set_xlim(-half_width, half_width)
+        ax.set_ylim(-half_height, half_height)
         ax.set_aspect("equal")
-        ax.set_title(f"image {n + 1}")
-        ax.set_xticks([])
-        ax.set_yticks([])
-    fig.tight_layout()
-    fig.savefig(path, format="svg", metadata={"Date": None})
+        ax.set_title(f"image {n + 1}", fontsize=14)
+        ax.set_xlabel(rf"$u_{{{n + 1}p}}$", fontsize=13, labelpad=1)
+        ax.set_ylabel(rf"$v_{{{n + 1}p}}$", fontsize=13, labelpad=1)
+        ax.set_xticks([-0.5, -0.25, 0, 0.25, 0.5])
+        ax.set_yticks([-0.25, 0, 0.25])
+        ax.tick_params(labelsize=11)
+        ax.grid(color="0.9", linewidth=0.6)
+    fig.tight_layout(h_pad=1.0)
+    fig.savefig(path, format="svg", bbox_inches="tight", pad_inches=0.04, metadata={"Date": None})
     plt.close(fig)
 
 

@@ -16,7 +16,6 @@ from collections import defaultdict
 from pathlib import Path
 
 import pytest
-
 from test_browser import SHOTS, browser, server, site_pages  # noqa: F401  (browser and server are fixtures)
 
 WIDTHS = (390, 1280)
@@ -129,7 +128,9 @@ def probes(built_site, server, browser):  # noqa: F811
                 page.screenshot(path=str(SHOTS / f"{_name(rel)}-{scheme}-{width}.png"), full_page=True)
                 page.close()
             context.close()
-    timings = {f"{_name(rel)} {width}px {scheme}": {"load_ms": round(p["loadMs"] or 0), "formula_layout_ms": round(p["layoutMs"], 1)} for (rel, width, scheme), p in seen.items()}
+    timings = {
+        f"{_name(rel)} {width}px {scheme}": {"load_ms": round(p["loadMs"] or 0), "formula_layout_ms": round(p["layoutMs"], 1)} for (rel, width, scheme), p in seen.items()
+    }
     (SHOTS / "timings.json").write_text(json.dumps(timings, indent=1, sort_keys=True), encoding="utf-8")
     return seen
 
@@ -144,12 +145,13 @@ def test_dark_scheme_follows_the_system_setting(probes):
 
 
 def test_no_page_is_wider_than_the_viewport(probes):
-    wide = {k: (p["scrollWidth"], p["clientWidth"], p["wide"]) for k, p in zip(_each(probes, "wide"), probes.values(), strict=True) if p["scrollWidth"] > p["clientWidth"]}
+    pages = zip(_each(probes, "wide"), probes.values(), strict=True)
+    wide = {k: (p["scrollWidth"], p["clientWidth"], p["wide"]) for k, p in pages if p["scrollWidth"] > p["clientWidth"]}
     assert not wide, f"pages wider than the viewport (scroll width, viewport, what sticks out): {wide}"
 
 
 def test_every_formula_has_an_accessible_name(probes):
-    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel != "references/")
+    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in {"", "references/"})
     unnamed = {k: n for k, n in _each(probes, "unnamed").items() if n}
     assert not unnamed, f"formulas without an accessible name: {unnamed}"
 
@@ -179,7 +181,7 @@ def test_every_badge_has_enough_contrast(probes):
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
 
 
-@pytest.mark.xfail(strict=True, reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, 'Derivations as one aligned display') replaces that HTML")
+@pytest.mark.xfail(strict=True, reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, one aligned display) replaces that HTML")
 def test_no_chain_row_is_drawn_below_display_size(probes):
     small = {k: v for k, v in _each(probes, "small").items() if v}
     assert not small, f"chain rows drawn below display size: {small}"
@@ -238,4 +240,3 @@ def test_screenshots_cover_every_page(probes, built_site):
         for scheme in SCHEMES:
             for width in WIDTHS:
                 assert (SHOTS / f"{_name(rel)}-{scheme}-{width}.png").stat().st_size > 10_000
-

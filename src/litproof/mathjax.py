@@ -167,8 +167,8 @@ class MathRenderer:
 def _finish(svg: str, speech: str, tex: str) -> str:
     """Name the formula for assistive technology and the search index: its words, else its TeX."""
     words = html.escape(speech or tex, quote=True)
-    svg = svg.replace("<mjx-container ", f'<mjx-container role="img" aria-label="{words}" ', 1)
     svg = svg.replace(' role="img"', "")  # the container is the image; its SVGs are its presentation
+    svg = svg.replace("<mjx-container ", f'<mjx-container role="img" aria-label="{words}" ', 1)
     return svg.replace("</mjx-container>", f'<span class="lp-speech" hidden>{html.escape(speech or tex)}</span></mjx-container>')
 
 

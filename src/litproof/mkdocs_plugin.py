@@ -31,7 +31,7 @@ from mkdocs.utils import get_relative_url
 
 from .items import Claim, Derivation, Figure, Library
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
-from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_heading_ids
+from .pages import add_search_entries, break_names_at_underscores, claim_entries, figure_alt_in_words, unique_code_ids, unique_heading_ids
 from .render import STRING_KEYS, PageContext, RenderError, anchor, render_page, scan_blocks
 from .verify import Verifier, failures, write_report
 
@@ -145,7 +145,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
-        html = break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc)))
+        html = unique_code_ids(break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc))))
         items = [self.library.items[id] for id, src in self.shown.items() if src == page.file.src_uri and id in self.library.items]
         here = {anchor(item.id): (item.id, item.label, item.name) for item in items}
         self.search_entries = [e for e in self.search_entries if not e["location"].startswith(page.url + "#")]

@@ -21,7 +21,7 @@ from collections.abc import Iterable
 from html.parser import HTMLParser
 from pathlib import Path
 
-__all__ = ["add_search_entries", "break_names_at_underscores", "claim_entries", "figure_alt_in_words", "unique_heading_ids"]
+__all__ = ["add_search_entries", "break_names_at_underscores", "unique_code_ids", "claim_entries", "figure_alt_in_words", "unique_heading_ids"]
 
 _ID = re.compile(r'\sid="([^"]+)"')
 _HEADING = re.compile(r'<(h[1-6]) id="([^"]+)"')
@@ -56,6 +56,12 @@ def unique_heading_ids(page_html: str, toc=None) -> str:
 _NAME = re.compile(r"(<code[^>]*>)([A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)+)(</code>)")
 _FIGURE = re.compile(r'(<figure class="lp-figure"[^>]*>\s*<img [^>]*?alt=")([^"]*)("[^>]*>\s*<figcaption>)(.*?)(</figcaption>)', re.DOTALL)
 _SPOKEN = re.compile(r'<mjx-container[^>]*?aria-label="([^"]*)".*?</mjx-container>', re.DOTALL)
+
+
+def unique_code_ids(page_html: str) -> str:
+    """Give every ``<pre>`` an id of its own: the theme names a code block after its nearest id, and a claim holds two."""
+    count = iter(range(1, 1_000_000))
+    return re.sub(r"<pre(?![^>]*\sid=)", lambda m: f'<pre id="lp-code-{next(count)}"', page_html)
 
 
 def break_names_at_underscores(page_html: str) -> str:
