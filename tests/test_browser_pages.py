@@ -181,7 +181,6 @@ def test_every_badge_has_enough_contrast(probes):
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
 
 
-@pytest.mark.xfail(strict=True, reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, one aligned display) replaces that HTML")
 def test_no_chain_row_is_drawn_below_display_size(probes):
     small = {k: v for k, v in _each(probes, "small").items() if v}
     assert not small, f"chain rows drawn below display size: {small}"

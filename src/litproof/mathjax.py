@@ -35,6 +35,7 @@ SCRIPT = Path(__file__).with_name("mathjax_svg.cjs")
 _MATH = re.compile(r'<(span|div) class="arithmatex([^"]*)">(.*?)</\1>', re.DOTALL)
 _USE = re.compile(r'href="#(mj-[^"]+)"')
 _GROUP = re.compile(r'<g transform="([^"]*)">((?:<use [^>]*/>)+)</g>')
+_NESTED = re.compile(r'<svg width="([\d.]+)" height="([\d.]+)"')
 _SPEECH = re.compile(r'<span class="lp-speech" hidden>[^<]*</span>')
 _EQN = re.compile(r'\sid="mjx-eqn:([^"]*)"')
 
@@ -168,6 +169,9 @@ def _finish(svg: str, speech: str, tex: str) -> str:
     """Name the formula for assistive technology and the search index: its words, else its TeX."""
     words = html.escape(speech or tex, quote=True)
     svg = svg.replace(' role="img"', "")  # the container is the image; its SVGs are its presentation
+    # A nested <svg> (a stretched delimiter) sizes itself in its parent's units; pin its height, which
+    # a theme's `svg {height: auto}` would otherwise turn into the whole formula's height.
+    svg = _NESTED.sub(lambda m: f'{m.group(0)} style="height:{m.group(2)}px"', svg)
     svg = svg.replace("<mjx-container ", f'<mjx-container role="img" aria-label="{words}" ', 1)
     return svg.replace("</mjx-container>", f'<span class="lp-speech" hidden>{html.escape(speech or tex)}</span></mjx-container>')
 

@@ -5,8 +5,10 @@ Each hook names its event and calls pure functions:
 * ``on_config``   -- import the content package, check every claim (cached);
 * ``on_files``    -- find which page shows which item;
 * ``on_page_markdown`` -- render claim, vocabulary and figure blocks and claim links;
-* ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
-* ``on_post_build``    -- copy figures, write the report, list items no page shows.
+* ``on_page_content``  -- replace every formula by SVG (one MathJax process per build),
+  make ids unique, and collect one search entry per claim;
+* ``on_post_page``     -- drop the formulas' hidden words once the search index has read them;
+* ``on_post_build``    -- add the claims to the search index, copy figures, write the report.
 """
 
 from __future__ import annotations
