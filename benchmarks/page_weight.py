@@ -4,8 +4,9 @@ Run with ``.venv/bin/python benchmarks/page_weight.py [SITE_DIR] [--runs 3]`` af
 ``make site`` (the default SITE_DIR is ``site``). Each page is loaded at 1280 and
 390 px from a local HTTP server in Debian's Chromium; "math ready" is the
 navigation's load event plus one forced layout of every formula, the median of
-the runs. It also prints what the browser test asserts (overflow, unnamed
-formulas, repeated ids), so an older build can be compared. Nothing is asserted.
+the runs. It also prints what the browser test asserts (pixels wider than the
+viewport, unnamed formulas, repeated ids, the lowest badge contrast, chain rows
+drawn small), so an older build can be compared. Nothing is asserted.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ def main() -> None:
     base = f"http://127.0.0.1:{httpd.server_address[1]}/"
     from playwright.sync_api import sync_playwright
 
-    print(f"{'page':14} {'KB':>6} {'width':>5} {'ready ms':>8} {'formulas':>8} {'too wide':>8} {'unnamed':>7} {'dup ids':>7}")
+    print(f"{'page':14} {'KB':>6} {'width':>5} {'ready ms':>8} {'formulas':>8} {'too wide':>8} {'unnamed':>7} {'dup ids':>7} {'badge':>5} {'small':>5}")
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
         for rel in site_pages(site):
@@ -55,7 +56,8 @@ def main() -> None:
                     ready.append((probe["loadMs"] or 0) + probe["layoutMs"])
                     page.close()
                 wide = max(0, probe["scrollWidth"] - probe["clientWidth"])
-                counts = f"{probe['formulas']:8} {wide:8} {probe['unnamed']:7} {len(probe['duplicateIds']):7}"
+                contrast = min((b["ratio"] for b in probe["badges"]), default=0)
+                counts = f"{probe['formulas']:8} {wide:8} {probe['unnamed']:7} {len(probe['duplicateIds']):7} {contrast:5.2f} {len(probe['small']):5}"
                 print(f"{rel or 'index':14} {size:6.0f} {width:5} {statistics.median(ready):8.0f} {counts}")
         browser.close()
     httpd.shutdown()
