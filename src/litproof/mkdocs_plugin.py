@@ -63,6 +63,9 @@ class LitproofConfig(Config):
     report = opt.Type(str, default="build/report.json")
     """Where to write the report, relative to mkdocs.yml."""
 
+    speech_locale = opt.Type(str, default="en")
+    """The language in which MathJax's speech rule engine reads each formula (its aria-label), e.g. ``de``."""
+
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
@@ -103,7 +106,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
-        self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json")
+        self.renderer = getattr(self, "renderer", None) or MathRenderer(
+            self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json", locale=self.config.speech_locale
+        )
         self.search_entries: list[dict] = []
         self.figures: dict[str, Path] = {}
         return config
