@@ -297,7 +297,7 @@ def draw_figure_1(path: Path) -> None:
 
     def label(point, text, offset, colour="black", **kw):
         x, y, _ = proj3d.proj_transform(*point, ax.get_proj())
-        labels.append(ax.annotate(text, xy=(x, y), xytext=offset, textcoords="offset points", color=colour, ha="center", va="center", fontsize=14, **kw))
+        labels.append(ax.annotate(text, xy=(x, y), xytext=offset, textcoords="offset points", color=colour, ha="center", va="center", fontsize=17, **kw))
 
     for axis, name, off in zip(np.eye(3), "xyz", ((-8, -10), (10, -8), (0, 10)), strict=True):
         label(axis * 1.05, name, off, "0.35")
