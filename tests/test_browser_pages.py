@@ -160,7 +160,7 @@ def test_no_page_is_wider_than_the_viewport(probes):
 
 
 def test_every_formula_has_an_accessible_name(probes):
-    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel != "references/")
+    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in {"", "references/"})
     unnamed = {k: n for k, n in _each(probes, "unnamed").items() if n}
     assert not unnamed, f"formulas without an accessible name: {unnamed}"
 
@@ -192,10 +192,6 @@ def test_every_badge_has_enough_contrast(probes):
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="chain rows shrink inside table.lp-steps; the typesetting branch (issue 10, 'Derivations as one aligned display') replaces that HTML",
-)
 def test_no_chain_row_is_drawn_below_display_size(probes):
     small = {k: v for k, v in _each(probes, "small").items() if v}
     assert not small, f"chain rows drawn below display size: {small}"

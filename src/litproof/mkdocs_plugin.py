@@ -8,8 +8,10 @@ Each hook names its event and calls pure functions:
   :mod:`litproof.generated` (the claims ledger, the dependency graphs, ``report.json``);
 * ``on_page_markdown`` -- apply the docs rule and rewrite claim links; the blocks
   stay fences, which superfences hands to :meth:`LitproofPlugin.format_fence`;
-* ``on_page_content``  -- replace every formula by SVG (one MathJax process per build);
-* ``on_post_build``    -- copy figures, write the report, list items no page shows.
+* ``on_page_content``  -- replace every formula by SVG (one MathJax process per build),
+  make ids unique, and collect one search entry per claim;
+* ``on_post_page``     -- drop the formulas' hidden words once the search index has read them;
+* ``on_post_build``    -- add the claims to the search index, copy figures, write the report.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ from .pages import (
     break_names_at_underscores,
     claim_entries,
     figure_alt_in_words,
+    unique_code_ids,
     unique_heading_ids,
 )
 from .render import (
@@ -106,6 +109,9 @@ class LitproofConfig(Config):
     report = opt.Type(str, default="build/report.json")
     """Where to write the report, relative to mkdocs.yml."""
 
+    speech_locale = opt.Type(str, default="en")
+    """The language in which MathJax's speech rule engine reads each formula (its aria-label), e.g. ``de``."""
+
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
@@ -160,7 +166,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
-        self.renderer = getattr(self, "renderer", None) or MathRenderer(self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json")
+        self.renderer = getattr(self, "renderer", None) or MathRenderer(
+            self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json", locale=self.config.speech_locale
+        )
         self.search_entries: list[dict] = []
         self.figures: dict[str, Path] = {}
         register_fences(config, self.format_fence)
@@ -227,7 +235,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
-        html = break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc)))
+        html = unique_code_ids(break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc))))
         items = [self.library.items[id] for id, src in self.shown.items() if src == page.file.src_uri and id in self.library.items]
         here = {anchor(item.id): (item.id, item.label, item.name) for item in items}
         self.search_entries = [e for e in self.search_entries if not e["location"].startswith(page.url + "#")]

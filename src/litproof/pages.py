@@ -26,6 +26,7 @@ __all__ = [
     "break_names_at_underscores",
     "claim_entries",
     "figure_alt_in_words",
+    "unique_code_ids",
     "unique_heading_ids",
 ]
 
@@ -71,6 +72,12 @@ _FIGURE = re.compile(
     re.DOTALL,
 )
 _SPOKEN = re.compile(r'<mjx-container[^>]*?aria-label="([^"]*)".*?</mjx-container>', re.DOTALL)
+
+
+def unique_code_ids(page_html: str) -> str:
+    """Give every ``<pre>`` an id of its own: the theme names a code block after its nearest id, and a claim holds two."""
+    count = iter(range(1, 1_000_000))
+    return re.sub(r"<pre(?![^>]*\sid=)", lambda m: f'<pre id="lp-code-{next(count)}"', page_html)
 
 
 def break_names_at_underscores(page_html: str) -> str:
