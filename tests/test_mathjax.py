@@ -8,7 +8,15 @@ from pathlib import Path
 
 import pytest
 
-from litproof.mathjax import MathError, MathRenderer, drop_speech_text, find_math, glyph_defs, replace_math, share_groups
+from litproof.mathjax import (
+    MathError,
+    MathRenderer,
+    drop_speech_text,
+    find_math,
+    glyph_defs,
+    replace_math,
+    share_groups,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
