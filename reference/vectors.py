@@ -134,7 +134,7 @@ def _model():
 
 def _leaves(values):
     """Map each leaf to its value: a matrix symbol's free components to the entries."""
-    from litproof.algebra import free_components
+    from litproof import free_components
 
     out = {}
     for leaf, value in values.items():
@@ -147,8 +147,10 @@ def _leaves(values):
 
 def model_value(expr, values, keep=()):
     """Return ``expr`` expanded through its definitions and evaluated exactly at ``values``."""
+    from litproof import expand
+
     library = _model()[0]
-    explicit = library.explicit(expr, frozenset(keep))
+    explicit = expand(library, expr, frozenset(keep))
     out = explicit.xreplace(_leaves(values))
     return ImmutableMatrix(out).applyfunc(lambda e: e.doit()) if hasattr(out, "shape") else out.doit()
 

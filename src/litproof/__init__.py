@@ -34,6 +34,7 @@ from .algebra import (
     vector,
 )
 from .checker import Result, Verdict, check, check_claim
+from .decide.expand import explicit as expand
 from .items import (
     Chapter,
     Claim,
@@ -85,6 +86,7 @@ __all__ = [
     "check_claim",
     "components",
     "eq",
+    "expand",
     "free_components",
     "ge",
     "gt",

@@ -193,18 +193,38 @@ class Verifier:
         run (:func:`~litproof.checker.reconfirm`); one that does not is dropped,
         with a warning, and the claim is checked afresh.
         """
+        key, hit = self._cached(claim, cache)
+        if hit is not None and not self._reconfirmed(claim, hit, reconfirm(self.library, claim, hit, random.Random())):
+            return key, None
+        return key, hit
+
+    def _cached(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None]:
+        """Return the claim's cache key and the entry under it, if its metadata match (not yet re-confirmed)."""
         meta = cache_meta(self.library, claim, self.samples)
         key = cache_key(self.library, claim, self.samples, meta)
         cache.used.add(key)
-        hit = cache.get(key, meta) if self.use_cache else None
-        if hit is not None:
-            why = reconfirm(self.library, claim, hit, random.Random())
-            if why is not None:
-                self.warnings.append(
-                    f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh"
-                )
-                return key, None
-        return key, hit
+        return key, cache.get(key, meta) if self.use_cache else None
+
+    def _reconfirmed(self, claim: Claim, hit: Result, why: str | None) -> bool:
+        """Return True when a cached result stood its re-confirmation; warn when it did not."""
+        if why is not None:
+            self.warnings.append(f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh")
+        return why is None
+
+    def _reconfirm_all(self, hits: list[tuple[Claim, str, Result]]) -> list[str | None]:
+        """Re-confirm every cached hit, on worker processes when there are many (it is most of a cached run)."""
+        jobs = self.jobs if self.jobs is not None else min(2, os.cpu_count() or 1)
+        if jobs <= 1 or len(hits) < 32 or "fork" not in multiprocessing.get_all_start_methods():
+            return [reconfirm(self.library, claim, hit, random.Random()) for claim, _, hit in hits]
+        global _WORKER
+        _WORKER = (self.library, [(c, h) for c, _, h in hits], self.timeout, self.samples)
+        out: list[str | None] = [None] * len(hits)
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            for n, why, points in pool.imap_unordered(_reconfirm_in_worker, range(len(hits)), chunksize=8):
+                out[n] = why
+                hits[n][2].reconfirmed = points
+        _WORKER = None
+        return out
 
     def _store(self, claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
         """Keep a decided result (PROVED or REFUTED) in the cache; UNKNOWN is tried again next time."""
@@ -250,7 +270,7 @@ class Verifier:
             return aggregate(item, [self.check_one(c, cache) for c in item.step_claims()])
         return Result(id=item.id, verdict=Verdict.DEFINED)
 
-    def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:
+    def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:  # noqa: C901 - the stages of one run, in order
         """Check the items (all, or ``ids``); return results by id, steps included.
 
         Claims the cache cannot serve are checked on ``jobs`` worker processes.
@@ -262,9 +282,15 @@ class Verifier:
         done = 0
         checked: dict[str, Result] = {}
         todo: list[tuple[Claim, str]] = []
+        hits: list[tuple[Claim, str, Result]] = []
         for claim in claims:
-            key, hit = self._lookup(claim, cache)
+            key, hit = self._cached(claim, cache)
             if hit is not None:
+                hits.append((claim, key, hit))
+            else:
+                todo.append((claim, key))
+        for (claim, key, hit), why in zip(hits, self._reconfirm_all(hits), strict=True):
+            if self._reconfirmed(claim, hit, why):
                 hit.id = claim.id
                 checked[claim.id] = hit
                 done += 1
@@ -322,6 +348,15 @@ class Verifier:
 
 
 _WORKER: tuple | None = None
+
+
+def _reconfirm_in_worker(n: int) -> tuple[int, str | None, int]:
+    """Re-confirm cached hit ``n`` of the batch the parent set up before forking."""
+    assert _WORKER is not None, "set by the parent before forking"
+    library, hits, _, _ = _WORKER
+    claim, hit = hits[n]
+    why = reconfirm(library, claim, hit, random.Random())
+    return n, why, hit.reconfirmed
 
 
 def _check_in_worker(n: int) -> tuple[int, Result]:

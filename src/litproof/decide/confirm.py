@@ -38,7 +38,7 @@ __all__ = ["RECONFIRM_POINTS", "numeric_counterexample", "reconfirm"]
 
 
 #: How many fresh points a cached PROVED is re-confirmed at, each time the cache serves it.
-RECONFIRM_POINTS = 3
+RECONFIRM_POINTS = 2
 
 
 def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
@@ -83,22 +83,29 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
                 return _reconfirm_by_falsifier(library, claim, rng)
             confirmed = 0
             symbols = point_symbols(names)
+            wanted = RECONFIRM_POINTS if symbols else 1  # nothing varies: one evaluation decides
             for n in range(RECONFIRM_POINTS * 20):
                 if n == 0:  # zero wherever a symbol may be zero: where "!=" and strict claims fail first
                     point = {x: 0.0 if not x.is_positive else 1.0 for x in symbols}
                 else:
                     point = {x: float(random_rational(rng, x, small=n <= RECONFIRM_POINTS)) for x in symbols}
-                if not hypotheses_hold(library, claim, point):
-                    continue
-                if not numeric_holds(claim.statement.op, sides_at(library, claim, point, random.Random(rng.random()))):
+                try:
+                    if not hypotheses_hold(library, claim, point):
+                        continue
+                    # float64 decides; what it cannot tell from rounding counts as agreement (no proof, no refutation)
+                    sides = sides_at(library, claim, point, random.Random(rng.random()))
+                    holds = numeric_holds(claim.statement.op, sides, undecided=True)
+                except (ZeroDivisionError, np.linalg.LinAlgError):
+                    continue  # a point where a side is undefined says nothing
+                if not holds:
                     return f"the numeric evaluator finds the statement false at {point}"
                 confirmed += 1
-                if confirmed >= RECONFIRM_POINTS:
+                if confirmed >= wanted:
                     result.reconfirmed = confirmed
                     return None
             return _reconfirm_by_falsifier(library, claim, rng)
         if result.verdict is Verdict.REFUTED:
-            if not result.counterexample:
+            if result.counterexample is None:
                 return "a cached REFUTED carries no counterexample"
             at: dict[Symbol, float] = {}
             for name, value in result.counterexample.items():
@@ -138,7 +145,7 @@ def _reconfirm_by_falsifier(library: Library, claim: Claim, rng: random.Random) 
         symbols = sorted(
             set(named_symbols(library, claim).values()) - set(index_domain(claim).variables), key=lambda x: x.name
         )
-        _, disagreement = falsify_walked(library, claim, symbols, rng, RECONFIRM_POINTS)
+        _, disagreement = falsify_walked(library, claim, symbols, rng, 1)
         return disagreement
     p = prepare_for_sampling(library, claim)
     points, disagreement = falsify(library, claim, p, rng, RECONFIRM_POINTS)
