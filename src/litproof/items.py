@@ -539,8 +539,8 @@ def main_statements(doc: str) -> list[str] | None:
 
     Examples
     --------
-    >>> doc = "Title.\\n\\nMain statements\\n---------------\\n"
-    >>> main_statements(doc + "* eq-1, eq-2   two facts\\n* a.9 : one more\\n")
+    >>> doc = "Title.\n\nMain statements\n---------------\n"
+    >>> main_statements(doc + "* eq-1, eq-2   two facts\n* a.9 : one more\n")
     ['eq-1', 'eq-2', 'a.9']
     """
     match = re.search(r"^Main statements\n-+\n(.*?)(?=^\S[^\n]*\n-+\n|\Z)", doc, re.S | re.M)
