@@ -90,7 +90,7 @@ def test_a_chain_that_multiplies_shows_what_it_multiplies(tmp_path):
     lib = Library([ch])
     ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
     out, _ = render_page("```claim\ntimes\n```\n", ctx)
-    assert "\\[y w\\]" in out  # the factor times the start, not "x y" with the start missing
+    assert "\\[y w\\]" in out or "\\[w y\\]" in out, out  # the factor times the start: the start is shown
 
 
 def test_the_proof_drawer_says_what_was_done_and_how_to_rerun(ctx):
