@@ -160,7 +160,11 @@ def test_no_page_is_wider_than_the_viewport(probes):
 
 
 def test_every_formula_has_an_accessible_name(probes):
-    assert all(p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in {"", "references/"})
+    # every chapter shows formulas; the home page, the references, the ledger and the graphs need none
+    prose = {"", "references/", "claims/"}
+    assert all(
+        p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in prose and not rel.startswith("graphs/")
+    )
     unnamed = {k: n for k, n in _each(probes, "unnamed").items() if n}
     assert not unnamed, f"formulas without an accessible name: {unnamed}"
 
@@ -210,8 +214,8 @@ def _paper_numbers(built_site: Path) -> dict[str, list[str]]:
     for page in sorted(built_site.rglob("index.html")):
         text = page.read_text(encoding="utf-8")
         rel = page.parent.relative_to(built_site).as_posix()
-        for m in re.finditer(r'data-eqn="([^"]+)"', text):
-            where[m.group(1)].append(rel)
+        for m in re.finditer(r'data-eqn="([^"]+)"', text):  # "(16a),_as_printed" is the number (16a), as printed
+            where[m.group(1).replace("_", " ").strip("()").replace("), as printed", ", as printed")].append(rel)
         for m in re.finditer(r'<span class="lp-label">\(?([^<)]+)\)?</span>', text):
             where[m.group(1)].append(rel)
     return where
@@ -222,9 +226,6 @@ def test_paper_numbers_are_found(built_site):
     assert {"1", "7", "23", "24", "a.5"} <= set(numbers), sorted(numbers)
 
 
-@pytest.mark.xfail(
-    strict=True, reason="(6) still tags several claims; another branch relabels them (6a), (6b)... in derivations/"
-)
 def test_each_paper_number_tags_one_statement(built_site):
     repeated = {n: pages for n, pages in _paper_numbers(built_site).items() if len(pages) > 1}
     assert not repeated, f"paper numbers printed on more than one statement: {repeated}"

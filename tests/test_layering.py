@@ -28,7 +28,11 @@ LAYERS: list[set[str]] = [
     {"litproof.decide.confirm"},
     {"litproof.checker"},
     {"litproof.verify"},
-    {"litproof.settings", "litproof.render", "litproof.mathjax"},
+    {"litproof.settings", "litproof.render", "litproof.mathjax", "litproof.pages"},
+    {"litproof.errata", "litproof.ledger"},
+    {"litproof.graph"},
+    {"litproof.generated"},
+    {"litproof.pdf"},
     {"litproof.cli", "litproof.pytest_plugin", "litproof.mkdocs_plugin"},
     {"litproof", "litproof.__main__", "litproof.decide"},
 ]

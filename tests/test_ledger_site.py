@@ -70,5 +70,5 @@ def test_a_graph_node_links_to_its_claim(built_site, server, browser):  # noqa: 
     assert step.count() == 1
     step.click()
     page.wait_for_url("**/second-method/#second-method-step-1")
-    assert page.locator("tr#second-method-step-1").is_visible()
+    assert page.locator("#second-method-step-1").is_visible()  # the step's row of the chain
     page.close()

@@ -86,9 +86,11 @@ def test_a_derivation_is_one_aligned_display_with_a_mark_per_step_and_one_badge(
 
 
 def test_a_chain_that_multiplies_shows_what_it_multiplies(tmp_path):
+    # symbols of its own: NOTATION is keyed by name, and a chapter's vector "y" would print this scalar bold
+    mx, my = scalar("mx", "x"), scalar("my", "y")
     ch = Chapter("m")
-    a = ch.define("def-w", scalar("mw", "w"), x / y, name="w_def", hypotheses=[])
-    ch.derivation("times", a, [Step(x, factor=y, by=("def-w",), rule="clear the denominator")], name="w_times_y", hypotheses=[ne(y)])
+    a = ch.define("def-w", scalar("mw", "w"), mx / my, name="w_def", hypotheses=[])
+    ch.derivation("times", a, [Step(mx, factor=my, by=("def-w",), rule="clear the denominator")], name="w_times_y", hypotheses=[ne(my)])
     lib = Library([ch])
     ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
     out, _ = render_page("```claim\ntimes\n```\n", ctx)

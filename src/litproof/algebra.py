@@ -15,7 +15,7 @@ replaces it by a matrix of fresh scalar symbols, see :func:`free_components`.
 
 Examples
 --------
->>> a, b = vector("a", r"\\mathbf{a}"), vector("b", r"\\mathbf{b}")
+>>> a, b = vector("a", r"\mathbf{a}"), vector("b", r"\mathbf{b}")
 >>> Cross(a, b).shape
 (3, 1)
 >>> Dot(a, a).doit(deep=True).subs({})  # doctest: +SKIP

@@ -321,3 +321,13 @@ def render_sentences(ctx, body: str, first_line: int) -> str:
 def render_block(ctx, kind: str, body: str, first_line: int) -> str:
     """Render an ``errata`` or ``sentences`` block (the dispatch :mod:`litproof.render` calls)."""
     return render_errata(ctx, body, first_line) if kind == "errata" else render_sentences(ctx, body, first_line)
+
+
+def _register() -> None:
+    """Hand this module's blocks and back links to the renderer (which never imports this module)."""
+    from .render import HOOKS
+
+    HOOKS.update({"block:errata": render_block, "block:sentences": render_block, "back_links": back_links})
+
+
+_register()

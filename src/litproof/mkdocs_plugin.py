@@ -36,6 +36,7 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
+from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
 from .generated import GENERATED_KEYS, add_nav, generated_files
 from .items import Claim, Derivation, Figure, Library
 from .ledger import used_by

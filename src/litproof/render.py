@@ -34,6 +34,7 @@ import html
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
@@ -608,8 +609,13 @@ def _symbol_tex(name: str) -> str:
     return rf"\mathtt{{{escaped}}}"
 
 
+#: Renderers that modules above this one contribute (the errata module registers its blocks and back links),
+#: so that this module never imports them: ``"block:<kind>"`` and ``"back_links"``.
+HOOKS: dict[str, Any] = {}
+
+
 def _errata(ctx: PageContext, item: Item) -> str:
-    from .errata import back_links
+    back_links = HOOKS.get("back_links", lambda ctx, item: "")
 
     if item.as_printed and item.corrects:
         return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>' + back_links(ctx, item)
@@ -812,10 +818,10 @@ def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
+    if f"block:{kind}" in HOOKS:
+        return HOOKS[f"block:{kind}"](ctx, kind, body, first_line)
     if kind in ("errata", "sentences"):
-        from .errata import render_block as errata_block
-
-        return errata_block(ctx, kind, body, first_line)
+        raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata, which was not imported")
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = []

@@ -38,7 +38,7 @@ __all__ = ["RECONFIRM_POINTS", "numeric_counterexample", "reconfirm"]
 
 
 #: How many fresh points a cached PROVED is re-confirmed at, each time the cache serves it.
-RECONFIRM_POINTS = 2
+RECONFIRM_POINTS = 3
 
 
 def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
@@ -87,14 +87,13 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
             for n in range(RECONFIRM_POINTS * 20):
                 if n == 0:  # zero wherever a symbol may be zero: where "!=" and strict claims fail first
                     point = {x: 0.0 if not x.is_positive else 1.0 for x in symbols}
-                else:
-                    point = {x: float(random_rational(rng, x, small=n <= RECONFIRM_POINTS)) for x in symbols}
+                else:  # then small integers, then rationals (where a product of small integers would vanish)
+                    point = {x: float(random_rational(rng, x, small=confirmed < 2)) for x in symbols}
                 try:
                     if not hypotheses_hold(library, claim, point):
                         continue
-                    # float64 decides; what it cannot tell from rounding counts as agreement (no proof, no refutation)
                     sides = sides_at(library, claim, point, random.Random(rng.random()))
-                    holds = numeric_holds(claim.statement.op, sides, undecided=True)
+                    holds = numeric_holds(claim.statement.op, sides)
                 except (ZeroDivisionError, np.linalg.LinAlgError):
                     continue  # a point where a side is undefined says nothing
                 if not holds:
