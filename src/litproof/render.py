@@ -677,7 +677,8 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         mark = _mark(ctx, claim.id, n + 1, ctx.results.get(claim.id))
         cells.append(f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div><div class="lp-why">{"; ".join(why)} {mark}</div>')
         previous = step.expr
-    label = f'<div class="lp-chain-label">{_math(_number(item.label))}</div>' if item.label else ""
+    number = html.escape((item.label or "").strip("()").replace("), as printed", ", as printed"), quote=True)
+    label = f'<div class="lp-chain-label" data-eqn="{number}">{_math(_number(item.label))}</div>' if item.label else ""
     chain = f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">{"".join(cells)}</div>{label}</div>'
     return chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 

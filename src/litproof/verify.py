@@ -141,7 +141,7 @@ def progress_bar(stream: TextIO = sys.stderr, width: int = 30) -> ProgressFn:
 
     def draw(done: int, total: int, label: str) -> None:
         filled = int(width * done / max(total, 1))
-        if not tty and filled == shown["last"] and done != total:
+        if not tty and done != total:  # a log gets one line, at the end; a terminal gets the moving bar
             return
         shown["last"] = filled
         start, end = ("\r", "") if tty else ("", "\n")
@@ -454,16 +454,15 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
             per_chapter[owner.chapter] = per_chapter.get(owner.chapter, 0.0) + r.seconds
     if any(v > 0 for v in per_chapter.values()):
         lines.append("proof seconds by chapter: " + ", ".join(f"{ch} {sec:.2f}" for ch, sec in per_chapter.items()))
+    # the slowest proofs, by the seconds of the run that decided them (a cached result keeps its own)
     ranked = sorted(
-        (
-            (r.seconds, id)
-            for id, r in results.items()
-            if not r.cached and not isinstance(library.items.get(id), Derivation)
-        ),
+        ((r.seconds, id, r.cached) for id, r in results.items() if not isinstance(library.items.get(id), Derivation)),
         reverse=True,
     )
     if ranked and ranked[0][0] > 0:
-        lines.append("slowest: " + ", ".join(f"{id} {s:.2f} s" for s, id in ranked[:slowest]))
+        lines.append(
+            "slowest: " + ", ".join(f"{id} {s:.2f} s" + (" (cached)" if c else "") for s, id, c in ranked[:slowest])
+        )
     for r in results.values():
         for warning in r.warnings:
             lines.append(f"warning: {warning} ({source_of(library, r.id)})")
