@@ -21,19 +21,7 @@ from __future__ import annotations
 
 import re
 
-from sympy import (
-    Basic,
-    ImmutableMatrix,
-    Inverse,
-    KroneckerDelta,
-    LeviCivita,
-    MatPow,
-    MatrixSymbol,
-    Mul,
-    Pow,
-    Rel,
-    Transpose,
-)
+from sympy import Basic, ImmutableMatrix, Inverse, KroneckerDelta, LeviCivita, MatPow, MatrixSymbol, Mul, Pow, Rel, Transpose
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.tensor.array import NDimArray
