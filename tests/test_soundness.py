@@ -24,8 +24,8 @@ from sympy import Determinant, Integer, Inverse, KroneckerDelta, LeviCivita, Mat
 from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix, ne, scalar, vector
 from litproof.algebra import INDEXED, components
 from litproof.checker import check, check_claim
-from litproof.items import LibraryError
 from litproof.decide.numeric import judge_each
+from litproof.items import LibraryError
 from litproof.verify import Verifier, cache_key, cache_meta, package_digest, summary_table
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -165,7 +165,9 @@ def test_soundness_an_inverted_matrix_needs_a_hypothesis():
 
     def build(ch, hyps=()):
         ch.variable("var-Qs", Q, name="block")
-        ch.claim("inv", eq(MatMul(Q, Inverse(Q)), MatMul(Inverse(Q), Q)), name="inverse_commutes", hypotheses=list(hyps))
+        ch.claim(
+            "inv", eq(MatMul(Q, Inverse(Q)), MatMul(Inverse(Q), Q)), name="inverse_commutes", hypotheses=list(hyps)
+        )
 
     lib = lib_of(build)
     assert check_claim(lib, lib["inv"]).verdict is Verdict.UNKNOWN
@@ -218,7 +220,20 @@ CHAPTER = """
 
 def run_cli(root: Path, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "litproof", "verify", "--package", "content", "--quiet", "--report", str(root / "report.json"), "--cache", str(root / "cache"), *args],
+        [
+            sys.executable,
+            "-m",
+            "litproof",
+            "verify",
+            "--package",
+            "content",
+            "--quiet",
+            "--report",
+            str(root / "report.json"),
+            "--cache",
+            str(root / "cache"),
+            *args,
+        ],
         cwd=root,
         capture_output=True,
         text=True,
@@ -241,7 +256,13 @@ def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
 
 
 def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path):
-    write_package(tmp_path, {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2")})
+    write_package(
+        tmp_path,
+        {
+            "content/__init__.py": "",
+            "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2"),
+        },
+    )
     run = run_cli(tmp_path, "--only", "sqare-id")
     assert run.returncode == 2
     assert "no item 'sqare-id'" in run.stderr and "square-id" in run.stderr
@@ -279,7 +300,10 @@ def test_soundness_citing_a_refuted_claim_makes_the_step_unknown(tmp_path):
     lib = lib_of(chain(lambda a: Step(2 * x + 2 * y, by=("def-a", "wrong"))))
     results = Verifier(lib, cache_dir=tmp_path).run()
     assert results["wrong"].verdict is Verdict.REFUTED
-    assert results["d/step-1"].verdict is Verdict.UNKNOWN and "cites wrong, which is REFUTED" in results["d/step-1"].message
+    assert (
+        results["d/step-1"].verdict is Verdict.UNKNOWN
+        and "cites wrong, which is REFUTED" in results["d/step-1"].message
+    )
     assert results["d"].verdict is not Verdict.PROVED
 
 
@@ -343,7 +367,11 @@ def test_soundness_sampling_satisfies_linear_hypotheses():
 
 
 def test_soundness_the_walked_numeric_check_honours_index_hypotheses():
-    lib = lib_of(lambda ch: ch.claim("off", eq(KroneckerDelta(j, 1), 0), name="off_diagonal", ranges=[(j, 1, 3)], hypotheses=[ge(j, 2)]))
+    lib = lib_of(
+        lambda ch: ch.claim(
+            "off", eq(KroneckerDelta(j, 1), 0), name="off_diagonal", ranges=[(j, 1, 3)], hypotheses=[ge(j, 2)]
+        )
+    )
     assert check_claim(lib, lib["off"]).verdict is Verdict.PROVED
 
 
@@ -376,7 +404,11 @@ def test_soundness_a_failing_step_is_reported_at_its_own_line(tmp_path):
 
     lib = lib_of(build)
     results = Verifier(lib, cache_dir=tmp_path).run()
-    line = next(n for n, text in enumerate(Path(__file__).read_text().splitlines(), 1) if "the line the report must name" in text)
+    line = next(
+        n
+        for n, text in enumerate(Path(__file__).read_text().splitlines(), 1)
+        if "the line the report must name" in text
+    )
     table = summary_table(lib, results, 0.0)
     assert "FAIL d/step-2: REFUTED" in table and f"tests/{HERE}:{line}" in table
 
