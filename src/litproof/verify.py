@@ -211,19 +211,29 @@ class Verifier:
             self.warnings.append(f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh")
         return why is None
 
-    def _reconfirm_all(self, hits: list[tuple[Claim, str, Result]]) -> list[str | None]:
-        """Re-confirm every cached hit, on worker processes when there are many (it is most of a cached run)."""
+    def _serve(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None, str | None]:
+        """Return the claim's key, its cached entry (metadata matched) and why re-confirmation failed, if it did."""
+        key, hit = self._cached(claim, cache)
+        why = reconfirm(self.library, claim, hit, random.Random()) if hit is not None else None
+        return key, hit, why
+
+    def _serve_all(self, claims: list[Claim], cache: ProofCache) -> list[tuple[str, Result | None, str | None]]:
+        """Look up and re-confirm every claim's entry, on worker processes when there are many.
+
+        Fingerprints and re-confirmation are most of a cached run, and each claim's is independent.
+        """
         jobs = self.jobs if self.jobs is not None else min(2, os.cpu_count() or 1)
-        if jobs <= 1 or len(hits) < 32 or "fork" not in multiprocessing.get_all_start_methods():
-            return [reconfirm(self.library, claim, hit, random.Random()) for claim, _, hit in hits]
-        global _WORKER
-        _WORKER = (self.library, [(c, h) for c, _, h in hits], self.timeout, self.samples)
-        out: list[str | None] = [None] * len(hits)
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
-            for n, why, points in pool.imap_unordered(_reconfirm_in_worker, range(len(hits)), chunksize=8):
-                out[n] = why
-                hits[n][2].reconfirmed = points
-        _WORKER = None
+        if not self.use_cache or jobs <= 1 or len(claims) < 32 or "fork" not in multiprocessing.get_all_start_methods():
+            return [self._serve(claim, cache) for claim in claims]
+        global _SERVING
+        _SERVING = (self, claims, cache.directory)
+        out: list[tuple[str, Result | None, str | None]] = [("", None, None)] * len(claims)
+        try:
+            with multiprocessing.get_context("fork").Pool(jobs) as pool:
+                for n, served in pool.imap_unordered(_serve_in_worker, range(len(claims)), chunksize=8):
+                    out[n] = served
+        finally:
+            _SERVING = None
         return out
 
     def _store(self, claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
@@ -270,7 +280,7 @@ class Verifier:
             return aggregate(item, [self.check_one(c, cache) for c in item.step_claims()])
         return Result(id=item.id, verdict=Verdict.DEFINED)
 
-    def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:  # noqa: C901 - the stages of one run, in order
+    def run(self, ids: Iterable[str] | None = None, progress: ProgressFn | None = None) -> dict[str, Result]:
         """Check the items (all, or ``ids``); return results by id, steps included.
 
         Claims the cache cannot serve are checked on ``jobs`` worker processes.
@@ -282,15 +292,9 @@ class Verifier:
         done = 0
         checked: dict[str, Result] = {}
         todo: list[tuple[Claim, str]] = []
-        hits: list[tuple[Claim, str, Result]] = []
-        for claim in claims:
-            key, hit = self._cached(claim, cache)
-            if hit is not None:
-                hits.append((claim, key, hit))
-            else:
-                todo.append((claim, key))
-        for (claim, key, hit), why in zip(hits, self._reconfirm_all(hits), strict=True):
-            if self._reconfirmed(claim, hit, why):
+        for claim, (key, hit, why) in zip(claims, self._serve_all(claims, cache), strict=True):
+            cache.used.add(key)
+            if hit is not None and self._reconfirmed(claim, hit, why):
                 hit.id = claim.id
                 checked[claim.id] = hit
                 done += 1
@@ -350,13 +354,14 @@ class Verifier:
 _WORKER: tuple | None = None
 
 
-def _reconfirm_in_worker(n: int) -> tuple[int, str | None, int]:
-    """Re-confirm cached hit ``n`` of the batch the parent set up before forking."""
-    assert _WORKER is not None, "set by the parent before forking"
-    library, hits, _, _ = _WORKER
-    claim, hit = hits[n]
-    why = reconfirm(library, claim, hit, random.Random())
-    return n, why, hit.reconfirmed
+_SERVING: tuple | None = None
+
+
+def _serve_in_worker(n: int) -> tuple[int, tuple[str, Result | None, str | None]]:
+    """Look up and re-confirm claim ``n`` of the batch the parent set up before forking."""
+    assert _SERVING is not None, "set by the parent before forking"
+    verifier, claims, directory = _SERVING
+    return n, verifier._serve(claims[n], ProofCache(directory))
 
 
 def _check_in_worker(n: int) -> tuple[int, Result]:

@@ -574,6 +574,9 @@ def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
     a, b = np.broadcast_arrays(
         np.asarray(a, dtype=object if precise else float), np.asarray(b, dtype=object if precise else float)
     )
+    if not precise and op in {"=", "!="} and a.size > 64 and np.array_equal(a, b):
+        # the common case over index arrays: the two sides agree to the last bit everywhere
+        return np.broadcast_to(np.int8(1 if op == "=" else 0), a.shape)
     d = (a - b).astype(float) if not precise else np.vectorize(lambda x: float(x), otypes=[float])(a - b)
     size = np.maximum(np.abs(a.astype(float)), np.abs(b.astype(float)))
     small = np.abs(d) <= RTOL * size + (FLOOR if precise else 0.0)
