@@ -79,7 +79,7 @@ from ..algebra import (
     free_components,
 )
 
-__all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "close_each", "holds", "judge_each"]
+__all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "holds", "judge_each"]
 
 
 def _elimination_det(rows: list[list[Any]]) -> Any:
@@ -590,11 +590,6 @@ def judge_each(op: str, a: Any, b: Any, precise: bool = False) -> np.ndarray:
         out = np.where(holds(op, d, margin), 1, 0)
         unsure = np.zeros(d.shape, dtype=bool) if precise else (np.abs(d) <= 1e-6 * (1.0 + size))
     return np.where(unsure, -1, out)
-
-
-def close_each(a: Any, b: Any) -> Any:
-    """Return, entry by entry, whether two float arrays are equal to the relative tolerance RTOL."""
-    return judge_each("=", a, b) == 1
 
 
 def close(a: Any, b: Any, rtol: float = RTOL) -> bool:

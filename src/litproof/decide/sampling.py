@@ -267,15 +267,9 @@ def sides_at(
     return evaluate
 
 
-def numeric_holds(op: str, evaluate: Callable[[bool], tuple[Any, Any]], undecided: bool | None = None) -> bool:
-    """Decide ``lhs op rhs`` numerically: in float64, and at PRECISE_DIGITS digits where float64 cannot tell.
-
-    ``undecided`` (re-confirmation only) answers for what float64 cannot tell
-    from rounding, instead of the slower precise evaluation.
-    """
+def numeric_holds(op: str, evaluate: Callable[[bool], tuple[Any, Any]]) -> bool:
+    """Decide ``lhs op rhs`` numerically: in float64, and at PRECISE_DIGITS digits where float64 cannot tell."""
     verdict = _judge(op, *evaluate(False))
-    if verdict is None and undecided is not None:
-        return undecided
     if verdict is not True:  # undecided, or a disagreement that cancellation in float64 could fake
         try:
             verdict = _judge(op, *evaluate(True), precise=True)
