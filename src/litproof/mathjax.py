@@ -31,6 +31,8 @@ import subprocess
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
+from ._files import write_atomically
+
 __all__ = ["MathError", "MathRenderer", "drop_speech_text", "find_math", "glyph_defs", "replace_math", "share_groups"]
 
 SCRIPT = Path(__file__).with_name("mathjax_svg.cjs")
@@ -96,7 +98,7 @@ class MathRenderer:
         self.cache.parent.mkdir(parents=True, exist_ok=True)
         formulas = {k: self._stored[k] for k in sorted(self._used) if k in self._stored}
         data = {"engine": self._engine(), "css": self.css, "formulas": formulas, "glyphs": dict(sorted(self.glyphs.items()))}
-        self.cache.write_text(json.dumps(data, sort_keys=True), encoding="utf-8")
+        write_atomically(self.cache, json.dumps(data, sort_keys=True))
 
     # -- the node process ------------------------------------------------------
 

@@ -32,6 +32,7 @@ from typing import Any, TextIO
 
 import sympy
 
+from ._files import write_atomically
 from ._version import __version__
 from .checker import MIN_SAMPLES, WALK_ABOVE, Result, Verdict, aggregate, check_claim, expected_verdict, reconfirm
 from .items import Claim, Derivation, Item, Library
@@ -119,7 +120,7 @@ class ProofCache:
         self.directory.mkdir(parents=True, exist_ok=True)
         self.used.add(key)
         entry = {"key": key, "meta": meta, "result": result.to_json()}
-        (self.directory / f"{key}.json").write_text(json.dumps(entry, sort_keys=True))
+        write_atomically(self.directory / f"{key}.json", json.dumps(entry, sort_keys=True))
 
     def prune(self) -> int:
         """Delete entries that this run did not use; return how many."""
@@ -437,7 +438,7 @@ def write_report(
         "items": entries,
     }
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(report, indent=2, ensure_ascii=False) + "\n")
+    write_atomically(path, json.dumps(report, indent=2, ensure_ascii=False) + "\n")
     return report
 
 
