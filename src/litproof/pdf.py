@@ -23,7 +23,7 @@ import html
 import re
 import shutil
 import time
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urljoin, urlsplit
@@ -115,7 +115,7 @@ def book_html(
     pages: Mapping[str, int] | None = None,
 ) -> str:
     """Return the whole book as one HTML document; ``pages`` gives the page of each id, once known."""
-    pages = pages or {}
+    pages = pages if pages is not None else {}
     urls = {c.url: c for c in chapters}
     seen: set[str] = set()
     rename: dict[tuple[str, str], str] = {}
@@ -155,11 +155,16 @@ def _toc_entry(c: Chapter, rename: Mapping[tuple[str, str], str], pages: Mapping
     """One chapter of the contents, with its sections (the page's h2 headings) and their pages."""
 
     def line(target: str, words: str) -> str:
-        return f'<a href="#{target}">{html.escape(words)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{pages.get(target, "")}</span>'
+        return f'<a href="#{target}">{html.escape(words)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{_page_number(pages[target]) if target in pages else ""}</span>'
 
     sections = [(rename.get((c.url, id), id), _text(_HEADERLINK.sub("", words))) for id, words in _H2.findall(c.html)]
     inner = "".join(f'<li class="lp-toc-section">{line(target, words)}</li>' for target, words in sections)
     return f'<li class="lp-toc-chapter">{line("ch-" + c.slug, c.title)}</li>{inner}'
+
+
+def _page_number(n: int) -> str:
+    """Return a page number in a box as wide as three digits, so that a pass that knows it lays out as the one before."""
+    return f'<span class="lp-pn">{n}</span>'
 
 
 def _link(m: re.Match, c: Chapter, urls, rename, owner_of, pages, strings) -> str:
@@ -175,7 +180,8 @@ def _link(m: re.Match, c: Chapter, urls, rename, owner_of, pages, strings) -> st
     id = rename.get((page, target.fragment), target.fragment) if target.fragment else f"ch-{urls[page].slug}"
     out = f'<a {before}href="#{id}"{after}>{words}</a>'
     if page != c.url and id in pages:
-        out += f'<span class="lp-pageref"> ({html.escape(strings["page_ref"].format(page=pages[id]))})</span>'
+        words = html.escape(strings["page_ref"]).format(page=_page_number(pages[id]))
+        out += f'<span class="lp-pageref"> ({words})</span>'
     return out
 
 
@@ -197,6 +203,7 @@ body { margin: 0; font-family: -apple-system, "Segoe UI", Roboto, Helvetica, Ari
 .md-typeset h1 { break-before: avoid; }
 .md-typeset a { color: #283593; text-decoration: none; }
 .lp-pageref { color: #666; font-size: .85em; white-space: nowrap; }
+.lp-pn { display: inline-block; min-width: 3ch; font-variant-numeric: tabular-nums; text-align: right; }
 mjx-container[jax="SVG"][display="true"] { position: relative; }
 .lp-print-tag { position: absolute; right: 0; top: 50%; transform: translateY(-50%); color: transparent; font-size: .9em; }
 details.lp-proof > summary::before, details.lp-proof > summary::after { display: none; }
@@ -205,6 +212,22 @@ details.lp-proof > summary::before, details.lp-proof > summary::after { display:
 .lp-item, .lp-steps-wrap, figure, tr { break-inside: avoid; }
 .md-typeset h2, .md-typeset h3 { break-after: avoid; }
 """
+
+
+class _Placeholder(Mapping[str, int]):
+    """Every id "is on" page 100: as wide as a real page number of a book of a hundred pages or more."""
+
+    def __getitem__(self, key: str) -> int:
+        return 100
+
+    def __contains__(self, key: object) -> bool:
+        return True
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(())
+
+    def __len__(self) -> int:
+        return 0
 
 
 def _destinations(path: Path) -> dict[str, int]:
@@ -244,7 +267,9 @@ def build_pdf(
     footer = (
         '<div style="width:100%;font-size:8px;text-align:center;color:#666;"><span class="pageNumber"></span></div>'
     )
-    pages: dict[str, int] = {}
+    # the first pass prints a placeholder number wherever a page number goes, so that the numbers
+    # the next pass prints take about the same room and move nothing: two passes, usually
+    pages: Mapping[str, int] = _Placeholder()
     passes = 0
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
