@@ -42,9 +42,9 @@ pdf: site
 serve: setup verify
 	$(BIN)/mkdocs serve --strict --dev-addr 127.0.0.1:8000
 
-## test: the whole suite: engine, every claim, the site build, a real browser
+## test: the whole suite: engine, every claim, the site build, a real browser (one worker per core)
 test: setup
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto --dist loadfile --no-loadscope-reorder
 
 ## check: lint and the fast tier (no mutation tests, no site build, no browser)
 check: lint

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import fcntl
 import os
 import subprocess
 import sys
@@ -14,23 +15,48 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="session")
 def built_site(tmp_path_factory) -> Path:
-    """Build the site under --strict into a temporary folder and return it."""
-    out = tmp_path_factory.mktemp("site")
-    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
-    run = subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(out)],
-        cwd=ROOT,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert run.returncode == 0, f"mkdocs build --strict failed:\n{run.stdout}\n{run.stderr}"
+    """Build the site under --strict once per run and return it.
+
+    Under pytest-xdist every worker asks for it; the first builds it into the
+    run's shared temporary folder while holding a lock, and the others wait and
+    reuse it (or repeat its failure, without building again).
+    """
+    base = tmp_path_factory.getbasetemp()
+    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+    out, failed = shared / "site", shared / "site.failed"
+    with (shared / "site.lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if failed.exists():
+            pytest.fail(failed.read_text(encoding="utf-8"), pytrace=False)
+        if not (out / ".built").exists():
+            env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
+            run = subprocess.run(
+                [sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(out)],
+                cwd=ROOT,
+                env=env,
+                capture_output=True,
+                text=True,
+                timeout=600,
+            )
+            if run.returncode != 0:
+                failed.write_text(f"mkdocs build --strict failed:\n{run.stdout}\n{run.stderr}", encoding="utf-8")
+                pytest.fail(failed.read_text(encoding="utf-8"), pytrace=False)
+            (out / ".built").touch()
     return out
 
 
+#: The modules that take longest: each runs on one worker, so they start first.
+HEAVY = {"test_pdf.py", "test_browser_pages.py"}
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Mark the tiers by what a test needs: a built site, a browser; the mutation tests are slow."""
+    """Mark the tiers by what a test needs (a site, a browser; mutation tests are slow); group the heavy ones.
+
+    Under pytest-xdist (``make test`` runs ``--dist loadfile
+    --no-loadscope-reorder``) a module runs on one worker; the :data:`HEAVY`
+    ones move to the front so that they start first, and the small modules fill
+    in around them.
+    """
     for item in items:
         fixtures = set(getattr(item, "fixturenames", ()))
         if "browser" in fixtures or "page" in fixtures:
@@ -41,3 +67,4 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
             k in item.name for k in ("sign_flip", "index_swap", "off_by_one")
         ):
             item.add_marker(pytest.mark.slow)
+    items.sort(key=lambda item: item.path.name not in HEAVY)

@@ -8,7 +8,6 @@ import os
 import shutil
 import threading
 from pathlib import Path
-from urllib.parse import urlparse
 
 import pytest
 
@@ -52,25 +51,6 @@ def site_pages(site: Path) -> list[str]:
         rel = page.parent.relative_to(site).as_posix()
         out.append("" if rel == "." else rel + "/")
     return out
-
-
-def test_every_page_renders_its_math_offline(built_site, server, browser):
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    for rel in site_pages(built_site):
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
-        requests: list[str] = []
-        page.on("request", lambda r, log=requests: log.append(r.url))
-        page.goto(server + rel, wait_until="networkidle")
-        errors = page.locator("mjx-merror, [data-mjx-error], .MathJax_Error").count()
-        assert errors == 0, f"{rel}: {errors} math errors"
-        text = page.evaluate("document.body.innerText")
-        left = [t for t in RAW_TEX if t in text]
-        assert not left, f"{rel}: raw TeX left in the page: {left}"
-        outside = [u for u in requests if urlparse(u).scheme not in {"data", "blob", "about"} and urlparse(u).hostname != "127.0.0.1"]
-        assert not outside, f"{rel}: requests left 127.0.0.1: {outside}"
-        name = rel.strip("/").replace("/", "_") or "index"
-        page.screenshot(path=str(SHOTS / f"{name}.png"), full_page=True)
-        page.close()
 
 
 def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, browser):

@@ -1,9 +1,10 @@
 """Every page in a real browser, on a phone and a desktop, in light and dark: layout, names, ids, contrast.
 
-Each page is loaded at 390 px and 1280 px wide, with the system colour scheme
-light and dark (Material's palette follows it). One pass per load collects
-what the assertions need; a full-page screenshot of each goes to
-``build/screenshots/<page>-<scheme>-<width>.png``, and the time until every
+Each page is loaded once and looked at in the light and the dark scheme (the
+system setting emulated, Material's palette toggle clicked), 1280 px and 390 px
+wide. One pass per scheme and width collects what the assertions need; full-page
+screenshots (light, dark, and light on a phone) go to
+``build/screenshots/<page>-<scheme>-<width>.jpg`` (``.png`` for a page too tall for JPEG), and the time until every
 formula is laid out goes to ``build/screenshots/timings.json`` (measured, not
 asserted: speed belongs to benchmarks).
 """
@@ -14,18 +15,26 @@ import json
 import re
 from collections import defaultdict
 from pathlib import Path
+from urllib.parse import urlparse
 
 import pytest
-from test_browser import SHOTS, browser, server, site_pages  # noqa: F401  (browser and server are fixtures)
+from test_browser import RAW_TEX, SHOTS, browser, server, site_pages  # noqa: F401  (browser and server are fixtures)
 
 WIDTHS = (390, 1280)
 SCHEMES = ("light", "dark")
+#: the Material palette each system colour scheme selects (mkdocs.yml)
+PALETTE = {"light": "default", "dark": "slate"}
+#: the full-page screenshots taken of every page: light, dark, and a phone
+SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
 MAX_PAGE_BYTES = 500 * 1024
+#: JPEG cannot hold an image taller than this; a taller page is saved as PNG
+JPEG_MAX = 65_000
 MIN_CONTRAST = 4.5
 #: anything that shows a verdict as coloured text or a coloured chip
 BADGES = ".lp-badge, .lp-step-badge, [class*='lp-badge'], [class*='lp-mark'], [class*='lp-check']"
 #: the rows of a derivation chain: its formulas outside the quiet parts (justifications, conditions, drawer)
 CHAIN_MATH = ".lp-derivation .lp-math"
+MATH_ERRORS = "mjx-merror, [data-mjx-error], .MathJax_Error"
 QUIET = ".lp-step-why, .lp-why, .lp-conditions, .lp-proof, .lp-refutation, .lp-errata, .lp-head, .lp-label"
 
 PROBE = """
@@ -36,7 +45,8 @@ PROBE = """
   out.clientWidth = doc.clientWidth;
   // who sticks out: the outermost elements wider than the viewport that do not scroll themselves
   out.wide = [];
-  for (const el of document.querySelectorAll('.md-content *')) {
+  const culprits = out.scrollWidth > out.clientWidth ? document.querySelectorAll('.md-content *') : [];
+  for (const el of culprits) {
     const r = el.getBoundingClientRect();
     if (r.right > doc.clientWidth + 1 && out.wide.length < 5) {
       let p = el.parentElement, clipped = false;
@@ -81,15 +91,21 @@ PROBE = """
   const article = document.querySelector('.md-content .md-typeset');
   const body = article ? parseFloat(getComputedStyle(article).fontSize) : 16;
   out.small = [];
+  const exOf = {};
   for (const m of document.querySelectorAll(chain)) {
     if (m.closest(quiet)) continue;
     for (const svg of m.querySelectorAll('mjx-container > svg')) {
-      const fs = parseFloat(getComputedStyle(svg.parentElement).fontSize);
-      const probe = document.createElement('span');
-      probe.style.cssText = 'display:inline-block;width:100ex;position:absolute;visibility:hidden';
-      svg.parentElement.appendChild(probe);
-      const ex = probe.getBoundingClientRect().width / 100;
-      probe.remove();
+      const style = getComputedStyle(svg.parentElement);
+      const fs = parseFloat(style.fontSize);
+      const font = style.fontSize + ' ' + style.fontFamily;
+      if (!(font in exOf)) {  // one measurement per font: each one forces a layout of the whole page
+        const probe = document.createElement('span');
+        probe.style.cssText = 'display:inline-block;width:100ex;position:absolute;visibility:hidden';
+        svg.parentElement.appendChild(probe);
+        exOf[font] = probe.getBoundingClientRect().width / 100;
+        probe.remove();
+      }
+      const ex = exOf[font];
       const want = parseFloat(svg.getAttribute('height')) * ex;
       const got = svg.getBoundingClientRect().height;
       if (fs < body * 0.99 || (want > 0 && got < want * 0.99)) {
@@ -114,20 +130,44 @@ def _name(rel: str) -> str:
 
 @pytest.fixture(scope="module")
 def probes(built_site, server, browser):  # noqa: F811
-    """Load every page at each width and scheme once; return what the probe saw, keyed by (page, width, scheme)."""
+    """Load every page once and look at it in each scheme and at each width; return what the probe saw.
+
+    The key is (page, width, scheme). A page is loaded at the widest width and
+    then narrowed in place (Material and the build-time SVG reflow without a
+    reload). The dark scheme is reached as a reader reaches it: the system
+    setting (``prefers-color-scheme``) emulated and Material's own palette
+    toggle clicked. That the palette follows the system setting at load is
+    :func:`test_a_dark_system_loads_the_dark_palette`. Once the page has been
+    looked at, the network must have gone idle, so that every request the page
+    made is in the log.
+    """
     SHOTS.mkdir(parents=True, exist_ok=True)
     seen = {}
-    for scheme in SCHEMES:
-        for width in WIDTHS:
-            context = browser.new_context(viewport={"width": width, "height": 900}, color_scheme=scheme)
-            for rel in site_pages(built_site):
-                page = context.new_page()
-                page.goto(server + rel, wait_until="load")
-                seen[rel, width, scheme] = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
-                seen[rel, width, scheme]["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-                page.screenshot(path=str(SHOTS / f"{_name(rel)}-{scheme}-{width}.png"), full_page=True)
-                page.close()
-            context.close()
+    context = browser.new_context(viewport={"width": max(WIDTHS), "height": 900})
+    for rel in site_pages(built_site):
+        page = context.new_page()
+        requests: list[str] = []
+        page.on("request", lambda r, log=requests: log.append(r.url))
+        page.goto(server + rel, wait_until="load")
+        for scheme in SCHEMES:
+            page.set_viewport_size({"width": max(WIDTHS), "height": 900})
+            _palette(page, scheme)  # the toggle is clicked at desktop width
+            for width in sorted(WIDTHS, reverse=True):
+                page.set_viewport_size({"width": width, "height": 900})
+                p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
+                p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+                p["mathErrors"] = page.locator(MATH_ERRORS).count()
+                text = page.evaluate("document.body.innerText")
+                p["rawTex"] = [t for t in RAW_TEX if t in text]
+                seen[rel, width, scheme] = p
+                if (scheme, width) in SHOTS_OF:
+                    tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
+                    page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
+        page.wait_for_load_state("networkidle")  # by now, usually long since reached
+        for key in [k for k in seen if k[0] == rel]:
+            seen[key]["outside"] = [u for u in requests if not _local(u)]
+        page.close()
+    context.close()
     timings = {
         f"{_name(rel)} {width}px {scheme}": {
             "load_ms": round(p["loadMs"] or 0),
@@ -139,15 +179,51 @@ def probes(built_site, server, browser):  # noqa: F811
     return seen
 
 
+def _palette(page, scheme: str) -> None:
+    """Set the system colour scheme, and switch Material's palette with its own toggle if it shows the other one."""
+    page.emulate_media(color_scheme=scheme)
+    want = PALETTE[scheme]
+    if page.evaluate("document.body.getAttribute('data-md-color-scheme')") != want:
+        page.locator("label.md-header__button[for^='__palette']:visible").first.click()
+        page.wait_for_function(f"document.body.getAttribute('data-md-color-scheme') === {want!r}")
+
+
+def _local(url: str) -> bool:
+    """Return True for a request that stays on this machine (127.0.0.1, data: and blob: URLs)."""
+    parts = urlparse(url)
+    return parts.scheme in {"data", "blob", "about"} or parts.hostname == "127.0.0.1"
+
+
+def _shot(rel: str, scheme: str, width: int, kind: str) -> Path:
+    """Return where a screenshot goes: JPEG, or PNG for a page taller than JPEG allows."""
+    return SHOTS / f"{_name(rel)}-{scheme}-{width}.{kind}"
+
+
+def test_every_page_renders_its_math_offline(probes):
+    errors = {k: n for k, n in _each(probes, "mathErrors").items() if n}
+    assert not errors, f"pages with math errors: {errors}"
+    raw = {k: v for k, v in _each(probes, "rawTex").items() if v}
+    assert not raw, f"raw TeX left in pages: {raw}"
+    outside = {k: v for k, v in _each(probes, "outside").items() if v}
+    assert not outside, f"requests that left 127.0.0.1: {outside}"
+
+
 def _each(probes, key):
     return {f"{rel or 'index'} at {width}px, {scheme}": p[key] for (rel, width, scheme), p in probes.items()}
 
 
-def test_dark_scheme_follows_the_system_setting(probes):
+def test_the_palette_toggle_reaches_each_scheme(probes):
     for (rel, _, scheme), p in probes.items():
-        assert p["scheme"] == ("slate" if scheme == "dark" else "default"), (
-            f"{rel}: palette {p['scheme']} under a {scheme} system"
-        )
+        assert p["scheme"] == PALETTE[scheme], f"{rel}: palette {p['scheme']} under a {scheme} system"
+
+
+@pytest.mark.parametrize("rel", ["", "pinhole/", "claims/"])
+def test_a_dark_system_loads_the_dark_palette(built_site, server, browser, rel):  # noqa: F811
+    context = browser.new_context(color_scheme="dark")
+    page = context.new_page()
+    page.goto(server + rel, wait_until="load")
+    assert page.evaluate("document.body.getAttribute('data-md-color-scheme')") == PALETTE["dark"]
+    context.close()
 
 
 def test_no_page_is_wider_than_the_viewport(probes):
@@ -256,6 +332,6 @@ def test_figures_have_alt_text_in_words(built_site):
 
 def test_screenshots_cover_every_page(probes, built_site):
     for rel in site_pages(built_site):
-        for scheme in SCHEMES:
-            for width in WIDTHS:
-                assert (SHOTS / f"{_name(rel)}-{scheme}-{width}.png").stat().st_size > 10_000
+        for scheme, width in sorted(SHOTS_OF):
+            shots = [p for kind in ("jpg", "png") if (p := _shot(rel, scheme, width, kind)).exists()]
+            assert shots and shots[0].stat().st_size > 10_000, f"no screenshot of {rel} at {width}px, {scheme}"
