@@ -24,13 +24,16 @@ from __future__ import annotations
 import html
 from collections.abc import Iterable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 from sympy import Basic
 
 from .items import Claim, Definition, Departure, Derivation, Item, Library, Relation
 from .printing import paper_latex
+
+if TYPE_CHECKING:
+    from .render import PageContext
 
 __all__ = [
     "ERRATA_KEY",
@@ -83,7 +86,7 @@ def errata_items(library: Library) -> list[Item]:
 # -- the errata chapter ------------------------------------------------------------------
 
 
-def _words(ctx, key: str) -> str:
+def _words(ctx: PageContext, key: str) -> str:
     from .render import RenderError
 
     if key not in ctx.strings:
@@ -105,7 +108,7 @@ def _formula(value: Any, display: bool = True) -> str:
 
 
 def _statement(item: Item) -> str:
-    """The displayed statement of a claim, a derivation (its start and conclusion) or a definition."""
+    """Return the displayed statement of a claim, a derivation (its start and conclusion) or a definition."""
     from .render import RELATIONS, _math, _relation
 
     if isinstance(item, Claim):
@@ -126,14 +129,14 @@ def _title(item: Item) -> str:
     return item.label or item.id
 
 
-def _link(ctx, id: str) -> str:
+def _link(ctx: PageContext, id: str) -> str:
     item = ctx.library[id]
     text = html.escape(_title(item))
     href = _entry_href(ctx, id) if isinstance(item, Departure) else ctx.href(id)
     return f'<a href="{href}">{text}</a>'
 
 
-def _entry_href(ctx, id: str) -> str:
+def _entry_href(ctx: PageContext, id: str) -> str:
     return ctx.anchors.get(ERRATA_KEY, "") + "#" + entry_anchor(id)
 
 
@@ -143,12 +146,12 @@ def _users(library: Library, ids: Iterable[str]) -> list[str]:
     return [x.id for x in library if isinstance(x, Derivation) and any(wanted & set(s.by) for s in x.steps)]
 
 
-def _used_in(ctx, ids: list[str]) -> str:
+def _used_in(ctx: PageContext, ids: list[str]) -> str:
     links = ", ".join(_link(ctx, i) for i in dict.fromkeys(ids) if i in ctx.library.items)
     return f'<p class="lp-errata-used-in">{_words(ctx, "errata_used_in")} {links}</p>' if links else ""
 
 
-def _printed_entry(ctx, item: Item, line: int) -> str:
+def _printed_entry(ctx: PageContext, item: Item, line: int) -> str:
     from .render import RenderError, _badge, _checked, _conditions, _counterexample
 
     result = _checked(ctx, item, line)
@@ -157,27 +160,32 @@ def _printed_entry(ctx, item: Item, line: int) -> str:
     fixed = ctx.library[item.corrects]
     fixed_result = _checked(ctx, fixed, line)
     printed = (
-        f'<div class="lp-errata-printed"><p class="lp-errata-side">{_words(ctx, "errata_printed")} {_badge(ctx, item, result)}</p>'
+        '<div class="lp-errata-printed"><p class="lp-errata-side">'
+        f"{_words(ctx, 'errata_printed')} {_badge(ctx, item, result)}</p>"
         f"{_statement(item)}{_conditions(ctx, item)}{_counterexample(ctx, result)}</div>"
     )
     corrected = (
-        f'<div class="lp-errata-corrected"><p class="lp-errata-side">{_words(ctx, "errata_corrected")} {_badge(ctx, fixed, fixed_result)}</p>'
+        '<div class="lp-errata-corrected"><p class="lp-errata-side">'
+        f"{_words(ctx, 'errata_corrected')} {_badge(ctx, fixed, fixed_result)}</p>"
         f"{_statement(fixed)}{_conditions(ctx, fixed)}</div>"
     )
     used = _used_in(ctx, [item.id, fixed.id, *_users(ctx.library, [fixed.id])])
     return _entry_shell(item, f'<div class="lp-errata-pair">{printed}{corrected}</div>{used}')
 
 
-def _departure_entry(ctx, item: Departure, line: int) -> str:
+def _departure_entry(ctx: PageContext, item: Departure, line: int) -> str:
     from .render import RenderError
 
     missing = [u for u in item.uses if u not in ctx.library.items]
     if missing:
         raise RenderError(ctx.page, line, f"departure {item.id} uses unknown ids {missing}")
     rows = (
-        f'<div class="lp-errata-pair"><div class="lp-errata-printed"><p class="lp-errata-side">{_words(ctx, "errata_printed")}</p>{_formula(item.printed)}</div>'
-        f'<div class="lp-errata-corrected"><p class="lp-errata-side">{_words(ctx, "errata_used")}</p>{_formula(item.used)}</div></div>'
-        f'<p class="lp-errata-why"><strong>{_words(ctx, "errata_why")}</strong> {_formula(item.why, display=False)[3:-4]}</p>'
+        '<div class="lp-errata-pair"><div class="lp-errata-printed">'
+        f'<p class="lp-errata-side">{_words(ctx, "errata_printed")}</p>{_formula(item.printed)}</div>'
+        '<div class="lp-errata-corrected">'
+        f'<p class="lp-errata-side">{_words(ctx, "errata_used")}</p>{_formula(item.used)}</div></div>'
+        f'<p class="lp-errata-why"><strong>{_words(ctx, "errata_why")}</strong> '
+        f"{_formula(item.why, display=False)[3:-4]}</p>"
     )
     return _entry_shell(item, rows + _used_in(ctx, list(item.uses)))
 
@@ -192,7 +200,7 @@ def _entry_shell(item: Item, inner: str) -> str:
     )
 
 
-def _sections(ctx, body: str, first_line: int, skip: int = 0) -> list[tuple[str, str, int]]:
+def _sections(ctx: PageContext, body: str, first_line: int, skip: int = 0) -> list[tuple[str, str, int]]:
     from .render import RenderError
 
     out = []
@@ -206,7 +214,7 @@ def _sections(ctx, body: str, first_line: int, skip: int = 0) -> list[tuple[str,
     return out
 
 
-def render_errata(ctx, body: str, first_line: int) -> str:
+def render_errata(ctx: PageContext, body: str, first_line: int) -> str:
     """Return the errata chapter: every as-printed statement and departure, grouped by section."""
     from .render import RenderError, _inline_markdown
 
@@ -232,7 +240,7 @@ def render_errata(ctx, body: str, first_line: int) -> str:
 # -- back links ----------------------------------------------------------------------------
 
 
-def back_links(ctx, item: Item) -> str:
+def back_links(ctx: PageContext, item: Item) -> str:
     """Return links from ``item`` to the errata entries that concern it (empty without an errata page)."""
     if ERRATA_KEY not in ctx.anchors:
         return ""
@@ -282,7 +290,7 @@ def reading_problems(rows: list[dict[str, Any]], library: Library) -> list[str]:
     return problems
 
 
-def render_sentences(ctx, body: str, first_line: int) -> str:
+def render_sentences(ctx: PageContext, body: str, first_line: int) -> str:
     """Return the reading table, one section at a time."""
     from .render import RenderError, _inline_markdown
 
@@ -310,15 +318,19 @@ def render_sentences(ctx, body: str, first_line: int) -> str:
             why = f'<div class="lp-reading-why">{_inline_markdown(row["why"])}</div>' if row.get("why") else ""
             status = row["status"]
             body_rows.append(
-                f'<tr class="lp-reading-{status}"><td>{_inline_markdown(str(row["at"]))}</td><td>{_inline_markdown(row["says"])}</td>'
-                f'<td>{ids}</td><td><span class="lp-reading-status">{_words(ctx, "status_" + status)}</span>{why}</td></tr>'
+                f'<tr class="lp-reading-{status}"><td>{_inline_markdown(str(row["at"]))}</td>'
+                f"<td>{_inline_markdown(row['says'])}</td><td>{ids}</td>"
+                f'<td><span class="lp-reading-status">{_words(ctx, "status_" + status)}</span>{why}</td></tr>'
             )
-        table = f'<div class="lp-table-wrap" markdown="0"><table class="lp-table lp-reading"><thead>{head}</thead><tbody>{"".join(body_rows)}</tbody></table></div>'
+        table = (
+            '<div class="lp-table-wrap" markdown="0"><table class="lp-table lp-reading">'
+            f"<thead>{head}</thead><tbody>{''.join(body_rows)}</tbody></table></div>"
+        )
         out.append(f'<h2 id="reading-section-{html.escape(key)}">{_inline_markdown(words)}</h2>{table}')
     return "\n\n".join(out)
 
 
-def render_block(ctx, kind: str, body: str, first_line: int) -> str:
+def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
     """Render an ``errata`` or ``sentences`` block (the dispatch :mod:`litproof.render` calls)."""
     return render_errata(ctx, body, first_line) if kind == "errata" else render_sentences(ctx, body, first_line)
 
