@@ -80,7 +80,8 @@ def test_chapter_graph_shows_steps_in_their_chain_and_outsiders_dashed(book):
     listed = as_list(g, STRINGS)
     assert listed.startswith('<details class="lp-graph-list">') and "2. Two" in listed
     assert re.search(
-        r'href="../page/#chain-step-2">step 2</a> <span[^>]*>PROVED</span>; uses <a href="../page/#chain-step-1">step 1</a>, <a href="../page/#good">',
+        r'href="../page/#chain-step-2">step 2</a> <span[^>]*>PROVED</span>; '
+        r'uses <a href="../page/#chain-step-1">step 1</a>, <a href="../page/#good">',
         listed,
     )
 
@@ -93,7 +94,7 @@ def renderer():
 
 
 def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, renderer):
-    lib, report = book
+    _, report = book
     dot = to_dot(paper_graph(report, href, {"one": "1. One", "two": "2. Two"}))
     svg = clean_svg(renderer.render_dot(dot), "The graph")
     assert svg.startswith('<svg role="img" aria-label="The graph" class="lp-graph-svg"')

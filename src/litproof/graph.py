@@ -32,6 +32,7 @@ import html
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Any
 
 from .items import Derivation, Library
@@ -54,7 +55,7 @@ _FAMILY = re.compile(r"(.+[a-z]-?)(\d+)\Z")
 
 
 def family(id: str) -> str | None:
-    """Return the family prefix of an id that ends in a number after a letter (``lc-count-k3`` -> ``lc-count-k``), or None."""
+    """Return the prefix of an id that ends in a number after a letter (``lc-count-k3`` -> ``lc-count-k``), or None."""
     m = _FAMILY.match(id)
     return m.group(1) if m and not m.group(1)[-2:-1].isdigit() else None
 
@@ -149,7 +150,7 @@ def paper_graph(
     for e in entries:
         key = _group_key(e)
         members = groups.get(key, []) if key else []
-        if len(members) >= (2 if key and key[1].startswith("(") else 3):
+        if key is not None and len(members) >= (2 if key[1].startswith("(") else 3):
             node_id = "/".join(key)
             merged[e["id"]] = node_id
             if node_id not in g.nodes:
@@ -179,45 +180,17 @@ def paper_graph(
     return g
 
 
-def chapter_graph(
-    report: Mapping[str, Any],
-    library: Library,
-    chapter: str,
+def _chapter_nodes(
+    g: Graph,
+    mine: list[Mapping[str, Any]],
+    home: str,
     href: Callable[[str], str | None],
     step_word: str,
-    chapter_title: Mapping[str, str],
-    meaning: Mapping[str, str] | None = None,
-) -> Graph:
-    """Return one chapter's graph: its items, each derivation's steps in a box, and what it uses from elsewhere."""
-    meaning = meaning or {}
-    by_id = {e["id"]: e for e in report["items"]}
-    mine = [
-        e
-        for e in report["items"]
-        if e["chapter"] == chapter and e["kind"] in {"definition", "claim", "derivation", "step"}
-    ]
-    g = Graph()
-    home = f"chapter:{chapter}"  # cluster keys are prefixed: a derivation may share its chapter's id
-    g.clusters[home] = chapter_title.get(chapter, chapter)
+    meaning: Mapping[str, str],
+) -> tuple[set[tuple[str, str]], dict[str, str]]:
+    """Add a chapter's nodes and derivation boxes to ``g``; return the step-to-step edges and the last steps."""
     last_step: dict[str, str] = {}
     edges: set[tuple[str, str]] = set()
-
-    def node_for(dep: str) -> str | None:
-        """The node an edge from ``dep`` starts at: the item, a derivation's last step, or a dashed outsider."""
-        if dep in last_step:
-            return last_step[dep]
-        if dep in g.nodes:
-            return dep
-        e = by_id.get(dep) or by_id.get(owner(dep))
-        if e is None or e["kind"] == "variable":
-            return None
-        if e["chapter"] != chapter:
-            g.nodes.setdefault(
-                e["id"], Node(e["id"], _label(e), "external", href(e["id"]), meaning.get(e["id"], e["name"]), None)
-            )
-            return e["id"]
-        return None
-
     for e in mine:
         if e["kind"] == "derivation":
             g.clusters[f"derivation:{e['id']}"] = f"{e['id']} {e['label'] or ''}".strip()
@@ -240,16 +213,60 @@ def chapter_graph(
             g.nodes[e["id"]] = Node(
                 e["id"], _label(e), category(e), href(e["id"]), meaning.get(e["id"], e["name"]), home
             )
+    return edges, last_step
+
+
+def _uses(library: Library, entry: Mapping[str, Any]) -> list[str]:
+    """Return the ids a report entry draws edges from: a step's citations, else the item's dependencies."""
+    if entry["kind"] == "step":
+        item = library.items.get(owner(entry["id"]))
+        n = int(entry["id"].rsplit("/step-", 1)[1])
+        return list(item.steps[n - 1].by) if isinstance(item, Derivation) else []
+    return list(entry["depends_on"])
+
+
+def chapter_graph(
+    report: Mapping[str, Any],
+    library: Library,
+    chapter: str,
+    href: Callable[[str], str | None],
+    step_word: str,
+    chapter_title: Mapping[str, str],
+    meaning: Mapping[str, str] | None = None,
+) -> Graph:
+    """Return one chapter's graph: its items, each derivation's steps in a box, and what it uses from elsewhere."""
+    meaning = meaning or {}
+    by_id = {e["id"]: e for e in report["items"]}
+    mine = [
+        e
+        for e in report["items"]
+        if e["chapter"] == chapter and e["kind"] in {"definition", "claim", "derivation", "step"}
+    ]
+    g = Graph()
+    home = f"chapter:{chapter}"  # cluster keys are prefixed: a derivation may share its chapter's id
+    g.clusters[home] = chapter_title.get(chapter, chapter)
+    edges, last_step = _chapter_nodes(g, mine, home, href, step_word, meaning)
+
+    def node_for(dep: str) -> str | None:
+        """Return the node an edge from ``dep`` starts at: the item, a derivation's last step, or a dashed outsider."""
+        if dep in last_step:
+            return last_step[dep]
+        if dep in g.nodes:
+            return dep
+        e = by_id.get(dep) or by_id.get(owner(dep))
+        if e is None or e["kind"] == "variable":
+            return None
+        if e["chapter"] != chapter:
+            g.nodes.setdefault(
+                e["id"], Node(e["id"], _label(e), "external", href(e["id"]), meaning.get(e["id"], e["name"]), None)
+            )
+            return e["id"]
+        return None
+
     for e in mine:
         if e["kind"] == "derivation":
             continue
-        if e["kind"] == "step":
-            item = library.items.get(owner(e["id"]))
-            n = int(e["id"].rsplit("/step-", 1)[1])
-            deps: list[str] = list(item.steps[n - 1].by) if isinstance(item, Derivation) else []
-        else:
-            deps = list(e["depends_on"])
-        for dep in deps:
+        for dep in _uses(library, e):
             source = node_for(dep)
             if source is not None and source != e["id"]:
                 edges.add((source, e["id"]))
@@ -283,7 +300,7 @@ def _rows(graph: Graph, cid: str, width: int) -> list[str]:
     out = []
     for start in range(0, len(alone), width):
         row = alone[start : start + width]
-        out += [f"  {_q(a)} -> {_q(b)} [style=invis];" for a, b in zip(row, row[1:], strict=False)]
+        out += [f"  {_q(a)} -> {_q(b)} [style=invis];" for a, b in pairwise(row)]
     return out
 
 
@@ -291,8 +308,10 @@ def to_dot(graph: Graph, rankdir: str = "TB", row: int = 6) -> str:
     """Return the DOT text of ``graph``: clusters as boxes, nodes as coloured links."""
     lines = [
         "digraph litproof {",
-        f'  graph [rankdir={rankdir}, bgcolor="transparent", fontname="Helvetica,Arial,sans-serif", fontsize=12, nodesep=0.12, ranksep=0.3, compound=true];',
-        '  node [shape=box, fontname="Helvetica,Arial,sans-serif", fontsize=10, height=0.28, margin="0.08,0.03", penwidth=1.4];',
+        f'  graph [rankdir={rankdir}, bgcolor="transparent", fontname="Helvetica,Arial,sans-serif", fontsize=12, '
+        "nodesep=0.12, ranksep=0.3, compound=true];",
+        '  node [shape=box, fontname="Helvetica,Arial,sans-serif", fontsize=10, height=0.28, margin="0.08,0.03", '
+        "penwidth=1.4];",
         '  edge [arrowsize=0.55, color="#90a4ae", class="lp-g-edge"];',
     ]
 
@@ -329,7 +348,10 @@ def clean_svg(svg: str, title: str) -> str:
 
 
 def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
-    """Return the graph as nested lists, cluster by cluster: each node, its status and what it uses (for phones and screen readers)."""
+    """Return the graph as nested lists, cluster by cluster: each node, its status and what it uses.
+
+    The lists serve phones and screen readers, where the drawing does not.
+    """
     uses: dict[str, list[str]] = {}
     for a, b in graph.edges:
         uses.setdefault(b, []).append(a)
@@ -339,11 +361,10 @@ def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
         return f'<a href="{html.escape(node.url)}">{text}</a>' if node.url else text
 
     def item(node: Node) -> str:
-        badge = (
-            ""
-            if node.category == "external"
-            else f' <span class="lp-ledger-cat lp-cat-{node.category}">{html.escape(strings["cat_" + node.category])}</span>'
-        )
+        badge = ""
+        if node.category != "external":
+            words = html.escape(strings["cat_" + node.category])
+            badge = f' <span class="lp-ledger-cat lp-cat-{node.category}">{words}</span>'
         used = ", ".join(link(graph.nodes[u]) for u in uses.get(node.id, []) if u in graph.nodes)
         tail = f"; {strings['graph_uses']} {used}" if used else ""
         return f"<li>{link(node)}{badge}{tail}</li>"
@@ -361,7 +382,8 @@ def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
     outside = [n for n in graph.nodes.values() if n.cluster is None or n.cluster not in graph.clusters]
     if outside:
         parts.append(f"<h3>{html.escape(strings['graph_external'])}</h3><ul>{''.join(item(n) for n in outside)}</ul>")
-    return f'<details class="lp-graph-list"><summary>{html.escape(strings["graph_as_list"])}</summary>{"".join(parts)}</details>'
+    summary = f"<summary>{html.escape(strings['graph_as_list'])}</summary>"
+    return f'<details class="lp-graph-list">{summary}{"".join(parts)}</details>'
 
 
 def legend(strings: Mapping[str, str], categories: Iterable[str] = CATEGORIES[:4]) -> str:
