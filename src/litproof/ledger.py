@@ -123,11 +123,14 @@ def used_by(entries: Iterable[Mapping[str, Any]]) -> dict[str, list[str]]:
 
 
 def docstring_glosses(source: str, known: Iterable[str]) -> dict[str, str]:
-    """Return ``{id: gloss}`` from the ``Main definitions`` and ``Main statements`` of a module docstring.
+    r"""Return ``{id: gloss}`` from the ``Main definitions`` and ``Main statements`` of a module docstring.
 
     A bullet names ids (a ``*`` matches any ending) and then says what they are.
 
-    >>> doc = '''T.\\n\\nMain statements\\n---------------\\n* eq-1, eq-2   the projection (1); x is printed wrongly\\n* lc-k*   rank by rank\\n'''
+    >>> doc = (
+    ...     "T.\n\nMain statements\n---------------\n"
+    ...     "* eq-1, eq-2   the projection (1); x is printed wrongly\n* lc-k*   rank by rank\n"
+    ... )
     >>> docstring_glosses(repr(doc), ["eq-1", "eq-2", "lc-k3", "x"])
     {'eq-1': 'the projection (1)', 'eq-2': 'the projection (1)', 'lc-k3': 'rank by rank'}
     """
@@ -185,9 +188,8 @@ def _module_source(path: str) -> str:
         return ""
 
 
-def meanings(library: Library, pages: Mapping[str, str]) -> dict[str, str]:
-    """Return a one-line meaning for every item that has one, from the pages first, then the content."""
-    out: dict[str, str] = {}
+def _block_meanings(pages: Mapping[str, str], out: dict[str, str]) -> None:
+    """Add to ``out`` the words after ``|`` on the block lines of the pages (a timing block's are no meaning)."""
     for text in pages.values():
         for m in BLOCK.finditer(text):
             for raw in m.group(2).splitlines():
@@ -195,6 +197,12 @@ def meanings(library: Library, pages: Mapping[str, str]) -> dict[str, str]:
                 if sep and words.strip() and m.group(1) != "timing":
                     for id in expand_ids(ids.strip()):
                         out.setdefault(id, words.strip())
+
+
+def meanings(library: Library, pages: Mapping[str, str]) -> dict[str, str]:
+    """Return a one-line meaning for every item that has one, from the pages first, then the content."""
+    out: dict[str, str] = {}
+    _block_meanings(pages, out)
     files: dict[str, list[str]] = {}
     for item in library:
         files.setdefault(item.source.file, []).append(item.id)
@@ -246,7 +254,8 @@ def _id_links(ledger: Ledger, ids: Iterable[str], keep: int = 6) -> str:
     ids = list(ids)
     if len(ids) > keep + 2:
         more = ledger.s("ledger_more", n=len(ids) - keep)
-        return f"{_id_links(ledger, ids[:keep])}<details><summary>{more}</summary>{_id_links(ledger, ids[keep:], keep=len(ids))}</details>"
+        rest = _id_links(ledger, ids[keep:], keep=len(ids))
+        return f"{_id_links(ledger, ids[:keep])}<details><summary>{more}</summary>{rest}</details>"
     out = []
     for id in ids:
         url = ledger.href(id)
@@ -300,13 +309,16 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
         tds = "".join(
             f'<td class="{cls}" data-label="{html.escape(ledger.s(key))}">{body}</td>' for key, cls, body in cells
         )
-        data = f'data-chapter="{html.escape(_chapter_of(e, chapter_page))}" data-category="{cat}" data-seconds="{e["seconds"]}"'
+        data = (
+            f'data-chapter="{html.escape(_chapter_of(e, chapter_page))}" '
+            f'data-category="{cat}" data-seconds="{e["seconds"]}"'
+        )
         rows.append(f'<tr id="ledger-{anchor(id)}" {data}{step}>{tds}</tr>')
     return rows
 
 
 def _filter_form(report: Mapping[str, Any], ledger: Ledger) -> str:
-    """The chapter and verdict filters; hidden until the script shows them (without it, every row shows)."""
+    """Return the chapter and verdict filters, hidden until the script shows them (without it, every row shows)."""
     chapter_page = chapter_pages(report["items"])
     pages = [p for p in ledger.page_title if p in set(chapter_page.values())]
     cats = [c for c in CATEGORIES if any(category(e) == c for e in report["items"])]
@@ -314,8 +326,10 @@ def _filter_form(report: Mapping[str, Any], ledger: Ledger) -> str:
     verdicts = "".join(f'<option value="{c}">{html.escape(ledger.s("cat_" + c))}</option>' for c in cats)
     return (
         '<form class="lp-ledger-filter" hidden>'
-        f'<label>{ledger.s("filter_chapter")} <select name="chapter"><option value="">{ledger.s("filter_all")}</option>{chapters}</select></label> '
-        f'<label>{ledger.s("filter_verdict")} <select name="category"><option value="">{ledger.s("filter_all")}</option>{verdicts}</select></label> '
+        f'<label>{ledger.s("filter_chapter")} <select name="chapter">'
+        f'<option value="">{ledger.s("filter_all")}</option>{chapters}</select></label> '
+        f'<label>{ledger.s("filter_verdict")} <select name="category">'
+        f'<option value="">{ledger.s("filter_all")}</option>{verdicts}</select></label> '
         f'<button type="button" class="lp-ledger-sort" aria-pressed="false">{ledger.s("sort_seconds")}</button> '
         f'<output class="lp-ledger-shown" data-template="{html.escape(ledger.s("filter_shown"))}"></output>'
         "</form>"
@@ -333,7 +347,10 @@ def ledger_markdown(report: Mapping[str, Any], ledger: Ledger) -> str:
         for k in ("item", "number", "meaning", "verdict", "seconds", "shown_on", "depends_on", "used_by")
     )
     body = "".join(ledger_rows(report, ledger))
-    table = f'<div class="lp-ledger-wrap" markdown="0"><table class="lp-ledger"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>'
+    table = (
+        '<div class="lp-ledger-wrap" markdown="0"><table class="lp-ledger">'
+        f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>"
+    )
     links = ledger.links
     return "\n\n".join(
         [
