@@ -15,13 +15,18 @@ from litproof.pages import (
 )
 
 WORDS = "bold e bar sub 2 equals bold p sub 21"
-FORMULA = f'<mjx-container role="img" aria-label="{WORDS}" class="MathJax"><svg></svg><span class="lp-speech" hidden>{WORDS}</span></mjx-container>'
+FORMULA = (
+    f'<mjx-container role="img" aria-label="{WORDS}" class="MathJax"><svg></svg>'
+    f'<span class="lp-speech" hidden>{WORDS}</span></mjx-container>'
+)
 
 
 def test_a_heading_that_shares_a_claims_id_is_renamed_in_page_and_toc():
     page = (
-        '<h2 id="one-equation-remains">One equation remains<a class="headerlink" href="#one-equation-remains">&para;</a></h2>'
-        '<div class="lp-item" id="one-equation-remains">...</div><h2 id="other">Other<a class="headerlink" href="#other">&para;</a></h2>'
+        '<h2 id="one-equation-remains">One equation remains'
+        '<a class="headerlink" href="#one-equation-remains">&para;</a></h2>'
+        '<div class="lp-item" id="one-equation-remains">...</div>'
+        '<h2 id="other">Other<a class="headerlink" href="#other">&para;</a></h2>'
     )
     toc = [SimpleNamespace(id="one-equation-remains", children=[SimpleNamespace(id="other", children=[])])]
     out = unique_heading_ids(page, toc)
@@ -46,15 +51,19 @@ def test_code_names_wrap_only_after_underscores():
 
 
 def test_figure_alt_text_reads_formulas_as_words():
-    page = f'<figure class="lp-figure" id="fig-2"><img src="f.svg" alt="The epipole $\\bar e_2$"><figcaption>The epipole {FORMULA}.</figcaption></figure>'
+    page = (
+        '<figure class="lp-figure" id="fig-2"><img src="f.svg" alt="The epipole $\\bar e_2$">'
+        f"<figcaption>The epipole {FORMULA}.</figcaption></figure>"
+    )
     out = figure_alt_in_words(page)
-    assert 'alt="The epipole bold e bar sub 2 equals bold p sub 21 bold e bar sub 2 equals bold p sub 21."' not in out
+    assert f'alt="The epipole {WORDS} {WORDS}."' not in out
     assert 'alt="The epipole bold e bar sub 2 equals bold p sub 21."' in out
 
 
 def test_claims_get_search_entries_with_number_name_sentence_and_words():
     page = (
-        "<h2 id='epipoles'>Epipoles</h2><p>Each camera sees the other's centre at a point called the <em>epipole</em>. More.</p>"
+        "<h2 id='epipoles'>Epipoles</h2>"
+        "<p>Each camera sees the other's centre at a point called the <em>epipole</em>. More.</p>"
         f'<div class="lp-item" id="epipole-2-eq-p21"><div class="lp-head">x</div><div class="lp-math">{FORMULA}</div>'
         "<details><p>Decided exactly.</p></details></div><p>Later prose.</p>"
     )

@@ -17,9 +17,13 @@ from __future__ import annotations
 import html
 import json
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator, Mapping
 from html.parser import HTMLParser
 from pathlib import Path
+from typing import TYPE_CHECKING, TypedDict
+
+if TYPE_CHECKING:
+    from mkdocs.structure.toc import AnchorLink
 
 __all__ = [
     "add_search_entries",
@@ -34,13 +38,13 @@ _ID = re.compile(r'\sid="([^"]+)"')
 _HEADING = re.compile(r'<(h[1-6]) id="([^"]+)"')
 
 
-def _toc_items(toc) -> Iterable:
+def _toc_items(toc: Iterable[AnchorLink] | None) -> Iterator[AnchorLink]:
     for item in toc or ():
         yield item
         yield from _toc_items(getattr(item, "children", ()))
 
 
-def unique_heading_ids(page_html: str, toc=None) -> str:
+def unique_heading_ids(page_html: str, toc: Iterable[AnchorLink] | None = None) -> str:
     """Rename every heading whose id another element also has (``x`` becomes ``x_1``), in the page and its toc."""
     ids = _ID.findall(page_html)
     taken = set(ids)
@@ -75,7 +79,10 @@ _SPOKEN = re.compile(r'<mjx-container[^>]*?aria-label="([^"]*)".*?</mjx-containe
 
 
 def unique_code_ids(page_html: str) -> str:
-    """Give every ``<pre>`` an id of its own: the theme names a code block after its nearest id, and a claim holds two."""
+    """Give every ``<pre>`` an id of its own.
+
+    The theme names a code block after its nearest id, and a claim holds two.
+    """
     count = iter(range(1, 1_000_000))
     return re.sub(r"<pre(?![^>]*\sid=)", lambda m: f'<pre id="lp-code-{next(count)}"', page_html)
 
@@ -106,6 +113,15 @@ def _first_sentence(text: str) -> str:
     return m.group(1) if m else text
 
 
+class _Found(TypedDict):
+    """A claim anchor met on the page, with the words around it."""
+
+    id: str
+    heading: str
+    prose: str
+    speech: list[str]
+
+
 class _Reader(HTMLParser):
     """Walk a finished page: prose paragraphs, headings, spoken formulas and the blocks with a claim anchor."""
 
@@ -120,13 +136,13 @@ class _Reader(HTMLParser):
         self.prose: list[str] | None = None
         self.heading: list[str] | None = None
         self.last_prose = self.last_heading = ""
-        self.found: list[dict] = []
+        self.found: list[_Found] = []
 
-    def _open(self) -> list[dict]:
+    def _open(self) -> list[_Found]:
         ids = {anchor for _, anchor, _ in self.stack if anchor}
         return [e for e in self.found if e["id"] in ids]
 
-    def handle_starttag(self, tag, attrs):
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
         if tag in self.VOID:
             return
         a = dict(attrs)
@@ -135,15 +151,16 @@ class _Reader(HTMLParser):
         self.stack.append((tag, anchor, tag == "span" and a.get("class") == "lp-speech"))
         if anchor:
             self.found.append({"id": anchor, "heading": self.last_heading, "prose": self.last_prose, "speech": []})
-        if tag == "mjx-container" and a.get("aria-label"):
+        label = a.get("aria-label")
+        if tag == "mjx-container" and label:
             for entry in self._open():
-                entry["speech"].append(a["aria-label"] + " ")
+                entry["speech"].append(label + " ")
         if tag == "p" and not inside and not anchor and not a.get("class"):
             self.prose = []
         if re.fullmatch(r"h[1-6]", tag):
             self.heading = []
 
-    def handle_endtag(self, tag):
+    def handle_endtag(self, tag: str) -> None:
         if tag in self.VOID or not any(t == tag for t, _, _ in self.stack):
             return
         while self.stack and self.stack.pop()[0] != tag:
@@ -155,14 +172,14 @@ class _Reader(HTMLParser):
             self.last_heading = " ".join("".join(self.heading).replace("\u00b6", "").split())
             self.heading = None
 
-    def handle_data(self, data):
+    def handle_data(self, data: str) -> None:
         if self.prose is not None:
             self.prose.append(data)
         if self.heading is not None:
             self.heading.append(data)
 
 
-def claim_entries(page_html: str, url: str, items: dict) -> list[dict]:
+def claim_entries(page_html: str, url: str, items: Mapping[str, tuple[str, str | None, str]]) -> list[dict[str, str]]:
     """Return a search entry for each claim anchor on the page: id, number and name as the title; the words as text.
 
     ``items`` maps each anchor on this page to ``(id, label, name)``.
@@ -180,7 +197,7 @@ def claim_entries(page_html: str, url: str, items: dict) -> list[dict]:
     return out
 
 
-def add_search_entries(index: Path, entries: list[dict]) -> None:
+def add_search_entries(index: Path, entries: list[dict[str, str]]) -> None:
     """Append ``entries`` to the theme's search index, replacing any with the same location."""
     if not index.exists() or not entries:
         return
