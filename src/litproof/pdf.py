@@ -26,6 +26,7 @@ import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 from urllib.parse import urljoin, urlsplit
 
 __all__ = ["Chapter", "PdfResult", "book_html", "build_pdf", "load_chapters"]
@@ -69,7 +70,7 @@ def _text(fragment: str) -> str:
     return html.unescape(re.sub(r"<[^>]+>", "", fragment)).strip()
 
 
-def load_chapters(config_file: Path, site_dir: Path) -> tuple[list[Chapter], Mapping]:
+def load_chapters(config_file: Path, site_dir: Path) -> tuple[list[Chapter], Mapping[str, Any]]:
     """Return the nav's pages as chapters (read from the built site), and the MkDocs config."""
     from mkdocs.config import load_config
 
@@ -124,25 +125,12 @@ def book_html(
             new = id if id not in seen else f"{c.slug}--{id}"
             rename[(c.url, id)] = new
             seen.add(new)
-    owner_of = {new: c.url for (url, _), new in rename.items() for c in [urls[url]]}
-    body = []
-    for c in chapters:
-        text = _HEADERLINK.sub("", c.html)
-        text = _ID.sub(lambda m, c=c: f'id="{rename[(c.url, m.group(1))]}"', text)
-        text = text.replace("<details ", "<details open ")
-        text = _SRC.sub(
-            lambda m, c=c: m.group(1) + urljoin((site_dir / c.url).as_uri() + "/", m.group(2)) + m.group(3), text
-        )
-        text = _HREF.sub(lambda m, c=c: _link(m, c, urls, rename, owner_of, pages, strings), text)
-        text = _TAG.sub(
-            lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}',
-            text,
-        )
-        body.append(f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>')
+    body = [_chapter_section(c, site_dir, urls, rename, pages, strings) for c in chapters]
     toc = "".join(_toc_entry(c, rename, pages) for c in chapters)
     styles = "".join(f'<link rel="stylesheet" href="{html.escape(s)}">' for s in _styles(site_dir, chapters[0].url))
     return (
-        f'<!doctype html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>{styles}<style>{PRINT_CSS}</style></head>'
+        f'<!doctype html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
+        f"{styles}<style>{PRINT_CSS}</style></head>"
         '<body data-md-color-scheme="default" data-md-color-primary="indigo"><div class="md-typeset lp-print">'
         f'<section class="lp-print-title"><h1>{html.escape(title)}</h1><p>{html.escape(subtitle)}</p></section>'
         f'<nav class="lp-print-toc"><h2>{html.escape(strings["pdf_contents"])}</h2><ol>{toc}</ol></nav>'
@@ -151,18 +139,48 @@ def book_html(
     )
 
 
+def _chapter_section(
+    c: Chapter,
+    site_dir: Path,
+    urls: Mapping[str, Chapter],
+    rename: Mapping[tuple[str, str], str],
+    pages: Mapping[str, int],
+    strings: Mapping[str, str],
+) -> str:
+    """Return one chapter of the book: its ids renamed, its drawers open, its images and links pointing home."""
+    base = (site_dir / c.url).as_uri() + "/"
+    text = _HEADERLINK.sub("", c.html)
+    text = _ID.sub(lambda m: f'id="{rename[(c.url, m.group(1))]}"', text)
+    text = text.replace("<details ", "<details open ")
+    text = _SRC.sub(lambda m: m.group(1) + urljoin(base, m.group(2)) + m.group(3), text)
+    text = _HREF.sub(lambda m: _link(m, c, urls, rename, pages, strings), text)
+    text = _TAG.sub(
+        lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}',
+        text,
+    )
+    return f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>'
+
+
 def _toc_entry(c: Chapter, rename: Mapping[tuple[str, str], str], pages: Mapping[str, int]) -> str:
-    """One chapter of the contents, with its sections (the page's h2 headings) and their pages."""
+    """Return one chapter of the contents, with its sections (the page's h2 headings) and their pages."""
 
     def line(target: str, words: str) -> str:
-        return f'<a href="#{target}">{html.escape(words)}</a><span class="lp-toc-dots"></span><span class="lp-toc-page">{pages.get(target, "")}</span>'
+        page = f'<span class="lp-toc-page">{pages.get(target, "")}</span>'
+        return f'<a href="#{target}">{html.escape(words)}</a><span class="lp-toc-dots"></span>{page}'
 
     sections = [(rename.get((c.url, id), id), _text(_HEADERLINK.sub("", words))) for id, words in _H2.findall(c.html)]
     inner = "".join(f'<li class="lp-toc-section">{line(target, words)}</li>' for target, words in sections)
     return f'<li class="lp-toc-chapter">{line("ch-" + c.slug, c.title)}</li>{inner}'
 
 
-def _link(m: re.Match, c: Chapter, urls, rename, owner_of, pages, strings) -> str:
+def _link(
+    m: re.Match[str],
+    c: Chapter,
+    urls: Mapping[str, Chapter],
+    rename: Mapping[tuple[str, str], str],
+    pages: Mapping[str, int],
+    strings: Mapping[str, str],
+) -> str:
     """Point a link at its target inside the book; a link to another chapter says the page it lands on."""
     before, href, after, words = m.groups()
     parts = urlsplit(href)
@@ -182,7 +200,10 @@ def _link(m: re.Match, c: Chapter, urls, rename, owner_of, pages, strings) -> st
 PRINT_CSS = """
 @page { size: A4; margin: 18mm 16mm 20mm 16mm; }
 html { font-size: 125%; }
-body { margin: 0; font-family: -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif; -webkit-print-color-adjust: exact; print-color-adjust: exact; }
+body {
+  margin: 0; font-family: -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif;
+  -webkit-print-color-adjust: exact; print-color-adjust: exact;
+}
 .lp-print { max-width: none; }
 .lp-print-title { text-align: center; padding-top: 30%; }
 .lp-print-title h1 { font-size: 2rem; font-weight: 700; color: inherit; }
@@ -198,7 +219,9 @@ body { margin: 0; font-family: -apple-system, "Segoe UI", Roboto, Helvetica, Ari
 .md-typeset a { color: #283593; text-decoration: none; }
 .lp-pageref { color: #666; font-size: .85em; white-space: nowrap; }
 mjx-container[jax="SVG"][display="true"] { position: relative; }
-.lp-print-tag { position: absolute; right: 0; top: 50%; transform: translateY(-50%); color: transparent; font-size: .9em; }
+.lp-print-tag {
+  position: absolute; right: 0; top: 50%; transform: translateY(-50%); color: transparent; font-size: .9em;
+}
 details.lp-proof > summary::before, details.lp-proof > summary::after { display: none; }
 .md-typeset details { break-inside: auto; }
 .md-typeset pre > code { white-space: pre-wrap; word-break: break-all; }
@@ -212,12 +235,14 @@ def _destinations(path: Path) -> dict[str, int]:
     from pypdf import PdfReader
 
     reader = PdfReader(str(path))
-    out = {}
+    out: dict[str, int] = {}
     for name, dest in reader.named_destinations.items():
         try:
-            out[name.lstrip("/")] = reader.get_destination_page_number(dest) + 1
-        except Exception:  # a destination without a page
+            number = reader.get_destination_page_number(dest)
+        except Exception:  # a destination pypdf cannot place
             continue
+        if number is not None:  # a destination without a page
+            out[name.lstrip("/")] = number + 1
     return out
 
 
