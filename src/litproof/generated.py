@@ -17,7 +17,7 @@ import html
 import json
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
@@ -26,6 +26,9 @@ from .graph import Graph, as_list, chapter_graph, clean_svg, legend, paper_graph
 from .items import Library
 from .ledger import LEDGER_KEYS, Ledger, chapter_pages, ledger_markdown, meanings
 from .render import anchor
+
+if TYPE_CHECKING:
+    from mkdocs.config.defaults import MkDocsConfig
 
 __all__ = ["GENERATED_KEYS", "GRAPH_PAGE", "LEDGER_PAGE", "SCHEMA", "add_nav", "generated_files", "nav_titles"]
 
@@ -50,7 +53,7 @@ def nav_titles(nav: Any) -> dict[str, str]:
     return out
 
 
-def add_nav(config: Any, strings: Mapping[str, str]) -> None:
+def add_nav(config: MkDocsConfig, strings: Mapping[str, str]) -> None:
     """Append the ledger and the whole-paper graph to an explicit nav (an automatic nav finds them itself)."""
     nav = config.get("nav")
     if not isinstance(nav, list):
@@ -101,7 +104,7 @@ def _graph_page(
 
 
 def generated_files(
-    config: Any,
+    config: MkDocsConfig,
     report: Mapping[str, Any],
     library: Library,
     strings: Mapping[str, str],
