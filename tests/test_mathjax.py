@@ -83,7 +83,10 @@ def test_repeated_groups_are_drawn_once():
 
 
 def test_equation_numbers_get_one_id_per_page(renderer):
-    page = '<div class="arithmatex">\\[a \\tag{6}\\]</div><div class="arithmatex">\\[b \\tag{6}\\]</div><div class="arithmatex">\\[c \\tag{a.5}\\]</div>'
+    page = (
+        '<div class="arithmatex">\\[a \\tag{6}\\]</div><div class="arithmatex">\\[b \\tag{6}\\]</div>'
+        '<div class="arithmatex">\\[c \\tag{a.5}\\]</div>'
+    )
     out = replace_math(page, renderer.render_many, renderer.glyphs)
     assert out.count('id="eqn-6"') == 1 and out.count('data-eqn="6"') == 2 and 'id="eqn-a.5"' in out
     assert "mjx-eqn" not in out

@@ -1,4 +1,4 @@
-"""TeX to SVG at build time: one MathJax 4 node process per build.
+r"""TeX to SVG at build time: one MathJax 4 node process per build.
 
 Explanation
 ===========
@@ -12,7 +12,7 @@ swaps each for its SVG. A TeX error raises :class:`MathError` with the TeX.
 Each formula also carries its words: MathJax's speech rule engine speaks it
 (``clearspeak``), the container gets ``role="img"`` and that speech as its
 ``aria-label``, and a hidden copy of the words lets the search index read the
-formula instead of a gap. Glyph outlines are shared: an SVG ``<use>``\\ s a glyph
+formula instead of a gap. Glyph outlines are shared: an SVG ``<use>``\ s a glyph
 by id, and :func:`replace_math` puts each glyph the page uses once at its top.
 Rendered formulas are kept in an optional JSON cache keyed by the script, the
 MathJax version and the speech locale, because speech costs far more than SVG.
@@ -30,6 +30,7 @@ import shutil
 import subprocess
 from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import IO
 
 __all__ = ["MathError", "MathRenderer", "drop_speech_text", "find_math", "glyph_defs", "replace_math", "share_groups"]
 
@@ -54,11 +55,13 @@ class MathError(Exception):
 class MathRenderer:
     """A long-lived MathJax process that renders TeX to SVG with spoken words."""
 
-    def __init__(self, node_modules: Path, node: str | None = None, cache: Path | None = None, locale: str = "en") -> None:
+    def __init__(
+        self, node_modules: Path, node: str | None = None, cache: Path | None = None, locale: str = "en"
+    ) -> None:
         self.node_modules = Path(node_modules)
         self.node = node or shutil.which("node") or "node"
         self.locale = locale
-        self.process: subprocess.Popen | None = None
+        self.process: subprocess.Popen[str] | None = None
         self.memo: dict[tuple[str, bool], str] = {}
         self.glyphs: dict[str, str] = {}
         self.css = ""
@@ -75,7 +78,9 @@ class MathRenderer:
         package = self.node_modules / "mathjax" / "package.json"
         if package.exists():
             version = json.loads(package.read_text(encoding="utf-8")).get("version", "")
-        return hashlib.sha256(json.dumps([SCRIPT.read_text(encoding="utf-8"), version, self.locale]).encode()).hexdigest()
+        return hashlib.sha256(
+            json.dumps([SCRIPT.read_text(encoding="utf-8"), version, self.locale]).encode()
+        ).hexdigest()
 
     def _load(self) -> None:
         if self.cache is None or not self.cache.exists():
@@ -95,12 +100,17 @@ class MathRenderer:
             return
         self.cache.parent.mkdir(parents=True, exist_ok=True)
         formulas = {k: self._stored[k] for k in sorted(self._used) if k in self._stored}
-        data = {"engine": self._engine(), "css": self.css, "formulas": formulas, "glyphs": dict(sorted(self.glyphs.items()))}
+        data = {
+            "engine": self._engine(),
+            "css": self.css,
+            "formulas": formulas,
+            "glyphs": dict(sorted(self.glyphs.items())),
+        }
         self.cache.write_text(json.dumps(data, sort_keys=True), encoding="utf-8")
 
     # -- the node process ------------------------------------------------------
 
-    def _start(self) -> subprocess.Popen:
+    def _start(self) -> subprocess.Popen[str]:
         if self.process is None or self.process.poll() is not None:
             if self.process is not None:  # it died (a TeX error can end it): close its pipes before the next one
                 for pipe in (self.process.stdin, self.process.stdout):
@@ -116,7 +126,7 @@ class MathRenderer:
                 encoding="utf-8",
             )
             self.started += 1
-            ready = json.loads(self.process.stdout.readline() or "{}")
+            ready = json.loads(_pipes(self.process)[1].readline() or "{}")
             if not ready.get("ready"):
                 raise RuntimeError("the MathJax process did not start")
             self.css = ready.get("css", "")
@@ -141,13 +151,13 @@ class MathRenderer:
             else:
                 todo.append(f)
         if todo:
-            process = self._start()
+            stdin, stdout = _pipes(self._start())
             for n, (tex, display) in enumerate(todo):
-                process.stdin.write(json.dumps({"id": n, "tex": tex, "display": display}) + "\n")
-            process.stdin.flush()
+                stdin.write(json.dumps({"id": n, "tex": tex, "display": display}) + "\n")
+            stdin.flush()
             errors = []
             for n, formula in enumerate(todo):
-                reply = json.loads(process.stdout.readline())
+                reply = json.loads(stdout.readline())
                 if reply.get("id") != n:
                     raise RuntimeError(f"MathJax replied out of order: {reply!r}")
                 if "error" in reply:
@@ -166,10 +176,10 @@ class MathRenderer:
         """Return Graphviz's SVG for the DOT text ``dot`` (laid out by @viz-js/viz in the same process)."""
         if not (self.node_modules / "@viz-js" / "viz").is_dir():
             raise FileNotFoundError(f"@viz-js/viz is not installed under {self.node_modules}; run `npm ci`")
-        process = self._start()
-        process.stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
-        process.stdin.flush()
-        reply = json.loads(process.stdout.readline())
+        stdin, stdout = _pipes(self._start())
+        stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
+        stdin.flush()
+        reply = json.loads(stdout.readline())
         if "error" in reply:
             raise MathError(dot[:200], f"Graphviz: {reply['error']}")
         return reply["svg"]
@@ -177,12 +187,20 @@ class MathRenderer:
     def close(self) -> None:
         """Stop the node process and write the cache."""
         if self.process is not None and self.process.poll() is None:
-            self.process.stdin.close()
+            if self.process.stdin is not None:
+                self.process.stdin.close()
             self.process.wait(timeout=10)
         if self.process is not None and self.process.stdout is not None:
             self.process.stdout.close()
         self.process = None
         self.save()
+
+
+def _pipes(process: subprocess.Popen[str]) -> tuple[IO[str], IO[str]]:
+    """Return the stdin and stdout of the MathJax process (it is always started with both piped)."""
+    if process.stdin is None or process.stdout is None:
+        raise RuntimeError("the MathJax process has no pipes")
+    return process.stdin, process.stdout
 
 
 def _finish(svg: str, speech: str, tex: str) -> str:
@@ -193,7 +211,9 @@ def _finish(svg: str, speech: str, tex: str) -> str:
     # a theme's `svg {height: auto}` would otherwise turn into the whole formula's height.
     svg = _NESTED.sub(lambda m: f'{m.group(0)} style="height:{m.group(2)}px"', svg)
     svg = svg.replace("<mjx-container ", f'<mjx-container role="img" aria-label="{words}" ', 1)
-    return svg.replace("</mjx-container>", f'<span class="lp-speech" hidden>{html.escape(speech or tex)}</span></mjx-container>')
+    return svg.replace(
+        "</mjx-container>", f'<span class="lp-speech" hidden>{html.escape(speech or tex)}</span></mjx-container>'
+    )
 
 
 def _strip(tex: str) -> tuple[str, bool]:
@@ -213,7 +233,7 @@ def find_math(page_html: str) -> list[tuple[str, bool]]:
 
 
 def share_groups(page_html: str, rounds: int = 8, min_length: int = 48) -> tuple[str, str]:
-    """Return the page with each group of glyphs that repeats drawn once, and the ``<g>`` definitions it now uses.
+    """Return the page with each repeated group of glyphs drawn once, and the ``<g>`` definitions it now uses.
 
     A group is a ``<g transform=...>`` holding only ``<use>`` elements (a subscripted
     symbol, a row of a vector). When the same content appears twice or more, it
@@ -231,7 +251,7 @@ def share_groups(page_html: str, rounds: int = 8, min_length: int = 48) -> tuple
         for inner in fresh:
             shared[inner] = f"ms-{len(shared) + 1}"
 
-        def swap(m: re.Match) -> str:
+        def swap(m: re.Match[str]) -> str:
             id = shared.get(m.group(2))
             return f'<use href="#{id}" transform="{m.group(1)}"/>' if id else m.group(0)
 
@@ -252,7 +272,7 @@ def glyph_defs(page_html: str, glyphs: Mapping[str, str], groups: str = "") -> s
 
 
 def drop_speech_text(page_html: str) -> str:
-    """Remove the hidden copies of each formula's words once the search index has read them (``aria-label`` stays)."""
+    """Remove the hidden copy of each formula's words once the search index has read it (``aria-label`` stays)."""
     return _SPEECH.sub("", page_html)
 
 
@@ -260,7 +280,7 @@ def _number_ids(page_html: str) -> str:
     """Give each equation number one page-unique id ``eqn-<number>``; repeats keep only ``data-eqn``."""
     seen: set[str] = set()
 
-    def swap(m: re.Match) -> str:
+    def swap(m: re.Match[str]) -> str:
         number = m.group(1)
         target = "eqn-" + re.sub(r"[^A-Za-z0-9_.-]", "-", html.unescape(number))
         if target in seen:
@@ -271,14 +291,16 @@ def _number_ids(page_html: str) -> str:
     return _EQN.sub(swap, page_html)
 
 
-def replace_math(page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]], glyphs: Mapping[str, str] | None = None) -> str:
+def replace_math(
+    page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]], glyphs: Mapping[str, str] | None = None
+) -> str:
     """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines)."""
     formulas = find_math(page_html)
     if not formulas:
         return page_html
     svgs = iter(render(formulas))
 
-    def swap(m: re.Match) -> str:
+    def swap(m: re.Match[str]) -> str:
         tag, extra = m.group(1), m.group(2)
         return f'<{tag} class="lp-math{extra}">{next(svgs)}</{tag}>'
 
