@@ -83,7 +83,8 @@ def test_soundness_fence_a_block_that_markdown_reads_as_code_is_caught_with_its_
 
 
 def test_scan_fences_sees_every_form_with_lines():
-    text = "a\n\n```claim\neq-1\n```\n\n> ```figure\n> fig-1 | c\n> ```\n\n!!! note\n\n    ~~~vocabulary\n    var-x | an x\n    ~~~\n\n"
+    text = "a\n\n```claim\neq-1\n```\n\n> ```figure\n> fig-1 | c\n> ```\n\n"
+    text += "!!! note\n\n    ~~~vocabulary\n    var-x | an x\n    ~~~\n\n"
     text += "````markdown\n```claim\nnot-a-block\n```\n````\n"
     found = [(f.kind, f.body, f.line) for f in scan_fences(text)]
     assert found == [

@@ -25,7 +25,9 @@ import shutil
 import string
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import yaml
 from mkdocs.config import config_options as opt
@@ -38,7 +40,7 @@ from pymdownx.superfences import SuperFencesException
 
 from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
 from .generated import GENERATED_KEYS, add_nav, generated_files
-from .items import Claim, Derivation, Figure, Library
+from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
 from .pages import (
@@ -66,6 +68,11 @@ from .render import (
 from .settings import Settings
 from .verify import failures, write_report
 
+if TYPE_CHECKING:
+    from mkdocs.config.defaults import MkDocsConfig
+    from mkdocs.structure.files import Files
+    from mkdocs.structure.pages import Page
+
 __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
@@ -78,15 +85,18 @@ class FenceError(SuperFencesException, PluginError):
     """A located problem in a block; superfences lets it through instead of showing the block as code."""
 
 
-def custom_fences(format) -> list[dict]:
+def custom_fences(format: Callable[..., str]) -> list[dict[str, Any]]:
     """Return the superfences ``custom_fences`` entries for every block kind, all formatted by ``format``."""
     return [{"name": kind, "class": f"lp-{kind}", "format": format} for kind in KINDS]
 
 
-def register_fences(config, format) -> None:
+def register_fences(config: MkDocsConfig, format: Callable[..., str]) -> None:
     """Add our blocks to the superfences configuration (which must be enabled)."""
     if "pymdownx.superfences" not in config.markdown_extensions:
-        raise PluginError("litproof: add pymdownx.superfences to markdown_extensions in mkdocs.yml; the claim blocks are its custom fences")
+        raise PluginError(
+            "litproof: add pymdownx.superfences to markdown_extensions in mkdocs.yml; "
+            "the claim blocks are its custom fences"
+        )
     settings = config.mdx_configs.setdefault("pymdownx.superfences", {})
     theirs = [f for f in settings.get("custom_fences", []) if f.get("name") not in KINDS]
     settings["custom_fences"] = theirs + custom_fences(format)
@@ -124,16 +134,23 @@ def load_strings(path: str) -> dict[str, str]:
     missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
     if missing:
         raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
-    lines = {m.group(1): text.count("\n", 0, m.start()) + 1 for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)}
+    lines = {
+        m.group(1): text.count("\n", 0, m.start()) + 1
+        for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)
+    }
     for key, value in data.items():
         try:
             used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
         except ValueError as exc:
-            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r} is not a valid format string: {exc}") from exc
+            where = f"{path}:{lines.get(key, 0)}"
+            raise PluginError(f"litproof: {where}: the string {key!r} is not a valid format string: {exc}") from exc
         wanted = STRING_FIELDS.get(key, frozenset())
         if used != wanted:
             unknown, lost = ", ".join(sorted(used - wanted)), ", ".join(sorted(wanted - used))
-            parts = (f"no field {{{unknown}}} is passed to it" if unknown else "", f"it must show {{{lost}}}" if lost else "")
+            parts = (
+                f"no field {{{unknown}}} is passed to it" if unknown else "",
+                f"it must show {{{lost}}}" if lost else "",
+            )
             detail = "; ".join(x for x in parts if x)
             raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
     return {k: str(v) for k, v in data.items()}
@@ -150,11 +167,17 @@ def import_library(package: str) -> Library:
 class LitproofPlugin(BasePlugin[LitproofConfig]):
     """Show checked claims on MkDocs pages."""
 
-    def on_config(self, config):
+    def on_config(self, config: MkDocsConfig) -> MkDocsConfig:
         """MkDocs ``config`` event: import the content and check every claim."""
         self.root = Path(config.config_file_path).resolve().parent
         cache_dir, fresh = self.root / self.config.cache_dir, self.config.fresh or None
-        self.settings = Settings.load(self.root, config_file=Path(config.config_file_path), package=self.config.package, cache_dir=cache_dir, fresh=fresh)
+        self.settings = Settings.load(
+            self.root,
+            config_file=Path(config.config_file_path),
+            package=self.config.package,
+            cache_dir=cache_dir,
+            fresh=fresh,
+        )
         self.settings.put_root_on_path()
         if not self.config.strings:
             raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
@@ -168,9 +191,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
         self.renderer = getattr(self, "renderer", None) or MathRenderer(
-            self.root / self.config.node_modules, cache=self.root / self.config.cache_dir / "math.json", locale=self.config.speech_locale
+            self.root / self.config.node_modules,
+            cache=self.root / self.config.cache_dir / "math.json",
+            locale=self.config.speech_locale,
         )
-        self.search_entries: list[dict] = []
+        self.search_entries: list[dict[str, str]] = []
         self.figures: dict[str, Path] = {}
         register_fences(config, self.format_fence)
         repo = (config.repo_url or "").rstrip("/")
@@ -178,10 +203,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         add_nav(config, self.strings)
         return config
 
-    def on_files(self, files, config):
+    def on_files(self, files: Files, config: MkDocsConfig) -> Files:
         """MkDocs ``files`` event: map every shown id to the page that shows it."""
         self.shown: dict[str, str] = {}
         for file in files.documentation_pages():
+            assert file.abs_src_path is not None, "a documentation page is read from docs_dir"
             text = Path(file.abs_src_path).read_text(encoding="utf-8")
             for _, id, line in scan_blocks(text):
                 if id in self.shown:
@@ -193,62 +219,89 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
-        report = write_report(self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown)
-        for file in generated_files(config, report, self.library, self.strings, self.page_urls, self.renderer.render_dot):
+        report = write_report(
+            self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown
+        )
+        for file in generated_files(
+            config, report, self.library, self.strings, self.page_urls, self.renderer.render_dot
+        ):
             files.append(file)
         self.used_by = used_by(report["items"])
         return files
 
-    def on_page_markdown(self, markdown, page, config, files):
+    def on_page_markdown(self, markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
         """MkDocs ``page_markdown`` event: render blocks and claim links."""
         here = page.file.url
-        anchors = {id: ("" if src == page.file.src_uri else get_relative_url(self.page_urls[src], here)) for id, src in self.shown.items()}
-        figure_url = {}
+        anchors = {
+            id: ("" if src == page.file.src_uri else get_relative_url(self.page_urls[src], here))
+            for id, src in self.shown.items()
+        }
+        figure_url: dict[str, str] = {}
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
                 figure_url[id] = get_relative_url(f"figures/{self._draw(id).name}", here)
-        ctx = PageContext(self.library, self.results, self.strings, page.file.src_uri, anchors, figure_url, source_url=self.source_url, used_by=self.used_by)
+        ctx = PageContext(
+            self.library,
+            self.results,
+            self.strings,
+            page.file.src_uri,
+            anchors,
+            figure_url,
+            source_url=self.source_url,
+            used_by=self.used_by,
+        )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
 
-    def format_fence(self, source, language, css_class, options, md, **kwargs):
-        """The superfences formatter of every block kind: render the block, or fail with its page and line."""
+    def format_fence(
+        self, source: str, language: str, css_class: str, options: dict[str, Any], md: Any, **kwargs: Any
+    ) -> str:
+        """Render a block of any kind for superfences, or fail with its page and line."""
         try:
             return format_fence(self._page_ctx, self._fences, language, source)
         except RenderError as exc:
             raise FenceError(f"litproof: {exc}") from exc
 
-    def on_page_content(self, html, page, config, files):
+    def on_page_content(self, html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
         """MkDocs ``page_content`` event: refuse blocks Markdown did not render; formulas become SVG."""
         lost = unrendered(self._fences, html)
         if lost:
             f = lost[0]
             raise PluginError(
-                f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; Markdown read it as code "
-                "(indent it as its container requires, or do not indent it)"
+                f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; "
+                "Markdown read it as code (indent it as its container requires, or do not indent it)"
             )
-        if getattr(page, "present_anchor_ids", None) is not None:  # blocks are stashed HTML, unseen by MkDocs' anchor scan
-            page.present_anchor_ids |= set(re.findall(r'\bid="([^"]+)"', html))
+        # blocks are stashed HTML, unseen by MkDocs' anchor scan
+        present = getattr(page, "present_anchor_ids", None)
+        if present is not None:
+            present |= set(re.findall(r'\bid="([^"]+)"', html))
         try:
             html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
         html = unique_code_ids(break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc))))
-        items = [self.library.items[id] for id, src in self.shown.items() if src == page.file.src_uri and id in self.library.items]
+        items = [
+            self.library.items[id]
+            for id, src in self.shown.items()
+            if src == page.file.src_uri and id in self.library.items
+        ]
         here = {anchor(item.id): (item.id, item.label, item.name) for item in items}
         self.search_entries = [e for e in self.search_entries if not e["location"].startswith(page.url + "#")]
         self.search_entries += claim_entries(html, page.url, here)
         return html
 
-    def on_post_page(self, output, page, config):
-        """MkDocs ``post_page`` event: the search index has read each formula's words; the page keeps its aria-label."""
+    def on_post_page(self, output: str, page: Page, config: MkDocsConfig) -> str:
+        """MkDocs ``post_page`` event: drop each formula's hidden words, which the search index has read.
+
+        The formula keeps its ``aria-label``.
+        """
         return drop_speech_text(output)
 
     @event_priority(-50)  # after the theme's search plugin has written its index
-    def on_post_build(self, config):
+    def on_post_build(self, config: MkDocsConfig) -> None:
         """MkDocs ``post_build`` event: copy figures, add claims to the search index, write the report."""
         add_search_entries(Path(config.site_dir) / "search" / "search_index.json", self.search_entries)
         target = Path(config.site_dir) / "figures"
@@ -266,7 +319,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
 
-    def on_shutdown(self):
+    def on_shutdown(self) -> None:
         """MkDocs ``shutdown`` event: stop the MathJax process."""
         if getattr(self, "renderer", None) is not None:
             self.renderer.close()
@@ -278,6 +331,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if id in self.figures:
             return self.figures[id]
         item = self.library[id]
+        if not isinstance(item, Figure):
+            raise TypeError(f"{id} is not a figure; only figures are drawn")
         code = inspect.getsource(item.draw)
         digest = hashlib.sha256((self.library.fingerprint(item) + code).encode()).hexdigest()[:16]
         path = self.settings.figures / f"{id}-{digest}.svg"
@@ -289,8 +344,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.figures[id] = path
         return path
 
-    def _tex_line(self, page, tex: str) -> int:
+    def _tex_line(self, page: Page, tex: str) -> int:
         """Return the source line that produced ``tex``, for error messages."""
+        if page.file.abs_src_path is None:  # a generated page: no source line to name
+            return 0
         source = Path(page.file.abs_src_path).read_text(encoding="utf-8")
         spot = source.find(tex)
         if spot >= 0:
@@ -302,7 +359,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         return 0
 
 
-def _all_tex(plugin: LitproofPlugin, item, page) -> str:
+def _all_tex(plugin: LitproofPlugin, item: Item, page: Page) -> str:
     ctx = plugin._page_ctx
     try:
         html, _ = render_page(f"```claim\n{item.id}\n```\n", ctx)
