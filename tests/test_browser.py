@@ -15,7 +15,15 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SHOTS = ROOT / "build" / "screenshots"
 CHROMIUM = os.environ.get("LITPROOF_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+FLAGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 RAW_TEX = ("\\(", "\\[", "$$", "\\begin{", "\\mathbf", "\\frac")
 
 
@@ -66,7 +74,11 @@ def test_every_page_renders_its_math_offline(built_site, server, browser):
         text = page.evaluate("document.body.innerText")
         left = [t for t in RAW_TEX if t in text]
         assert not left, f"{rel}: raw TeX left in the page: {left}"
-        outside = [u for u in requests if urlparse(u).scheme not in {"data", "blob", "about"} and urlparse(u).hostname != "127.0.0.1"]
+        outside = [
+            u
+            for u in requests
+            if urlparse(u).scheme not in {"data", "blob", "about"} and urlparse(u).hostname != "127.0.0.1"
+        ]
         assert not outside, f"{rel}: requests left 127.0.0.1: {outside}"
         name = rel.strip("/").replace("/", "_") or "index"
         page.screenshot(path=str(SHOTS / f"{name}.png"), full_page=True)

@@ -57,7 +57,10 @@ PROBE = """
   out.duplicateIds = Object.entries(ids).filter(([, n]) => n > 1).map(([id, n]) => id + ' x' + n);
   // contrast: text colour against the first opaque background behind it, with opacity
   const rgba = (s) => { const m = s.match(/[\\d.]+/g).map(Number); return m.length === 3 ? [...m, 1] : m; };
-  const over = (top, under) => { const a = top[3]; return [0, 1, 2].map(i => top[i] * a + under[i] * (1 - a)).concat(1); };
+  const over = (top, under) => {
+    const a = top[3];
+    return [0, 1, 2].map(i => top[i] * a + under[i] * (1 - a)).concat(1);
+  };
   const lum = (c) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; };
                        return 0.2126 * f(c[0]) + 0.7152 * f(c[1]) + 0.0722 * f(c[2]); };
   const background = (el) => {
@@ -67,7 +70,11 @@ PROBE = """
     for (const l of layers.reverse()) c = over(l, c);
     return c;
   };
-  const opacity = (el) => { let o = 1; for (let e = el; e; e = e.parentElement) o *= Number(getComputedStyle(e).opacity); return o; };
+  const opacity = (el) => {
+    let o = 1;
+    for (let e = el; e; e = e.parentElement) o *= Number(getComputedStyle(e).opacity);
+    return o;
+  };
   out.badges = [];
   for (const el of document.querySelectorAll(badges)) {
     if (!el.getClientRects().length) continue;
@@ -75,7 +82,8 @@ PROBE = """
     const fg = rgba(getComputedStyle(el).color);
     const fgOn = over([fg[0], fg[1], fg[2], fg[3] * opacity(el)], bg);
     const L = [lum(fgOn), lum(bg)].sort((a, b) => b - a);
-    out.badges.push({cls: el.className, text: el.textContent.trim().slice(0, 30), ratio: (L[0] + 0.05) / (L[1] + 0.05)});
+    out.badges.push({cls: el.className, text: el.textContent.trim().slice(0, 30),
+                     ratio: (L[0] + 0.05) / (L[1] + 0.05)});
   }
   // chain rows: drawn at the article's text size and not shrunk by their box
   const article = document.querySelector('.md-content .md-typeset');
@@ -93,7 +101,8 @@ PROBE = """
       const want = parseFloat(svg.getAttribute('height')) * ex;
       const got = svg.getBoundingClientRect().height;
       if (fs < body * 0.99 || (want > 0 && got < want * 0.99)) {
-        out.small.push((m.closest('[id]') || {}).id + ': ' + (fs / body).toFixed(2) + ' of text size, drawn ' + (got / want).toFixed(2));
+        const size = (fs / body).toFixed(2), drawn = (got / want).toFixed(2);
+        out.small.push((m.closest('[id]') || {}).id + ': ' + size + ' of text size, drawn ' + drawn);
         break;
       }
     }

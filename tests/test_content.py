@@ -75,7 +75,9 @@ def caught(library: Library, item) -> bool:
 @pytest.mark.parametrize("id", DEFINITIONS)
 def test_a_sign_flip_in_a_definition_is_caught(id):
     changed = LIBRARY.with_definition(id, flip(LIBRARY[id].expr))
-    dependents = [d for d in changed.dependents(id) if not changed[d].as_printed and changed[d].kind in {"claim", "derivation"}]
+    dependents = [
+        d for d in changed.dependents(id) if not changed[d].as_printed and changed[d].kind in {"claim", "derivation"}
+    ]
     assert dependents, f"{id}: no claim depends on it, so nothing checks it"
     # one caught dependent proves the point: stop there
     assert any(caught(changed, changed[d]) for d in dependents), f"{id}: flipping a sign broke none of {dependents}"
@@ -134,7 +136,11 @@ INDEXED_NODES = (LeviCivita, KroneckerDelta, Indexed, Inversions, InversionsBy)
 
 
 def _index_args(node):
-    return list(node.indices) if isinstance(node, Indexed) else list(node.args[1:] if isinstance(node, InversionsBy) else node.args)
+    return (
+        list(node.indices)
+        if isinstance(node, Indexed)
+        else list(node.args[1:] if isinstance(node, InversionsBy) else node.args)
+    )
 
 
 def _rebuilt(node, args):
@@ -163,7 +169,9 @@ def _swapped(node, claim):
         args[spot] = Integer(int(old) % top + 1)
         return _rebuilt(node, args), ()
     names = [v for v, _, _ in claim.ranges] + list(claim.permutations)
-    names += sorted((s for s in (claim.statement.lhs.atoms(Symbol) | claim.statement.rhs.atoms(Symbol)) if s.is_integer), key=str)
+    names += sorted(
+        (s for s in (claim.statement.lhs.atoms(Symbol) | claim.statement.rhs.atoms(Symbol)) if s.is_integer), key=str
+    )
     other = next((v for v in names if v not in args), None)
     extra = ()
     if other is None:  # no other index in the claim: a fresh one over the same values
@@ -176,7 +184,11 @@ def _swapped(node, claim):
 
 def _replace_first(expr, claim):
     """Return ``expr`` with the first index-carrying node swapped (one occurrence only), or None."""
-    if isinstance(expr, INDEXED_NODES) and len(_index_args(expr)) >= 1 and not (isinstance(expr, Indexed) and not _index_args(expr)):
+    if (
+        isinstance(expr, INDEXED_NODES)
+        and len(_index_args(expr)) >= 1
+        and not (isinstance(expr, Indexed) and not _index_args(expr))
+    ):
         return _swapped(expr, claim)
     if isinstance(expr, ImmutableMatrix):
         entries = list(expr)
@@ -200,7 +212,9 @@ def _replace_first(expr, claim):
 
 #: Claims where the first index of the left side cannot matter, and why; their right side is mutated instead.
 RHS_FIRST = {
-    "a5-printed-middle": "the first row of the printed determinant is multiplied by zero minors, so its deltas may be anything",
+    "a5-printed-middle": (
+        "the first row of the printed determinant is multiplied by zero minors, so its deltas may be anything"
+    ),
 }
 
 

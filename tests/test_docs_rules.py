@@ -35,9 +35,31 @@ def test_every_chapter_keeps_the_docs_rule():
 
 
 def test_the_relation_pattern_bites_and_spares_names():
-    for tex in ("a = b", "a < b", "g_f \\le 1/2", "a \\lt b", "a\\gt b", "a \\neq b", "a \\ne b", "x \\in X", "a \\leq b", "a \\geq b", "a \\ge b", "a ≤ b"):
+    for tex in (
+        "a = b",
+        "a < b",
+        "g_f \\le 1/2",
+        "a \\lt b",
+        "a\\gt b",
+        "a \\neq b",
+        "a \\ne b",
+        "x \\in X",
+        "a \\leq b",
+        "a \\geq b",
+        "a \\ge b",
+        "a ≤ b",
+    ):
         assert RELATION.search(tex), tex
-    for tex in ("\\mathbf{K}_f", "\\left(a\\right)", "\\lambda_{fp}", "\\bar{\\mathbf{u}}", "\\infty", "\\theta", "\\nu", "\\lvert a \\rvert"):
+    for tex in (
+        "\\mathbf{K}_f",
+        "\\left(a\\right)",
+        "\\lambda_{fp}",
+        "\\bar{\\mathbf{u}}",
+        "\\infty",
+        "\\theta",
+        "\\nu",
+        "\\lvert a \\rvert",
+    ):
         assert not RELATION.search(tex), tex
 
 
@@ -61,7 +83,9 @@ def located(ctx: PageContext, text: str, line: int, what: str) -> None:
 
 
 def test_clean_prose_passes(ctx):
-    out, _ = render_page("# T\n\nThe symbol $\\mathbf{K}_f$ and \\(\\lambda\\) name things; see [](claim:eq-1-u).\n", ctx)
+    out, _ = render_page(
+        "# T\n\nThe symbol $\\mathbf{K}_f$ and \\(\\lambda\\) name things; see [](claim:eq-1-u).\n", ctx
+    )
     assert "[(1)](#eq-1-u)" in out
 
 
@@ -75,7 +99,9 @@ def test_soundness_docs_rule_mid_line_paren_math_with_a_relation(ctx):
     located(ctx, "# T\n\nso that \\(\\det \\mathbf{R}_f = -1\\) holds.\n", 3, "inline math states a relation")
 
 
-@pytest.mark.parametrize("relation", ["\\lt", "\\le", "\\ge", "\\neq", "\\gt", "\\leq", "\\geq", "=", "<", "\\ne", "\\in"])
+@pytest.mark.parametrize(
+    "relation", ["\\lt", "\\le", "\\ge", "\\neq", "\\gt", "\\leq", "\\geq", "=", "<", "\\ne", "\\in"]
+)
 def test_soundness_docs_rule_inline_relations(ctx, relation):
     located(ctx, f"# T\n\nwords\nthen ${{a}} {relation} b$ here\n", 4, "inline math states a relation")
 
@@ -117,7 +143,9 @@ def test_soundness_docs_rule_link_to_a_nonexistent_claim_or_step(ctx):
 def test_soundness_docs_rule_link_text_overriding_a_label(ctx):
     located(ctx, "# T\n\nas [(3)](claim:eq-1-u) says\n", 3, "shows (3), but eq-1-u is labelled (1)")
     located(ctx, "# T\n\nas [eq. (1)](claim:var-x) says\n", 3, "var-x is not numbered")
-    out, _ = render_page("as [the first line of (1)](claim:eq-1-u) says\n", ctx)  # words that agree with the label are fine
+    out, _ = render_page(
+        "as [the first line of (1)](claim:eq-1-u) says\n", ctx
+    )  # words that agree with the label are fine
     assert "(#eq-1-u)" in out
 
 

@@ -1,4 +1,7 @@
-"""The generated pages in the built site, and in a real browser: the ledger's filter and sort, a graph node landing on its claim."""
+"""The generated pages in the built site, and in a real browser.
+
+The ledger's filter and sort work, and a graph node lands on its claim.
+"""
 
 from __future__ import annotations
 

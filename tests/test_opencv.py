@@ -120,7 +120,8 @@ def test_opencv_project_points_eq_site_pixels_tvec_eq_neg_R_t(pair):
 def test_opencv_recover_pose_eq_relative_pose():
     for name in ESTIMABLE:
         if name == "far":
-            continue  # normalised points near 5e6 centres are fine, but the pose is the same as 'general'; keep the run short
+            # normalised points near 5e6 centres are fine, but the pose is the same as 'general'; keep the run short
+            continue
         _, values, x1, x2, _ = correspondences(name)
         c1, c2 = values["cameras"]
         R1, R2 = as_float(c1["R"]), as_float(c2["R"])

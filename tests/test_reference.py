@@ -117,7 +117,7 @@ def test_epipoles_are_the_proved_epipoles(pair):
 
 
 def test_residuals_and_distances_eq_proved_definitions(pair):
-    p, values, c1, c2 = pair
+    p, values, _, _ = pair
     rows = values["correspondences"]
     x1 = np.array([frac(r["x1"])[:2] for r in rows], dtype=object)
     x2 = np.array([frac(r["x2"])[:2] for r in rows], dtype=object)
@@ -135,7 +135,7 @@ def test_residuals_and_distances_eq_proved_definitions(pair):
 
 
 def test_epipolar_lines_are_unit_and_eq_proved_lines(pair):
-    p, values, c1, c2 = pair
+    p, values, _, _ = pair
     rows = values["correspondences"]
     F = rationals(values["F_pixels"])
     for which, key, proved in (
@@ -219,12 +219,13 @@ def test_published_vectors_are_regenerated_exactly():
     for path, text in vectors.outputs().items():
         assert path.exists(), f"{path} is missing; run .venv/bin/python -m reference.vectors --write"
         assert path.read_text(encoding="utf-8") == text, (
-            f"{path.relative_to(vectors.ROOT)} drifted from the model; run .venv/bin/python -m reference.vectors --write and review the diff"
+            f"{path.relative_to(vectors.ROOT)} drifted from the model; "
+            "run .venv/bin/python -m reference.vectors --write and review the diff"
         )
 
 
 def test_exact_correspondences_have_zero_residual_and_moved_ones_do_not(pair):
-    p, values, c1, c2 = pair
+    p, values, _, _ = pair
     for n, row in enumerate(values["correspondences"]):
         if row["kind"] == "exact":
             assert row["residual"] == 0 and row["sampson"] == 0, f"{p.name}[{n}]"
@@ -233,7 +234,7 @@ def test_exact_correspondences_have_zero_residual_and_moved_ones_do_not(pair):
 
 
 def test_float_path_agrees_with_the_exact_vectors(pair):
-    p, values, c1, c2 = pair
+    p, _, c1, c2 = pair
     f = [np.array(frac(x), dtype=float) for x in (c1["Q"], c1["t"], c2["Q"], c2["t"])]
     F = ref.fundamental_from_cameras(*f)
     # exact F of the rounded inputs: the error of the formula, not of rounding 5e6 + 1/5 to a double
@@ -267,9 +268,8 @@ def test_well_conditioned_form_keeps_the_digits_the_naive_form_loses():
     good, naive = digits_lost()
     assert good < 1e-14, f"Q2 (t1 - t2) lost digits: {good:.2e}"
     assert naive > 1e3 * max(good, 1e-17), f"q2 - H12 q1 should lose digits near 5e6: {naive:.2e} vs {good:.2e}"
-    print(
-        f"\np21 relative error near 5e6: Q2(t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e} ({math.log10(naive / max(good, 1e-17)):.1f} digits)"
-    )
+    digits = math.log10(naive / max(good, 1e-17))
+    print(f"\np21 relative error near 5e6: Q2(t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e} ({digits:.1f} digits)")
 
 
 def test_coincident_centres_raise():

@@ -22,7 +22,12 @@ class Refs(HTMLParser):
         a = dict(attrs)
         if tag in {"script", "img", "source", "iframe", "audio", "video"} and a.get("src"):
             self.loads.append(a["src"])
-        if tag == "link" and a.get("href") and set((a.get("rel") or "").split()) & {"stylesheet", "preload", "icon", "preconnect", "modulepreload", "manifest"}:
+        if (
+            tag == "link"
+            and a.get("href")
+            and set((a.get("rel") or "").split())
+            & {"stylesheet", "preload", "icon", "preconnect", "modulepreload", "manifest"}
+        ):
             self.loads.append(a["href"])
         if tag == "image" and (a.get("href") or a.get("xlink:href")):
             self.loads.append(a.get("href") or a.get("xlink:href"))
