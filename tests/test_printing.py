@@ -59,7 +59,10 @@ def test_a_prefix_operator_followed_by_more_factors_takes_parentheses():
     from litproof.algebra import Adj
 
     assert paper_latex(MatMul(Determinant(Q), Inverse(Transpose(Q)))) == r"\det\left(\mathbf{Q}\right) \mathbf{Q}^{-T}"
-    assert paper_latex(Adj(MatMul(Skew(a), G))) == r"\operatorname{adj}\left(\left[\mathbf{a}\right]_\times \mathbf{G}\right)"
+    assert (
+        paper_latex(Adj(MatMul(Skew(a), G)))
+        == r"\operatorname{adj}\left(\left[\mathbf{a}\right]_\times \mathbf{G}\right)"
+    )
     assert paper_latex(MatMul(Adj(G), a)) == r"\operatorname{adj}\left(\mathbf{G}\right) \mathbf{a}"
     assert paper_latex(Determinant(Q)) == r"\det \mathbf{Q}"  # alone, no parentheses
 
@@ -106,4 +109,5 @@ def test_jacobian_rank_is_compact():
     theta = scalar("ptheta", r"\theta")
     params = list(free_components(G))
     tex = paper_latex(JacobianRank(flat, params, [1] * 9, theta))
-    assert tex == r"\operatorname{rank} \left.\frac{\partial\, \operatorname{vec} \mathbf{G}}{\partial \theta}\right|_{\theta_0}"
+    derivative = r"\frac{\partial\, \operatorname{vec} \mathbf{G}}{\partial \theta}"
+    assert tex == r"\operatorname{rank} \left." + derivative + r"\right|_{\theta_0}"
