@@ -90,7 +90,13 @@ def test_a_chain_that_multiplies_shows_what_it_multiplies(tmp_path):
     mx, my = scalar("mx", "x"), scalar("my", "y")
     ch = Chapter("m")
     a = ch.define("def-w", scalar("mw", "w"), mx / my, name="w_def", hypotheses=[])
-    ch.derivation("times", a, [Step(mx, factor=my, by=("def-w",), rule="clear the denominator")], name="w_times_y", hypotheses=[ne(my)])
+    ch.derivation(
+        "times",
+        a,
+        [Step(mx, factor=my, by=("def-w",), rule="clear the denominator")],
+        name="w_times_y",
+        hypotheses=[ne(my)],
+    )
     lib = Library([ch])
     ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
     out, _ = render_page("```claim\ntimes\n```\n", ctx)
@@ -141,7 +147,13 @@ def family(tmp_path):
     for k in (1, 2, 3):
         ix = symbols(f"i_1:{k + 1}", integer=True)
         ch.claim(f"unit-k{k}", eq(LeviCivita(*range(1, k + 1), evaluate=False), 1), name=f"unit_{k}", ranges=[])
-        ch.claim(f"sign-k{k}", eq(LeviCivita(*ix, evaluate=False), 1), name=f"sign_{k}", permutations=ix, expect="REFUTED" if k > 1 else None)
+        ch.claim(
+            f"sign-k{k}",
+            eq(LeviCivita(*ix, evaluate=False), 1),
+            name=f"sign_{k}",
+            permutations=ix,
+            expect="REFUTED" if k > 1 else None,
+        )
     ch.claim("fewer", eq(n, n), name="n_eq_n", ranges=[(n, 1, 7)])
     lib = Library([ch])
     results = Verifier(lib, cache_dir=tmp_path).run()
@@ -174,7 +186,7 @@ def test_a_table_refuses_a_row_with_the_wrong_verdict(tmp_path):
     ch.claim("wrong", eq(x, x + 1), name="wrong")
     lib = Library([ch])
     ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
-    with pytest.raises(RenderError, match="page.md:2: wrong is REFUTED"):
+    with pytest.raises(RenderError, match=r"page\.md:2: wrong is REFUTED"):
         render_page("```table\nwrong\n```\n", ctx)
 
 
@@ -188,4 +200,6 @@ def test_values_print_as_maths_never_as_python():
 
     v = vector("cex_v", r"\mathbf{v}")
     names = [str(e) for e in free_components(v)]
-    assert _group_entries({names[0]: "1", names[1]: "2", names[2]: "3"}) == [(r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")]
+    assert _group_entries({names[0]: "1", names[1]: "2", names[2]: "3"}) == [
+        (r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")
+    ]

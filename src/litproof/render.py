@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import html
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -58,7 +58,9 @@ __all__ = [
 
 #: The kinds of block a page may show; each is a fence whose info string is the kind.
 KINDS = ("claim", "vocabulary", "figure", "table", "timing", "errata", "sentences")
-BLOCK = re.compile(r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL)
+BLOCK = re.compile(
+    r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL
+)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 #: Inline math as pymdownx.arithmatex finds it: ``$...$`` (no space inside the dollars) or ``\(...\)``.
@@ -228,12 +230,12 @@ def _strip_prefix(raw: str, prefix: str) -> str:
 
 
 def scan_fences(markdown: str) -> list[Fence]:
-    """Return every fenced block of a page, of any kind and at any depth, with its lines.
+    r"""Return every fenced block of a page, of any kind and at any depth, with its lines.
 
     A fence may be indented (inside an admonition or a list), quoted, and made
     of backticks or tildes; it closes with at least as many of the same.
 
-    >>> [(f.kind, f.body, f.line) for f in scan_fences("a\\n    ~~~claim\\n    eq-1\\n    ~~~\\n")]
+    >>> [(f.kind, f.body, f.line) for f in scan_fences("a\n    ~~~claim\n    eq-1\n    ~~~\n")]
     [('claim', 'eq-1', 3)]
     """
     lines = markdown.split("\n")
@@ -245,9 +247,12 @@ def scan_fences(markdown: str) -> list[Fence]:
             i += 1
             continue
         prefix, fence = m.group("prefix"), m.group("fence")
-        kind = re.match(r"\{?\s*\.?([\w-]*)", m.group("info")).group(1)
+        info = re.match(r"\{?\s*\.?([\w-]*)", m.group("info"))
+        assert info is not None, "every part of the pattern is optional"
+        kind = info.group(1)
         close = re.compile(rf"[ \t]*{re.escape(fence[0])}{{{len(fence)},}}[ \t]*$")
-        body, j = [], i + 1
+        body: list[str] = []
+        j = i + 1
         while j < len(lines) and not close.match(_strip_prefix(lines[j], prefix)):
             body.append(_strip_prefix(lines[j], prefix))
             j += 1
@@ -318,18 +323,22 @@ def _check_math(page: str, text: str, first_line: int, where: str) -> None:
     """Refuse display math typed by hand, and inline math that states a relation."""
     m = DISPLAY.search(text)
     if m:
-        raise RenderError(page, _line_at(text, m.start(), first_line), f"display math typed by hand ({m.group(0)!r}) {where}; show a checked claim in a claim block")
+        line = _line_at(text, m.start(), first_line)
+        what = f"display math typed by hand ({m.group(0)!r}) {where}"
+        raise RenderError(page, line, f"{what}; show a checked claim in a claim block")
     for m in INLINE.finditer(text):
         group = 1 if m.group(1) is not None else 2
         relation = RELATION.search(m.group(group))
         if relation:
             line = _line_at(text, m.start(group) + relation.start(), first_line)
             what = f"inline math states a relation ({relation.group(0)!r} in {m.group(0)!r}) {where}"
-            raise RenderError(page, line, f"{what}; inline math only names symbols: state it as a checked claim and link to it")
+            raise RenderError(
+                page, line, f"{what}; inline math only names symbols: state it as a checked claim and link to it"
+            )
 
 
 def check_prose(markdown: str, page: str, fences: list[Fence] | None = None) -> None:
-    """The docs rule: the prose of a page types no display math, and its inline math only names symbols."""
+    """Apply the docs rule: the prose of a page types no display math, and its inline math only names symbols."""
     _check_math(page, prose_of(markdown, fences), 1, "in the prose")
 
 
@@ -343,7 +352,7 @@ def _math(tex: str, display: bool = False) -> str:
 
 
 def _inline_markdown(text: str) -> str:
-    """Escape ``text`` for HTML, turning ``$...$`` and ``\\(...\\)`` into math spans."""
+    r"""Escape ``text`` for HTML, turning ``$...$`` and ``\(...\)`` into math spans."""
     parts, last = [], 0
     for m in INLINE.finditer(text):
         parts.append(html.escape(text[last : m.start()]))
@@ -354,11 +363,12 @@ def _inline_markdown(text: str) -> str:
 
 
 def _words(ctx: PageContext, text: str, line: int, where: str) -> str:
-    """The words of a block row (a meaning, a caption): checked by the docs rule, then escaped."""
+    """Return the words of a block row (a meaning, a caption), checked by the docs rule, then escaped."""
     _check_math(ctx.page, text, line, where)
     unicode_relation = re.search(r"[≤≥≠≈≡∈∉⊂⊆⊃⊇∼≃≅∝]", text)
     if unicode_relation:
-        raise RenderError(ctx.page, line, f"the words {where} state a relation ({unicode_relation.group(0)!r}); state it as a checked claim")
+        what = f"the words {where} state a relation ({unicode_relation.group(0)!r})"
+        raise RenderError(ctx.page, line, f"{what}; state it as a checked claim")
     return _inline_markdown(text)
 
 
@@ -372,20 +382,29 @@ def _badge(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 _MARKS = {
-    "proved": '<path d="M3 8.5 6.5 12 13 4.5" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round" stroke-linejoin="round"/>',
-    "refuted": '<path d="M4 4 12 12M12 4 4 12" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round"/>',
+    "proved": (
+        '<path d="M3 8.5 6.5 12 13 4.5" fill="none" stroke="currentColor" stroke-width="2.2" '
+        'stroke-linecap="round" stroke-linejoin="round"/>'
+    ),
+    "refuted": (
+        '<path d="M4 4 12 12M12 4 4 12" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round"/>'
+    ),
 }
 _QUERY = '<circle cx="8" cy="8" r="5.5" fill="none" stroke="currentColor" stroke-width="2"/>'
 
 
 def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
-    """A small mark for one step: its verdict in its title, and a link to the step."""
+    """Return a small mark for one step: its verdict in its title, and a link to the step."""
     if result is None:
         return ""
     verdict = result.verdict.value.lower()
     title = html.escape(ctx.s("step_mark").format(n=n, verdict=ctx.s(verdict)), quote=True)
-    svg = f'<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">{_MARKS.get(verdict, _QUERY)}</svg>'
-    return f'<a class="lp-mark lp-mark-{verdict}" href="#{anchor(step_id)}" title="{title}" aria-label="{title}">{svg}</a>'
+    svg = (
+        '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">'
+        f"{_MARKS.get(verdict, _QUERY)}</svg>"
+    )
+    link = f'class="lp-mark lp-mark-{verdict}" href="#{anchor(step_id)}"'
+    return f'<a {link} title="{title}" aria-label="{title}">{svg}</a>'
 
 
 def _tag(item: Item) -> str:
@@ -406,7 +425,8 @@ def _conditions(ctx: PageContext, item: Item) -> str:
         parts.append(f"{ctx.s('provided')} " + ", ".join(_math(_relation(h)) for h in hyps))
     where = getattr(item, "where", ())
     if where:
-        parts.append(f"{ctx.s('where')} " + ", ".join(_math(f"{paper_latex(a)} = {paper_latex(b)}") for a, b in where))
+        equations = (_math(f"{paper_latex(a)} = {paper_latex(b)}") for a, b in where)
+        parts.append(f"{ctx.s('where')} " + ", ".join(equations))
     keep = getattr(item, "keep", ())
     if keep:
         parts.append(f"{ctx.s('for_every')} " + ", ".join(_math(paper_latex(k)) for k in keep))
@@ -428,7 +448,9 @@ def _jacobian_point(ctx: PageContext, item: Item) -> str:
         blocks = _group_entries(dict(zip((str(w) for w in wrt), at, strict=True)))
         names = ", ".join(_math(tex) for tex, _ in blocks)
         values = "".join(f"<li>{_math(f'{tex} = {value}')}</li>" for tex, value in blocks)
-        words = ctx.s("jacobian_at").format(theta=_math(paper_latex(theta)), point=_math(paper_latex(theta) + "_0"), blocks=names)
+        words = ctx.s("jacobian_at").format(
+            theta=_math(paper_latex(theta)), point=_math(paper_latex(theta) + "_0"), blocks=names
+        )
         out.append(f'<p class="lp-conditions">{words}</p><ul class="lp-point">{values}</ul>')
     return "".join(out)
 
@@ -439,14 +461,15 @@ def _group_entries(values: dict[str, object]) -> list[tuple[str, str]]:
 
     from .algebra import _FREE
 
-    out: list[tuple[str, str]] = []
+    out: list[tuple[int, str, str]] = []  # (first position among the values, symbol, value)
     done: set[str] = set()
     order = list(values)
     for leaf, entries in _FREE.items():
         names = [str(e) for e in entries]
         if names and all(n in values for n in names):
             first = min(order.index(n) for n in names)
-            out.append((first, paper_latex(leaf), paper_latex(ImmutableMatrix(entries.shape[0], entries.shape[1], [sympify(values[n]) for n in names]))))
+            matrix = ImmutableMatrix(entries.shape[0], entries.shape[1], [sympify(values[n]) for n in names])
+            out.append((first, paper_latex(leaf), paper_latex(matrix)))
             done.update(names)
     for n in order:
         if n not in done:
@@ -461,7 +484,8 @@ def _value_tex(value: object) -> str:
     from .algebra import Dims
 
     try:
-        obj = sympify(value, locals={"Matrix": ImmutableMatrix, "ImmutableMatrix": ImmutableMatrix, "Dims": Dims}) if isinstance(value, str) else value
+        names = {"Matrix": ImmutableMatrix, "ImmutableMatrix": ImmutableMatrix, "Dims": Dims}
+        obj = sympify(value, locals=names) if isinstance(value, str) else value
         return paper_latex(obj)
     except (SympifyError, SyntaxError, TypeError, ValueError, AttributeError):
         escaped = str(value).replace("_", r"\_")
@@ -471,7 +495,7 @@ def _value_tex(value: object) -> str:
 def _index_conditions(ctx: PageContext, item: Item) -> list[str]:
     """Say which index values a claim is checked for: ranges, then permutations."""
     parts = []
-    groups: dict[tuple[int, int], list] = {}
+    groups: dict[tuple[int, int], list[Any]] = {}
     for var, lo, hi in getattr(item, "ranges", ()):
         groups.setdefault((lo, hi), []).append(var)
     for (lo, hi), names in groups.items():
@@ -481,7 +505,8 @@ def _index_conditions(ctx: PageContext, item: Item) -> list[str]:
     if perm:
         n = len(perm)
         tex = "(" + ", ".join(paper_latex(v) for v in perm) + ")"
-        parts.append(ctx.s("for_permutations").format(indices=_math(tex), n=_math(f"1, \\dots, {n}" if n > 3 else ", ".join(str(x) for x in range(1, n + 1)))))
+        count = f"1, \\dots, {n}" if n > 3 else ", ".join(str(x) for x in range(1, n + 1))
+        parts.append(ctx.s("for_permutations").format(indices=_math(tex), n=_math(count)))
     return parts
 
 
@@ -514,7 +539,10 @@ def _how(ctx: PageContext, result: Result) -> str:
         words = ctx.s("checked_refuted").format(seconds=seconds)
     else:
         method = _method(ctx, result)
-        words = ctx.s("checked_by").format(method=method, seconds=seconds) if method else ctx.s("checked").format(seconds=seconds)
+        if method:
+            words = ctx.s("checked_by").format(method=method, seconds=seconds)
+        else:
+            words = ctx.s("checked").format(seconds=seconds)
     if result.verdict == Verdict.PROVED and result.points > 1:
         words += " " + ctx.s("falsifier").format(points=result.points)
     elif result.verdict == Verdict.PROVED and result.points == 1:
@@ -545,19 +573,22 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
         for n, claim in enumerate(item.step_claims(), start=1):
             step_result = ctx.results.get(claim.id)
             if step_result is not None:
-                steps.append(f'<li><a href="#{anchor(claim.id)}">{ctx.s("step")} {n}</a>: {_how(ctx, step_result)}</li>')
+                link = f'<a href="#{anchor(claim.id)}">{ctx.s("step")} {n}</a>'
+                steps.append(f"<li>{link}: {_how(ctx, step_result)}</li>")
         rows.append(f'<ol class="lp-proof-steps">{"".join(steps)}</ol>')
     else:
         rows.append(f"<p>{_how(ctx, result)}</p>")
     rows.append(_used_hypotheses(ctx, item))
     where = f"{item.source.relative}:{item.source.line}"
     if ctx.source_url:
-        link = f'<a href="{html.escape(ctx.source_url.format(path=item.source.relative, line=item.source.line), quote=True)}"><code>{html.escape(where)}</code></a>'
+        url = html.escape(ctx.source_url.format(path=item.source.relative, line=item.source.line), quote=True)
+        link = f'<a href="{url}"><code>{html.escape(where)}</code></a>'
     else:
         link = f"<code>{html.escape(where)}</code>"
     rows.append(f"<p>{ctx.s('source')} {link}</p>")
     rows.append(f'<pre class="lp-source"><code class="language-python">{html.escape(item.source.text())}</code></pre>')
-    rows.append(f'<p>{ctx.s("rerun")}</p><pre class="lp-rerun"><code>{html.escape(ctx.rerun.format(id=item.id))}</code></pre>')
+    rerun = html.escape(ctx.rerun.format(id=item.id))
+    rows.append(f'<p>{ctx.s("rerun")}</p><pre class="lp-rerun"><code>{rerun}</code></pre>')
     return f'<details class="lp-proof"><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
 
 
@@ -565,7 +596,7 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 def _point(result: Result) -> list[tuple[str, str]]:
-    """The counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
+    """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
     tex = getattr(result, "counterexample_latex", None)
     if tex is not None:
         return list(tex.items())
@@ -574,7 +605,10 @@ def _point(result: Result) -> list[tuple[str, str]]:
 
 def _sides(result: Result) -> tuple[str, str]:
     lhs, rhs = getattr(result, "lhs_latex", None), getattr(result, "rhs_latex", None)
-    return (lhs if lhs is not None else _value_tex(result.lhs_value or ""), rhs if rhs is not None else _value_tex(result.rhs_value or ""))
+    return (
+        lhs if lhs is not None else _value_tex(result.lhs_value or ""),
+        rhs if rhs is not None else _value_tex(result.rhs_value or ""),
+    )
 
 
 def _counterexample(ctx: PageContext, result: Result) -> str:
@@ -588,7 +622,8 @@ def _counterexample(ctx: PageContext, result: Result) -> str:
     else:
         head = f"<p>{ctx.s('counterexample_constant')}</p>"
     first = ctx.s("lhs_at")
-    return f'<div class="lp-refutation">{head}<p>{first[:1].upper() + first[1:]} {_math(lhs)}; {ctx.s("rhs_at")} {_math(rhs)}.</p></div>'
+    sides = f"{first[:1].upper() + first[1:]} {_math(lhs)}; {ctx.s('rhs_at')} {_math(rhs)}."
+    return f'<div class="lp-refutation">{head}<p>{sides}</p></div>'
 
 
 def _symbol_tex(name: str) -> str:
@@ -611,14 +646,15 @@ def _symbol_tex(name: str) -> str:
 
 #: Renderers that modules above this one contribute (the errata module registers its blocks and back links),
 #: so that this module never imports them: ``"block:<kind>"`` and ``"back_links"``.
-HOOKS: dict[str, Any] = {}
+HOOKS: dict[str, Callable[..., str]] = {}
 
 
 def _errata(ctx: PageContext, item: Item) -> str:
     back_links = HOOKS.get("back_links", lambda ctx, item: "")
 
     if item.as_printed and item.corrects:
-        return f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>' + back_links(ctx, item)
+        corrected_by = f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>'
+        return corrected_by + back_links(ctx, item)
     corrected = [other.id for other in ctx.library if other.as_printed and other.corrects == item.id]
     if corrected:
         return f'<p class="lp-errata">{ctx.s("corrects")} {_links(ctx, corrected)}</p>' + back_links(ctx, item)
@@ -638,9 +674,11 @@ def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
 
 
 def _width(tex: str) -> int:
-    """A rough width of printed TeX, in characters: enough to choose a layout."""
+    """Return a rough width of printed TeX, in characters: enough to choose a layout."""
     tex = re.sub(r"\\frac\{", "{", tex)
-    tex = re.sub(r"\\(?:left|right|mathbf|bar|tilde|operatorname|mathrm|displaystyle|text|begin\{\w+\}|end\{\w+\})", "", tex)
+    tex = re.sub(
+        r"\\(?:left|right|mathbf|bar|tilde|operatorname|mathrm|displaystyle|text|begin\{\w+\}|end\{\w+\})", "", tex
+    )
     tex = re.sub(r"\\[A-Za-z]+", "x", tex)
     return len(re.sub(r"[{}_^ &]", "", tex))
 
@@ -675,12 +713,20 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         lhs_cell = _math(left, display=True) if left else ""
         rhs_cell = _math(f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True)
         mark = _mark(ctx, claim.id, n + 1, ctx.results.get(claim.id))
-        cells.append(f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div><div class="lp-why">{"; ".join(why)} {mark}</div>')
+        cells.append(
+            f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div>'
+            f'<div class="lp-why">{"; ".join(why)} {mark}</div>'
+        )
         previous = step.expr
     number = html.escape((item.label or "").strip("()").replace("), as printed", ", as printed"), quote=True)
     label = f'<div class="lp-chain-label" data-eqn="{number}">{_math(_number(item.label))}</div>' if item.label else ""
-    chain = f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">{"".join(cells)}</div>{label}</div>'
-    return chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+    chain = (
+        f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">'
+        f"{''.join(cells)}</div>{label}</div>"
+    )
+    return (
+        chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+    )
 
 
 def _number(label: str) -> str:
@@ -705,11 +751,12 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
         raise RenderError(ctx.page, line, f"{item.id} is a {item.kind}; show it in a vocabulary or figure block")
     inner += _used_by(ctx, item)
     status = "printed" if item.as_printed else result.verdict.value.lower()
-    return f'<div class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0">{_head(ctx, item, result)}{inner}</div>'
+    attrs = f'class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0"'
+    return f"<div {attrs}>{_head(ctx, item, result)}{inner}</div>"
 
 
 def _used_by(ctx: PageContext, item: Item) -> str:
-    """The reverse dependencies under a claim block, as blueprints show them: the shown items that use this one."""
+    """Return the reverse dependencies under a claim block, as blueprints show them: the shown items using it."""
     users = [ctx.library[u] for u in ctx.used_by.get(item.id, []) if u in ctx.anchors and u in ctx.library.items]
     labels = [u.label for u in users]
     # a paper number names a user only when no other user shares it: eq-21 and eq-21-shape are both (21)
@@ -718,15 +765,16 @@ def _used_by(ctx: PageContext, item: Item) -> str:
     return f'<p class="lp-used-by">{ctx.s("used_by")} {links}</p>' if users else ""
 
 
-def _vocabulary_html(ctx: PageContext, rows: list[tuple[Item, str, int]]) -> str:
+def _vocabulary_html(ctx: PageContext, rows: list[tuple[Definition, str, int]]) -> str:
     out = []
     for item, words, line in rows:
         assumptions = ""
         sym = getattr(item, "symbol", None)
         if sym is not None and getattr(sym, "is_positive", False):
             assumptions = _math(rf"{paper_latex(sym)} > 0")
+        meaning = _words(ctx, words, line, "of a vocabulary row")
         out.append(
-            f'<tr id="{anchor(item.id)}"><td>{_math(paper_latex(sym))}</td><td>{_words(ctx, words, line, "of a vocabulary row")} {assumptions}</td>'
+            f'<tr id="{anchor(item.id)}"><td>{_math(paper_latex(sym))}</td><td>{meaning} {assumptions}</td>'
             f"<td><code>{html.escape(item.name)}</code></td></tr>"
         )
     head = f"<tr><th>{ctx.s('symbol')}</th><th>{ctx.s('meaning')}</th><th>{ctx.s('code')}</th></tr>"
@@ -739,7 +787,10 @@ def _figure_html(ctx: PageContext, item: Figure, caption: str, line: int) -> str
     if url is None:
         raise RenderError(ctx.page, line, f"figure {item.id} was not drawn")
     alt = html.escape(re.sub(r"\$", "", caption), quote=True)
-    return f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}"><figcaption>{words}</figcaption></figure>'
+    return (
+        f'<figure class="lp-figure" id="{anchor(item.id)}" markdown="0"><img src="{url}" alt="{alt}">'
+        f"<figcaption>{words}</figcaption></figure>"
+    )
 
 
 def _checked(ctx: PageContext, item: Item, line: int) -> Result:
@@ -750,7 +801,8 @@ def _checked(ctx: PageContext, item: Item, line: int) -> Result:
     want = expected_verdict(item)
     if result.verdict != want:
         reason = result.message or result.residual or ""
-        raise RenderError(ctx.page, line, f"{item.id} is {result.verdict.value}, not {want.value}; it may not be shown ({reason})")
+        what = f"{item.id} is {result.verdict.value}, not {want.value}"
+        raise RenderError(ctx.page, line, f"{what}; it may not be shown ({reason})")
     return result
 
 
@@ -765,22 +817,30 @@ def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
         if isinstance(item, Claim):
             statement = _math(_relation(item.statement))
         else:  # a short chain, on one line
-            statement = _math(paper_latex(item.start) + "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps))
+            steps = "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps)
+            statement = _math(paper_latex(item.start) + steps)
         notes = "; ".join(_index_conditions(ctx, item))
         if result.counterexample is not None or getattr(result, "counterexample_latex", None) is not None:
             point = ", ".join(_math(f"{k} = {v}") for k, v in _point(result))
             lhs, rhs = _sides(result)
             sides = f"{ctx.s('lhs_at')} {_math(lhs)}, {ctx.s('rhs_at')} {_math(rhs)}"
-            notes += f"<br>{ctx.s('at')} {point}: {sides}" if point else f"<br>{ctx.s('counterexample_constant')} {sides}"
+            if point:
+                notes += f"<br>{ctx.s('at')} {point}: {sides}"
+            else:
+                notes += f"<br>{ctx.s('counterexample_constant')} {sides}"
         errata = _errata(ctx, item)
         status = "printed" if item.as_printed else result.verdict.value.lower()
         rows.append(
-            f'<tr id="{anchor(item.id)}" class="lp-status-{status}"><td><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a></td>'
+            f'<tr id="{anchor(item.id)}" class="lp-status-{status}">'
+            f'<td><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a></td>'
             f'<td class="lp-table-statement">{statement}<div class="lp-table-notes">{notes}</div>{errata}</td>'
             f"<td>{_badge(ctx, item, result)}</td><td>{result.seconds:.2f}</td></tr>"
         )
-    head = f"<tr><th>{ctx.s('item')}</th><th>{ctx.s('statement')}</th><th>{ctx.s('verdict')}</th><th>{ctx.s('seconds')}</th></tr>"
-    return f'<div class="lp-table-wrap" markdown="0"><table class="lp-table"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table></div>'
+    head = "".join(f"<th>{ctx.s(key)}</th>" for key in ("item", "statement", "verdict", "seconds"))
+    return (
+        '<div class="lp-table-wrap" markdown="0"><table class="lp-table">'
+        f"<thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table></div>"
+    )
 
 
 def _timing_html(ctx: PageContext, body: str, first_line: int) -> str:
@@ -801,7 +861,10 @@ def _timing_html(ctx: PageContext, body: str, first_line: int) -> str:
     head = f"<tr><th>{ctx.s('rank_or_size')}</th>{''.join(f'<th>{n}</th>' for n in columns)}</tr>"
     rows = []
     for words, ids in families:
-        cells = "".join(f'<td><a href="{ctx.href(ids[n])}">{ctx.results[ids[n]].seconds:.2f}</a></td>' if n in ids else "<td></td>" for n in columns)
+        cells = "".join(
+            f'<td><a href="{ctx.href(ids[n])}">{ctx.results[ids[n]].seconds:.2f}</a></td>' if n in ids else "<td></td>"
+            for n in columns
+        )
         rows.append(f"<tr><th>{words}</th>{cells}</tr>")
     return f'<table class="lp-timing" markdown="0"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table>'
 
@@ -815,7 +878,40 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
 
 def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
     """Return the HTML of one block whose body starts on line ``first_line`` of the page."""
-    return f'<div class="lp-block" data-lp-line="{first_line}" markdown="0">{_block_html(ctx, kind, body, first_line)}</div>'
+    inner = _block_html(ctx, kind, body, first_line)
+    return f'<div class="lp-block" data-lp-line="{first_line}" markdown="0">{inner}</div>'
+
+
+def _entries(body: str, first_line: int) -> list[tuple[str, str, int]]:
+    """Return ``(id, words, line)`` for every row of a block, with ``{lo..hi}`` ranges expanded."""
+    entries: list[tuple[str, str, int]] = []
+    for offset, raw in enumerate(body.splitlines()):
+        if raw.strip():
+            id, _, words = raw.partition("|")
+            entries.extend((x, words.strip(), first_line + offset) for x in expand_ids(id.strip()))
+    return entries
+
+
+def _vocabulary_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
+    """Return a vocabulary table, refusing a row that names anything but a symbol."""
+    rows = []
+    for id, words, line in entries:
+        item = _lookup(ctx, id, line)
+        if not isinstance(item, Definition):
+            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a symbol")
+        rows.append((item, words, line))
+    return _vocabulary_html(ctx, rows)
+
+
+def _figure_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
+    """Return the figures of a block, refusing a row that names anything but a figure."""
+    out = []
+    for id, words, line in entries:
+        item = _lookup(ctx, id, line)
+        if not isinstance(item, Figure):
+            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a figure")
+        out.append(_figure_html(ctx, item, words, line))
+    return "\n\n".join(out)
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
@@ -825,30 +921,14 @@ def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
         raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata, which was not imported")
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
-    entries = []
-    for offset, raw in enumerate(body.splitlines()):
-        if raw.strip():
-            id, _, words = raw.partition("|")
-            entries.extend((x, words.strip(), first_line + offset) for x in expand_ids(id.strip()))
+    entries = _entries(body, first_line)
     if kind == "table":
         return _table_html(ctx, entries)
     if kind == "claim":
         return "\n\n".join(_item_html(ctx, _lookup(ctx, id, line), line) for id, _, line in entries)
     if kind == "vocabulary":
-        rows = []
-        for id, words, line in entries:
-            item = _lookup(ctx, id, line)
-            if not isinstance(item, Definition):
-                raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a symbol")
-            rows.append((item, words, line))
-        return _vocabulary_html(ctx, rows)
-    out = []
-    for id, words, line in entries:
-        item = _lookup(ctx, id, line)
-        if not isinstance(item, Figure):
-            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a figure")
-        out.append(_figure_html(ctx, item, words, line))
-    return "\n\n".join(out)
+        return _vocabulary_block(ctx, entries)
+    return _figure_block(ctx, entries)
 
 
 _render_block = render_block
@@ -887,7 +967,7 @@ def render_page(markdown: str, ctx: PageContext) -> tuple[str, list[str]]:
 
 
 def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
-    def swap(m: re.Match) -> str:
+    def swap(m: re.Match[str]) -> str:
         words, id = m.group(1), m.group(2)
         owner_id, _, step = id.partition("/step-")
         owner = ctx.library.items.get(owner_id)
@@ -900,7 +980,8 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
         for number in NUMBER.findall(words):
             if number not in NUMBER.findall(owner.label or ""):
                 labelled = f"labelled {owner.label}" if owner.label else "not numbered"
-                raise RenderError(ctx.page, line, f"link text {words!r} shows {number}, but {owner_id} is {labelled}; write [](claim:{id}) to print its label")
+                what = f"link text {words!r} shows {number}, but {owner_id} is {labelled}"
+                raise RenderError(ctx.page, line, f"{what}; write [](claim:{id}) to print its label")
         words = words or _label(owner)
         base = ctx.anchors.get(id) if id in ctx.anchors else ctx.anchors.get(owner.id, "")
         return f"[{words}]({base}#{anchor(id)})"
