@@ -119,3 +119,46 @@ def test_checker_and_evaluator_agree_on_a_claim():
     ev = at(lib)
     claim = lib["bac-cab"]
     assert np.allclose(ev.value(claim.statement.lhs), ev.value(claim.statement.rhs))
+
+
+def test_each_operation_carries_its_own_numeric_rule():
+    from litproof.algebra import OPERATIONS
+
+    missing = [cls.__name__ for cls in OPERATIONS if not any("_numeric" in vars(k) for k in cls.__mro__)]
+    assert not missing, f"operations without a NumPy rule (_numeric): {missing}"
+
+
+def test_the_rule_is_found_along_the_mro_so_a_matrix_sum_is_not_an_add():
+    from sympy import Add, MatAdd
+
+    from litproof.decide.numeric import _rule
+
+    assert issubclass(MatAdd, Add)
+    assert _rule(MatAdd) is not _rule(Add)
+    m = at().value(A + A)
+    assert isinstance(m, np.ndarray) and m.shape == (3, 3)
+
+
+def test_a_new_operation_needs_only_its_own_rule():
+    from sympy import Expr, sympify
+
+    from litproof.algebra import OPERATIONS, Operation
+
+    class Twice(Operation, Expr):
+        def __new__(cls, arg):
+            return Expr.__new__(cls, sympify(arg))
+
+        def _numeric(self, ev):
+            return 2 * ev.value(self.args[0])
+
+    class Unruled(Operation, Expr):
+        def __new__(cls, arg):
+            return Expr.__new__(cls, sympify(arg))
+
+    try:
+        assert at().value(Twice(x) + 1) == pytest.approx(5.0)
+        with pytest.raises(TypeError, match="no rule for Unruled"):
+            at().value(Unruled(x))
+    finally:
+        OPERATIONS.remove(Twice)
+        OPERATIONS.remove(Unruled)

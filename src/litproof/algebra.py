@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
+import numpy as np
 from sympy import (
     Add,
     Basic,
@@ -209,7 +210,10 @@ class Operation:
     into an explicit matrix or number once its arguments are explicit.
     ``walked``: an index sum, written out by :mod:`litproof.decide.indices`
     (SymPy's ``doit`` on it is slow), so matrix algebra leaves it alone.
-    Every subclass is registered in :data:`OPERATIONS`.
+    ``_numeric(evaluator)``: its value in NumPy floats at the evaluator's point,
+    computed from the arguments' values (``evaluator.value``) and never from
+    SymPy's ``doit``: the rule :class:`litproof.decide.numeric.NumericEvaluator`
+    finds for it along the MRO. Every subclass is registered in :data:`OPERATIONS`.
     """
 
     __slots__ = ()
@@ -296,6 +300,10 @@ class Cross(Operation, MatrixExpr):
             return Cross(a, b).as_explicit()
         return Cross(a, b)
 
+    def _numeric(self, ev):
+        a, b = (ev.value(x).ravel() for x in self.args)
+        return np.cross(a, b).reshape(3, 1)
+
     def _latex(self, printer):
         a, b = self.args
         return rf"{_wrap(printer, a)} \times {_wrap(printer, b)}"
@@ -316,6 +324,10 @@ class Dot(Operation, Expr):
         if is_explicit(a) and is_explicit(b):
             return sum((a[i, 0] * b[i, 0] for i in range(a.shape[0])), Integer(0))
         return Dot(a, b)
+
+    def _numeric(self, ev):
+        a, b = (ev.value(x).ravel() for x in self.args)
+        return ev.scalar(a @ b)
 
     def _latex(self, printer):
         a, b = self.args
@@ -343,6 +355,10 @@ class Skew(Operation, MatrixExpr):
     def doit(self, **hints):
         a = self.args[0].doit(**hints)
         return Skew(a).as_explicit() if is_explicit(a) else Skew(a)
+
+    def _numeric(self, ev):
+        a = ev.value(self.args[0]).ravel()
+        return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]], dtype=ev.dtype)
 
     def _latex(self, printer):
         return rf"\left[{printer._print(self.args[0])}\right]_\times"
@@ -389,6 +405,10 @@ class _Stack(Operation, MatrixExpr):
         if all(is_explicit(b) or not hasattr(b, "shape") for b in blocks):
             return type(self)(*blocks).as_explicit()
         return type(self)(*blocks)
+
+    def _numeric(self, ev):
+        blocks = [np.atleast_2d(ev.array(ev.value(b))) for b in self.blocks]
+        return np.hstack(blocks) if self.axis == 1 else np.vstack(blocks)
 
 
 class HStack(_Stack):
@@ -438,6 +458,9 @@ class Shape(Operation, Expr):
         # structural shape of the expanded definition is the shape of its value.
         return Dims(*self.args[0].shape)
 
+    def _numeric(self, ev):
+        return tuple(float(x) for x in np.atleast_2d(ev.value(self.args[0])).shape)
+
     def _latex(self, printer):
         return printer._print(self.args[0])
 
@@ -447,6 +470,9 @@ class Dims(Operation, Expr):
 
     def __new__(cls, *dims):
         return Expr.__new__(cls, *(Integer(d) for d in dims))
+
+    def _numeric(self, ev):
+        return tuple(float(x) for x in self.args)
 
     def _latex(self, printer):
         inner = r" \times ".join(printer._print(d) for d in self.args)
@@ -469,6 +495,9 @@ class Triple(Operation, Expr):
             return Dot(a, Cross(b, c).doit()).doit()
         return Triple(a, b, c)
 
+    def _numeric(self, ev):
+        return ev.det(np.hstack([ev.array(ev.value(x)).reshape(3, 1) for x in self.args]))
+
     def _latex(self, printer):
         return r"\left(" + ", ".join(printer._print(x) for x in self.args) + r"\right)"
 
@@ -490,6 +519,17 @@ class Adj(Operation, MatrixExpr):
         m = written_out(self.args[0].doit(**hints))
         return ImmutableMatrix(m.adjugate()) if is_explicit(m) else Adj(m)
 
+    def _numeric(self, ev):
+        """Compute the adjugate by cofactors (defined for singular matrices too), not by SymPy's ``adjugate``."""
+        m = ev.array(ev.value(self.args[0]))
+        n = m.shape[0]
+        out = np.empty_like(m)
+        for i in range(n):
+            for j in range(n):
+                minor = np.delete(np.delete(m, i, axis=0), j, axis=1)
+                out[j, i] = (-1) ** (i + j) * (ev.det(minor) if minor.size else 1)
+        return out
+
     def _latex(self, printer, followed=False):
         return prefix_latex(printer, r"\operatorname{adj}", self.args[0], followed)
 
@@ -510,6 +550,9 @@ class Rank(Operation, Expr):
         if is_explicit(m) and not m.free_symbols:
             return Integer(m.rank())
         return Rank(m)
+
+    def _numeric(self, ev):
+        return float(np.linalg.matrix_rank(np.asarray(ev.value(self.args[0]), dtype=float)))
 
     def _latex(self, printer, followed=False):
         return prefix_latex(printer, r"\operatorname{rank}", self.args[0], followed)
@@ -540,6 +583,19 @@ class JacobianRank(Operation, Expr):
         jac = ImmutableMatrix(columns).T
         return Integer(jac.rank())
 
+    def _numeric(self, ev):
+        """Estimate the rank by central differences: independent of SymPy's exact Jacobian."""
+        f, wrt, at = self.args[0], list(self.args[1]), [float(x) for x in self.args[2]]
+        base = {**ev.point, **dict(zip(wrt, at, strict=True))}
+        h, columns = 1e-5, []
+        for k, x in enumerate(wrt):
+            up, down = dict(base), dict(base)
+            up[x], down[x] = at[k] + h, at[k] - h
+            high, low = (np.asarray(ev.at(p).value(f), dtype=float).ravel() for p in (up, down))
+            columns.append((high - low) / (2 * h))
+        jac = np.column_stack(columns)
+        return float(np.linalg.matrix_rank(jac, tol=1e-6 * max(1.0, np.abs(jac).max())))
+
     def _latex(self, printer):
         f, theta = printer._print(self.args[0]), printer._print(self.args[3])
         return rf"\operatorname{{rank}} \left.\frac{{\partial\, {f}}}{{\partial {theta}}}\right|_{{{theta}_0}}"
@@ -554,6 +610,17 @@ def _permutation_of(args) -> list[int] | None:
         return None
     values = [int(a) for a in args]
     return [v - 1 for v in values] if sorted(values) == list(range(1, len(values) + 1)) else None
+
+
+def _count_inversions(values: list[Any], of: Any = None) -> Any:
+    """Count, entry by entry over arrays, the pairs that stand out of order (those led by ``of`` only, when given)."""
+    arrays = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in values])
+    total = np.zeros(arrays[0].shape)
+    for n, a in enumerate(arrays):
+        for b in arrays[n + 1 :]:
+            hit = a > b
+            total = total + (hit & (a == of) if of is not None else hit)
+    return float(total) if total.ndim == 0 else total
 
 
 class Inversions(Operation, Function):
@@ -572,6 +639,9 @@ class Inversions(Operation, Function):
         if form is not None:
             return Integer(Permutation(form).inversions())
         return None
+
+    def _numeric(self, ev):
+        return _count_inversions([ev.value(a) for a in self.args])
 
     def _latex(self, printer):
         return "N(" + ", ".join(printer._print(a) for a in self.args) + ")"
@@ -594,6 +664,9 @@ class InversionsBy(Operation, Function):
         position = form.index(int(x) - 1)
         vector = Permutation(form).inversion_vector()
         return Integer(vector[position]) if position < len(vector) else Integer(0)
+
+    def _numeric(self, ev):
+        return _count_inversions([ev.value(a) for a in self.args[1:]], of=ev.value(self.args[0]))
 
     def _latex(self, printer):
         x, *perm = self.args
@@ -637,6 +710,9 @@ class PermutationSum(Operation, Expr):
         ]
         return Add(*terms)
 
+    def _numeric(self, ev):
+        return ev.sum_over_permutations(self.function, self.variables)
+
     def _latex(self, printer):
         under = " ".join(printer._print(v) for v in self.variables)
         body = printer._print(self.function)
@@ -665,6 +741,10 @@ class IndexMatrix(Operation, Expr):
         f, r, c, n, m = self.args
         f = f.doit(**hints) if hints.get("deep", True) else f
         return ImmutableMatrix(int(n), int(m), lambda a, b: f.xreplace({r: Integer(a + 1), c: Integer(b + 1)}))
+
+    def _numeric(self, ev):
+        f, r, c, n, m = self.args
+        return np.asarray(ev.over(f, ((r, 1, int(n)), (c, 1, int(m))))).reshape(int(n), int(m))
 
     def _latex(self, printer):
         f, r, c = self.args[:3]

@@ -22,8 +22,8 @@ from __future__ import annotations
 import itertools
 import math
 import random
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Callable, Sequence
+from typing import Any, cast
 
 import mpmath
 import numpy as np
@@ -44,7 +44,6 @@ from sympy import (
     MatPow,
     MatrixSymbol,
     Max,
-    Min,
     Mul,
     Number,
     Pow,
@@ -60,24 +59,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixElement
 from sympy.tensor.array import NDimArray
 
-from ..algebra import (
-    INDEXED,
-    Adj,
-    Cross,
-    Dims,
-    Dot,
-    IndexMatrix,
-    Inversions,
-    InversionsBy,
-    JacobianRank,
-    PermutationSum,
-    Rank,
-    Shape,
-    Skew,
-    Triple,
-    _Stack,
-    free_components,
-)
+from ..algebra import INDEXED, free_components
 
 __all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "holds", "judge_each"]
 
@@ -102,17 +84,6 @@ def _elimination_det(rows: list[list[Any]]) -> Any:
             for k in range(c, n):
                 a[r][k] -= f * a[c][k]
     return det
-
-
-def _adjugate(m: np.ndarray, det: Any = np.linalg.det) -> np.ndarray:
-    """Return the adjugate by cofactors (defined for singular matrices too)."""
-    n = m.shape[0]
-    out = np.empty_like(m)
-    for i in range(n):
-        for j in range(n):
-            minor = np.delete(np.delete(m, i, axis=0), j, axis=1)
-            out[j, i] = (-1) ** (i + j) * (det(minor) if minor.size else 1)
-    return out
 
 
 def _levi_civita(indices: list[Any]) -> Any:
@@ -144,17 +115,6 @@ def _levi_civita(indices: list[Any]) -> Any:
 def _index(value: Any) -> Any:
     """Return a 1-based index value (a number or an array of them, float or mpmath) as a 0-based integer."""
     return np.rint(np.asarray(value, dtype=float)).astype(int) - 1
-
-
-def _inversions(values: list[Any], of: Any = None) -> Any:
-    """Count the pairs that stand out of order (those led by ``of`` only, when given)."""
-    arrays = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in values])
-    total = np.zeros(arrays[0].shape)
-    for n, a in enumerate(arrays):
-        for b in arrays[n + 1 :]:
-            hit = a > b
-            total = total + (hit & (a == of) if of is not None else hit)
-    return float(total) if total.ndim == 0 else total
 
 
 #: Index variables bound to whole arrays of values occupy one axis each, out of this many.
@@ -193,31 +153,36 @@ class NumericEvaluator:
 
     # -- numbers: float64, or PRECISE_DIGITS-digit mpmath numbers in object arrays -------------
 
-    def _num(self, e: Basic) -> Any:
+    def number(self, e: Basic) -> Any:
+        """Return a SymPy number as float64, or at PRECISE_DIGITS digits."""
         if not self.precise:
             return float(e)
         if isinstance(e, Rational):
             return _MP.mpf(int(e.p)) / int(e.q)
         return _MP.mpf(str(e.evalf(PRECISE_DIGITS + 5)))
 
-    def _scalar(self, x: Any) -> Any:
+    def scalar(self, x: Any) -> Any:
+        """Return a 0-d array or number as a plain number of the evaluator's kind."""
         x = x.item() if isinstance(x, np.ndarray) and x.ndim == 0 else x
         return x if self.precise else float(x)
 
-    def _arr(self, x: Any) -> np.ndarray:
+    def array(self, x: Any) -> np.ndarray:
+        """Return ``x`` as an array of the evaluator's kind (float64 or mpmath objects)."""
         return np.asarray(x, dtype=self.dtype)
 
-    def _det(self, m: Any) -> Any:
-        m = self._arr(m)
+    def det(self, m: Any) -> Any:
+        """Return the determinant (of each matrix of a batch), by NumPy or by elimination at full precision."""
+        m = self.array(m)
         if not self.precise:
             out = np.linalg.det(m)
             return out if np.ndim(out) else float(out)
         if m.ndim > 2:
-            return np.array([self._det(x) for x in m.reshape((-1, *m.shape[-2:]))], dtype=object).reshape(m.shape[:-2])
+            return np.array([self.det(x) for x in m.reshape((-1, *m.shape[-2:]))], dtype=object).reshape(m.shape[:-2])
         return _elimination_det(m.tolist()) if m.size else _MP.mpf(1)
 
-    def _inv(self, m: Any) -> Any:
-        m = self._arr(m)
+    def inv(self, m: Any) -> Any:
+        """Return the inverse, by NumPy or by mpmath at full precision."""
+        m = self.array(m)
         if not self.precise:
             return np.linalg.inv(m)
         out = _MP.inverse(_MP.matrix(m.tolist()))
@@ -247,7 +212,7 @@ class NumericEvaluator:
             value = self.value(self.overrides[leaf])
         elif leaf in self.entry_of:
             target, r, col = self.entry_of[leaf]
-            value = self._scalar(np.atleast_2d(self._arr(self.leaf(target)))[r, col])
+            value = self.scalar(np.atleast_2d(self.array(self.leaf(target)))[r, col])
         elif leaf in self.free and isinstance(leaf, Symbol):
             value = self.point[leaf]
         elif leaf in self.free:
@@ -266,151 +231,146 @@ class NumericEvaluator:
         self.memo[leaf] = value
         return value
 
-    def value(self, e: Basic) -> Any:  # noqa: C901 - one dispatch table
-        """Return the value of ``e`` at the point (float or ndarray)."""
-        if isinstance(e, (Symbol, MatrixSymbol)):
-            return self.leaf(e)
-        if isinstance(e, Number):
-            return self._num(e)
-        if isinstance(e, ImmutableMatrix):
-            entries = [[self.value(x) for x in row] for row in e.tolist()]
-            if all(np.ndim(x) == 0 for row in entries for x in row):
-                return np.array(entries, dtype=self.dtype)
-            # entries that vary over index arrays: a batch of matrices, the batch axes first
-            flat = np.broadcast_arrays(*[self._arr(x) for row in entries for x in row])
-            return np.stack(flat, axis=-1).reshape((*flat[0].shape, e.rows, e.cols))
-        if isinstance(e, NDimArray):
-            return np.array([self.value(x) for x in e], dtype=self.dtype).reshape(e.shape)
-        if isinstance(e, Tuple):
-            return tuple(self.value(x) for x in e)
-        if isinstance(e, MatAdd):
-            return sum(self.value(a) for a in e.args)
-        if isinstance(e, MatMul):
-            out: Any = 1.0
-            for a in e.args:
-                v = self.value(a)
-                out = out @ v if isinstance(out, np.ndarray) and isinstance(v, np.ndarray) else out * v
-            return out
-        if isinstance(e, MatPow):
-            m, n = self._arr(self.value(e.args[0])), int(e.args[1])
-            m, n = (self._inv(m), -n) if n < 0 else (m, n)
-            out = np.eye(m.shape[-1], dtype=self.dtype)
-            for _ in range(n):
-                out = out @ m
-            return out
-        # MatAdd, MatMul and MatPow subclass Add, Mul and Pow: test those first.
-        if isinstance(e, Add):
-            return sum((self.value(a) for a in e.args), 0.0)
-        if isinstance(e, Mul):
-            return math.prod(self.value(a) for a in e.args)
-        if isinstance(e, Pow):
-            base, exp = self.value(e.base), self.value(e.exp)
-            return base**exp
-        if isinstance(e, Inverse):
-            return self._inv(self.value(e.arg))
-        if isinstance(e, Transpose):
-            return np.swapaxes(self.value(e.arg), -1, -2)
-        if isinstance(e, Determinant):
-            return self._det(self.value(e.arg))
-        if isinstance(e, ZeroMatrix):
-            return np.zeros(tuple(int(s) for s in e.shape))
-        if isinstance(e, Identity):
-            return np.eye(int(e.shape[0]))
-        if isinstance(e, MatrixElement):
-            return self.value(e.parent)[int(e.i), int(e.j)]
-        if isinstance(e, Cross):
-            a, b = (self.value(x).ravel() for x in e.args)
-            return np.cross(a, b).reshape(3, 1)
-        if isinstance(e, Dot):
-            a, b = (self.value(x).ravel() for x in e.args)
-            return self._scalar(a @ b)
-        if isinstance(e, Skew):
-            a = self.value(e.args[0]).ravel()
-            return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]], dtype=self.dtype)
-        if isinstance(e, _Stack):
-            blocks = [np.atleast_2d(self._arr(self.value(b))) for b in e.blocks]
-            return np.hstack(blocks) if e.axis == 1 else np.vstack(blocks)
-        if isinstance(e, Indexed):
-            target = INDEXED[e.base]
-            m = self._arr(self.value(target))
-            if isinstance(target, NDimArray):
-                out = m[tuple(_index(self.value(i)) for i in e.indices)]
-                return out if np.ndim(out) else self._scalar(out)
-            m = np.atleast_2d(m)
-            if m.ndim == 2 and m.shape[1] == 1 and len(e.indices) == 1:
-                m = m.ravel()
-            rows = [_index(self.value(i)) for i in e.indices]
-            if m.ndim == 1:
-                return m[rows[0]] if np.ndim(rows[0]) else self._scalar(m[rows[0]])
-            out = m[tuple(rows)] if len(rows) == m.ndim else m[rows[0], 0]
-            return out if np.ndim(out) else self._scalar(out)
-        if isinstance(e, Triple):
-            return self._det(np.hstack([self._arr(self.value(x)).reshape(3, 1) for x in e.args]))
-        if isinstance(e, Adj):
-            return _adjugate(self._arr(self.value(e.args[0])), self._det)
-        if isinstance(e, Trace):
-            return self._scalar(np.trace(self.value(e.arg)))
-        if isinstance(e, Rank):
-            return float(np.linalg.matrix_rank(np.asarray(self.value(e.args[0]), dtype=float)))
-        if isinstance(e, JacobianRank):
-            return self._jacobian_rank(e)
-        if isinstance(e, Shape):
-            return tuple(float(x) for x in np.atleast_2d(self.value(e.args[0])).shape)
-        if isinstance(e, Dims):
-            return tuple(float(x) for x in e.args)
-        if isinstance(e, LeviCivita):
-            if len(set(e.args)) < len(e.args):  # the same index twice: zero wherever it points
-                return 0.0
-            return _levi_civita([_index(self.value(a)) + 1 for a in e.args])
-        if isinstance(e, KroneckerDelta):
-            i, j = (self.value(a) for a in e.args[:2])
-            out = np.where(np.asarray(i) == np.asarray(j), 1.0, 0.0)
-            return out if out.ndim else float(out)
-        if isinstance(e, Inversions):
-            return _inversions([self.value(a) for a in e.args])
-        if isinstance(e, InversionsBy):
-            return _inversions([self.value(a) for a in e.args[1:]], of=self.value(e.args[0]))
-        if isinstance(e, PermutationSum):
-            return self._permutation_sum(e)
-        if isinstance(e, IndexMatrix):
-            f, r, c, n, m = e.args
-            return np.asarray(self.over(f, ((r, 1, int(n)), (c, 1, int(m))))).reshape(int(n), int(m))
-        if isinstance(e, factorial):
-            n = self.value(e.args[0])
-            if np.ndim(n):
-                return np.vectorize(lambda x: float(math.factorial(round(x))))(n)
-            return float(math.factorial(round(n)))
-        if isinstance(e, (Max, Min)):
-            return self._function(type(e).__name__)(*(self.value(a) for a in e.args))
-        if isinstance(e, Abs):
-            return abs(self.value(e.args[0]))
-        if isinstance(e, Sum):
-            return self._sum(e)
-        if isinstance(e, Function):
-            args = [self.value(a) for a in e.args]
-            fn = self._function(e.func.__name__)
-            out = fn(*args)
-            return out if np.ndim(out) else self._scalar(out)
+    def value(self, e: Basic) -> Any:
+        """Return the value of ``e`` at the point (float or ndarray).
+
+        The rule is found along the class's MRO, as SymPy's printers find
+        ``_print_<Class>``: an operation of ours carries its own
+        ``_numeric(evaluator)``; a SymPy class has a ``_value_<Class>`` method
+        here. So ``MatAdd`` meets its own rule before ``Add``'s, whatever the
+        order the rules are written in.
+        """
+        rule = _rule(type(e))
+        if rule is not None:
+            return rule(self, e)
         if e.is_number:
-            return self._num(e)
+            return self.number(e)
         raise TypeError(f"numeric evaluator has no rule for {type(e).__name__}")
 
-    def _jacobian_rank(self, e: JacobianRank) -> float:
-        """Estimate the rank by central differences: independent of SymPy's exact Jacobian."""
-        f, wrt, at = e.args[0], list(e.args[1]), [float(x) for x in e.args[2]]
-        base = {**self.point, **dict(zip(wrt, at, strict=True))}
+    # -- the rules for SymPy's classes (ours carry theirs: ``_numeric`` in algebra.py) -------
 
-        def value_at(point: Any) -> Any:
-            ev = NumericEvaluator(self.library, point, self.overrides, self.rng, self.free)
-            return np.asarray(ev.value(f), dtype=float).ravel()
+    def _value_Symbol(self, e: Symbol) -> Any:
+        return self.leaf(e)
 
-        h, columns = 1e-5, []
-        for k, x in enumerate(wrt):
-            up, down = dict(base), dict(base)
-            up[x], down[x] = at[k] + h, at[k] - h
-            columns.append((value_at(up) - value_at(down)) / (2 * h))
-        jac = np.column_stack(columns)
-        return float(np.linalg.matrix_rank(jac, tol=1e-6 * max(1.0, np.abs(jac).max())))
+    _value_MatrixSymbol = _value_Symbol
+
+    def _value_Number(self, e: Number) -> Any:
+        return self.number(e)
+
+    def _value_ImmutableDenseMatrix(self, e: ImmutableMatrix) -> Any:
+        entries = [[self.value(x) for x in row] for row in e.tolist()]
+        if all(np.ndim(x) == 0 for row in entries for x in row):
+            return np.array(entries, dtype=self.dtype)
+        # entries that vary over index arrays: a batch of matrices, the batch axes first
+        flat = np.broadcast_arrays(*[self.array(x) for row in entries for x in row])
+        return np.stack(flat, axis=-1).reshape((*flat[0].shape, e.rows, e.cols))
+
+    def _value_NDimArray(self, e: NDimArray) -> Any:
+        return np.array([self.value(x) for x in e], dtype=self.dtype).reshape(e.shape)
+
+    def _value_Tuple(self, e: Tuple) -> Any:
+        return tuple(self.value(x) for x in e)
+
+    def _value_MatAdd(self, e: MatAdd) -> Any:
+        return sum(self.value(a) for a in e.args)
+
+    def _value_MatMul(self, e: MatMul) -> Any:
+        out: Any = 1.0
+        for a in e.args:
+            v = self.value(a)
+            out = out @ v if isinstance(out, np.ndarray) and isinstance(v, np.ndarray) else out * v
+        return out
+
+    def _value_MatPow(self, e: MatPow) -> Any:
+        m, n = self.array(self.value(e.args[0])), int(e.args[1])
+        m, n = (self.inv(m), -n) if n < 0 else (m, n)
+        out = np.eye(m.shape[-1], dtype=self.dtype)
+        for _ in range(n):
+            out = out @ m
+        return out
+
+    def _value_Add(self, e: Add) -> Any:
+        return sum((self.value(a) for a in e.args), 0.0)
+
+    def _value_Mul(self, e: Mul) -> Any:
+        return math.prod(self.value(a) for a in e.args)
+
+    def _value_Pow(self, e: Pow) -> Any:
+        return self.value(e.base) ** self.value(e.exp)
+
+    def _value_Inverse(self, e: Inverse) -> Any:
+        return self.inv(self.value(e.arg))
+
+    def _value_Transpose(self, e: Transpose) -> Any:
+        return np.swapaxes(self.value(e.arg), -1, -2)
+
+    def _value_Determinant(self, e: Determinant) -> Any:
+        return self.det(self.value(e.arg))
+
+    def _value_ZeroMatrix(self, e: ZeroMatrix) -> Any:
+        return np.zeros(tuple(int(s) for s in e.shape))
+
+    def _value_Identity(self, e: Identity) -> Any:
+        return np.eye(int(e.shape[0]))
+
+    def _value_MatrixElement(self, e: MatrixElement) -> Any:
+        return self.value(e.parent)[int(e.i), int(e.j)]
+
+    def _value_Trace(self, e: Trace) -> Any:
+        return self.scalar(np.trace(self.value(e.arg)))
+
+    def _value_Indexed(self, e: Indexed) -> Any:
+        target = INDEXED[e.base]
+        m = self.array(self.value(target))
+        if isinstance(target, NDimArray):
+            out = m[tuple(_index(self.value(i)) for i in e.indices)]
+            return out if np.ndim(out) else self.scalar(out)
+        m = np.atleast_2d(m)
+        if m.ndim == 2 and m.shape[1] == 1 and len(e.indices) == 1:
+            m = m.ravel()
+        rows = [_index(self.value(i)) for i in e.indices]
+        if m.ndim == 1:
+            return m[rows[0]] if np.ndim(rows[0]) else self.scalar(m[rows[0]])
+        out = m[tuple(rows)] if len(rows) == m.ndim else m[rows[0], 0]
+        return out if np.ndim(out) else self.scalar(out)
+
+    def _value_LeviCivita(self, e: LeviCivita) -> Any:
+        if len(set(e.args)) < len(e.args):  # the same index twice: zero wherever it points
+            return 0.0
+        return _levi_civita([_index(self.value(a)) + 1 for a in e.args])
+
+    def _value_KroneckerDelta(self, e: KroneckerDelta) -> Any:
+        i, j = (self.value(a) for a in e.args[:2])
+        out = np.where(np.asarray(i) == np.asarray(j), 1.0, 0.0)
+        return out if out.ndim else float(out)
+
+    def _value_factorial(self, e: factorial) -> Any:
+        n = self.value(e.args[0])
+        if np.ndim(n):
+            return np.vectorize(lambda x: float(math.factorial(round(x))))(n)
+        return float(math.factorial(round(n)))
+
+    def _value_Max(self, e: Max) -> Any:
+        return self._function(type(e).__name__)(*(self.value(a) for a in e.args))
+
+    _value_Min = _value_Max
+
+    def _value_Abs(self, e: Abs) -> Any:
+        return abs(self.value(e.args[0]))
+
+    def _value_Sum(self, e: Sum) -> Any:
+        return self._sum(e)
+
+    def _value_Function(self, e: Function) -> Any:
+        args = [self.value(a) for a in e.args]
+        out = self._function(e.func.__name__)(*args)
+        return out if np.ndim(out) else self.scalar(out)
+
+    # -- for the operations' own rules ---------------------------------------------------
+
+    def at(self, point: dict[Symbol, float]) -> NumericEvaluator:
+        """Return an evaluator like this one at another point (same library, substitutions and free leaves)."""
+        return NumericEvaluator(self.library, point, self.overrides, self.rng, self.free)
 
     def bind(
         self, ranges: Sequence[tuple[Symbol, int, int]], permutations: Sequence[Symbol] = ()
@@ -462,7 +422,7 @@ class NumericEvaluator:
             return np.stack([self.over(x, ranges, permutations) for x in e])
         axes, saved = self.bind(ranges, permutations)
         try:
-            value = self._arr(self.value(e))
+            value = self.array(self.value(e))
         finally:
             self.unbind(saved)
         value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if 0 < value.ndim < SLOTS else value
@@ -473,16 +433,17 @@ class NumericEvaluator:
             full[axes[-1]] = math.factorial(len(permutations))
         return np.broadcast_to(value if value.ndim else value.reshape([1] * SLOTS), full)
 
-    def _permutation_sum(self, e: PermutationSum) -> Any:
-        axes, saved = self.bind((), tuple(e.variables))
+    def sum_over_permutations(self, function: Basic, variables: Sequence[Symbol]) -> Any:
+        """Return the sum of ``function`` over every permutation of ``1 .. n`` bound to ``variables``."""
+        axes, saved = self.bind((), tuple(variables))
         try:
-            value = self._arr(self.value(e.function))
+            value = self.array(self.value(function))
         finally:
             self.unbind(saved)
         if value.ndim == 0:
-            return self._scalar(value) * math.factorial(len(e.variables))
+            return self.scalar(value) * math.factorial(len(variables))
         out = np.sum(value, axis=axes, keepdims=True)
-        return out if any(d > 1 for d in out.shape) else self._scalar(out.ravel()[0])
+        return out if any(d > 1 for d in out.shape) else self.scalar(out.ravel()[0])
 
     def _sum(self, e: Sum) -> Any:
         """Add up the terms: the index symbols bound to arrays, one axis each."""
@@ -492,17 +453,17 @@ class NumericEvaluator:
             return self._sum_by_loop(e)
         axes, saved = self.bind(ranges)
         try:
-            value = self._arr(self.value(e.function))
+            value = self.array(self.value(e.function))
         finally:
             self.unbind(saved)
         if value.ndim == 0:
-            return self._scalar(value) * math.prod(hi - lo + 1 for _, lo, hi in ranges)
+            return self.scalar(value) * math.prod(hi - lo + 1 for _, lo, hi in ranges)
         value = value.reshape(value.shape + (1,) * (SLOTS - value.ndim)) if value.ndim < SLOTS else value
         shape = list(value.shape)
         for (_, lo, hi), axis in zip(ranges, axes, strict=True):
             shape[axis] = hi - lo + 1
         out = np.sum(np.broadcast_to(value, shape), axis=axes, keepdims=True)
-        return out if any(d > 1 for d in out.shape) else self._scalar(out.ravel()[0])
+        return out if any(d > 1 for d in out.shape) else self.scalar(out.ravel()[0])
 
     def _sum_by_loop(self, e: Sum) -> float:
         """Add up the terms, with the index symbols bound one value at a time."""
@@ -523,6 +484,28 @@ class NumericEvaluator:
                 else:
                     self.memo[var] = old
         return total
+
+
+Rule = Callable[[NumericEvaluator, Any], Any]
+#: The rule found for each class, once (classes are few and live as long as the process).
+_RULES: dict[type, Rule | None] = {}
+
+
+def _rule(cls: type) -> Rule | None:
+    """Return the rule of a class: the first along its MRO, an operation's ``_numeric`` or a ``_value_<Class>``."""
+    if cls not in _RULES:
+        _RULES[cls] = _find_rule(cls)
+    return _RULES[cls]
+
+
+def _find_rule(cls: type) -> Rule | None:
+    for klass in cls.__mro__:
+        if "_numeric" in vars(klass):
+            return lambda ev, e: e._numeric(ev)
+        own = vars(NumericEvaluator).get(f"_value_{klass.__name__}")
+        if own is not None:
+            return cast("Rule", own)
+    return None
 
 
 #: Two values are equal when they differ by at most RTOL times the larger of them ...
