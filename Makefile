@@ -48,7 +48,7 @@ test: setup
 
 ## check: lint and the fast tier (no mutation tests, no site build, no browser)
 check: lint
-	$(BIN)/python -m pytest -q -m "not slow and not site and not browser"
+	$(BIN)/python -m pytest -q -n auto -m "not slow and not site and not browser"
 
 ## lint: ruff (lint and format) over the engine, the content, the tests and the benchmarks; mypy over the engine
 lint: $(PY_OK)

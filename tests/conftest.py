@@ -45,17 +45,19 @@ def built_site(tmp_path_factory) -> Path:
     return out
 
 
-#: The modules that take longest: each runs on one worker, so they start first.
-HEAVY = {"test_pdf.py", "test_browser_pages.py"}
+#: The modules that take longest, in the order they start. pytest-xdist hands each worker two
+#: modules at first (the 1st and 3rd to one, the 2nd and 4th to the other), so one worker builds
+#: the site and looks at every page while the other runs the mutation tests, then prints the PDF.
+FIRST = ("test_browser_pages.py", "test_content.py", "test_layering.py", "test_pdf.py")
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Mark the tiers by what a test needs (a site, a browser; mutation tests are slow); group the heavy ones.
 
     Under pytest-xdist (``make test`` runs ``--dist loadfile
-    --no-loadscope-reorder``) a module runs on one worker; the :data:`HEAVY`
-    ones move to the front so that they start first, and the small modules fill
-    in around them.
+    --no-loadscope-reorder``) a module runs on one worker; the modules of
+    :data:`FIRST` move to the front, in its order, and the small modules fill in
+    around them.
     """
     for item in items:
         fixtures = set(getattr(item, "fixturenames", ()))
@@ -67,4 +69,4 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
             k in item.name for k in ("sign_flip", "index_swap", "off_by_one")
         ):
             item.add_marker(pytest.mark.slow)
-    items.sort(key=lambda item: item.path.name not in HEAVY)
+    items.sort(key=lambda item: FIRST.index(item.path.name) if item.path.name in FIRST else len(FIRST))

@@ -26,6 +26,8 @@ SCHEMES = ("light", "dark")
 PALETTE = {"light": "default", "dark": "slate"}
 #: the full-page screenshots taken of every page: light, dark, and a phone
 SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
+#: the order the page is looked at in
+LOOKS = ((SCHEMES[0], max(WIDTHS)), (SCHEMES[1], max(WIDTHS)), (SCHEMES[1], min(WIDTHS)), (SCHEMES[0], min(WIDTHS)))
 MAX_PAGE_BYTES = 500 * 1024
 #: JPEG cannot hold an image taller than this; a taller page is saved as PNG
 JPEG_MAX = 65_000
@@ -158,20 +160,19 @@ def probes(built_site, server, browser):  # noqa: F811
         requests: list[str] = []
         page.on("request", lambda r, log=requests: log.append(r.url))
         page.goto(server + rel, wait_until="load")
-        for scheme in SCHEMES:
-            page.set_viewport_size({"width": max(WIDTHS), "height": 900})
-            _palette(page, scheme)  # the toggle is clicked at desktop width
-            for width in sorted(WIDTHS, reverse=True):
-                page.set_viewport_size({"width": width, "height": 900})
-                p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
-                p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-                p["mathErrors"] = page.locator(MATH_ERRORS).count()
-                text = page.evaluate("document.body.innerText")
-                p["rawTex"] = [t for t in RAW_TEX if t in text]
-                seen[rel, width, scheme] = p
-                if (scheme, width) in SHOTS_OF:
-                    tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
-                    page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
+        # light and dark at desktop width, then dark and light on a phone: four looks, two layouts
+        for scheme, width in LOOKS:
+            page.set_viewport_size({"width": width, "height": 900})
+            _palette(page, scheme)
+            p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
+            p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+            p["mathErrors"] = page.locator(MATH_ERRORS).count()
+            text = page.evaluate("document.body.innerText")
+            p["rawTex"] = [t for t in RAW_TEX if t in text]
+            seen[rel, width, scheme] = p
+            if (scheme, width) in SHOTS_OF:
+                tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
+                page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
         page.wait_for_load_state("networkidle")  # by now, usually long since reached
         for key in [k for k in seen if k[0] == rel]:
             seen[key]["outside"] = [u for u in requests if not _local(u)]
