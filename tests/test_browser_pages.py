@@ -11,6 +11,7 @@ asserted: speed belongs to benchmarks).
 
 from __future__ import annotations
 
+import html
 import json
 import re
 from collections import defaultdict
@@ -315,6 +316,18 @@ def test_paper_numbers_are_found(built_site):
 def test_each_paper_number_tags_one_statement(built_site):
     repeated = {n: pages for n, pages in _paper_numbers(built_site).items() if len(pages) > 1}
     assert not repeated, f"paper numbers printed on more than one statement: {repeated}"
+
+
+def test_every_paper_number_is_a_link_target(built_site):
+    untargeted = {}
+    for page in sorted(built_site.rglob("index.html")):
+        text = page.read_text(encoding="utf-8")
+        ids = set(re.findall(r'\sid="([^"]+)"', text))
+        numbers = {m.group(1) for m in re.finditer(r'data-eqn="([^"]+)"', text)}
+        missing = [n for n in numbers if "eqn-" + re.sub(r"[^A-Za-z0-9_.-]", "-", html.unescape(n)) not in ids]
+        if missing:
+            untargeted[page.parent.relative_to(built_site).as_posix()] = sorted(missing)
+    assert not untargeted, f"numbers with no eqn-<number> id to link to: {untargeted}"
 
 
 def test_search_finds_a_claim_by_id_number_and_word(built_site):

@@ -719,7 +719,10 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         )
         previous = step.expr
     number = html.escape((item.label or "").strip("()").replace("), as printed", ", as printed"), quote=True)
-    label = f'<div class="lp-chain-label" data-eqn="{number}">{_math(_number(item.label))}</div>' if item.label else ""
+    # the id becomes the page-unique link target eqn-<number>, as for the numbers MathJax sets (mathjax._number_ids)
+    label = ""
+    if item.label:
+        label = f'<div class="lp-chain-label" id="mjx-eqn:{number}">{_math(_number(item.label))}</div>'
     chain = (
         f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">'
         f"{''.join(cells)}</div>{label}</div>"
