@@ -199,7 +199,7 @@ def _link(
     id = rename.get((page, target.fragment), target.fragment) if target.fragment else f"ch-{urls[page].slug}"
     out = f'<a {before}href="#{id}"{after}>{words}</a>'
     if page != c.url and id in pages:
-        words = html.escape(strings["page_ref"]).format(page=_page_number(pages[id]))
+        words = html.escape(strings["page_ref"].format(page=pages[id]))
         out += f'<span class="lp-pageref"> ({words})</span>'
     return out
 
@@ -294,7 +294,9 @@ def build_pdf(
         '<div style="width:100%;font-size:8px;text-align:center;color:#666;"><span class="pageNumber"></span></div>'
     )
     # the first pass prints a placeholder number wherever a page number goes, so that the numbers
-    # the next pass prints take about the same room and move nothing: two passes, usually
+    # the next pass prints take about the same room and move nothing: two passes, usually (the
+    # contents' numbers sit in boxes three digits wide; a page reference in the text is as wide
+    # as its number, which can move a line break, and then the loop takes another pass)
     pages: Mapping[str, int] = _Placeholder()
     passes = 0
     with sync_playwright() as p:
