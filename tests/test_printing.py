@@ -111,3 +111,28 @@ def test_jacobian_rank_is_compact():
     tex = paper_latex(JacobianRank(flat, params, [1] * 9, theta))
     derivative = r"\frac{\partial\, \operatorname{vec} \mathbf{G}}{\partial \theta}"
     assert tex == r"\operatorname{rank} \left." + derivative + r"\right|_{\theta_0}"
+
+
+def test_notation_belongs_to_the_leaf_not_to_its_name():
+    # a vector y of a chapter must not make a plain scalar y of a test print bold, or the other way round
+    from sympy import Symbol
+
+    from litproof import scalar, vector
+    from litproof.printing import paper_latex
+
+    bold = vector("y_leaf", r"\mathbf{y}")
+    plain = Symbol("y_leaf")
+    assert paper_latex(bold) == r"\mathbf{y}"
+    assert paper_latex(plain) == "y_{leaf}"
+    assert paper_latex(scalar("y_leaf", r"\upsilon")) == r"\upsilon"  # a real scalar: a leaf of its own
+    assert paper_latex(plain, symbol_names={plain: "Y"}) == "Y"  # LatexPrinter's own setting names it
+
+
+def test_declaring_a_leaf_again_with_other_tex_is_an_error():
+    import pytest
+
+    from litproof import scalar
+
+    scalar("z_twice", "z")
+    with pytest.raises(ValueError, match="already prints as"):
+        scalar("z_twice", r"\zeta")

@@ -9,7 +9,7 @@ import pytest
 import yaml
 from sympy import symbols
 
-from litproof import Chapter, Library, Step, eq, ne, scalar
+from litproof import Chapter, Dot, Library, Step, eq, ne, scalar
 from litproof.render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
 from litproof.verify import Verifier
 
@@ -86,7 +86,7 @@ def test_a_derivation_is_one_aligned_display_with_a_mark_per_step_and_one_badge(
 
 
 def test_a_chain_that_multiplies_shows_what_it_multiplies(tmp_path):
-    # symbols of its own: NOTATION is keyed by name, and a chapter's vector "y" would print this scalar bold
+    # symbols of its own, so that the test reads apart from the content (notation is keyed by the leaf itself)
     mx, my = scalar("mx", "x"), scalar("my", "y")
     ch = Chapter("m")
     a = ch.define("def-w", scalar("mw", "w"), mx / my, name="w_def", hypotheses=[])
@@ -199,7 +199,9 @@ def test_values_print_as_maths_never_as_python():
     from litproof.algebra import free_components, vector
 
     v = vector("cex_v", r"\mathbf{v}")
-    names = [str(e) for e in free_components(v)]
-    assert _group_entries({names[0]: "1", names[1]: "2", names[2]: "3"}) == [
+    ch = Chapter("cex")
+    ch.claim("cex-v", eq(Dot(v, v), Dot(v, v)), name="v_dot_v_eq_itself")
+    names = [str(e) for e in free_components(v)]  # a counterexample read back from the cache has only names
+    assert _group_entries(Library([ch]), {names[0]: "1", names[1]: "2", names[2]: "3"}) == [
         (r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")
     ]

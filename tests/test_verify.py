@@ -79,3 +79,16 @@ def test_report_has_one_entry_per_item(tmp_path):
     for key in ("id", "name", "label", "chapter", "kind", "verdict", "seconds", "depends_on", "counterexample"):
         assert key in entry
     assert "PROVED" in summary_table(lib, results, 0.5)
+
+
+def test_a_cached_counterexample_keeps_the_order_it_was_found_in(tmp_path):
+    # the cache writes sorted keys; the symbols of a counterexample must not come back sorted by their TeX
+    from litproof.checker import Result
+    from litproof.verify import ProofCache
+
+    shown = {"l_f": "3", r"\tilde{u}^{e}_f": "2"}  # by name, l_f comes first; by TeX, \tilde does
+    result = Result("c", Verdict.REFUTED, counterexample={"l_f": "3", "ue_f": "2"}, counterexample_latex=shown)
+    cache = ProofCache(tmp_path)
+    cache.put("k", result)
+    back = cache.get("k")
+    assert back is not None and list(back.counterexample_latex.items()) == list(shown.items())

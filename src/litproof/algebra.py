@@ -46,9 +46,7 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.printing.precedence import PRECEDENCE, precedence_traditional
 
 __all__ = [
-    "COMPONENT",
     "INDEXED",
-    "NOTATION",
     "OPERATIONS",
     "Adj",
     "Cross",
@@ -68,10 +66,12 @@ __all__ = [
     "VStack",
     "component_latex",
     "components",
+    "declare",
     "free_components",
     "has_index_sums",
     "indexed",
     "is_explicit",
+    "latex_of",
     "matrix",
     "plus",
     "scalar",
@@ -80,31 +80,44 @@ __all__ = [
     "writes_out",
 ]
 
-#: LaTeX for every leaf created through :func:`scalar`, :func:`vector`, :func:`matrix`.
-NOTATION: dict[str, str] = {}
+#: How each declared leaf prints, keyed by the leaf itself (a Symbol, MatrixSymbol or IndexedBase), never by
+#: its name: a scalar ``y`` and a vector ``y`` are different leaves and print apart. A leaf is declared once,
+#: by the constructor that makes it; the printer reads it (:func:`latex_of`) and a library collects the
+#: notation of the leaves it holds (:meth:`litproof.items.Library.notation`).
+_LATEX: dict[Basic, str] = {}
+#: The LaTeX of the entries' base letter of a vector or matrix leaf: ``u`` gives ``u_{1}``.
+_COMPONENT: dict[Basic, str] = {}
+#: The vector, matrix or array that each :func:`components` or :func:`indexed` base stands for.
+INDEXED: dict[IndexedBase, Basic] = {}
+
+
+def declare(leaf: Basic, latex: str, component: str | None = None) -> Basic:
+    """Record how ``leaf`` prints (and its entries, given ``component``); return the leaf.
+
+    Declaring the same leaf again with other TeX is an error: it would reprint every earlier use.
+    """
+    if _LATEX.get(leaf, latex) != latex:
+        raise ValueError(
+            f"the symbol {leaf} already prints as {_LATEX[leaf]!r}; "
+            f"declaring it again as {latex!r} would change every earlier use"
+        )
+    _LATEX[leaf] = latex
+    if component is not None:
+        _COMPONENT[leaf] = component
+    return leaf
+
+
+def latex_of(leaf: Basic) -> str | None:
+    """Return the declared LaTeX of a leaf, or None when it was not made by a constructor here."""
+    return _LATEX.get(leaf)
 
 
 def scalar(name: str, latex: str | None = None, **assumptions: bool) -> Symbol:
     """Return a real scalar symbol that prints as ``latex``."""
     assumptions.setdefault("real", True)
-    _declare(name, latex if latex is not None else name)
-    return Symbol(name, **assumptions)
-
-
-def _declare(name: str, latex: str) -> None:
-    """Record how the leaf ``name`` prints; declaring it again with other TeX would reprint every earlier use."""
-    if NOTATION.get(name, latex) != latex:
-        raise ValueError(
-            f"the symbol {name!r} already prints as {NOTATION[name]!r}; "
-            f"declaring it again as {latex!r} would change every earlier use"
-        )
-    NOTATION[name] = latex
-
-
-#: LaTeX for the entries of a vector or matrix: ``u`` gives ``u_{1}``, ``p_{21}`` gives ``(p_{21})_{1}``.
-COMPONENT: dict[str, str] = {}
-#: The vector or matrix that each :func:`components` base stands for.
-INDEXED: dict[IndexedBase, Basic] = {}
+    out = Symbol(name, **assumptions)
+    declare(out, latex if latex is not None else name)
+    return out
 
 
 def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> MatrixSymbol:
@@ -112,25 +125,23 @@ def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> M
 
     ``component`` is the LaTeX of its entries' base letter (``u`` for ``u_1``).
     """
-    _declare(name, latex)
-    if component is not None:
-        COMPONENT[name] = component
-    return MatrixSymbol(name, n, 1)
+    out = MatrixSymbol(name, n, 1)
+    declare(out, latex, component)
+    return out
 
 
 def matrix(name: str, latex: str, n: int = 3, m: int = 3, component: str | None = None) -> MatrixSymbol:
     """Return an ``n``-by-``m`` matrix symbol that prints as ``latex``."""
-    _declare(name, latex)
-    if component is not None:
-        COMPONENT[name] = component
-    return MatrixSymbol(name, n, m)
+    out = MatrixSymbol(name, n, m)
+    declare(out, latex, component)
+    return out
 
 
-def component_latex(name: str, index: str) -> str:
-    """Return the LaTeX of entry ``index`` of the leaf called ``name``."""
-    base = COMPONENT.get(name)
+def component_latex(leaf: Basic, index: str) -> str:
+    """Return the LaTeX of entry ``index`` of a vector or matrix leaf."""
+    base = _COMPONENT.get(leaf)
     if base is None:
-        return rf"\left({NOTATION.get(name, name)}\right)_{{{index}}}"
+        return rf"\left({_LATEX.get(leaf, str(leaf))}\right)_{{{index}}}"
     simple = "_" not in base and "^" not in base
     return rf"{base}_{{{index}}}" if simple else rf"\left({base}\right)_{{{index}}}"
 
@@ -160,7 +171,7 @@ def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
     """
     base = IndexedBase(name)
     INDEXED[base] = value
-    NOTATION[name] = latex
+    declare(base, latex)
     return base
 
 
@@ -186,7 +197,7 @@ def free_components(leaf: MatrixSymbol) -> ImmutableMatrix:
         for i in range(rows):
             for j in range(cols):
                 index = f"{i + 1}" if cols == 1 else f"{i + 1}{j + 1}"
-                entries.append(scalar(f"{name}[{index}]", component_latex(name, index)))
+                entries.append(scalar(f"{name}[{index}]", component_latex(leaf, index)))
         _FREE[leaf] = ImmutableMatrix(rows, cols, entries)
     return _FREE[leaf]
 

@@ -43,7 +43,7 @@ from sympy import (
     sympify,
 )
 
-from .algebra import INDEXED, NOTATION
+from .algebra import INDEXED, free_components, latex_of
 from .decide.numeric import NumericEvaluator
 
 __all__ = [
@@ -136,8 +136,7 @@ def _tex_key(tex: str) -> str:
 
 
 def _leaf_latex(printer: Callable[[Basic], str], leaf: Basic) -> str:
-    name = getattr(leaf, "name", None)
-    return _leaf_latex_cached(printer, leaf, NOTATION.get(name) if name else None)
+    return _leaf_latex_cached(printer, leaf, latex_of(leaf))
 
 
 @dataclass(frozen=True)
@@ -881,6 +880,23 @@ class Library:
                     ids.append(definition.id)
         return list(dict.fromkeys(ids))
 
+    def symbol_named(self, name: str) -> Basic | None:
+        """Return the leaf of this library called ``name`` (an entry ``v[2]`` of a vector too), or None.
+
+        For what only a name survived of (a counterexample read back from the
+        proof cache): the library's own leaves, not a global table, say what it was.
+        """
+        if ("symbols", "by name") not in self._memo:
+            named: dict[str, Basic] = {}
+            for item in self:
+                for expr in _expressions(item):
+                    for leaf in self.leaves(expr):
+                        named.setdefault(str(leaf), leaf)
+                        if isinstance(leaf, MatrixSymbol):
+                            named.update((str(e), e) for e in free_components(leaf))
+            self._memo["symbols", "by name"] = named
+        return self._memo["symbols", "by name"].get(name)
+
     @staticmethod
     def leaves(expr: Basic) -> set[Basic]:
         """Return the symbols of ``expr``, and those of the arrays its indexed names stand for."""
@@ -998,7 +1014,7 @@ class Library:
                     target = INDEXED.get(base)
                     out[srepr(base)] = srepr(target) if target is not None else "unbound"
                 for leaf in self.leaves(expr):
-                    out[f"notation:{leaf}"] = NOTATION.get(getattr(leaf, "name", ""), "")
+                    out[f"notation:{leaf}"] = latex_of(leaf) or ""
         return out
 
     def _own_key(self, item: Item) -> str:

@@ -3,7 +3,9 @@ r"""The one printer through which verified mathematics becomes LaTeX.
 Explanation
 ===========
 :func:`paper_latex` is the only way a checked SymPy object reaches a page.
-Notation lives here: leaves print through :data:`litproof.algebra.NOTATION`,
+Notation lives here: a leaf prints as its constructor declared it
+(:func:`litproof.algebra.latex_of`, keyed by the leaf itself, never by its
+name), unless the caller's ``symbol_names`` (LatexPrinter's own setting) names it;
 our own operation classes through their ``_latex`` methods, and a handful of
 SymPy classes through ``_print_<Class>`` overrides on :class:`PaperLatexPrinter`.
 Terms print in the order the content wrote them (``order="none"``), so an
@@ -42,7 +44,7 @@ from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, NOTATION, Adj, Dims, Rank, Shape, VStack, component_latex, entry_pick, prefix_latex
+from .algebra import INDEXED, Adj, Dims, Rank, Shape, VStack, component_latex, entry_pick, latex_of, prefix_latex
 
 if TYPE_CHECKING:
     from sympy import Add, Indexed, Sum, Symbol, ZeroMatrix
@@ -59,12 +61,18 @@ class PaperLatexPrinter(LatexPrinter):
     _default_settings: ClassVar[dict[str, Any]] = {**LatexPrinter._default_settings, "order": "none", "mat_delim": "("}
 
     def _print_Symbol(self, expr: Symbol, style: str = "plain") -> str:
-        if expr.name in NOTATION:
-            return NOTATION[expr.name]
-        return super()._print_Symbol(expr, style=style)
+        names = self._settings["symbol_names"]  # LatexPrinter's own setting: a caller's names come first
+        if expr in names:
+            return str(names[expr])
+        tex = latex_of(expr)
+        return tex if tex is not None else super()._print_Symbol(expr, style=style)
 
     def _print_MatrixSymbol(self, expr: MatrixSymbol) -> str:
-        return NOTATION.get(expr.name, expr.name)
+        names = self._settings["symbol_names"]
+        if expr in names:
+            return str(names[expr])
+        tex = latex_of(expr)
+        return tex if tex is not None else str(expr.name)
 
     def _operand(self, expr: Basic) -> str:
         """Print an operand of det, transpose or inverse, in parentheses only when needed."""
@@ -98,7 +106,7 @@ class PaperLatexPrinter(LatexPrinter):
             if isinstance(x, Transpose) and isinstance(x.arg, MatrixSymbol):  # entry (r, c) of X^T is X_cr
                 x, r, c = x.arg, c, r
             if isinstance(x, MatrixSymbol):
-                return component_latex(x.name, f"{r}{c}")
+                return component_latex(x, f"{r}{c}")
             return rf"\left({self._print(x)}\right)_{{{r}{c}}}"
         args = list(expr.args)
         if expr.could_extract_minus_sign() or args[0].could_extract_minus_sign():
@@ -135,12 +143,11 @@ class PaperLatexPrinter(LatexPrinter):
     def _print_Indexed(self, expr: Indexed) -> str:
         target = INDEXED.get(expr.base)
         index = "".join(self._print(i) for i in expr.indices)
-        if isinstance(target, NDimArray):  # an array of symbols: its name, as NOTATION gives it
-            return rf"{NOTATION.get(str(expr.base.label), str(expr.base.label))}_{{{index}}}"
+        if isinstance(target, NDimArray):  # an array of symbols: its name, as declared
+            return rf"{latex_of(expr.base) or str(expr.base.label)}_{{{index}}}"
         if target is not None and not isinstance(target, MatrixSymbol):
             return rf"\left({self._print(target)}\right)_{{{index}}}"
-        name = target.name if target is not None else str(expr.base.label)
-        return component_latex(name, index)
+        return component_latex(target if target is not None else expr.base, index)
 
     def _needs_mul_brackets(self, expr: Basic, first: bool = False, last: bool = False) -> bool:
         # SymPy brackets any factor that contains a Mod; a Mod inside a subscript is unambiguous

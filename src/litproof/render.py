@@ -32,9 +32,11 @@ from __future__ import annotations
 
 import html
 import re
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
+
+from sympy import Basic
 
 from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
@@ -445,7 +447,7 @@ def _jacobian_point(ctx: PageContext, item: Item) -> str:
     out = []
     for jac in sorted(statement.lhs.atoms(JacobianRank) | statement.rhs.atoms(JacobianRank), key=str):
         wrt, at, theta = list(jac.args[1]), list(jac.args[2]), jac.args[3]
-        blocks = _group_entries(dict(zip((str(w) for w in wrt), at, strict=True)))
+        blocks = _group_entries(ctx.library, dict(zip(wrt, at, strict=True)))
         names = ", ".join(_math(tex) for tex, _ in blocks)
         values = "".join(f"<li>{_math(f'{tex} = {value}')}</li>" for tex, value in blocks)
         words = ctx.s("jacobian_at").format(
@@ -455,25 +457,33 @@ def _jacobian_point(ctx: PageContext, item: Item) -> str:
     return "".join(out)
 
 
-def _group_entries(values: dict[str, object]) -> list[tuple[str, str]]:
-    """Return ``(symbol LaTeX, value LaTeX)``, gathering the entries of a free vector or matrix into one matrix."""
-    from sympy import ImmutableMatrix, sympify
+def _group_entries(library: Library, values: Mapping[Basic, object] | Mapping[str, object]) -> list[tuple[str, str]]:
+    """Return ``(symbol LaTeX, value LaTeX)``, gathering the entries of a free vector or matrix into one matrix.
 
-    from .algebra import _FREE
+    ``values`` is keyed by symbols, or by their names (a counterexample read back
+    from the cache), which the library resolves to its own symbols.
+    """
+    from sympy import ImmutableMatrix, MatrixSymbol, Symbol, sympify
 
+    from .algebra import free_components
+
+    given: dict[Any, object] = dict(values)
+    leaf_of = {k: k if isinstance(k, Basic) else library.symbol_named(k) or Symbol(k) for k in given}
+    by_leaf = {leaf: given[k] for k, leaf in leaf_of.items()}
+    order = list(by_leaf)
     out: list[tuple[int, str, str]] = []  # (first position among the values, symbol, value)
-    done: set[str] = set()
-    order = list(values)
-    for leaf, entries in _FREE.items():
-        names = [str(e) for e in entries]
-        if names and all(n in values for n in names):
-            first = min(order.index(n) for n in names)
-            matrix = ImmutableMatrix(entries.shape[0], entries.shape[1], [sympify(values[n]) for n in names])
-            out.append((first, paper_latex(leaf), paper_latex(matrix)))
-            done.update(names)
-    for n in order:
-        if n not in done:
-            out.append((order.index(n), _symbol_tex(n), _value_tex(values[n])))
+    done: set[Basic] = set()
+    parents = {library.symbol_named(str(leaf).split("[")[0]) for leaf in order if "[" in str(leaf)}
+    for parent in sorted((p for p in parents if isinstance(p, MatrixSymbol)), key=str):
+        entries = free_components(parent)
+        if all(e in by_leaf for e in entries):
+            first = min(order.index(e) for e in entries)
+            matrix = ImmutableMatrix(entries.shape[0], entries.shape[1], [sympify(by_leaf[e]) for e in entries])
+            out.append((first, paper_latex(parent), paper_latex(matrix)))
+            done.update(entries)
+    for leaf in order:
+        if leaf not in done:
+            out.append((order.index(leaf), _symbol_tex(leaf), _value_tex(by_leaf[leaf])))
     return [(tex, value) for _, tex, value in sorted(out, key=lambda t: t[0])]
 
 
@@ -595,12 +605,12 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
 # -- counterexamples ----------------------------------------------------------------
 
 
-def _point(result: Result) -> list[tuple[str, str]]:
+def _point(ctx: PageContext, result: Result) -> list[tuple[str, str]]:
     """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
     tex = getattr(result, "counterexample_latex", None)
     if tex is not None:
         return list(tex.items())
-    return _group_entries(dict(result.counterexample or {}))
+    return _group_entries(ctx.library, dict(result.counterexample or {}))
 
 
 def _sides(result: Result) -> tuple[str, str]:
@@ -614,7 +624,7 @@ def _sides(result: Result) -> tuple[str, str]:
 def _counterexample(ctx: PageContext, result: Result) -> str:
     if result.counterexample is None and getattr(result, "counterexample_latex", None) is None:
         return ""
-    point = _point(result)
+    point = _point(ctx, result)
     lhs, rhs = _sides(result)
     if point:
         values = "".join(f"<li>{_math(f'{k} = {v}')}</li>" for k, v in point)
@@ -626,21 +636,17 @@ def _counterexample(ctx: PageContext, result: Result) -> str:
     return f'<div class="lp-refutation">{head}<p>{sides}</p></div>'
 
 
-def _symbol_tex(name: str) -> str:
-    from .algebra import NOTATION
+def _symbol_tex(leaf: Basic) -> str:
+    """Print a symbol of a counterexample: as declared, else SymPy's own printing of a short name, else as code."""
+    from sympy import Symbol
 
-    if name in NOTATION:
-        return NOTATION[name]
-    entry = re.fullmatch(r"(\w+)\[(\d+)\]", name)  # an entry of a free vector or matrix: v[2], Q_1[13]
-    if entry and entry.group(1) in NOTATION:
-        from .algebra import component_latex
+    from .algebra import latex_of
 
-        return component_latex(entry.group(1), entry.group(2))
-    if re.fullmatch(r"[A-Za-z]+(_\d+)?", name):  # an index such as i_1 or beta: SymPy's own name printing
-        from sympy import Symbol, latex
-
-        return latex(Symbol(name))
-    escaped = name.replace("_", r"\_")
+    if latex_of(leaf) is not None or not isinstance(leaf, Symbol):
+        return paper_latex(leaf)
+    if re.fullmatch(r"[A-Za-z]+(_\d+)?", leaf.name):  # an index such as i_1 or beta: SymPy's own name printing
+        return paper_latex(leaf)
+    escaped = leaf.name.replace("_", r"\_")
     return rf"\mathtt{{{escaped}}}"
 
 
@@ -824,7 +830,7 @@ def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
             statement = _math(paper_latex(item.start) + steps)
         notes = "; ".join(_index_conditions(ctx, item))
         if result.counterexample is not None or getattr(result, "counterexample_latex", None) is not None:
-            point = ", ".join(_math(f"{k} = {v}") for k, v in _point(result))
+            point = ", ".join(_math(f"{k} = {v}") for k, v in _point(ctx, result))
             lhs, rhs = _sides(result)
             sides = f"{ctx.s('lhs_at')} {_math(lhs)}, {ctx.s('rhs_at')} {_math(rhs)}"
             if point:

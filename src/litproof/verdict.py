@@ -52,14 +52,25 @@ class Result:
     reconfirmed: int = 0
 
     def to_json(self) -> dict[str, Any]:
-        """Return a JSON-ready dict."""
+        """Return a JSON-ready dict.
+
+        The counterexample's LaTeX is a list of pairs, not an object: the cache
+        writes its files with sorted keys, which would reorder the symbols by
+        their TeX, and a page built from the cache would differ from one built
+        fresh.
+        """
         out = asdict(self)
         out["verdict"] = self.verdict.value
+        if self.counterexample_latex is not None:
+            out["counterexample_latex"] = [list(pair) for pair in self.counterexample_latex.items()]
         return out
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Result:
         """Rebuild a result from :meth:`to_json` output (unknown fields are an error)."""
+        tex = data.get("counterexample_latex")
+        if tex is not None:
+            data = {**data, "counterexample_latex": {k: v for k, v in tex}}
         return cls(**{**data, "verdict": Verdict(data["verdict"])})
 
 

@@ -44,7 +44,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.tensor.array import NDimArray
 
-from ..algebra import INDEXED, NOTATION, Dims, JacobianRank, Skew, components, free_components, has_index_sums
+from ..algebra import INDEXED, Dims, JacobianRank, Skew, components, free_components, has_index_sums, latex_of, matrix
 from ..items import Claim, Library
 from .expand import expander, explicit, symbolic
 from .indices import grid_size
@@ -238,9 +238,8 @@ def _opaque_inverses(exprs: list[Basic], hyps: list[tuple[Basic, str, Basic]]) -
         others = [x for h in hyps if h not in det_hyps for x in (h[0], h[2])]
         if any(q in e.atoms(MatrixSymbol) for e in hidden + others):
             continue
-        name = f"{q.name}^-1"
-        NOTATION.setdefault(name, rf"{NOTATION.get(q.name, q.name)}^{{-1}}")
-        out[inv] = MatrixSymbol(name, *q.shape)
+        # a leaf of its own, declared as the constructors declare theirs: it prints as the inverse it hides
+        out[inv] = matrix(f"{q.name}^-1", rf"{latex_of(q) or q.name}^{{-1}}", *q.shape)
         out[Determinant(q)] = Determinant(out[inv])
     return out
 
