@@ -72,6 +72,24 @@ def test_soundness_cache_a_forged_proved_with_the_right_metadata_is_rechecked(tm
     assert any("false" in w and "did not re-confirm" in w for w in verifier.warnings)
 
 
+def test_soundness_cache_a_forged_proved_is_never_reconfirmed_whatever_the_points_drawn():
+    # (x + y)^2 = x^2 + y^2 holds wherever x y = 0: re-confirmation drew zeros often enough to pass it about
+    # once in 130 runs (seen as a flaky failure of the test above). Every seed must catch it now.
+    import random
+
+    from litproof.checker import Result
+    from litproof.decide.confirm import reconfirm
+
+    lib = lib_of(false_claim)
+    claim = lib["false"]
+    served = [
+        seed
+        for seed in range(600)
+        if reconfirm(lib, claim, Result("false", Verdict.PROVED, points=24), random.Random(seed)) is None
+    ]
+    assert not served, f"a forged PROVED of a false claim re-confirmed under seeds {served[:10]}"
+
+
 def test_soundness_cache_a_forged_refuted_is_rechecked(tmp_path):
     lib = lib_of(true_claim)
     claim = lib["true"]

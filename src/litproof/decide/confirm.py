@@ -67,6 +67,19 @@ def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed
     return None
 
 
+def _nonzero_rational(rng: random.Random, s: Symbol, small: bool) -> Rational:
+    """Draw as :func:`random_rational` does, but never zero: the zero point is tried once, on its own.
+
+    A point with a zero coordinate is where a false identity is most often true
+    by accident (``(x + y)^2 = x^2 + y^2`` holds wherever ``x y = 0``): drawn
+    again and again, it let a forged PROVED through about once in 130 tries.
+    """
+    while True:
+        value = random_rational(rng, s, small=small)
+        if value != 0:
+            return value
+
+
 def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed its own way
     library: Library, claim: Claim, result: Result, rng: random.Random
 ) -> str | None:
@@ -88,7 +101,7 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
                 if n == 0:  # zero wherever a symbol may be zero: where "!=" and strict claims fail first
                     point = {x: 0.0 if not x.is_positive else 1.0 for x in symbols}
                 else:  # then small integers, then rationals (where a product of small integers would vanish)
-                    point = {x: float(random_rational(rng, x, small=confirmed < 2)) for x in symbols}
+                    point = {x: float(_nonzero_rational(rng, x, small=confirmed < 2)) for x in symbols}
                 try:
                     if not hypotheses_hold(library, claim, point):
                         continue
