@@ -318,8 +318,10 @@ def build_pdf(
                 header_template="<span></span>",
                 footer_template=footer,
                 prefer_css_page_size=True,
-                outline=True,
-                tagged=True,
+                # the first pass is never the last (its numbers are placeholders): it only finds the pages,
+                # and bookmarks and tags do not move a line, so only later passes pay for them
+                outline=passes > 1,
+                tagged=passes > 1,
             )
             found = _destinations(out)
             if found == pages:
