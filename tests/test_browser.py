@@ -63,7 +63,7 @@ def site_pages(site: Path) -> list[str]:
 
 def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, browser):
     page = browser.new_page()
-    page.goto(server + "pinhole/#eq-7", wait_until="networkidle")
+    page.goto(server + "pinhole/#eq-7", wait_until="load")
     block = page.locator("#eq-7")
     assert block.locator("svg").count() >= 1
     assert block.locator(".lp-badge-proved").inner_text().strip() == "PROVED"
@@ -76,7 +76,7 @@ def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, bro
 
 def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, server, browser):
     page = browser.new_page()
-    page.goto(server + "appendix-a/", wait_until="networkidle")
+    page.goto(server + "appendix-a/", wait_until="load")
     row = page.locator("tr#lc-count-k7")
     assert row.locator("svg").count() >= 1 and row.locator(".lp-badge-proved").count() == 1
     printed = page.locator("tr#cyclic-rule-k2")

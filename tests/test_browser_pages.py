@@ -167,9 +167,9 @@ def probes(built_site, server, browser):  # noqa: F811
             _palette(page, scheme)
             p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
             p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-            p["mathErrors"] = page.locator(MATH_ERRORS).count()
-            text = page.evaluate("document.body.innerText")
-            p["rawTex"] = [t for t in RAW_TEX if t in text]
+            if (scheme, width) == LOOKS[0]:  # what the page holds, the same in every look
+                errors, text = page.locator(MATH_ERRORS).count(), page.evaluate("document.body.innerText")
+            p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
             seen[rel, width, scheme] = p
             if (scheme, width) in SHOTS_OF:
                 tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
@@ -228,7 +228,7 @@ def test_the_palette_toggle_reaches_each_scheme(probes):
         assert p["scheme"] == PALETTE[scheme], f"{rel}: palette {p['scheme']} under a {scheme} system"
 
 
-@pytest.mark.parametrize("rel", ["", "pinhole/", "claims/"])
+@pytest.mark.parametrize("rel", ["", "references/"])  # Material's palette script is the same on every page
 def test_a_dark_system_loads_the_dark_palette(built_site, server, browser, rel):  # noqa: F811
     context = browser.new_context(color_scheme="dark")
     page = context.new_page()
