@@ -901,26 +901,29 @@ def _entries(body: str, first_line: int) -> list[tuple[str, str, int]]:
     return entries
 
 
-def _vocabulary_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
-    """Return a vocabulary table, refusing a row that names anything but a symbol."""
+Rows = list[tuple[str, str, int]]
+
+
+def _rows_of(ctx: PageContext, entries: Rows, kind: type, noun: str) -> list[tuple[Any, str, int]]:
+    """Return ``(item, words, line)`` for each row of a block, refusing a row that names anything but a ``kind``."""
     rows = []
     for id, words, line in entries:
         item = _lookup(ctx, id, line)
-        if not isinstance(item, Definition):
-            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a symbol")
+        if not isinstance(item, kind):
+            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a {noun}")
         rows.append((item, words, line))
-    return _vocabulary_html(ctx, rows)
+    return rows
+
+
+def _vocabulary_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
+    """Return a vocabulary table, refusing a row that names anything but a symbol."""
+    return _vocabulary_html(ctx, _rows_of(ctx, entries, Definition, "symbol"))
 
 
 def _figure_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
     """Return the figures of a block, refusing a row that names anything but a figure."""
-    out = []
-    for id, words, line in entries:
-        item = _lookup(ctx, id, line)
-        if not isinstance(item, Figure):
-            raise RenderError(ctx.page, line, f"{id} is a {item.kind}, not a figure")
-        out.append(_figure_html(ctx, item, words, line))
-    return "\n\n".join(out)
+    rows = _rows_of(ctx, entries, Figure, "figure")
+    return "\n\n".join(_figure_html(ctx, item, words, line) for item, words, line in rows)
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
