@@ -82,8 +82,8 @@ __all__ = [
 
 #: How each declared leaf prints, keyed by the leaf itself (a Symbol, MatrixSymbol or IndexedBase), never by
 #: its name: a scalar ``y`` and a vector ``y`` are different leaves and print apart. A leaf is declared once,
-#: by the constructor that makes it; the printer reads it (:func:`latex_of`) and a library collects the
-#: notation of the leaves it holds (:meth:`litproof.items.Library.notation`).
+#: by the constructor that makes it; the printer reads it (:func:`latex_of`), and a library resolves a name
+#: to its own leaf (:meth:`litproof.items.Library.symbol_named`).
 _LATEX: dict[Basic, str] = {}
 #: The LaTeX of the entries' base letter of a vector or matrix leaf: ``u`` gives ``u_{1}``.
 _COMPONENT: dict[Basic, str] = {}

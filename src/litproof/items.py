@@ -886,16 +886,26 @@ class Library:
         For what only a name survived of (a counterexample read back from the
         proof cache): the library's own leaves, not a global table, say what it was.
         """
-        if ("symbols", "by name") not in self._memo:
+        return self._symbols()[0].get(name)
+
+    def matrix_of(self, entry: Basic) -> MatrixSymbol | None:
+        """Return the vector or matrix leaf of this library that ``entry`` is a free component of, or None."""
+        return self._symbols()[1].get(entry)
+
+    def _symbols(self) -> tuple[dict[str, Basic], dict[Basic, MatrixSymbol]]:
+        """Return every leaf by name, and the matrix leaf of each free component (built once)."""
+        if ("symbols", "") not in self._memo:
             named: dict[str, Basic] = {}
+            parent: dict[Basic, MatrixSymbol] = {}
             for item in self:
                 for expr in _expressions(item):
                     for leaf in self.leaves(expr):
                         named.setdefault(str(leaf), leaf)
                         if isinstance(leaf, MatrixSymbol):
-                            named.update((str(e), e) for e in free_components(leaf))
-            self._memo["symbols", "by name"] = named
-        return self._memo["symbols", "by name"].get(name)
+                            for e in free_components(leaf):
+                                named[str(e)], parent[e] = e, leaf
+            self._memo["symbols", ""] = (named, parent)
+        return self._memo["symbols", ""]
 
     @staticmethod
     def leaves(expr: Basic) -> set[Basic]:

@@ -60,18 +60,17 @@ class PaperLatexPrinter(LatexPrinter):
 
     _default_settings: ClassVar[dict[str, Any]] = {**LatexPrinter._default_settings, "order": "none", "mat_delim": "("}
 
+    def _named(self, leaf: Basic) -> str | None:
+        """Return a leaf's TeX: the caller's ``symbol_names`` (LatexPrinter's own setting) first, then as declared."""
+        names = self._settings["symbol_names"]
+        return str(names[leaf]) if leaf in names else latex_of(leaf)
+
     def _print_Symbol(self, expr: Symbol, style: str = "plain") -> str:
-        names = self._settings["symbol_names"]  # LatexPrinter's own setting: a caller's names come first
-        if expr in names:
-            return str(names[expr])
-        tex = latex_of(expr)
+        tex = self._named(expr)
         return tex if tex is not None else super()._print_Symbol(expr, style=style)
 
     def _print_MatrixSymbol(self, expr: MatrixSymbol) -> str:
-        names = self._settings["symbol_names"]
-        if expr in names:
-            return str(names[expr])
-        tex = latex_of(expr)
+        tex = self._named(expr)
         return tex if tex is not None else str(expr.name)
 
     def _operand(self, expr: Basic) -> str:

@@ -463,7 +463,7 @@ def _group_entries(library: Library, values: Mapping[Basic, object] | Mapping[st
     ``values`` is keyed by symbols, or by their names (a counterexample read back
     from the cache), which the library resolves to its own symbols.
     """
-    from sympy import ImmutableMatrix, MatrixSymbol, Symbol, sympify
+    from sympy import ImmutableMatrix, Symbol, sympify
 
     from .algebra import free_components
 
@@ -473,8 +473,8 @@ def _group_entries(library: Library, values: Mapping[Basic, object] | Mapping[st
     order = list(by_leaf)
     out: list[tuple[int, str, str]] = []  # (first position among the values, symbol, value)
     done: set[Basic] = set()
-    parents = {library.symbol_named(str(leaf).split("[")[0]) for leaf in order if "[" in str(leaf)}
-    for parent in sorted((p for p in parents if isinstance(p, MatrixSymbol)), key=str):
+    parents = {p for leaf in order if (p := library.matrix_of(leaf)) is not None}
+    for parent in sorted(parents, key=str):
         entries = free_components(parent)
         if all(e in by_leaf for e in entries):
             first = min(order.index(e) for e in entries)
@@ -642,9 +642,8 @@ def _symbol_tex(leaf: Basic) -> str:
 
     from .algebra import latex_of
 
-    if latex_of(leaf) is not None or not isinstance(leaf, Symbol):
-        return paper_latex(leaf)
-    if re.fullmatch(r"[A-Za-z]+(_\d+)?", leaf.name):  # an index such as i_1 or beta: SymPy's own name printing
+    # declared, not a plain symbol, or an index such as i_1 or beta: the printer's own way
+    if latex_of(leaf) is not None or not isinstance(leaf, Symbol) or re.fullmatch(r"[A-Za-z]+(_\d+)?", leaf.name):
         return paper_latex(leaf)
     escaped = leaf.name.replace("_", r"\_")
     return rf"\mathtt{{{escaped}}}"

@@ -70,7 +70,7 @@ class Result:
         """Rebuild a result from :meth:`to_json` output (unknown fields are an error)."""
         tex = data.get("counterexample_latex")
         if tex is not None:
-            data = {**data, "counterexample_latex": {k: v for k, v in tex}}
+            data = {**data, "counterexample_latex": dict(tex)}
         return cls(**{**data, "verdict": Verdict(data["verdict"])})
 
 
