@@ -34,11 +34,11 @@ def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are
 def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):  # noqa: F811
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     page.goto(server + "claims/", wait_until="networkidle")
+    form = page.locator("form.lp-ledger-filter")
+    form.wait_for(state="visible")  # the ledger script shows it once the whole table is parsed and read
     rows = page.locator("table.lp-ledger tbody tr")
     total = rows.count()
     assert total > 300
-    form = page.locator("form.lp-ledger-filter")
-    assert form.is_visible()
     form.locator('select[name="category"]').select_option("printed")
     visible = page.locator("table.lp-ledger tbody tr:not([hidden])")
     printed = visible.count()
