@@ -142,3 +142,15 @@ def test_mod_inside_a_delta_is_evaluated(wrong):
     shift = Mul(*[KroneckerDelta(ix[m + 1], Mod(ix[m], 3) + 1, evaluate=False) for m in range(2)])
     assert check(eq(e(*ix), 2 * shift - 1), permutations=ix).verdict is Verdict.PROVED
     assert check(eq(e(*ix), wrong * shift - 1), permutations=ix).verdict is Verdict.REFUTED
+
+
+def test_levi_civita_at_integers_is_sympys_own_value_on_every_small_tuple():
+    """The walker's fast Levi-Civita values agree with SymPy's ``eval``: repeats, gaps and negatives too."""
+    import itertools
+
+    from litproof.decide.indices import AT_INTEGERS
+
+    fast = AT_INTEGERS[LeviCivita]
+    for n in range(1, 5):
+        for args in itertools.product(range(-1, 5), repeat=n):
+            assert fast(*args) == LeviCivita.eval(*args), args

@@ -14,6 +14,8 @@ claim and its definitions write is covered.
 
 from __future__ import annotations
 
+import functools
+
 from sympy import (
     Basic,
     Dummy,
@@ -47,6 +49,7 @@ from .prepare import (
     symbolic_forms,
     walked_sums,
 )
+from .rings import is_zero
 
 __all__ = ["decide_by_matrix_algebra", "decide_exactly", "uncovered_divisor"]
 
@@ -144,8 +147,14 @@ def _nonzero_factors(hyps: list[tuple[Basic, str, Basic]]) -> list[Basic]:
     for lhs, op, rhs in hyps:
         if op in {"!=", "<", ">"} and not isinstance(lhs, ImmutableMatrix):
             num, _ = fraction(together(lhs - rhs))
-            out.extend(f for f, _ in factor_list(num)[1])
+            out.extend(_factors(num))
     return out
+
+
+@functools.lru_cache(maxsize=4096)
+def _factors(e: Basic) -> tuple[Basic, ...]:
+    """Return the distinct irreducible factors of ``e`` (remembered: claims share hypotheses and denominators)."""
+    return tuple(f for f, _ in factor_list(e)[1])
 
 
 def _covered(f: Basic, known: list[Basic]) -> bool:
@@ -161,7 +170,7 @@ def _covered(f: Basic, known: list[Basic]) -> bool:
 def _uncovered_denominator(den: Basic, known: list[Basic]) -> Basic | None:
     if den.is_number:
         return None
-    for f, _ in factor_list(den)[1]:
+    for f in _factors(den):
         if not _covered(f, known):
             return f
     return None
@@ -177,15 +186,18 @@ def _decide_equal(p: Prepared) -> tuple[bool | None, str | None]:
     for n, (a, b) in enumerate(zip(entries_of(p.lhs), entries_of(p.rhs), strict=True)):
         where = f"entry ({n // cols + 1}, {n % cols + 1}): " if shape_of(p.lhs) and shape_of(p.lhs) != (1, 1) else ""
         e = a - b
-        num, den = (expand(e), Integer(1)) if not divides(e) else fraction(together(e))
-        num = expand(num)
+        num, den = (e, Integer(1)) if not divides(e) else fraction(together(e))
+        # zero in a polynomial ring is a proof (see .rings); anything else is expanded as SymPy expands it
+        num = Integer(0) if is_zero(num) else expand(num)
         if num == 0:
             bad = _uncovered_denominator(den, known)
             if bad is not None:
                 undecided = f"denominator factor {bad} is not known to be nonzero; state a hypothesis"
             continue
         if num.is_polynomial(*p.symbols) and not num.atoms(Dummy):
-            shown = str(factor(num) / den) if len(str(num)) < 4000 else str(num)
+            # factored when short enough to read whole: factoring a long residual (72 terms, say) takes seconds
+            # and shows nothing more in the 600 characters kept
+            shown = str(factor(num) / den) if len(str(num)) < 2000 else str(num)
             return False, where + "lhs - rhs = " + (shown if len(shown) < 600 else shown[:600] + " ...")
         if simplify(e) == 0:
             continue

@@ -32,6 +32,7 @@ from sympy import (
     Transpose,
 )
 from sympy.matrices.expressions.matexpr import MatrixExpr
+from sympy.matrices.utilities import dotprodsimp
 from sympy.tensor.array import NDimArray
 
 from ..algebra import INDEXED, free_components, writes_out
@@ -85,8 +86,14 @@ def evaluated(e: Basic) -> Basic:
 
 @functools.lru_cache(maxsize=32)
 def determinant(m: ImmutableMatrix) -> Basic:
-    """SymPy's determinant: cofactor expansion up to 6 x 6 (fast on symbols), Berkowitz above; remembered."""
-    return m.det(method="laplace" if m.rows <= 6 else "berkowitz")
+    """SymPy's determinant: cofactor expansion up to 6 x 6 (fast on symbols), Berkowitz above; remembered.
+
+    SymPy's intermediate simplification (``dotprodsimp``) is off: on symbolic
+    entries it expands and cancels each product as it goes, which is most of
+    the time a determinant takes; the exact stage expands what it needs once.
+    """
+    with dotprodsimp(False):
+        return m.det(method="laplace" if m.rows <= 6 else "berkowitz")
 
 
 def kept(leaf: Basic) -> Basic:

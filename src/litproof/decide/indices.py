@@ -11,7 +11,8 @@ split into *selectors* -- factors such as ``LeviCivita(...)`` or
 ``KroneckerDelta(...)`` that depend on the indices alone -- and the rest. After
 each index is given a value, every selector is re-evaluated by SymPy's own
 ``eval`` (so ``LeviCivita(1, 1, i_3)`` is 0 because SymPy says so, not because
-this module knows anything about permutations). A term with a vanishing
+this module knows anything about permutations; once every argument is a number,
+:data:`AT_INTEGERS` computes SymPy's own formula in machine integers). A term with a vanishing
 selector is dropped, and a branch with no terms left is skipped whole. The
 rest of each surviving term is substituted only at the leaves.
 
@@ -36,11 +37,12 @@ Examples
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterator, Sequence
+import math
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from sympy import Add, Basic, Function, Integer, Mul, Pow, S, Sum, Symbol
+from sympy import Add, Basic, Function, Integer, LeviCivita, Mul, Pow, Rational, S, Sum, Symbol
 
 __all__ = ["Domain", "enumerate_sum", "grid_size", "leaf_value", "split_terms", "walk"]
 
@@ -81,8 +83,29 @@ def grid_size(ranges: Sequence[tuple[Symbol, int, int]]) -> int:
 _MACHINE_INTS: dict[type, bool] = {}
 
 
+def _levi_civita_at_integers(*args: int) -> Basic:
+    """SymPy's own ``eval_levicivita`` formula, ``prod_{i<j} (a_j - a_i) / prod_i i!``, in machine integers.
+
+    SymPy divides by a SymPy ``factorial`` at every step, which is most of a
+    rank-7 walk; the quotient is the same exact rational (a test compares the
+    two on every argument tuple of ranks 1 to 4, repeated and out-of-range ones included).
+    """
+    num = den = 1
+    for i in range(len(args)):
+        for j in range(i + 1, len(args)):
+            num *= args[j] - args[i]
+        den *= math.factorial(i)
+    return Rational(num, den)
+
+
+#: Fast values at machine-integer arguments, each the same formula as SymPy's ``eval`` there.
+AT_INTEGERS: dict[type, Callable[..., Basic]] = {LeviCivita: _levi_civita_at_integers}
+
+
 def _evaluate(func: Any, args: tuple) -> Basic:
     """Return ``func.eval(*args)``, with machine integers where SymPy's ``eval`` takes them."""
+    if func in AT_INTEGERS and all(isinstance(a, int) for a in args):
+        return AT_INTEGERS[func](*args)
     if all(isinstance(a, int) for a in args) and _MACHINE_INTS.get(func, True):
         try:
             out = func.eval(*args)

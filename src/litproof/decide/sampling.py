@@ -162,7 +162,8 @@ def _sample(p: Prepared, rng: random.Random, linear: list[tuple[Basic, str]], sm
 def sample_points(p: Prepared, rng: random.Random, wanted: int, attempts: int) -> Iterator[dict[Symbol, Rational]]:
     """Yield up to ``wanted`` exact rational points, out of ``attempts`` draws, that satisfy the hypotheses."""
     found = 0
-    polynomial = not (divides(p.lhs) or divides(p.rhs))  # defined everywhere: no need to evaluate
+    # defined everywhere (no division, no tan or log): no need to evaluate the sides to see that they are finite
+    anywhere = not (divides(p.lhs) or divides(p.rhs) or has_poles(p.lhs) or has_poles(p.rhs))
     linear = _linear_bounds(p)
     for n in range(attempts):
         small = n < attempts // 4
@@ -171,7 +172,7 @@ def sample_points(p: Prepared, rng: random.Random, wanted: int, attempts: int) -
             if linear and n % 2 == 0
             else {s: random_rational(rng, s, small=small) for s in p.symbols}
         )
-        if not polynomial or has_poles(p.lhs) or has_poles(p.rhs):
+        if not anywhere:
             lhs, rhs = value_at(p.lhs, point), value_at(p.rhs, point)
             if not (_is_finite(lhs) and _is_finite(rhs)):
                 continue  # where a side is undefined the claim says nothing
