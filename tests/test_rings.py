@@ -47,3 +47,18 @@ def test_the_checker_still_decides_what_the_ring_cannot():
     assert verdict(eq(sqrt(p) * (sqrt(p) + 1), p + sqrt(p))) is Verdict.PROVED
     assert verdict(eq(cos(x) * (x + 1), x * cos(x))) is Verdict.REFUTED
     assert verdict(eq((x + y) ** 3, x**3 + y**3)) is Verdict.REFUTED
+
+
+def test_a_fraction_is_zero_where_defined_only_with_its_divisors_named():
+    """Over one denominator without cancelling: the bases divided by are returned, for the caller to cover."""
+    from litproof.decide.rings import zero_where_defined
+
+    assert set(zero_where_defined(x / (x * y + y) - 1 / (y * (1 + 1 / x)))) == {x, 1 + 1 / x, x * y + y, y}
+    assert zero_where_defined(1 / x - 1 / y) is None
+    assert zero_where_defined(x / (x - y) + y / (y - x) - 1) is not None
+    assert zero_where_defined(x / (x - y) + y / (y - x)) is None
+
+
+def test_an_equality_that_divides_still_needs_its_denominators_covered():
+    """The ring proves ``x/x``-free identities, but a divisor no hypothesis covers keeps the verdict UNKNOWN."""
+    assert verdict(eq(x / (x - y) + y / (y - x), 1)) is Verdict.UNKNOWN

@@ -49,7 +49,7 @@ from .prepare import (
     symbolic_forms,
     walked_sums,
 )
-from .rings import is_zero
+from .rings import is_zero, zero_where_defined
 
 __all__ = ["decide_by_matrix_algebra", "decide_exactly", "uncovered_divisor"]
 
@@ -186,8 +186,16 @@ def _decide_equal(p: Prepared) -> tuple[bool | None, str | None]:
     for n, (a, b) in enumerate(zip(entries_of(p.lhs), entries_of(p.rhs), strict=True)):
         where = f"entry ({n // cols + 1}, {n % cols + 1}): " if shape_of(p.lhs) and shape_of(p.lhs) != (1, 1) else ""
         e = a - b
+        # a zero numerator in a polynomial ring is a proof (see .rings); else SymPy puts it over one denominator
+        bases = zero_where_defined(e) if divides(e) else None
+        if bases is not None:
+            # each base over one denominator: its own divisions are bases too, so its numerator is what must not vanish
+            tops = [fraction(together(base))[0] for base in bases]
+            bad = next((f for top in tops if (f := _uncovered_denominator(top, known)) is not None), None)
+            if bad is not None:
+                undecided = f"denominator factor {bad} is not known to be nonzero; state a hypothesis"
+            continue
         num, den = (e, Integer(1)) if not divides(e) else fraction(together(e))
-        # zero in a polynomial ring is a proof (see .rings); anything else is expanded as SymPy expands it
         num = Integer(0) if is_zero(num) else expand(num)
         if num == 0:
             bad = _uncovered_denominator(den, known)

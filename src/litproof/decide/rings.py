@@ -48,8 +48,11 @@ def _opaque(node: Basic) -> bool:
     return isinstance(node, Pow) and isinstance(node.exp, Rational) and not node.exp.is_Integer
 
 
-def generators(e: Basic) -> list[Basic]:
-    """Return the nodes of ``e`` that :func:`polynomial` treats as generators, in a fixed order."""
+def generators(e: Basic, divisions: bool = False) -> list[Basic]:
+    """Return the nodes of ``e`` that :func:`polynomial` treats as generators, in a fixed order.
+
+    With ``divisions``, a negative integer power is walked into too (:func:`fraction`).
+    """
     out: dict[Basic, None] = {}
     stack = [e]
     seen: set[int] = set()
@@ -60,7 +63,7 @@ def generators(e: Basic) -> list[Basic]:
         seen.add(id(node))
         if isinstance(node, (Add, Mul)):
             stack.extend(node.args)
-        elif isinstance(node, Pow) and node.exp.is_Integer and node.exp >= 0:
+        elif isinstance(node, Pow) and node.exp.is_Integer and (divisions or node.exp >= 0):
             stack.append(node.base)
         elif isinstance(node, Rational):
             continue
@@ -69,6 +72,104 @@ def generators(e: Basic) -> list[Basic]:
         else:
             raise _NotPolynomial(node)
     return sorted(out, key=lambda g: (type(g).__name__, str(g)))
+
+
+#: A numerator with more terms than this is left to SymPy (the caller's old path): the ring is a shortcut, not a must.
+MAX_TERMS = 20000
+
+
+_Fraction = tuple[PolyElement, dict[PolyElement, int]]  # a numerator over a product {factor: power}
+
+
+class _Writer:
+    """Write one expression over a polynomial ring: each node once, as a numerator over a product of powers."""
+
+    def __init__(self, e: Basic, gens: list[Basic], divisions: bool) -> None:
+        self.e, self.divisions = e, divisions
+        self.ring = PolyRing(gens or ["_"], QQ)  # a rational number: a ring with one unused generator
+        self.index = {g: self.ring.gens[n] for n, g in enumerate(gens)}
+        self.memo: dict[int, _Fraction] = {}
+        self.bases: dict[Basic, None] = {}
+
+    def over(self, num: PolyElement, den: dict[PolyElement, int], target: dict[PolyElement, int]) -> PolyElement:
+        """Return ``num`` multiplied up from the denominator ``den`` to ``target``."""
+        for f, k in target.items():
+            if k > den.get(f, 0):
+                num = num * f ** (k - den.get(f, 0))
+        return self.bounded(num)
+
+    def bounded(self, num: PolyElement) -> PolyElement:
+        if len(num) > MAX_TERMS:
+            raise _NotPolynomial(self.e)
+        return num
+
+    def convert(self, node: Basic) -> _Fraction:
+        key = id(node)
+        if key not in self.memo:
+            self.memo[key] = self.node(node)
+        return self.memo[key]
+
+    def node(self, node: Basic) -> _Fraction:
+        if isinstance(node, Rational):
+            return self.ring.ground_new(QQ(int(node.p), int(node.q))), {}
+        if isinstance(node, Add):
+            return self.add(node)
+        if isinstance(node, Mul):
+            return self.mul(node)
+        if isinstance(node, Pow) and node.exp.is_Integer and (node.exp >= 0 or self.divisions):
+            return self.power(node)
+        if node in self.index:
+            return self.index[node], {}
+        raise _NotPolynomial(node)
+
+    def add(self, node: Add) -> _Fraction:
+        """Put the terms over the greatest power of each factor, as ``together`` does."""
+        terms = [self.convert(a) for a in node.args]
+        common: dict[PolyElement, int] = {}
+        for _, den in terms:
+            for f, k in den.items():
+                common[f] = max(common.get(f, 0), k)
+        num = self.ring.zero
+        for m, den in terms:
+            num = num + self.over(m, den, common)
+        return num, common
+
+    def mul(self, node: Mul) -> _Fraction:
+        num, common = self.ring.one, dict[PolyElement, int]()
+        for a in node.args:
+            m, den = self.convert(a)
+            num = num * m
+            for f, k in den.items():
+                common[f] = common.get(f, 0) + k
+        return self.bounded(num), common
+
+    def power(self, node: Pow) -> _Fraction:
+        m, den = self.convert(node.base)
+        n = int(node.exp)
+        if n >= 0:
+            return self.bounded(m**n), {f: k * n for f, k in den.items()}
+        if not m:
+            raise _NotPolynomial(node)  # a division by zero: undefined everywhere
+        self.bases[node.base] = None
+        top = self.ring.one
+        for f, k in den.items():
+            top = top * f ** (-k * n)
+        return (self.bounded(top * m.LC**n), {}) if m.is_ground else (self.bounded(top), {m: -n})
+
+
+def _convert(e: Basic, divisions: bool) -> tuple[PolyElement, list[Basic]] | None:
+    """Return the numerator of ``e`` over a product of powers of what it divides by, and those bases; or None.
+
+    The denominator is kept as a product ``{factor: power}`` of the divided
+    bases' own numerators, and sums are put over the greatest power of each,
+    as ``together`` does; nothing is cancelled.
+    """
+    try:
+        writer = _Writer(e, generators(e, divisions), divisions)
+        num, _ = writer.convert(e)
+    except _NotPolynomial:
+        return None
+    return num, list(writer.bases)
 
 
 def polynomial(e: Basic) -> PolyElement | None:
@@ -85,41 +186,8 @@ def polynomial(e: Basic) -> PolyElement | None:
     >>> polynomial(1 / x) is None
     True
     """
-    try:
-        gens = generators(e)
-    except _NotPolynomial:
-        return None
-    ring = PolyRing(gens or ["_"], QQ)  # a rational number: a ring with one unused generator
-    index = {g: ring.gens[n] for n, g in enumerate(gens)}
-    memo: dict[int, PolyElement] = {}
-
-    def convert(node: Basic) -> PolyElement:
-        key = id(node)
-        if key in memo:
-            return memo[key]
-        if isinstance(node, Rational):
-            out = ring.ground_new(QQ(int(node.p), int(node.q)))
-        elif isinstance(node, Add):
-            out = ring.zero
-            for a in node.args:
-                out = out + convert(a)
-        elif isinstance(node, Mul):
-            out = ring.one
-            for a in node.args:
-                out = out * convert(a)
-        elif isinstance(node, Pow) and node.exp.is_Integer and node.exp >= 0:
-            out = convert(node.base) ** int(node.exp)
-        elif node in index:
-            out = index[node]
-        else:
-            raise _NotPolynomial(node)
-        memo[key] = out
-        return out
-
-    try:
-        return convert(e)
-    except _NotPolynomial:
-        return None
+    out = _convert(e, divisions=False)
+    return None if out is None else out[0]
 
 
 def is_zero(e: Basic) -> bool | None:
@@ -129,3 +197,25 @@ def is_zero(e: Basic) -> bool | None:
     """
     p = polynomial(e)
     return None if p is None else not p
+
+
+def zero_where_defined(e: Basic) -> list[Basic] | None:
+    """Return the bases ``e`` divides by when ``e`` is zero wherever they are all nonzero; else None.
+
+    ``e`` is written as one fraction over the ring without cancelling anything
+    (so the denominator is a product of powers of those bases), and a zero
+    numerator is the proof, as for :func:`is_zero`. None proves nothing.
+
+    Examples
+    --------
+    >>> from sympy import symbols
+    >>> x, y = symbols("x y")
+    >>> zero_where_defined(1 / x + 1 / y - (x + y) / (x * y))
+    [x, y]
+    >>> zero_where_defined(1 / x - 1 / y) is None
+    True
+    """
+    out = _convert(e, divisions=True)
+    if out is None or out[0]:
+        return None
+    return out[1]
