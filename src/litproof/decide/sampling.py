@@ -19,6 +19,7 @@ import mpmath
 import numpy as np
 from sympy import (
     Basic,
+    Expr,
     ImmutableMatrix,
     Integer,
     MatrixSymbol,
@@ -44,6 +45,7 @@ from .prepare import (
     gridded,
     has_poles,
 )
+from .substitute import compiled
 
 __all__ = [
     "MIN_SAMPLES",
@@ -96,7 +98,15 @@ def holds_exactly(lhs: Basic, op: str, rhs: Basic) -> bool:
 
 
 def value_at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
-    """Return ``e`` at ``point``, exactly, each entry cancelled."""
+    """Return ``e`` at ``point``, exactly, each entry cancelled (compiled once where it can be: :mod:`.substitute`)."""
+    symbols = tuple(point)
+    if isinstance(e, ImmutableMatrix):
+        fs = [compiled(x, symbols) for x in e]
+        if all(f is not None for f in fs):
+            values = list(point.values())
+            return ImmutableMatrix(e.rows, e.cols, [f(values) for f in fs if f is not None])
+    elif isinstance(e, Expr) and (f := compiled(e, symbols)) is not None:
+        return f(list(point.values()))
     out = e.xreplace(point)
     if isinstance(out, ImmutableMatrix):
         return out.applyfunc(lambda x: cancel(x) if not x.is_number else x)
