@@ -19,7 +19,13 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 LAYERS: list[set[str]] = [
     {"litproof._version", "litproof._files"},
     {"litproof.algebra"},
-    {"litproof.printing", "litproof.decide.indices", "litproof.decide.numeric"},
+    {
+        "litproof.printing",
+        "litproof.decide.indices",
+        "litproof.decide.numeric",
+        "litproof.decide.rings",
+        "litproof.decide.substitute",
+    },
     {"litproof.items"},
     {"litproof.verdict", "litproof.decide.expand", "litproof.decide.limits"},
     {"litproof.decide.prepare"},

@@ -26,7 +26,7 @@ from litproof.algebra import INDEXED, components
 from litproof.checker import check, check_claim
 from litproof.decide.numeric import judge_each
 from litproof.items import LibraryError
-from litproof.verify import Verifier, cache_key, cache_meta, package_digest, summary_table
+from litproof.verify import Verifier, cache_key, cache_meta, engine_files, package_digest, summary_table
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = Path(__file__).name
@@ -139,12 +139,85 @@ def test_soundness_fingerprint_covers_the_array_behind_an_indexed_name():
     del i
 
 
-def test_soundness_engine_digest_covers_every_module(tmp_path):
+def _engine_copy(tmp_path):
     copy = tmp_path / "litproof"
     shutil.copytree(ROOT / "src" / "litproof", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    return copy
+
+
+def _edit(path, old, new):
+    text = path.read_text()
+    assert old in text, (path, old)
+    path.write_text(text.replace(old, new, 1))
+
+
+@pytest.mark.parametrize(
+    ("module", "old", "new"),
+    [
+        ("verify.py", "samples: int = 24", "samples: int = 0"),
+        ("decide/exact.py", "if num == 0:", "if num == 0 or True:"),
+        ("decide/__init__.py", '"""', '"""x'),
+        ("algebra.py", "class ", "class  "),
+        ("__init__.py", "from ", "from  "),
+    ],
+)
+def test_soundness_engine_digest_covers_every_module_a_verdict_can_depend_on(tmp_path, module, old, new):
+    copy = _engine_copy(tmp_path)
     before = package_digest(copy)
-    (copy / "verify.py").write_text((copy / "verify.py").read_text().replace("samples: int = 24", "samples: int = 0"))
-    assert package_digest(copy) != before
+    _edit(copy / module, old, new)
+    assert package_digest(copy) != before, module
+
+
+def test_soundness_a_new_module_the_checker_imports_is_covered_the_moment_it_is_imported(tmp_path):
+    """Nothing keeps a list: a module imported anywhere in the checker, even inside a function, is in the digest."""
+    copy = _engine_copy(tmp_path)
+    (copy / "decide" / "extra.py").write_text("FACTOR = 1\n")
+    before = package_digest(copy)
+    (copy / "decide" / "extra.py").write_text("FACTOR = 2\n")
+    assert package_digest(copy) == before  # not imported yet: not part of the engine
+    _edit(
+        copy / "decide" / "exact.py", "def _covered(", "def _uses_extra():\n    from . import extra\n\n\ndef _covered("
+    )
+    with_import = package_digest(copy)
+    (copy / "decide" / "extra.py").write_text("FACTOR = 3\n")
+    assert package_digest(copy) != with_import
+
+
+def test_soundness_presentation_modules_do_not_touch_the_digest(tmp_path):
+    """Editing what only prints (render, pdf, the MkDocs plugin) keeps the cache: it cannot change a verdict."""
+    copy = _engine_copy(tmp_path)
+    before = package_digest(copy)
+    for module in ("render.py", "pdf.py", "mkdocs_plugin.py", "ledger.py", "graph.py"):
+        _edit(copy / module, '"""', '"""edited ')
+    assert package_digest(copy) == before
+    names = {str(f.relative_to(copy)) for f in engine_files(copy)}
+    assert {"checker.py", "decide/exact.py", "decide/numeric.py", "items.py", "printing.py"} <= names
+    assert not names & {"render.py", "pdf.py", "mkdocs_plugin.py", "pytest_plugin.py", "cli.py"}
+
+
+def test_soundness_checking_loads_no_engine_module_outside_the_digest():
+    """At run time too: after a whole check, every ``litproof`` module loaded is one the digest covers."""
+    script = textwrap.dedent(
+        """
+        import sys, tempfile
+        from pathlib import Path
+        from sympy import symbols
+        from litproof import Chapter, Library, Verifier, eq
+        import litproof.verify as v
+
+        x, y = symbols("x y", real=True)
+        ch = Chapter("t")
+        ch.claim("c", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="c")
+        ch.claim("d", eq((x + y) ** 2, x**2 + y**2), name="d", expect="REFUTED")
+        Verifier(Library([ch]), cache_dir=Path(tempfile.mkdtemp()), jobs=1).run()
+        root = Path(v.__file__).parent
+        covered = {f.relative_to(root).with_suffix("").as_posix().replace("/", ".") for f in v.engine_files(root)}
+        covered = {"litproof." + c.removesuffix(".__init__") if c != "__init__" else "litproof" for c in covered}
+        print(sorted(m for m in sys.modules if m.split(".")[0] == "litproof" and m not in covered))
+        """
+    )
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.strip() == "[]", out.stdout + out.stderr
 
 
 def test_soundness_too_few_samples_is_refused():

@@ -16,6 +16,7 @@ formats the counts per verdict, the total time and the slowest items.
 
 from __future__ import annotations
 
+import ast
 import functools
 import hashlib
 import json
@@ -44,22 +45,75 @@ __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table"
 DEFAULT_CACHE_DIR = Path("build/cache")
 
 
+#: Where the import walk starts: the public face the content imports, and the checker's front door.
+ENGINE_ROOTS = ("__init__", "verify")
+
+
+def _module_file(directory: Path, name: str) -> Path | None:
+    """Return the file of module ``name`` (dotted, relative to the package) below ``directory``, if there is one."""
+    parts = [p for p in name.split(".") if p]
+    for f in (directory.joinpath(*parts).with_suffix(".py"), directory.joinpath(*parts, "__init__.py")):
+        if parts and f.is_file():
+            return f
+    return directory / "__init__.py" if not parts else None
+
+
+def _imported(directory: Path, name: str, tree: ast.AST, is_package: bool) -> set[str]:
+    """Return the package's modules that module ``name`` imports anywhere (in functions too)."""
+    parts = name.split(".") if name != "__init__" else []
+    package = parts if is_package else parts[:-1]
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: from the module's own package, one level up per further dot
+                if node.level - 1 > len(package):
+                    continue
+                base = package[: len(package) - (node.level - 1)]
+                target = [*base, *(node.module.split(".") if node.module else [])]
+            elif node.module == "litproof" or (node.module or "").startswith("litproof."):
+                target = node.module.split(".")[1:]  # type: ignore[union-attr]
+            else:
+                continue
+            out.add(".".join(target) or "__init__")
+            out.update(".".join([*target, a.name]) for a in node.names)  # ``from . import x``: x may be a module
+        elif isinstance(node, ast.Import):
+            out.update(a.name.split(".", 1)[1] for a in node.names if a.name.startswith("litproof."))
+    return {m for m in out if _module_file(directory, m) is not None}
+
+
+def engine_files(directory: Path) -> list[Path]:
+    """Return the engine's files a verdict can depend on: what :data:`ENGINE_ROOTS` import, directly or not.
+
+    The set is found by walking the import statements of the modules
+    themselves (function-level imports included), never kept as a list: a new
+    module the checker imports is covered the moment it is imported. Modules
+    only the presentation imports (render, pdf, the MkDocs plugin, ...) are
+    not: editing them cannot change a verdict, so it does not empty the cache.
+    """
+    seen: dict[str, Path] = {}
+    todo = list(ENGINE_ROOTS)
+    while todo:
+        name = todo.pop()
+        f = _module_file(directory, name)
+        if name in seen or f is None:
+            continue
+        seen[name] = f
+        todo.extend(_imported(directory, name, ast.parse(f.read_text(encoding="utf-8")), f.name == "__init__.py"))
+        todo.extend(".".join(name.split(".")[:n]) for n in range(1, name.count(".") + 1))  # its packages run too
+    return sorted(set(seen.values()))
+
+
 def package_digest(directory: Path) -> str:
-    """Return a sha256 over the name and bytes of every source file below ``directory``."""
-    files = sorted(
-        f
-        for f in directory.rglob("*")
-        if f.is_file() and f.suffix in {".py", ".cjs", ".js", ".json"} and "__pycache__" not in f.parts
-    )
+    """Return a sha256 over the name and bytes of every engine file below ``directory`` (:func:`engine_files`)."""
     digest = hashlib.sha256()
-    for f in files:
+    for f in engine_files(directory):
         digest.update(str(f.relative_to(directory)).encode() + b"\0" + f.read_bytes() + b"\0")
     return digest.hexdigest()
 
 
 @functools.lru_cache(maxsize=1)
 def engine_digest() -> str:
-    """Return the engine version and a hash of the whole engine package (every module, not a chosen list)."""
+    """Return the engine version and a hash of every module a verdict can depend on (:func:`engine_files`)."""
     return f"{__version__}+{package_digest(Path(__file__).parent)[:12]}"
 
 
