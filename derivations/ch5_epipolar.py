@@ -173,7 +173,7 @@ c.claim("hz-F", eq(MatMul(Skew(MatMul(M2, C1)), M2, X), F), name="skew_epipole_m
 
 # -- Hartley and Zisserman: F = K2^-T [t]x R K1^-1 ----------------------------------------------
 
-
+_KK = matrix("K_any", r"\mathbf{K}", component="K")  # any invertible matrix: the lemma below
 _K1, _K2 = matrix("K_1", r"\mathbf{K}_1", component="K_1"), matrix("K_2", r"\mathbf{K}_2", component="K_2")
 K1 = c.variable("var-K1", _K1, name="calibration_1", hypotheses=[ne(Determinant(_K1))])
 K2 = c.variable("var-K2", _K2, name="calibration_2", hypotheses=[ne(Determinant(_K2))])
@@ -183,7 +183,7 @@ R2 = c.variable("var-R2", matrix("R_2", r"\mathbf{R}_2", component="R_2"), name=
 Rrel = c.define("def-Rrel", matrix("R_21", r"\mathbf{R}"), MatMul(R2, Inverse(R1)), name="relative_rotation")
 trel = c.define("def-trel", vector("t_21", r"\mathbf{t}"), MatMul(R2, t1 - t2), name="relative_translation")
 a_vec = c.variable("var-a", vector("a_any", r"\mathbf{a}", component="a"), name="any_vector")
-KK = c.variable("var-KK", matrix("K_any", r"\mathbf{K}", component="K"), name="any_invertible_matrix", hypotheses=[ne(Determinant(matrix("K_any", r"\mathbf{K}")))])
+KK = c.variable("var-KK", _KK, name="any_invertible_matrix", hypotheses=[ne(Determinant(_KK))])
 c.claim(
     "skew-mul-matrix",
     eq(MatMul(Skew(MatMul(KK, a_vec)), KK), Determinant(KK) * MatMul(Transpose(Inverse(KK)), Skew(a_vec))),
