@@ -128,11 +128,62 @@ def test_notation_belongs_to_the_leaf_not_to_its_name():
     assert paper_latex(plain, symbol_names={plain: "Y"}) == "Y"  # LatexPrinter's own setting names it
 
 
-def test_declaring_a_leaf_again_with_other_tex_is_an_error():
+def test_one_leaf_declared_twice_in_a_library_is_an_error():
     import pytest
 
-    from litproof import scalar
+    from litproof import Chapter, Library, eq, scalar
+    from litproof.items import LibraryError
 
-    scalar("z_twice", "z")
-    with pytest.raises(ValueError, match="already prints as"):
-        scalar("z_twice", r"\zeta")
+    z, zeta = scalar("z_twice", "z"), scalar("z_twice", r"\zeta")
+    assert z != zeta  # the notation is part of the leaf: two symbols
+    ch = Chapter("twice")
+    ch.variable("var-z", z, name="z_as_z")
+    ch.claim("zz", eq(zeta, zeta), name="zeta_is_zeta")
+    with pytest.raises(LibraryError, match=r"declares z_twice as \\zeta, but var-z .* declares it as z"):
+        Library([ch])
+
+
+def _book(tex: str, component: str):
+    """Return a library of one chapter whose leaves are named as in every other book, but print as ``tex``."""
+    from litproof import Chapter, Dot, Library, eq, ne, scalar, vector
+
+    x, v = scalar("x_shared", tex), vector("v_shared", rf"\mathbf{{{tex}}}", component=component)
+    ch = Chapter(f"book-{component}")
+    ch.variable("var-x", x, name="x_shared")
+    ch.variable("var-v", v, name="v_shared")
+    ch.claim("sum", eq(x + 1, 1 + x), name="sum_commutes")  # SymPy's cache holds one x + 1 per equal x
+    ch.claim("false", eq(Dot(v, v) * x, x), name="square_is_one", hypotheses=[ne(x)], as_printed=True)
+    return Library([ch])
+
+
+def test_two_libraries_with_a_same_named_leaf_print_apart():
+    from litproof import check_claim, free_components
+
+    first, second = _book(r"\xi", "u"), _book(r"\chi", "w")
+    x1, x2 = first.symbol_named("x_shared"), second.symbol_named("x_shared")
+    assert x1 != x2 and str(x1) == str(x2)
+    # the second library's x + 1 is its own, not the first's from SymPy's cache
+    assert paper_latex(first["sum"].statement.lhs) == r"1 + \xi"
+    assert paper_latex(second["sum"].statement.lhs) == r"1 + \chi"
+    v1, v2 = first.symbol_named("v_shared"), second.symbol_named("v_shared")
+    assert paper_latex(free_components(v1)[0]) == "u_{1}" and paper_latex(free_components(v2)[0]) == "w_{1}"
+    # a check of the first library does not change how the second prints, nor the other way round
+    refuted = [check_claim(lib, lib["false"]) for lib in (first, second, first)]
+    tex = [" ".join(r.counterexample_latex or {}) for r in refuted]
+    assert r"\xi" in tex[0] and "u_{1}" in tex[0] and r"\chi" not in tex[0] and tex[2] == tex[0]
+    assert r"\chi" in tex[1] and "w_{1}" in tex[1] and r"\xi" not in tex[1]
+    assert paper_latex(second["sum"].statement.lhs) == r"1 + \chi"
+    assert first.fingerprint(first["sum"]) != second.fingerprint(second["sum"])  # the notation is in the key
+
+
+def test_named_leaves_sort_as_sympy_leaves():
+    # SymPy orders a product's factors by class name: a leaf that carries its notation must sort as SymPy's own
+    from sympy import Add, Mul
+
+    from litproof import Rank
+    from litproof.algebra import without_notation
+
+    s = scalar("s_order", "s")
+    for f in (Mul, Add):
+        ours = [without_notation(t) if t == s else t for t in f(Rank(Q), s, 2).args]
+        assert ours == list(f(Rank(Q), without_notation(s), 2).args)

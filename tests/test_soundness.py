@@ -19,10 +19,23 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from sympy import Determinant, Integer, Inverse, KroneckerDelta, LeviCivita, MatMul, Max, Rational, factorial, symbols
+from sympy import (
+    Determinant,
+    IndexedBase,
+    Integer,
+    Inverse,
+    KroneckerDelta,
+    LeviCivita,
+    MatMul,
+    Max,
+    Rational,
+    factorial,
+    srepr,
+    symbols,
+)
 
 from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix, ne, scalar, vector
-from litproof.algebra import INDEXED, components
+from litproof.algebra import IndexLabel, components
 from litproof.checker import check, check_claim
 from litproof.decide.numeric import judge_each
 from litproof.items import LibraryError
@@ -121,22 +134,19 @@ def test_soundness_cache_a_served_entry_was_reconfirmed_in_this_run(tmp_path):
 
 
 def test_soundness_fingerprint_covers_the_array_behind_an_indexed_name():
-    i = symbols("i", integer=True)
     a = vector("fp_a", r"\mathbf{a}_{fp}")
-    base = components(a)
+    impostor = IndexedBase(IndexLabel("fp_a__c", matrix("fp_b", r"\mathbf{b}_{fp}", 3, 1)))
+    assert srepr(impostor) == srepr(components(a))  # the same name, standing for another vector
 
-    def build(ch):
-        ch.variable("var-fp-a", a, name="vector_a")
-        ch.claim("fp", eq(base[1], base[1]), name="entry")
+    def fingerprint(base: IndexedBase) -> str:
+        def build(ch):
+            ch.variable("var-fp-a", a, name="vector_a")
+            ch.claim("fp", eq(base[1], base[1]), name="entry")
 
-    lib = lib_of(build)
-    before = lib.fingerprint(lib["fp"])
-    INDEXED[base] = matrix("fp_b", r"\mathbf{b}_{fp}", 3, 1)
-    try:
-        assert Library(lib.chapters).fingerprint(lib["fp"]) != before
-    finally:
-        INDEXED[base] = a
-    del i
+        lib = lib_of(build)
+        return lib.fingerprint(lib["fp"])
+
+    assert fingerprint(impostor) != fingerprint(components(a))
 
 
 def test_soundness_engine_digest_covers_every_module(tmp_path):

@@ -4,14 +4,17 @@ Explanation
 ===========
 Content modules build statements from three kinds of leaves:
 
-* :func:`scalar` -- a SymPy ``Symbol`` with a LaTeX name;
-* :func:`vector` and :func:`matrix` -- ``MatrixSymbol`` leaves with a LaTeX name;
+* :func:`scalar` -- a SymPy ``Symbol`` that carries its LaTeX (:class:`NamedSymbol`);
+* :func:`vector` and :func:`matrix` -- ``MatrixSymbol`` leaves that carry theirs (:class:`NamedMatrix`);
 * the operation classes :class:`Cross`, :class:`Dot`, :class:`Skew` and
   :class:`Stack`, which stay unevaluated so that the printer can show them as
   written, and which :meth:`doit` turns into explicit matrices for the checker.
 
-A vector or matrix that no definition gives a value is *free*: the checker
-replaces it by a matrix of fresh scalar symbols, see :func:`free_components`.
+A leaf's notation is part of the leaf (see :func:`latex_of`): there is no
+table of notation, so how a formula prints cannot depend on what was imported
+or checked before it. A vector or matrix that no definition gives a value is
+*free*: the checker replaces it by a matrix of fresh scalar symbols, see
+:func:`free_components`.
 
 Examples
 --------
@@ -23,6 +26,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from typing import Any, ClassVar
 
 import numpy as np
@@ -42,21 +46,24 @@ from sympy import (
     sympify,
 )
 from sympy.combinatorics import Permutation
+from sympy.core.symbol import Str
 from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.printing.precedence import PRECEDENCE, precedence_traditional
 
 __all__ = [
-    "INDEXED",
     "OPERATIONS",
     "Adj",
     "Cross",
     "Dims",
     "Dot",
     "HStack",
+    "IndexLabel",
     "IndexMatrix",
     "Inversions",
     "InversionsBy",
     "JacobianRank",
+    "NamedMatrix",
+    "NamedSymbol",
     "Operation",
     "PermutationSum",
     "Rank",
@@ -66,7 +73,6 @@ __all__ = [
     "VStack",
     "component_latex",
     "components",
-    "declare",
     "free_components",
     "has_index_sums",
     "indexed",
@@ -75,49 +81,134 @@ __all__ = [
     "matrix",
     "plus",
     "scalar",
+    "target_of",
     "times",
     "vector",
+    "without_notation",
     "writes_out",
 ]
 
-#: How each declared leaf prints, keyed by the leaf itself (a Symbol, MatrixSymbol or IndexedBase), never by
-#: its name: a scalar ``y`` and a vector ``y`` are different leaves and print apart. A leaf is declared once,
-#: by the constructor that makes it; the printer reads it (:func:`latex_of`), and a library resolves a name
-#: to its own leaf (:meth:`litproof.items.Library.symbol_named`).
-_LATEX: dict[Basic, str] = {}
-#: The LaTeX of the entries' base letter of a vector or matrix leaf: ``u`` gives ``u_{1}``.
-_COMPONENT: dict[Basic, str] = {}
-#: The vector, matrix or array that each :func:`components` or :func:`indexed` base stands for.
-INDEXED: dict[IndexedBase, Basic] = {}
+# -- leaves: each carries its own notation ------------------------------------------------------------
+#
+# A leaf's TeX is part of what the leaf is, never a table beside it: a scalar ``y`` declared as
+# ``\upsilon`` and one declared as ``y`` are two different symbols, as SymPy's ``Dummy`` symbols with
+# two indices are. It must take part in equality: SymPy's cache hands back any object *equal* to the one
+# asked for, so notation kept outside equality would let one library's ``x + 1`` come back, printed as
+# that library declared ``x``, when another library builds its own. Each class keeps the ``__name__`` of
+# the SymPy class it extends, because SymPy orders the terms of a sum or product by class name; so terms
+# are ordered, and formulas print, exactly as with SymPy's own leaves.
 
 
-def declare(leaf: Basic, latex: str, component: str | None = None) -> Basic:
-    """Record how ``leaf`` prints (and its entries, given ``component``); return the leaf.
+class NamedSymbol(Symbol):
+    """A scalar symbol that carries the TeX it prints as (:func:`scalar` makes them).
 
-    Declaring the same leaf again with other TeX is an error: it would reprint every earlier use.
+    Two named symbols are equal when their names, assumptions and TeX are.
     """
-    if _LATEX.get(leaf, latex) != latex:
-        raise ValueError(
-            f"the symbol {leaf} already prints as {_LATEX[leaf]!r}; "
-            f"declaring it again as {latex!r} would change every earlier use"
-        )
-    _LATEX[leaf] = latex
-    if component is not None:
-        _COMPONENT[leaf] = component
-    return leaf
+
+    __slots__ = ("latex",)
+    latex: str
+
+    def __new__(cls, name: str, latex: str, **assumptions: bool) -> NamedSymbol:
+        cls._sanitize(assumptions, cls)
+        out = Symbol.__xnew__(cls, name, **assumptions)
+        out.latex = latex
+        return out
+
+    def __getnewargs_ex__(self) -> tuple[tuple[str, str], dict[str, bool]]:
+        return (self.name, self.latex), self._assumptions_orig
+
+    def _hashable_content(self) -> tuple:
+        return (*Symbol._hashable_content(self), self.latex)
+
+
+class NamedMatrix(MatrixSymbol):
+    """A vector or matrix symbol that carries its TeX and the TeX of its entries' letter (:func:`matrix`).
+
+    Both are arguments, ``(name, rows, columns, latex, component)``, so that every
+    SymPy rebuild (``func(*args)``, as ``doit`` does) keeps them; ``component`` is
+    empty when none was given.
+    """
+
+    def __new__(
+        cls, name: str | Str, n: Any, m: Any, latex: str | Str, component: str | Str | None = None
+    ) -> NamedMatrix:
+        n, m = sympify(n), sympify(m)
+        cls._check_dim(n)
+        cls._check_dim(m)
+        return Basic.__new__(cls, _str(name), n, m, _str(latex), _str(component or ""))
+
+    @property
+    def latex(self) -> str:
+        """Return the TeX the leaf prints as."""
+        return self.args[3].name
+
+    @property
+    def component(self) -> str | None:
+        """Return the TeX of its entries' letter (``u`` gives ``u_{1}``), or None."""
+        return self.args[4].name or None
+
+
+class IndexLabel(Symbol):
+    """The label of an indexed base: it carries what the base stands for and, for :func:`indexed`, its TeX.
+
+    The label itself prints as its name; the base prints as ``latex`` (see :func:`latex_of`).
+    """
+
+    __slots__ = ("latex", "target")
+    latex: str
+    target: Basic
+
+    def __new__(cls, name: str, target: Basic, latex: str = "") -> IndexLabel:
+        out = Symbol.__xnew__(cls, name)
+        out.target, out.latex = target, latex
+        return out
+
+    def __getnewargs_ex__(self) -> tuple[tuple[str, Basic, str], dict[str, bool]]:
+        return (self.name, self.target, self.latex), {}
+
+    def _hashable_content(self) -> tuple:
+        return (*Symbol._hashable_content(self), self.latex, self.target)
+
+
+NamedSymbol.__name__ = IndexLabel.__name__ = "Symbol"  # sorted and printed as SymPy's own leaves (see above)
+NamedMatrix.__name__ = "MatrixSymbol"
+
+
+def _str(text: str | Str) -> Str:
+    return text if isinstance(text, Str) else Str(text)
 
 
 def latex_of(leaf: Basic) -> str | None:
-    """Return the declared LaTeX of a leaf, or None when it was not made by a constructor here."""
-    return _LATEX.get(leaf)
+    """Return the TeX a leaf carries, or None when it was not made by a constructor here."""
+    if isinstance(leaf, (NamedSymbol, NamedMatrix)):
+        return leaf.latex
+    label = getattr(leaf, "label", None) if isinstance(leaf, IndexedBase) else None
+    return label.latex or None if isinstance(label, IndexLabel) else None
+
+
+def target_of(base: Basic) -> Basic | None:
+    """Return the vector, matrix or array a :func:`components` or :func:`indexed` base stands for, or None."""
+    label = getattr(base, "label", None) if isinstance(base, IndexedBase) else None
+    return label.target if isinstance(label, IndexLabel) else None
+
+
+def without_notation(leaf: Basic) -> Basic:
+    """Return the SymPy leaf that ``leaf`` is apart from its notation (itself when it carries none).
+
+    Two leaves of one library with the same bare leaf but other notation are an
+    error: the checker and the proof cache know a symbol by its name.
+    """
+    if isinstance(leaf, NamedSymbol):
+        return Symbol(leaf.name, **leaf._assumptions_orig)
+    if isinstance(leaf, NamedMatrix):
+        return MatrixSymbol(leaf.name, *leaf.shape)
+    return leaf
 
 
 def scalar(name: str, latex: str | None = None, **assumptions: bool) -> Symbol:
     """Return a real scalar symbol that prints as ``latex``."""
     assumptions.setdefault("real", True)
-    out = Symbol(name, **assumptions)
-    declare(out, latex if latex is not None else name)
-    return out
+    return NamedSymbol(name, latex if latex is not None else name, **assumptions)
 
 
 def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> MatrixSymbol:
@@ -125,23 +216,19 @@ def vector(name: str, latex: str, n: int = 3, component: str | None = None) -> M
 
     ``component`` is the LaTeX of its entries' base letter (``u`` for ``u_1``).
     """
-    out = MatrixSymbol(name, n, 1)
-    declare(out, latex, component)
-    return out
+    return NamedMatrix(name, n, 1, latex, component)
 
 
 def matrix(name: str, latex: str, n: int = 3, m: int = 3, component: str | None = None) -> MatrixSymbol:
     """Return an ``n``-by-``m`` matrix symbol that prints as ``latex``."""
-    out = MatrixSymbol(name, n, m)
-    declare(out, latex, component)
-    return out
+    return NamedMatrix(name, n, m, latex, component)
 
 
 def component_latex(leaf: Basic, index: str) -> str:
     """Return the LaTeX of entry ``index`` of a vector or matrix leaf."""
-    base = _COMPONENT.get(leaf)
+    base = leaf.component if isinstance(leaf, NamedMatrix) else None
     if base is None:
-        return rf"\left({_LATEX.get(leaf, str(leaf))}\right)_{{{index}}}"
+        return rf"\left({latex_of(leaf) or str(leaf)}\right)_{{{index}}}"
     simple = "_" not in base and "^" not in base
     return rf"{base}_{{{index}}}" if simple else rf"\left({base}\right)_{{{index}}}"
 
@@ -152,15 +239,14 @@ def components(m: Basic) -> IndexedBase:
     ``m`` is a vector or matrix symbol, or any matrix expression. Use it inside
     ``Sum`` to write the paper's component formulas, such as
     ``Sum(LeviCivita(i, j, k) * components(p)[i] ..., (i, 1, 3), ...)``.
+    The base carries ``m`` itself (:func:`target_of`).
     """
     import hashlib
 
     from sympy import srepr
 
     name = m.name if isinstance(m, MatrixSymbol) else "x" + hashlib.sha256(srepr(m).encode()).hexdigest()[:10]
-    base = IndexedBase(f"{name}__c")
-    INDEXED[base] = m
-    return base
+    return IndexedBase(IndexLabel(f"{name}__c", m))
 
 
 def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
@@ -169,10 +255,7 @@ def indexed(name: str, latex: str, value: Basic) -> IndexedBase:
     ``value`` is an explicit array or matrix, such as a tensor of symbols; the
     checker reads an entry with integer indices off ``value`` itself.
     """
-    base = IndexedBase(name)
-    INDEXED[base] = value
-    declare(base, latex)
-    return base
+    return IndexedBase(IndexLabel(name, value, latex))
 
 
 def times(*factors: Basic) -> Basic:
@@ -185,21 +268,17 @@ def plus(*terms: Basic) -> Basic:
     return Add(*terms, evaluate=False)
 
 
-_FREE: dict[MatrixSymbol, ImmutableMatrix] = {}
-
-
+@functools.cache
 def free_components(leaf: MatrixSymbol) -> ImmutableMatrix:
-    """Return the explicit matrix of scalar symbols that stands for a free leaf."""
-    if leaf not in _FREE:
-        name = leaf.name
-        rows, cols = leaf.shape
-        entries = []
-        for i in range(rows):
-            for j in range(cols):
-                index = f"{i + 1}" if cols == 1 else f"{i + 1}{j + 1}"
-                entries.append(scalar(f"{name}[{index}]", component_latex(leaf, index)))
-        _FREE[leaf] = ImmutableMatrix(rows, cols, entries)
-    return _FREE[leaf]
+    """Return the explicit matrix of scalar symbols that stands for a free leaf (a pure function of the leaf)."""
+    name = leaf.name
+    rows, cols = leaf.shape
+    entries = []
+    for i in range(rows):
+        for j in range(cols):
+            index = f"{i + 1}" if cols == 1 else f"{i + 1}{j + 1}"
+            entries.append(scalar(f"{name}[{index}]", component_latex(leaf, index)))
+    return ImmutableMatrix(rows, cols, entries)
 
 
 def written_out(m: Basic) -> Basic:

@@ -43,7 +43,7 @@ from sympy import (
     sympify,
 )
 
-from .algebra import INDEXED, free_components, latex_of
+from .algebra import free_components, latex_of, target_of, without_notation
 from .decide.numeric import NumericEvaluator
 
 __all__ = [
@@ -126,17 +126,27 @@ class LibraryError(ValueError):
 
 
 @functools.lru_cache(maxsize=4096)
-def _leaf_latex_cached(printer: Callable[[Basic], str], leaf: Basic, notation: str | None) -> str:
+def _leaf_latex(printer: Callable[[Basic], str], leaf: Basic) -> str:
+    """Print a leaf (a pure function of the leaf, whose notation is part of it: remembered)."""
     return printer(leaf)
+
+
+def _notation(leaf: Basic) -> str:
+    """Say how a leaf prints, and how its entries do."""
+    component = getattr(leaf, "component", None) if isinstance(leaf, MatrixSymbol) else None
+    entries = (
+        ""
+        if not isinstance(leaf, MatrixSymbol)
+        else f" with entries {component}"
+        if component
+        else " with no entry letter"
+    )
+    return f"{latex_of(leaf)}{entries}"
 
 
 def _tex_key(tex: str) -> str:
     r"""TeX up to grouping braces and spaces: ``{\alpha}`` and ``\alpha`` print alike."""
     return "".join(ch for ch in tex if ch not in "{} ")
-
-
-def _leaf_latex(printer: Callable[[Basic], str], leaf: Basic) -> str:
-    return _leaf_latex_cached(printer, leaf, latex_of(leaf))
 
 
 @dataclass(frozen=True)
@@ -732,7 +742,12 @@ class Library:
         return out
 
     def _notation_problems(self) -> list[str]:
-        """Two different leaves that print alike (up to braces and spaces) are an error naming both."""
+        """Two different leaves that print alike (up to braces and spaces) are an error naming both.
+
+        So is one leaf declared with two notations (``scalar("x", "a")`` and
+        ``scalar("x", "b")``): they are two symbols that the checker and the proof
+        cache, which know a symbol by its name, could not tell apart.
+        """
         from .printing import paper_latex  # the printer decides what a reader sees
 
         owners: dict[Basic, Item] = {d.symbol: d for d in self.definitions.values()}
@@ -742,8 +757,17 @@ class Library:
                     if not str(leaf).endswith("__c") and not getattr(leaf, "is_integer", False):
                         owners.setdefault(leaf, item)
         seen: dict[str, Basic] = {}
+        bare: dict[Basic, Basic] = {}
         out = []
         for leaf, owner in owners.items():
+            other = bare.setdefault(without_notation(leaf), leaf)
+            if other != leaf:
+                first = owners[other]
+                out.append(
+                    f"{owner.source}: {owner.id} declares {leaf!r} as {_notation(leaf)}, but {first.id} at "
+                    f"{first.source} declares it as {_notation(other)}; one symbol, one notation"
+                )
+                continue
             tex = _leaf_latex(paper_latex, leaf)
             other = seen.setdefault(_tex_key(tex), leaf)
             if other != leaf:
@@ -913,7 +937,7 @@ class Library:
         symbols, bases = _atoms(expr)
         leaves = set(symbols)
         for base in bases:
-            target = INDEXED.get(base)
+            target = target_of(base)
             if target is not None:
                 leaves |= {target} if isinstance(target, MatrixSymbol) else Library.leaves(target)
         return leaves
@@ -1021,7 +1045,7 @@ class Library:
         for item in items:
             for expr in _expressions(item):
                 for base in expr.atoms(IndexedBase):
-                    target = INDEXED.get(base)
+                    target = target_of(base)
                     out[srepr(base)] = srepr(target) if target is not None else "unbound"
                 for leaf in self.leaves(expr):
                     out[f"notation:{leaf}"] = latex_of(leaf) or ""

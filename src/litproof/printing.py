@@ -3,9 +3,10 @@ r"""The one printer through which verified mathematics becomes LaTeX.
 Explanation
 ===========
 :func:`paper_latex` is the only way a checked SymPy object reaches a page.
-Notation lives here: a leaf prints as its constructor declared it
-(:func:`litproof.algebra.latex_of`, keyed by the leaf itself, never by its
-name), unless the caller's ``symbol_names`` (LatexPrinter's own setting) names it;
+Notation lives here: a leaf prints as the TeX it carries
+(:func:`litproof.algebra.latex_of`: part of the leaf itself, so nothing global
+is read and the output cannot depend on import order or on what was checked
+before), unless the caller's ``symbol_names`` (LatexPrinter's own setting) names it;
 our own operation classes through their ``_latex`` methods, and a handful of
 SymPy classes through ``_print_<Class>`` overrides on :class:`PaperLatexPrinter`.
 Terms print in the order the content wrote them (``order="none"``), so an
@@ -44,7 +45,7 @@ from sympy.printing.latex import LatexPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.tensor.array import NDimArray
 
-from .algebra import INDEXED, Adj, Dims, Rank, Shape, VStack, component_latex, entry_pick, latex_of, prefix_latex
+from .algebra import Adj, Dims, Rank, Shape, VStack, component_latex, entry_pick, latex_of, prefix_latex, target_of
 
 if TYPE_CHECKING:
     from sympy import Add, Indexed, Sum, Symbol, ZeroMatrix
@@ -61,7 +62,7 @@ class PaperLatexPrinter(LatexPrinter):
     _default_settings: ClassVar[dict[str, Any]] = {**LatexPrinter._default_settings, "order": "none", "mat_delim": "("}
 
     def _named(self, leaf: Basic) -> str | None:
-        """Return a leaf's TeX: the caller's ``symbol_names`` (LatexPrinter's own setting) first, then as declared."""
+        """Return a leaf's TeX: the caller's ``symbol_names`` (LatexPrinter's own setting) first, then its own."""
         names = self._settings["symbol_names"]
         return str(names[leaf]) if leaf in names else latex_of(leaf)
 
@@ -140,7 +141,7 @@ class PaperLatexPrinter(LatexPrinter):
         return out
 
     def _print_Indexed(self, expr: Indexed) -> str:
-        target = INDEXED.get(expr.base)
+        target = target_of(expr.base)
         index = "".join(self._print(i) for i in expr.indices)
         if isinstance(target, NDimArray):  # an array of symbols: its name, as declared
             return rf"{latex_of(expr.base) or str(expr.base.label)}_{{{index}}}"

@@ -34,7 +34,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.tensor.array import NDimArray
 
-from ..algebra import INDEXED, free_components, writes_out
+from ..algebra import free_components, target_of, writes_out
 from ..items import Library
 from .indices import enumerate_sum
 
@@ -123,7 +123,7 @@ class Expander:
         matrices: dict[Basic, Basic] = {}
         mapping = {}
         for x in e.atoms(Indexed):
-            leaf = INDEXED.get(x.base)
+            leaf = target_of(x.base)
             if leaf is None or not all(i.is_Integer for i in x.indices):
                 continue
             if leaf not in matrices:

@@ -59,7 +59,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixElement
 from sympy.tensor.array import NDimArray
 
-from ..algebra import INDEXED, free_components
+from ..algebra import free_components, target_of
 
 __all__ = ["FLOOR", "PRECISE_DIGITS", "RTOL", "NumericEvaluator", "close", "holds", "judge_each"]
 
@@ -320,7 +320,7 @@ class NumericEvaluator:
         return self.scalar(np.trace(self.value(e.arg)))
 
     def _value_Indexed(self, e: Indexed) -> Any:
-        target = INDEXED[e.base]
+        target = target_of(e.base)
         m = self.array(self.value(target))
         if isinstance(target, NDimArray):
             out = m[tuple(_index(self.value(i)) for i in e.indices)]

@@ -44,7 +44,7 @@ from sympy import (
 from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.tensor.array import NDimArray
 
-from ..algebra import INDEXED, Dims, JacobianRank, Skew, components, free_components, has_index_sums, latex_of, matrix
+from ..algebra import Dims, JacobianRank, Skew, components, free_components, has_index_sums, latex_of, matrix, target_of
 from ..items import Claim, Library
 from .expand import expander, explicit, symbolic
 from .indices import grid_size
@@ -251,10 +251,10 @@ def prepare_claim(library: Library, claim: Claim, opaque_inverses: bool = True) 
     slhs, srhs = simplified(slhs), simplified(srhs)
     # entries taken through components(...) come from their own expanded definitions
     targets = {
-        b: matrix_simplify(symbolic(library, INDEXED[b], keep))
+        b: matrix_simplify(symbolic(library, target_of(b), keep))
         for e in (slhs, srhs)
         for b in e.atoms(IndexedBase)
-        if b in INDEXED
+        if target_of(b) is not None
     }
     opaque = _opaque_inverses([slhs, srhs, *targets.values()], shyps) if opaque_inverses else {}
     if targets:
@@ -278,7 +278,10 @@ def prepare_for_sampling(library: Library, claim: Claim) -> Prepared:
     hyps = [(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps]
     symbols: set[Symbol] = set()
     exprs = [slhs, srhs] + [
-        symbolic(library, INDEXED[b], keep) for e in (slhs, srhs) for b in e.atoms(IndexedBase) if b in INDEXED
+        symbolic(library, target_of(b), keep)
+        for e in (slhs, srhs)
+        for b in e.atoms(IndexedBase)
+        if target_of(b) is not None
     ]
     for e in exprs:
         symbols |= {x for x in e.free_symbols if isinstance(x, Symbol) and not str(x).endswith("__c")}
