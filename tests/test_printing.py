@@ -187,3 +187,22 @@ def test_named_leaves_sort_as_sympy_leaves():
     for f in (Mul, Add):
         ours = [without_notation(t) if t == s else t for t in f(Rank(Q), s, 2).args]
         assert ours == list(f(Rank(Q), without_notation(s), 2).args)
+
+
+def test_named_leaves_survive_sympy_rebuilds():
+    # SymPy rebuilds objects from their arguments (doit, xreplace, pickling): the notation must come along
+    import copy
+    import pickle
+
+    from sympy import ImmutableMatrix, Matrix
+
+    from litproof import components
+    from litproof.algebra import latex_of, target_of
+
+    s, m = scalar("s_rebuilt", r"\sigma"), matrix("M_rebuilt", r"\mathbf{M}", component="m")
+    for leaf in (s, m, components(m)):
+        for again in (pickle.loads(pickle.dumps(leaf)), copy.deepcopy(leaf), leaf.doit()):
+            assert again == leaf and latex_of(again) == latex_of(leaf)
+    assert m.func(*m.args) == m and paper_latex(MatMul(m, m).doit()) == r"\mathbf{M}^{2}"
+    assert target_of(components(m)) == m and target_of(Symbol("plain")) is None
+    assert target_of(components(Matrix([[1], [2]]))) == ImmutableMatrix([[1], [2]])  # held immutable: it is hashed

@@ -158,9 +158,9 @@ class IndexLabel(Symbol):
     latex: str
     target: Basic
 
-    def __new__(cls, name: str, target: Basic, latex: str = "") -> IndexLabel:
+    def __new__(cls, name: str, target: Any, latex: str = "") -> IndexLabel:
         out = Symbol.__xnew__(cls, name)
-        out.target, out.latex = target, latex
+        out.target, out.latex = sympify(target), latex  # a mutable Matrix becomes immutable: it is hashed
         return out
 
     def __getnewargs_ex__(self) -> tuple[tuple[str, Basic, str], dict[str, bool]]:
