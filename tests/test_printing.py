@@ -177,16 +177,17 @@ def test_two_libraries_with_a_same_named_leaf_print_apart():
 
 
 def test_named_leaves_sort_as_sympy_leaves():
-    # SymPy orders a product's factors by class name: a leaf that carries its notation must sort as SymPy's own
+    # SymPy orders the terms of a sum or product by class name (Symbol before Pow, before any unknown class):
+    # a leaf that carries its notation must sort as SymPy's own, or formulas would print reordered
     from sympy import Add, Mul
 
-    from litproof import Rank
     from litproof.algebra import without_notation
 
-    s = scalar("s_order", "s")
+    s, y = scalar("s_order", "s"), Symbol("y_order")
     for f in (Mul, Add):
-        ours = [without_notation(t) if t == s else t for t in f(Rank(Q), s, 2).args]
-        assert ours == list(f(Rank(Q), without_notation(s), 2).args)
+        ours = [without_notation(t) if t == s else t for t in f(Determinant(Q), s, y**2, 2).args]
+        assert ours == list(f(Determinant(Q), without_notation(s), y**2, 2).args)
+        assert ours.index(without_notation(s)) < ours.index(y**2) < ours.index(Determinant(Q))
 
 
 def test_named_leaves_survive_sympy_rebuilds():
