@@ -58,12 +58,22 @@ def _module_file(directory: Path, name: str) -> Path | None:
     return directory / "__init__.py" if not parts else None
 
 
+def _statements(tree: ast.AST) -> Iterator[ast.AST]:
+    """Yield every statement of a module, in functions, classes and blocks too (an import is always a statement)."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        for name in ("body", "orelse", "finalbody", "handlers", "cases"):
+            stack.extend(child for child in getattr(node, name, ()) if isinstance(child, ast.AST))
+
+
 def _imported(directory: Path, name: str, tree: ast.AST, is_package: bool) -> set[str]:
     """Return the package's modules that module ``name`` imports anywhere (in functions too)."""
     parts = name.split(".") if name != "__init__" else []
     package = parts if is_package else parts[:-1]
     out: set[str] = set()
-    for node in ast.walk(tree):
+    for node in _statements(tree):
         if isinstance(node, ast.ImportFrom):
             if node.level:  # relative: from the module's own package, one level up per further dot
                 if node.level - 1 > len(package):

@@ -116,6 +116,12 @@ def _evaluate(func: Any, args: tuple) -> Basic:
     return func.eval(*(Integer(a) if isinstance(a, int) else a for a in args))
 
 
+def _put(a: Basic, var: Symbol, value: int) -> Basic | int:
+    """Return argument ``a`` with ``var = value``: a machine integer once it is a number."""
+    out = a.xreplace({var: Integer(value)}) if a.has(var) else a
+    return int(out) if out.is_Integer else out
+
+
 @dataclass
 class _Selector:
     func: type
@@ -128,10 +134,8 @@ class _Selector:
         if var not in self.free:
             return self
         args = tuple(
-            value if a is var else a.xreplace({var: Integer(value)}) if isinstance(a, Basic) and a.has(var) else a
-            for a in self.args
+            value if a is var else a if isinstance(a, (int, Symbol)) else _put(a, var, value) for a in self.args
         )
-        args = tuple(int(a) if isinstance(a, Basic) and a.is_Integer else a for a in args)
         out = _evaluate(self.func, args)
         if out is None:
             return _Selector(self.func, args, self.exp, self.free - {var})
