@@ -133,9 +133,14 @@ def walks(claim: Claim) -> bool:
 
 
 def gridded(e: Basic, ranges: Sequence[tuple[Symbol, int, int]]) -> Basic:
-    """Return ``e`` for every value of the index ranges, as one column (or ``e`` itself)."""
+    """Return ``e`` for every value of the index ranges, as one column (or ``e`` itself); remembered."""
     if not ranges:
         return e
+    return _gridded(e, tuple(ranges))
+
+
+@functools.lru_cache(maxsize=256)
+def _gridded(e: Basic, ranges: tuple[tuple[Symbol, int, int], ...]) -> Basic:
     combos = itertools.product(*(range(lo, hi + 1) for _, lo, hi in ranges))
     values = [e.xreplace({v: Integer(n) for (v, _, _), n in zip(ranges, combo, strict=True)}) for combo in combos]
     return ImmutableMatrix(len(values), 1, values)
