@@ -62,3 +62,57 @@ def test_a_fraction_is_zero_where_defined_only_with_its_divisors_named():
 def test_an_equality_that_divides_still_needs_its_denominators_covered():
     """The ring proves ``x/x``-free identities, but a divisor no hypothesis covers keeps the verdict UNKNOWN."""
     assert verdict(eq(x / (x - y) + y / (y - x), 1)) is Verdict.UNKNOWN
+
+
+# -- found by a hostile review: each of these was a wrong verdict -------------------------------------------
+
+
+def test_non_commuting_symbols_are_never_proved_to_commute():
+    from sympy import Function, IndexedBase, Symbol
+
+    from litproof import ne
+
+    a, b = symbols("A B", commutative=False)
+    f = Function("F", commutative=False)
+    m = IndexedBase("M", commutative=False)
+    assert is_zero(a * b - b * a) is None
+    assert is_zero(f(x) * f(y) - f(y) * f(x)) is None
+    assert is_zero(m[1] * m[2] - m[2] * m[1]) is None
+    assert verdict(eq(a * b, b * a)) is not Verdict.PROVED
+    ch = Chapter("t")
+    c = ch.claim("c", eq(a * b / x, b * a / x), name="c", hypotheses=[ne(x)])
+    assert check_claim(Library([ch]), c).verdict is not Verdict.PROVED
+    assert Symbol("s", commutative=False).is_commutative is False
+
+
+def test_a_hypothesis_that_only_cancels_to_its_value_does_not_make_a_false_counterexample():
+    """``(f+1)^2 - f^2 - 2f - x`` is ``1 - x``; at ``x = 1`` it is 0 once cancelled, so the point is not admissible."""
+    from sympy import Function, KroneckerDelta
+
+    from litproof import ne
+
+    f = Function("f")
+    d = (f(x) + 1) ** 2 - f(x) ** 2 - 2 * f(x) - x
+    ch = Chapter("t")
+    c = ch.claim("c", eq(KroneckerDelta(x, 1), 0), name="c", hypotheses=[ne(d)])
+    assert check_claim(Library([ch]), c).verdict is not Verdict.REFUTED
+
+
+def test_an_integer_symbol_is_sampled_at_integers_only():
+    from sympy import Symbol, floor
+
+    k = Symbol("k", integer=True)
+    assert verdict(eq(floor(k / 2) + floor((k + 1) / 2), k)) is not Verdict.REFUTED
+    assert verdict(eq(floor(k / 2) + floor((k + 1) / 2), k + 1)) is Verdict.REFUTED
+
+
+def test_a_hypothesis_false_everywhere_gives_no_counterexample():
+    """``sin^2 + cos^2 != 1`` holds at no point, though its exact value at 1 is not literally 1."""
+    from litproof import ne
+
+    ch = Chapter("t")
+    c = ch.claim("c", eq(x, x + 1), name="c", hypotheses=[ne(sin(x) ** 2 + cos(x) ** 2, 1)])
+    assert check_claim(Library([ch]), c).verdict is Verdict.ERROR
+    c2 = ch.claim("c2", eq(x, x + 1), name="c2", hypotheses=[ne((y + 1) ** 2 - y**2 - 2 * y - 1)])
+    result = check_claim(Library([ch]), c2)
+    assert result.verdict is Verdict.ERROR and "false everywhere" in result.message

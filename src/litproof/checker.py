@@ -40,6 +40,7 @@ from .decide.prepare import WALK_ABOVE, prepare_claim, prepare_for_sampling, wal
 from .decide.sampling import (
     MIN_SAMPLES,
     falsify,
+    hypotheses_hold,
     latex_counterexample,
     numeric_confirms,
     one_point,
@@ -216,7 +217,13 @@ def _check_claim(  # noqa: C901 - the stages in order, each with its own way to 
         result.residual = detail
         point = refute(p, rng) if decided is not True else None
         agrees = point is not None and numeric_confirms(library, claim, p, point)
-        if point is not None and not agrees:
+        if point is not None and not hypotheses_hold(library, claim, {x: float(v) for x, v in point.items()}):
+            result.verdict = Verdict.ERROR  # held to the test a cached counterexample must pass (decide.confirm)
+            result.message = (
+                f"engines disagree: exact sampling takes the hypotheses to hold at {shown(point)}, "
+                "the numeric evaluator does not find them true there"
+            )
+        elif point is not None and not agrees:
             result.verdict = Verdict.ERROR
             result.message = (
                 f"engines disagree: exact finds a counterexample at {shown(point)}, "

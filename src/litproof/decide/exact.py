@@ -147,6 +147,8 @@ def _nonzero_factors(hyps: list[tuple[Basic, str, Basic]]) -> list[Basic]:
     for lhs, op, rhs in hyps:
         if op in {"!=", "<", ">"} and not isinstance(lhs, ImmutableMatrix):
             num, _ = fraction(together(lhs - rhs))
+            if expand(num) == 0:
+                raise ValueError(f"the hypothesis {lhs} {op} {rhs} is false everywhere: its two sides are identical")
             out.extend(_factors(num))
     return out
 
@@ -169,7 +171,7 @@ def _covered(f: Basic, known: list[Basic]) -> bool:
 
 def _uncovered_denominator(den: Basic, known: list[Basic]) -> Basic | None:
     if den.is_number:
-        return None
+        return den if den == 0 else None
     for f in _factors(den):
         if not _covered(f, known):
             return f

@@ -39,7 +39,8 @@ def _opaque(node: Basic) -> bool:
 
     Only kinds known to be finite scalars where defined: symbols, indexed
     entries, applied functions, ``pi`` and ``E``, ``I``, a rational power.
-    Infinities, ``nan``, floats, matrices and anything else are refused.
+    Infinities, ``nan``, floats, matrices and anything else are refused, and so is
+    every node that is not commutative (:func:`generators` checks each node it visits).
     """
     if isinstance(node, (Symbol, Indexed, NumberSymbol, ImaginaryUnit)):
         return True
@@ -61,6 +62,8 @@ def generators(e: Basic, divisions: bool = False) -> list[Basic]:
         if id(node) in seen:
             continue
         seen.add(id(node))
+        if getattr(node, "is_commutative", None) is not True:
+            raise _NotPolynomial(node)  # the ring commutes: A B - B A is not zero for matrices or operators
         if isinstance(node, (Add, Mul)):
             stack.extend(node.args)
         elif isinstance(node, Pow) and node.exp.is_Integer and (divisions or node.exp >= 0):

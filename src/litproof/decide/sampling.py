@@ -72,10 +72,15 @@ MIN_SAMPLES = 8
 
 
 def random_rational(rng: random.Random, s: Symbol, small: bool = False) -> Rational:
-    """Draw a random rational for ``s`` within its sign; ``small`` draws small integers, easy to read."""
+    """Draw a random rational for ``s`` within its sign, an integer for an integer symbol.
+
+    ``small`` draws small integers, easy to read.
+    """
+    if s.is_negative or s.is_nonpositive:  # drawn as for its mirror image, then negated
+        return -random_rational(rng, Symbol("_mirror", positive=True, integer=s.is_integer), small)
     if small:  # small integers first, so that counterexamples are easy to read
         return Rational(rng.randint(1, 3)) if (s.is_positive or s.is_nonnegative) else Rational(rng.randint(-2, 3))
-    q = rng.randint(1, 7)
+    q = 1 if s.is_integer else rng.randint(1, 7)
     if s.is_positive or s.is_nonnegative:
         return Rational(rng.randint(1, 40), q)
     return Rational(rng.randint(-40, 40), q)
@@ -104,13 +109,28 @@ def value_at(e: Basic, point: dict[Symbol, Rational]) -> Basic:
         fs = [compiled(x, symbols) for x in e]
         if all(f is not None for f in fs):
             values = list(point.values())
-            return ImmutableMatrix(e.rows, e.cols, [f(values) for f in fs if f is not None])
+            return ImmutableMatrix(e.rows, e.cols, [_cancelled(f(values)) for f in fs if f is not None])
     elif isinstance(e, Expr) and (f := compiled(e, symbols)) is not None:
-        return f(list(point.values()))
+        return _cancelled(f(list(point.values())))
     out = e.xreplace(point)
     if isinstance(out, ImmutableMatrix):
         return out.applyfunc(lambda x: cancel(x) if not x.is_number else x)
     return out if out.is_number else cancel(out)
+
+
+def _admissible(point: dict[Symbol, Rational]) -> bool:
+    """Return True when every value is one its symbol's assumptions allow (integer, sign)."""
+    for s, v in point.items():
+        if (s.is_integer and not v.is_integer) or (s.is_positive and not v > 0) or (s.is_negative and not v < 0):
+            return False
+        if (s.is_nonnegative and v < 0) or (s.is_nonpositive and v > 0) or (s.is_nonzero and v == 0):
+            return False
+    return True
+
+
+def _cancelled(v: Basic) -> Basic:
+    """Return a value as :func:`value_at` returns it: cancelled unless a number (``f(1)``, ``f`` undefined)."""
+    return v if v.is_number else cancel(v)
 
 
 def _linear_bounds(p: Prepared) -> list[tuple[Basic, str]]:
@@ -182,6 +202,8 @@ def sample_points(p: Prepared, rng: random.Random, wanted: int, attempts: int) -
             if linear and n % 2 == 0
             else {s: random_rational(rng, s, small=small) for s in p.symbols}
         )
+        if not _admissible(point):
+            continue  # a value its own symbol's assumptions rule out (a fraction for an integer, say)
         if not anywhere:
             lhs, rhs = value_at(p.lhs, point), value_at(p.rhs, point)
             if not (_is_finite(lhs) and _is_finite(rhs)):

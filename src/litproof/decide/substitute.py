@@ -12,7 +12,11 @@ a value costs one pass of number operations.
 The value is the one ``xreplace`` gives: exact rational arithmetic does not
 depend on the order of the operations, and SymPy's numbers treat division by
 zero as ``xreplace`` does (``1/0`` is ``zoo``, ``0*zoo`` is ``nan``). A test
-compares the two at many points, undefined ones included. An expression with
+compares the two at many points, undefined ones included. Two differences, both
+on the side of evaluating: a part written with ``evaluate=False`` (``cos(pi,
+evaluate=False)``) is evaluated here, and a value that is not a number (``f(1)``
+of an undefined ``f``) comes back uncancelled, so :func:`~.sampling.value_at`
+cancels it as it cancels what ``xreplace`` gives. An expression with
 anything but numbers, symbols of the point, ``Add``, ``Mul``, ``Pow`` and
 applied functions is not compiled: :func:`compiled` returns None and the
 caller substitutes as before.
