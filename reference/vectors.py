@@ -169,8 +169,9 @@ def camera_values(cam: Camera):
     return {"R": R, "K": K, "A": A, "K_pixels": Kpx, "Q": K * R, "t": ImmutableMatrix([R_(x) for x in cam.centre])}
 
 
+@cache
 def pair_values(pair: Pair) -> dict:
-    """Return every published quantity of one pair, exactly."""
+    """Return every published quantity of one pair, exactly (computed once per pair; treat it as read-only)."""
     _, pinhole, two, second, epi, impl = _model()
     c1, c2 = (camera_values(c) for c in pair.cameras)
     cams = {two.Q1: c1["Q"], two.t1: c1["t"], two.Q2: c2["Q"], two.t2: c2["t"]}
