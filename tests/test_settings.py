@@ -24,13 +24,13 @@ markdown_extensions:
 plugins:
   - search
   - litproof:
-      package: content
+      package: {package}
       cache_dir: elsewhere/cache
 """
 
 
 def test_settings_come_from_mkdocs_yml_then_the_environment_then_overrides(tmp_path, monkeypatch):
-    (tmp_path / "mkdocs.yml").write_text(MKDOCS)
+    (tmp_path / "mkdocs.yml").write_text(MKDOCS.format(package="content"))
     monkeypatch.delenv("LITPROOF_FRESH", raising=False)
     s = Settings.load(tmp_path)
     assert (s.package, s.cache_dir, s.fresh) == ("content", tmp_path.resolve() / "elsewhere/cache", False)
@@ -60,12 +60,13 @@ def test_the_root_goes_on_sys_path_once(tmp_path, monkeypatch):
 
 
 def test_the_pytest_plugin_uses_mkdocs_yml_cache_dir(pytester, monkeypatch):
+    # pytest runs in this process; the package has a name of its own, as in test_pytest_plugin.py
     monkeypatch.delenv("LITPROOF_FRESH", raising=False)
-    pytester.makefile(".yml", mkdocs=MKDOCS)
-    pytester.makeini("[pytest]\nlitproof_package = content\n")
-    pkg = pytester.mkpydir("content")
+    pytester.makefile(".yml", mkdocs=MKDOCS.format(package="cached"))
+    pytester.makeini("[pytest]\nlitproof_package = cached\n")
+    pkg = pytester.mkpydir("cached")
     (pkg / "ch.py").write_text(CONTENT)
-    result = pytester.runpytest_subprocess("content", "-q")
+    result = pytester.runpytest_inprocess("cached", "-q")
     result.assert_outcomes(passed=1)
     assert list(Path(pytester.path, "elsewhere", "cache", "proofs").glob("*.json"))
     assert not Path(pytester.path, "build").exists()
