@@ -342,6 +342,33 @@ def run_cli(root: Path, *args: str) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.fixture
+def cli(monkeypatch, capsys):
+    """Return a function that runs ``litproof verify`` in this process: ``(exit status, stdout, stderr)``.
+
+    The status is ``cli.main``'s, which ``python -m litproof`` exits with (``run_cli`` runs that, once, for
+    the subpackage test). No interpreter starts. Chapters are registered by module name for the whole
+    process, so each test's package has a name of its own; it stays imported for the test's later runs
+    and is unloaded at the end.
+    """
+    from litproof import cli as command_line
+
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    packages: set[str] = set()
+
+    def run(root: Path, package: str, *args: str) -> tuple[int, str, str]:
+        monkeypatch.chdir(root)
+        packages.add(package)
+        files = ["--report", str(root / "report.json"), "--cache", str(root / "cache")]
+        status = command_line.main(["verify", "--package", package, "--quiet", *files, *args])
+        out, err = capsys.readouterr()
+        return status, out, err
+
+    yield run
+    for name in [m for m in sys.modules if m.split(".")[0] in packages]:
+        del sys.modules[name]
+
+
 def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
     write_package(
         tmp_path,
@@ -356,17 +383,17 @@ def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
     assert "FAIL deep-false" in run.stdout and "content/sub/deep.py:6" in run.stdout
 
 
-def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path):
+def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path, cli):
     write_package(
         tmp_path,
         {
-            "content/__init__.py": "",
-            "content/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2"),
+            "suggest/__init__.py": "",
+            "suggest/one.py": CHAPTER.format(name="one", id="square-id", rhs="x**2 + 2*x*y + y**2"),
         },
     )
-    run = run_cli(tmp_path, "--only", "sqare-id")
-    assert run.returncode == 2
-    assert "no item 'sqare-id'" in run.stderr and "square-id" in run.stderr
+    status, _, err = cli(tmp_path, "suggest", "--only", "sqare-id")
+    assert status == 2
+    assert "no item 'sqare-id'" in err and "square-id" in err
 
 
 # -- 6. citations are checked ------------------------------------------------------------------
@@ -598,16 +625,16 @@ def test_soundness_two_ids_with_one_page_anchor_are_an_error():
         lib_of(build)
 
 
-def test_soundness_a_module_in_a_folder_without_init_is_an_error(tmp_path):
+def test_soundness_a_module_in_a_folder_without_init_is_an_error(tmp_path, cli):
     write_package(
         tmp_path,
         {
-            "content/__init__.py": "",
-            "content/extra/hidden.py": CHAPTER.format(name="hidden", id="hidden-false", rhs="x**2 + y**2"),
+            "stray/__init__.py": "",
+            "stray/extra/hidden.py": CHAPTER.format(name="hidden", id="hidden-false", rhs="x**2 + y**2"),
         },
     )
-    run = run_cli(tmp_path)
-    assert run.returncode == 2 and "content/extra/hidden.py:1" in run.stderr and "never imported" in run.stderr
+    status, _, err = cli(tmp_path, "stray")
+    assert status == 2 and "stray/extra/hidden.py:1" in err and "never imported" in err
 
 
 def test_soundness_a_chapter_whose_name_is_rebound_is_still_checked():
@@ -622,13 +649,13 @@ def test_soundness_a_chapter_whose_name_is_rebound_is_still_checked():
     assert "first-false" in Library.from_modules([module]).items
 
 
-def test_soundness_an_empty_only_or_chapter_exits_non_zero(tmp_path):
+def test_soundness_an_empty_only_or_chapter_exits_non_zero(tmp_path, cli):
     write_package(
         tmp_path,
-        {"content/__init__.py": "", "content/one.py": CHAPTER.format(name="one", id="sq", rhs="x**2 + 2*x*y + y**2")},
+        {"empty/__init__.py": "", "empty/one.py": CHAPTER.format(name="one", id="sq", rhs="x**2 + 2*x*y + y**2")},
     )
     for args in (["--only"], ["--chapter", ""], ["--chapter", "one", "--only", "sq"]):
-        assert run_cli(tmp_path, *args).returncode == 2, args
+        assert cli(tmp_path, "empty", *args)[0] == 2, args
 
 
 def test_soundness_a_mistyped_placeholder_in_the_strings_is_located(tmp_path):
