@@ -1,4 +1,4 @@
-"""Shared fixtures: the site, built once per test session."""
+"""Shared fixtures: the site, built once per test session; one MathJax process per session."""
 
 from __future__ import annotations
 
@@ -43,6 +43,19 @@ def built_site(tmp_path_factory) -> Path:
                 pytest.fail(failed.read_text(encoding="utf-8"), pytrace=False)
             (out / ".built").touch()
     return out
+
+
+@pytest.fixture(scope="session")
+def mathjax(tmp_path_factory):
+    """Return one MathJax renderer (a node process, about a second to start) for the run's math and graph tests.
+
+    It keeps a disk cache in the run's temporary folder, which the cache test reads back.
+    """
+    from litproof.mathjax import MathRenderer
+
+    renderer = MathRenderer(ROOT / "node_modules", cache=tmp_path_factory.mktemp("mathjax") / "math.json")
+    yield renderer
+    renderer.close()
 
 
 #: The modules that take longest, in the order they start. pytest-xdist hands each worker two

@@ -11,7 +11,7 @@ from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.graph import as_list, chapter_graph, clean_svg, paper_graph, reduce_edges, to_dot
-from litproof.mathjax import MathError, MathRenderer
+from litproof.mathjax import MathError
 from litproof.verify import Verifier, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -86,11 +86,9 @@ def test_chapter_graph_shows_steps_in_their_chain_and_outsiders_dashed(book):
     )
 
 
-@pytest.fixture(scope="module")
-def renderer():
-    r = MathRenderer(ROOT / "node_modules")
-    yield r
-    r.close()
+@pytest.fixture
+def renderer(mathjax):
+    return mathjax  # the session's (tests/conftest.py), shared with the math tests
 
 
 def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, renderer):
@@ -105,8 +103,9 @@ def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, re
     )
     assert 'xlink:href="../page/#good"' in svg
     assert " id=" not in svg and "<!--" not in svg  # nothing that could clash with the page's anchors
-    renderer.render_many([("x", False)])  # the same process still renders math afterwards
-    assert renderer.started == 1
+    started = renderer.started
+    [math] = renderer.render_many([(r"x_{\mathrm{graph}}", False)])  # the same process still renders math afterwards
+    assert "<svg" in math and renderer.started == started
 
 
 def test_a_broken_graph_fails_loudly(renderer):

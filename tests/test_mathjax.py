@@ -21,17 +21,16 @@ from litproof.mathjax import (
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def renderer():
-    r = MathRenderer(ROOT / "node_modules")
-    yield r
-    r.close()
+@pytest.fixture
+def renderer(mathjax):
+    return mathjax  # the session's (tests/conftest.py), shared with the graph tests
 
 
 def test_renders_svg_in_one_process(renderer):
+    before = renderer.started
     svgs = renderer.render_many([(r"\mathbf{K}_f \tag{3}", True), ("x^2", False), (r"\mathbb{R}^{3}", False)])
     assert all("<svg" in s for s in svgs)
-    assert renderer.started == 1
+    assert renderer.started - before <= 1, "three formulas, one process at most"
 
 
 def test_tex_errors_are_raised(renderer):
@@ -103,12 +102,11 @@ def test_the_stylesheet_comes_from_mathjax(renderer):
     assert "mjx-break" in css and "http" not in css
 
 
-def test_the_cache_serves_a_second_renderer_without_node(tmp_path):
-    cache = tmp_path / "math.json"
-    first = MathRenderer(ROOT / "node_modules", cache=cache)
+def test_the_cache_serves_a_second_renderer_without_node(renderer):
+    first, cache = renderer, renderer.cache  # the session's renderer, which has a cache (tests/conftest.py)
     [svg] = first.render_many([(r"\alpha_1", False)])
-    first.close()
-    assert json.loads(cache.read_text())["formulas"]
+    first.save()  # what close() writes, without stopping the shared process
+    assert json.dumps([r"\alpha_1", False]) in json.loads(cache.read_text())["formulas"]
     second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=cache)
     assert second.render_many([(r"\alpha_1", False)]) == [svg] and second.started == 0
     out = replace_math('<span class="arithmatex">\\(\\alpha_1\\)</span>', second.render_many, second.glyphs)
