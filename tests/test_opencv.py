@@ -12,7 +12,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from sympy import ImmutableMatrix, Rational
+from sympy import ImmutableMatrix
 
 from reference import epipolar as ref
 from reference import vectors
@@ -34,6 +34,11 @@ def pair(request):
     return correspondences(request.param)
 
 
+def fractions(m) -> np.ndarray:
+    """Return a SymPy matrix as an object array of Fractions (exact, and far quicker to multiply)."""
+    return np.array([[Fraction(int(x.p), int(x.q)) for x in row] for row in ImmutableMatrix(m).tolist()], dtype=object)
+
+
 @functools.cache
 def correspondences(name: str, count: int = 60):
     """Return the pair's exact values and `count` exact correspondences in pixels, as floats."""
@@ -41,13 +46,14 @@ def correspondences(name: str, count: int = 60):
     values = vectors.pair_values(p)
     c1, c2 = values["cameras"]
     rng = random.Random(name)
-    centre = sum((ImmutableMatrix(s) for s in p.scene), ImmutableMatrix([0, 0, 0])) / len(p.scene)
+    centre = fractions(sum((ImmutableMatrix(s) for s in p.scene), ImmutableMatrix([0, 0, 0])) / len(p.scene))[:, 0]
+    projections = [(fractions(cam["K_pixels"] * cam["R"]), fractions(cam["t"])[:, 0]) for cam in (c1, c2)]
     x1, x2, scene = [], [], []
     while len(x1) < count:
-        s = centre + ImmutableMatrix([Rational(rng.randint(-300, 300), 100) for _ in range(3)])
+        s = centre + np.array([Fraction(rng.randint(-300, 300), 100) for _ in range(3)], dtype=object)
         xs = []
-        for cam, spec in zip((c1, c2), p.cameras, strict=True):
-            h = cam["K_pixels"] * cam["R"] * (s - cam["t"])
+        for (P, t), spec in zip(projections, p.cameras, strict=True):
+            h = P @ (s - t)
             if h[2] <= 0:
                 break
             x = (h[0] / h[2], h[1] / h[2])
