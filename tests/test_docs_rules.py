@@ -63,15 +63,16 @@ def test_the_relation_pattern_bites_and_spares_names():
         assert not RELATION.search(tex), tex
 
 
-@pytest.fixture
-def ctx(tmp_path):
+@pytest.fixture(scope="module")
+def ctx(tmp_path_factory):
+    """A page of a small library, checked once for the module (rendering only reads it)."""
     ch = Chapter("t")
     ch.variable("var-x", x, name="the_x")
     a = ch.define("def-a", scalar("da", "a"), x + y, name="a_def", label="(1)")
     ch.claim("eq-1-u", eq(a, y + x), name="a_comm", label="(1)")
     ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="commute")], name="a_chain", label="(5)")
     lib = Library([ch])
-    return PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+    return PageContext(lib, Verifier(lib, cache_dir=tmp_path_factory.mktemp("proofs")).run(), STRINGS, "page.md")
 
 
 def located(ctx: PageContext, text: str, line: int, what: str) -> None:

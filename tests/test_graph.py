@@ -19,8 +19,10 @@ STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encodi
 x, y = symbols("x y", real=True)
 
 
-@pytest.fixture
-def book(tmp_path):
+@pytest.fixture(scope="module")
+def book(tmp_path_factory):
+    """A two-chapter library and its report, made once for the module (the tests only read them)."""
+    tmp_path = tmp_path_factory.mktemp("book")
     one = Chapter("one")
     one.variable("var-x", x, name="the_x")
     a = one.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")

@@ -20,8 +20,10 @@ STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encodi
 x, y = symbols("x y", real=True)
 
 
-@pytest.fixture
-def book(tmp_path):
+@pytest.fixture(scope="module")
+def book(tmp_path_factory):
+    """A small library, its verdicts and its report, made once for the module (the tests only read them)."""
+    tmp_path = tmp_path_factory.mktemp("book")
     ch = Chapter("t")
     ch.variable("var-x", x, name="the_x")
     a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import markdown
@@ -17,8 +18,9 @@ x, y = symbols("x y", real=True)
 STRINGS = yaml.safe_load(Path("docs/strings/en.yml").read_text(encoding="utf-8"))
 
 
-@pytest.fixture
-def ctx(tmp_path):
+@pytest.fixture(scope="module")
+def checked(tmp_path_factory):
+    """The small library and its verdicts, checked once for the module."""
     ch = Chapter("t")
     ch.variable("var-x", x, name="the_x")
     a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")
@@ -27,7 +29,14 @@ def ctx(tmp_path):
     ch.claim("bad", eq(a, 2 * x), name="a_wrong_not_printed")
     ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="commute")], name="a_chain")
     lib = Library([ch])
-    results = Verifier(lib, cache_dir=tmp_path).run()
+    return lib, Verifier(lib, cache_dir=tmp_path_factory.mktemp("proofs")).run()
+
+
+@pytest.fixture
+def ctx(checked):
+    """A page of the small library, with its own copy of each verdict (a test may change one)."""
+    lib, results = checked
+    results = {id: copy.copy(result) for id, result in results.items()}
     return PageContext(lib, results, STRINGS, "page.md", anchors={"good": "", "def-a": "../other/"})
 
 
