@@ -145,13 +145,41 @@ def _leaves(values):
     return out
 
 
-def model_value(expr, values, keep=()):
-    """Return ``expr`` expanded through its definitions and evaluated exactly at ``values``."""
+def _substituted(expr, rule):
+    """Return ``expr.xreplace(rule)``, rebuilding each distinct subexpression once.
+
+    The expanded definitions share their subexpressions many times over (every entry of F
+    holds the same products), and ``xreplace`` walks each occurrence anew.
+    """
+    from sympy import Basic
+    from sympy.matrices import MatrixBase
+
+    memo = {}
+
+    def image(e):
+        if e in rule:
+            return rule[e]
+        if e not in memo:
+            args = [image(a) if isinstance(a, Basic) else a for a in e.args]
+            memo[e] = e.func(*args) if any(n is not a for n, a in zip(args, e.args, strict=True)) else e
+        return memo[e]
+
+    if isinstance(expr, MatrixBase):  # what MatrixBase.xreplace does: entry by entry
+        return ImmutableMatrix(expr.rows, expr.cols, [image(e) for e in expr])
+    return image(expr)
+
+
+@cache
+def _explicit(expr, keep: frozenset):
+    """Return ``expr`` expanded through its definitions (once per expression: every row re-uses it)."""
     from litproof import expand
 
-    library = _model()[0]
-    explicit = expand(library, expr, frozenset(keep))
-    out = explicit.xreplace(_leaves(values))
+    return expand(_model()[0], expr, keep)
+
+
+def model_value(expr, values, keep=()):
+    """Return ``expr`` expanded through its definitions and evaluated exactly at ``values``."""
+    out = _substituted(_explicit(expr, frozenset(keep)), _leaves(values))
     return ImmutableMatrix(out).applyfunc(lambda e: e.doit()) if hasattr(out, "shape") else out.doit()
 
 
