@@ -1,13 +1,13 @@
 """The blocks are real Markdown fences: superfences hands them to the plugin wherever a fence works.
 
-Most tests run the plugin's functions on a bare ``markdown.Markdown``; one builds a
-tiny site with ``mkdocs build --strict`` to see a planted fault fail with page:line.
+Most tests run the plugin's functions on a bare ``markdown.Markdown``; a few build a
+tiny site as ``mkdocs build --strict`` does, in this process, to see a planted fault fail
+with page:line and a good page build.
 """
 
 from __future__ import annotations
 
-import os
-import subprocess
+import logging
 import sys
 import textwrap
 from pathlib import Path
@@ -106,9 +106,22 @@ chapter.claim("good", eq(a, y + x), name="a_comm", label="(2)")
 """
 
 
-def _site(tmp_path: Path, page: str) -> subprocess.CompletedProcess:
-    (tmp_path / "tiny").mkdir()
-    (tmp_path / "tiny" / "__init__.py").write_text(TINY, encoding="utf-8")
+def _site(tmp_path: Path, page: str, monkeypatch) -> str | None:
+    """Build a tiny site as ``mkdocs build --strict`` does, in this process; return what it printed, or None.
+
+    The steps are those of MkDocs' build command (load the config in strict mode, start the
+    plugins, build, shut them down), and a failure returns what its command line prints: the
+    errors and warnings MkDocs logged, then the exception it exits 1 with. Each
+    build has a package of its own name: chapters are registered by module name for the whole
+    process. No interpreter starts; MathJax runs in node, as in a real build.
+    """
+    from mkdocs.commands.build import build
+    from mkdocs.config import load_config
+    from mkdocs.exceptions import MkDocsException
+
+    package = f"tiny_{tmp_path.name}"  # pytest names the folder after the test, in word characters
+    (tmp_path / package).mkdir()
+    (tmp_path / package / "__init__.py").write_text(TINY, encoding="utf-8")
     (tmp_path / "docs").mkdir()
     (tmp_path / "docs" / "index.md").write_text(page, encoding="utf-8")
     config = {
@@ -118,7 +131,7 @@ def _site(tmp_path: Path, page: str) -> subprocess.CompletedProcess:
         "plugins": [
             {
                 "litproof": {
-                    "package": "tiny",
+                    "package": package,
                     "strings": str(ROOT / "docs" / "strings" / "en.yml"),
                     "node_modules": str(ROOT / "node_modules"),
                     "cache_dir": "build/cache",
@@ -128,18 +141,29 @@ def _site(tmp_path: Path, page: str) -> subprocess.CompletedProcess:
         ],
     }
     (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(config), encoding="utf-8")
-    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1", "PYTHONPATH": str(tmp_path)}
-    return subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict"],
-        cwd=tmp_path,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    monkeypatch.setenv("NO_MKDOCS_2_WARNING", "1")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    printed: list[str] = []
+    handler = logging.Handler(logging.WARNING)
+    handler.emit = lambda record: printed.append(record.getMessage())
+    logging.getLogger("mkdocs").addHandler(handler)
+    try:
+        cfg = load_config(str(tmp_path / "mkdocs.yml"), strict=True)
+        cfg.plugins.on_startup(command="build", dirty=False)
+        try:
+            build(cfg)
+        finally:
+            cfg.plugins.on_shutdown()
+    except MkDocsException as exc:
+        return "\n".join([*printed, str(exc)])
+    finally:
+        logging.getLogger("mkdocs").removeHandler(handler)
+        for name in [m for m in sys.modules if m.split(".")[0] == package]:
+            del sys.modules[name]
+    return None
 
 
-def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in_an_admonition(tmp_path):
+def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in_an_admonition(tmp_path, monkeypatch):
     page = textwrap.dedent(
         """\
         # Tiny
@@ -152,9 +176,8 @@ def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in
             ~~~
         """
     )
-    run = _site(tmp_path, page)
-    assert run.returncode != 0
-    assert "index.md:7: unknown id 'nope'" in run.stdout + run.stderr
+    error = _site(tmp_path, page, monkeypatch)
+    assert error is not None and "index.md:7: unknown id 'nope'" in error
 
 
 @pytest.mark.parametrize(
@@ -165,14 +188,13 @@ def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in
         ("# Tiny\n\npara\n\n    ```claim\n    good\n    ```\n", "index.md:5: this claim block was not rendered"),
     ],
 )
-def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, page, where):
-    run = _site(tmp_path, page)
-    assert run.returncode != 0
-    assert where in run.stdout + run.stderr
+def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, page, where, monkeypatch):
+    error = _site(tmp_path, page, monkeypatch)
+    assert error is not None and where in error
 
 
-def test_a_good_tiny_site_builds_and_shows_its_block_inside_an_admonition(tmp_path):
-    run = _site(tmp_path, '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    good\n    ~~~\n')
-    assert run.returncode == 0, run.stdout + run.stderr
+def test_a_good_tiny_site_builds_and_shows_its_block_inside_an_admonition(tmp_path, monkeypatch):
+    error = _site(tmp_path, '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    good\n    ~~~\n', monkeypatch)
+    assert error is None, error
     html = (tmp_path / "site" / "index.html").read_text(encoding="utf-8")
     assert 'id="good"' in html and "lp-badge-proved" in html and "<mjx-container" in html
