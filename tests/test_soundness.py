@@ -155,6 +155,12 @@ def _engine_copy(tmp_path):
     return copy
 
 
+@pytest.fixture(scope="module")
+def unedited_digest(tmp_path_factory):
+    """The digest of an unedited copy of the engine: the same for every copy (it covers relative names and bytes)."""
+    return package_digest(_engine_copy(tmp_path_factory.mktemp("engine")))
+
+
 def _edit(path, old, new):
     text = path.read_text()
     assert old in text, (path, old)
@@ -171,11 +177,12 @@ def _edit(path, old, new):
         ("__init__.py", "from ", "from  "),
     ],
 )
-def test_soundness_engine_digest_covers_every_module_a_verdict_can_depend_on(tmp_path, module, old, new):
+def test_soundness_engine_digest_covers_every_module_a_verdict_can_depend_on(
+    tmp_path, unedited_digest, module, old, new
+):
     copy = _engine_copy(tmp_path)
-    before = package_digest(copy)
     _edit(copy / module, old, new)
-    assert package_digest(copy) != before, module
+    assert package_digest(copy) != unedited_digest, module
 
 
 def test_soundness_a_new_module_the_checker_imports_is_covered_the_moment_it_is_imported(tmp_path):
@@ -193,10 +200,10 @@ def test_soundness_a_new_module_the_checker_imports_is_covered_the_moment_it_is_
     assert package_digest(copy) != with_import
 
 
-def test_soundness_presentation_modules_do_not_touch_the_digest(tmp_path):
+def test_soundness_presentation_modules_do_not_touch_the_digest(tmp_path, unedited_digest):
     """Editing what only prints (render, pdf, the MkDocs plugin) keeps the cache: it cannot change a verdict."""
     copy = _engine_copy(tmp_path)
-    before = package_digest(copy)
+    before = unedited_digest
     for module in ("render.py", "pdf.py", "mkdocs_plugin.py", "ledger.py", "graph.py"):
         _edit(copy / module, '"""', '"""edited ')
     assert package_digest(copy) == before
@@ -205,6 +212,7 @@ def test_soundness_presentation_modules_do_not_touch_the_digest(tmp_path):
     assert not names & {"render.py", "pdf.py", "mkdocs_plugin.py", "pytest_plugin.py", "cli.py"}
 
 
+@pytest.mark.slow  # a fresh interpreter, to see the modules a whole check loads
 def test_soundness_checking_loads_no_engine_module_outside_the_digest():
     """At run time too: after a whole check, every ``litproof`` module loaded is one the digest covers."""
     script = textwrap.dedent(
@@ -319,37 +327,27 @@ CHAPTER = """
 """
 
 
-def run_cli(root: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "litproof",
-            "verify",
-            "--package",
-            "content",
-            "--quiet",
-            "--report",
-            str(root / "report.json"),
-            "--cache",
-            str(root / "cache"),
-            *args,
-        ],
+def run_cli(root: Path, package: str, *args: str) -> tuple[int, str, str]:
+    """Run ``python -m litproof verify`` in a fresh interpreter: ``(exit status, stdout, stderr)``."""
+    files = ["--report", str(root / "report.json"), "--cache", str(root / "cache")]
+    run = subprocess.run(
+        [sys.executable, "-m", "litproof", "verify", "--package", package, "--quiet", *files, *args],
         cwd=root,
         capture_output=True,
         text=True,
         timeout=300,
     )
+    return run.returncode, run.stdout, run.stderr
 
 
 @pytest.fixture
 def cli(monkeypatch, capsys):
     """Return a function that runs ``litproof verify`` in this process: ``(exit status, stdout, stderr)``.
 
-    The status is ``cli.main``'s, which ``python -m litproof`` exits with (``run_cli`` runs that, once, for
-    the subpackage test). No interpreter starts. Chapters are registered by module name for the whole
-    process, so each test's package has a name of its own; it stays imported for the test's later runs
-    and is unloaded at the end.
+    The status is ``cli.main``'s, which ``python -m litproof`` exits with (``run_cli`` runs that, for the
+    subpackage test's slow variant). No interpreter starts. Chapters are registered by module name for the
+    whole process, so each test's package has a name of its own; it stays imported for the test's later
+    runs and is unloaded at the end.
     """
     from litproof import cli as command_line
 
@@ -369,18 +367,19 @@ def cli(monkeypatch, capsys):
         del sys.modules[name]
 
 
-def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path):
+@pytest.mark.parametrize("how", ["in this process", pytest.param("python -m litproof", marks=pytest.mark.slow)])
+def test_soundness_a_chapter_in_a_subpackage_is_checked(tmp_path, cli, how):
     write_package(
         tmp_path,
         {
-            "content/__init__.py": "",
-            "content/sub/__init__.py": "",
-            "content/sub/deep.py": CHAPTER.format(name="deep", id="deep-false", rhs="x**2 + y**2"),
+            "deep/__init__.py": "",
+            "deep/sub/__init__.py": "",
+            "deep/sub/deep.py": CHAPTER.format(name="deep", id="deep-false", rhs="x**2 + y**2"),
         },
     )
-    run = run_cli(tmp_path)
-    assert run.returncode == 1, run.stdout + run.stderr
-    assert "FAIL deep-false" in run.stdout and "content/sub/deep.py:6" in run.stdout
+    status, out, err = cli(tmp_path, "deep") if how == "in this process" else run_cli(tmp_path, "deep")
+    assert status == 1, out + err
+    assert "FAIL deep-false" in out and "deep/sub/deep.py:6" in out
 
 
 def test_soundness_an_unknown_only_id_exits_non_zero_with_suggestions(tmp_path, cli):
