@@ -2,7 +2,8 @@
 
 Most tests run the plugin's functions on a bare ``markdown.Markdown``; a few build a
 tiny site as ``mkdocs build --strict`` does, in this process, to see a planted fault fail
-with page:line and a good page build.
+with page:line and a good page build. Those are site builds (marked ``site``): ``make check``
+leaves them out, ``make test`` runs them.
 """
 
 from __future__ import annotations
@@ -163,6 +164,7 @@ def _site(tmp_path: Path, page: str, monkeypatch) -> str | None:
     return None
 
 
+@pytest.mark.site
 def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in_an_admonition(tmp_path, monkeypatch):
     page = textwrap.dedent(
         """\
@@ -180,19 +182,21 @@ def test_soundness_fence_make_site_fails_with_page_and_line_for_a_tilde_block_in
     assert error is not None and "index.md:7: unknown id 'nope'" in error
 
 
+@pytest.mark.site
 @pytest.mark.parametrize(
-    ("page", "where"),
+    ("text", "where"),
     [
         ("# Tiny\n\nwords\n\nso that $a \\lt b$ holds\n", "index.md:5: inline math states a relation"),
         ("# Tiny\n\nsee [(3)](claim:good)\n", "index.md:3: link text '(3)' shows (3), but good is labelled (2)"),
         ("# Tiny\n\npara\n\n    ```claim\n    good\n    ```\n", "index.md:5: this claim block was not rendered"),
     ],
 )
-def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, page, where, monkeypatch):
-    error = _site(tmp_path, page, monkeypatch)
+def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, text, where, monkeypatch):
+    error = _site(tmp_path, text, monkeypatch)
     assert error is not None and where in error
 
 
+@pytest.mark.site
 def test_a_good_tiny_site_builds_and_shows_its_block_inside_an_admonition(tmp_path, monkeypatch):
     error = _site(tmp_path, '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    good\n    ~~~\n', monkeypatch)
     assert error is None, error
