@@ -19,6 +19,9 @@ from reference import vectors
 
 cv2 = pytest.importorskip("cv2", reason="opencv-python-headless is a pinned test dependency: make setup installs it")
 
+#: slow: each test needs the model's exact values at the camera pairs (make check leaves them out, make test runs them)
+pytestmark = pytest.mark.slow
+
 PAIRS = {p.name: p for p in vectors.PAIRS}
 #: pairs with a usable baseline in float32 (short-baseline: 1e-6 of the depth, float32 points cannot see it)
 ESTIMABLE = sorted(set(PAIRS) - {"short-baseline"})

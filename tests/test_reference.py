@@ -23,6 +23,9 @@ from litproof import Skew
 from reference import epipolar as ref
 from reference import vectors
 
+#: slow: each test evaluates the model exactly at the camera pairs (make check leaves them out, make test runs them)
+pytestmark = pytest.mark.slow
+
 PAIRS = {p.name: p for p in vectors.PAIRS}
 
 
