@@ -11,7 +11,7 @@ FRESH  ?=
 
 export NO_MKDOCS_2_WARNING := 1
 
-.PHONY: setup serve site verify test check lint clean pdf
+.PHONY: setup serve site verify test check check-content check-engine lint clean pdf
 
 setup: $(PY_OK) $(JS_OK)
 
@@ -46,9 +46,26 @@ serve: setup verify
 test: setup
 	$(BIN)/python -m pytest -n auto --dist loadfile --no-loadscope-reorder
 
-## check: lint and the fast tier (no mutation tests, no site build, no browser)
-check: lint
-	$(BIN)/python -m pytest -q -n auto -m "not slow and not site and not browser"
+## check: lint and the fast tier (no mutation tests, no site build, no browser), in three processes at once
+check: $(PY_OK)
+	@$(MAKE) --no-print-directory -j3 $(if $(filter output-sync,$(.FEATURES)),--output-sync=target) \
+		lint check-content check-engine
+
+# The fast tier runs as two pytest processes at once, one per core, each collecting only its half:
+# pytest-xdist would have every worker collect the whole suite and report through a third process,
+# which on two cores costs more than it saves. CHECK_CONTENT is the first half: the content's claims,
+# the doctests, the tests that import the whole content, and the math renderer's and index tests,
+# which even out the halves' times; check-engine runs every other test module, new ones included.
+FAST          := -q -m "not slow and not site and not browser"
+CHECK_CONTENT := derivations src tests/test_content.py tests/test_errata.py tests/test_contract.py \
+                 tests/test_reference.py tests/test_opencv.py tests/test_mathjax.py tests/test_graph.py \
+                 tests/test_indices.py
+
+check-content: $(PY_OK)
+	$(BIN)/python -m pytest $(FAST) $(CHECK_CONTENT)
+
+check-engine: $(PY_OK)
+	$(BIN)/python -m pytest $(FAST) tests $(addprefix --ignore=,$(filter tests/%,$(CHECK_CONTENT)))
 
 ## lint: ruff (lint and format) over the engine, the content, the tests and the benchmarks; mypy over the engine
 lint: $(PY_OK)
