@@ -19,7 +19,7 @@ from reference import vectors
 
 cv2 = pytest.importorskip("cv2", reason="opencv-python-headless is a pinned test dependency: make setup installs it")
 
-#: slow: each test needs the model's exact values at the camera pairs (make check leaves them out, make test runs them)
+#: slow: the tests need the model's exact values at the camera pairs, seconds to compute (make check leaves them out)
 pytestmark = pytest.mark.slow
 
 PAIRS = {p.name: p for p in vectors.PAIRS}

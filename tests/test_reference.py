@@ -23,7 +23,7 @@ from litproof import Skew
 from reference import epipolar as ref
 from reference import vectors
 
-#: slow: each test evaluates the model exactly at the camera pairs (make check leaves them out, make test runs them)
+#: slow: the tests need the model's exact values at the camera pairs, seconds to compute (make check leaves them out)
 pytestmark = pytest.mark.slow
 
 PAIRS = {p.name: p for p in vectors.PAIRS}
