@@ -54,12 +54,13 @@ check: $(PY_OK)
 # The fast tier runs as two pytest processes at once, one per core, each collecting only its half:
 # pytest-xdist would have every worker collect the whole suite and report through a third process,
 # which on two cores costs more than it saves. CHECK_CONTENT is the first half: the content's claims,
-# the doctests, the tests that import the whole content, and the math renderer's and index tests,
-# which even out the halves' times; check-engine runs every other test module, new ones included.
+# the doctests, the tests that import the whole content, and the math renderer's, index, checker and
+# render tests, which even out the halves' times; check-engine runs every other test module, new ones
+# included. Move a module from one half to the other when one half takes much longer.
 FAST          := -q -m "not slow and not site and not browser"
 CHECK_CONTENT := derivations src tests/test_content.py tests/test_errata.py tests/test_contract.py \
                  tests/test_reference.py tests/test_opencv.py tests/test_mathjax.py tests/test_graph.py \
-                 tests/test_indices.py
+                 tests/test_indices.py tests/test_checker.py tests/test_render.py
 
 check-content: $(PY_OK)
 	$(BIN)/python -m pytest $(FAST) $(CHECK_CONTENT)
