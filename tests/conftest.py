@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import fcntl
+import gc
 import os
 import subprocess
 import sys
@@ -11,6 +12,22 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Collect garbage less often: SymPy makes many small objects, few of them cyclic garbage.
+
+    The youngest generation is collected every 20000 allocations instead of 700 (a tenth of
+    the fast tier's time went to the collector); every cycle is still collected.
+    """
+    gc.set_threshold(20_000, 10, 10)
+
+
+def pytest_collection_finish(session: pytest.Session) -> None:
+    """Freeze what collection built (the content, its library, SymPy's caches): it lives to the end of
+    the run, so the collector need not walk it again."""
+    gc.collect()
+    gc.freeze()
 
 
 @pytest.fixture(scope="session")
