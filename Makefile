@@ -58,6 +58,10 @@ check: $(PY_OK)
 # render tests, which even out the halves' times; check-engine runs every other test module, new ones
 # included. Move a module from one half to the other when one half takes much longer.
 FAST          := -q -m "not slow and not site and not browser"
+# A warm tree includes compiled bytecode: with PYTHONDONTWRITEBYTECODE set (some shells and
+# containers set it), every run compiled the engine, the content and the tests (with pytest's
+# assertion rewriting) afresh, a tenth of the fast tier's time. __pycache__/ is ignored by git.
+check check-content check-engine: export PYTHONDONTWRITEBYTECODE :=
 CHECK_CONTENT := derivations src tests/test_content.py tests/test_errata.py tests/test_contract.py \
                  tests/test_reference.py tests/test_opencv.py tests/test_mathjax.py tests/test_graph.py \
                  tests/test_indices.py tests/test_checker.py tests/test_render.py
