@@ -13,7 +13,7 @@ from sympy import Determinant, KroneckerDelta, LeviCivita, Mod, Mul, Sum, Symbol
 
 from litproof import Chapter, Library, Verdict, check_claim, eq, lt, matrix
 from litproof.algebra import IndexMatrix, Inversions, InversionsBy, PermutationSum, components
-from litproof.decide.indices import Domain, enumerate_sum, split_terms, walk
+from litproof.decide.indices import Domain, enumerate_sum, leaf_value, split_terms, walk
 
 i, j, k, l = symbols("i j k l", integer=True)
 
@@ -154,3 +154,15 @@ def test_levi_civita_at_integers_is_sympys_own_value_on_every_small_tuple():
     for n in range(1, 5):
         for args in itertools.product(range(-1, 5), repeat=n):
             assert fast(*args) == LeviCivita.eval(*args), args
+
+
+def test_an_index_equal_to_the_walked_one_but_another_object_is_still_given_its_value():
+    """SymPy's cache can hand back a selector built from an equal symbol that is another object."""
+    from sympy import Symbol
+
+    walked = symbols("w_1:3", integer=True)
+    twins = tuple(Symbol.__xnew__(Symbol, s.name, integer=True) for s in walked)  # equal, not identical
+    assert twins == walked and all(t is not s for t, s in zip(twins, walked, strict=True))
+    values = [leaf_value(alive, a) for a, alive in walk(split_terms(e(*twins), walked), Domain((), walked))]
+    assert sorted(values) == [-1, 1]
+    assert check(eq(e(*twins), (-1) ** Inversions(*walked)), permutations=walked).verdict is Verdict.PROVED

@@ -116,8 +116,16 @@ def _evaluate(func: Any, args: tuple) -> Basic:
     return func.eval(*(Integer(a) if isinstance(a, int) else a for a in args))
 
 
-def _put(a: Basic, var: Symbol, value: int) -> Basic | int:
-    """Return argument ``a`` with ``var = value``: a machine integer once it is a number."""
+def _put(a: Basic | int, var: Symbol, value: int) -> Basic | int:
+    """Return argument ``a`` with ``var = value``: a machine integer once it is a number.
+
+    A symbol is compared by equality, not identity: SymPy's cache may hand back
+    a selector built earlier from an equal symbol that is another object.
+    """
+    if a is var or isinstance(a, int):
+        return value if a is var else a
+    if isinstance(a, Symbol):
+        return value if a == var else a
     out = a.xreplace({var: Integer(value)}) if a.has(var) else a
     return int(out) if out.is_Integer else out
 
@@ -133,9 +141,7 @@ class _Selector:
         """Return the selector with ``var = value``: a new selector, or its value."""
         if var not in self.free:
             return self
-        args = tuple(
-            value if a is var else a if isinstance(a, (int, Symbol)) else _put(a, var, value) for a in self.args
-        )
+        args = tuple(_put(a, var, value) for a in self.args)
         out = _evaluate(self.func, args)
         if out is None:
             return _Selector(self.func, args, self.exp, self.free - {var})
