@@ -11,7 +11,7 @@ FRESH  ?=
 
 export NO_MKDOCS_2_WARNING := 1
 
-.PHONY: setup serve site verify test check check-content check-engine lint clean pdf
+.PHONY: setup serve site verify test check check-content check-engine lint clean pdf screenshots
 
 setup: $(PY_OK) $(JS_OK)
 
@@ -37,6 +37,11 @@ site: setup
 ## pdf: build the site, then print every chapter to build/notes.pdf (Debian's Chromium through Playwright)
 pdf: site
 	$(BIN)/python -m litproof pdf --site site --out build/notes.pdf
+
+## screenshots: build the site, run the browser pass over every page, and leave full-page screenshots
+## (light, dark, a phone) of each in build/screenshots/ (make test shoots the home page alone)
+screenshots: setup
+	$(BIN)/python -m pytest -q tests/test_browser_pages.py --screenshots
 
 ## serve: verify, build and serve the site at http://127.0.0.1:8000
 serve: setup verify

@@ -14,6 +14,15 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def pytest_addoption(parser: pytest.Parser) -> None:
+    """``--screenshots``: the browser pass shoots every page, not only the home page (``make screenshots``)."""
+    parser.addoption(
+        "--screenshots",
+        action="store_true",
+        help="take full-page screenshots of every page (light, dark, phone) into build/screenshots/",
+    )
+
+
 def pytest_configure(config: pytest.Config) -> None:
     """Collect garbage less often: SymPy makes many small objects, few of them cyclic garbage.
 

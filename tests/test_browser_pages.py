@@ -1,12 +1,17 @@
 """Every page in a real browser, on a phone and a desktop, in light and dark: layout, names, ids, contrast.
 
-Each page is loaded once and looked at in the light and the dark scheme (the
-system setting emulated, Material's palette toggle clicked), 1280 px and 390 px
-wide. One pass per scheme and width collects what the assertions need; full-page
-screenshots (light, dark, and light on a phone) go to
-``build/screenshots/<page>-<scheme>-<width>.jpg`` (``.png`` for a page too tall for JPEG), and the time until every
+Each page is loaded once and looked at in the light and the dark scheme
+(Material's palette toggle clicked), 1280 px and 390 px wide. One pass per
+scheme and width collects what the assertions need, and the time until every
 formula is laid out goes to ``build/screenshots/timings.json`` (measured, not
 asserted: speed belongs to benchmarks).
+
+Full-page screenshots (light, dark, and light on a phone) go to
+``build/screenshots/<page>-<scheme>-<width>.jpg`` (``.png`` for a page too tall
+for JPEG): of every page under ``--screenshots`` (``make screenshots``), and of
+the home page alone otherwise, so that the suite still exercises them. They are
+for a person to look at and assert nothing beyond their being there, and
+shooting every page three times was a fifth of ``make test``.
 """
 
 from __future__ import annotations
@@ -27,8 +32,9 @@ SCHEMES = ("light", "dark")
 PALETTE = {"light": "default", "dark": "slate"}
 #: the full-page screenshots taken of every page: light, dark, and a phone
 SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
-#: the order the page is looked at in
-LOOKS = ((SCHEMES[0], max(WIDTHS)), (SCHEMES[1], max(WIDTHS)), (SCHEMES[1], min(WIDTHS)), (SCHEMES[0], min(WIDTHS)))
+#: the order the page is looked at in: one scheme at both widths, then the other at both, so that the
+#: palette switches once a page (each switch restyles the whole page, about a second on the longest ones)
+LOOKS = ((SCHEMES[0], max(WIDTHS)), (SCHEMES[0], min(WIDTHS)), (SCHEMES[1], min(WIDTHS)), (SCHEMES[1], max(WIDTHS)))
 MAX_PAGE_BYTES = 500 * 1024
 #: JPEG cannot hold an image taller than this; a taller page is saved as PNG
 JPEG_MAX = 65_000
@@ -39,6 +45,12 @@ BADGES = ".lp-badge, .lp-step-badge, [class*='lp-badge'], [class*='lp-mark'], [c
 CHAIN_MATH = ".lp-derivation .lp-math"
 MATH_ERRORS = "mjx-merror, [data-mjx-error], .MathJax_Error"
 QUIET = ".lp-step-why, .lp-why, .lp-conditions, .lp-proof, .lp-refutation, .lp-errata, .lp-head, .lp-label"
+
+#: end the theme's transitions (the search box widens over 250 ms once the page is widened): the page
+#: is looked at as it stands once they have run, without waiting for them
+SETTLE = """
+() => { for (const a of document.getAnimations()) { try { a.finish(); } catch (e) { /* endless: leave it */ } } }
+"""
 
 PROBE = """
 ({badges, chain, quiet}) => {
@@ -141,15 +153,21 @@ def _name(rel: str) -> str:
 
 
 @pytest.fixture(scope="module")
-def probes(built_site, server, browser):  # noqa: F811
+def shot_pages(built_site, request) -> list[str]:
+    """The pages to take full-page screenshots of: every page under ``--screenshots``, else the home page."""
+    pages = site_pages(built_site)
+    return pages if request.config.getoption("--screenshots") else [rel for rel in pages if rel == ""]
+
+
+@pytest.fixture(scope="module")
+def probes(built_site, server, browser, shot_pages):  # noqa: F811
     """Load every page once and look at it in each scheme and at each width; return what the probe saw.
 
-    The key is (page, width, scheme). A page is loaded at the widest width and
-    then narrowed in place (Material and the build-time SVG reflow without a
-    reload). The dark scheme is reached as a reader reaches it: the system
-    setting (``prefers-color-scheme``) emulated and Material's own palette
-    toggle clicked. That the palette follows the system setting at load is
-    :func:`test_a_dark_system_loads_the_dark_palette`. Once the page has been
+    The key is (page, width, scheme). A page is loaded at the widest width,
+    narrowed and widened in place (Material and the build-time SVG reflow
+    without a reload), and switched to the other scheme once, as a reader
+    switches it: with Material's own palette toggle. That the palette follows
+    the system setting at load is :func:`test_a_dark_system_loads_the_dark_palette`. Once the page has been
     looked at, the network must have gone idle, so that every request the page
     made is in the log.
     """
@@ -161,17 +179,21 @@ def probes(built_site, server, browser):  # noqa: F811
         requests: list[str] = []
         page.on("request", lambda r, log=requests: log.append(r.url))
         page.goto(server + rel, wait_until="load")
-        # light and dark at desktop width, then dark and light on a phone: four looks, two layouts
-        for scheme, width in LOOKS:
+        # Material keeps the palette a reader chose from page to page, so a page opens in the scheme the
+        # page before it ended in: that scheme's two looks come first, and the palette switches once
+        loaded = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+        looks = sorted(LOOKS, key=lambda look: PALETTE[look[0]] != loaded)
+        for scheme, width in looks:
             page.set_viewport_size({"width": width, "height": 900})
             _palette(page, scheme)
+            page.evaluate(SETTLE)
             p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
             p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-            if (scheme, width) == LOOKS[0]:  # what the page holds, the same in every look
+            if (scheme, width) == looks[0]:  # what the page holds, the same in every look
                 errors, text = page.locator(MATH_ERRORS).count(), page.evaluate("document.body.innerText")
             p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
             seen[rel, width, scheme] = p
-            if (scheme, width) in SHOTS_OF:
+            if (scheme, width) in SHOTS_OF and rel in shot_pages:
                 tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
                 page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
         page.wait_for_load_state("networkidle")  # by now, usually long since reached
@@ -191,8 +213,13 @@ def probes(built_site, server, browser):  # noqa: F811
 
 
 def _palette(page, scheme: str) -> None:
-    """Set the system colour scheme, and switch Material's palette with its own toggle if it shows the other one."""
-    page.emulate_media(color_scheme=scheme)
+    """Switch Material's palette to ``scheme`` with its own toggle, if it shows the other one.
+
+    The system setting is not emulated here: once a page has chosen its palette,
+    Material keeps it when the system setting changes (it only re-applies it,
+    restyling the whole page), and no style sheet of the site reads
+    ``prefers-color-scheme``; the choice at load is tested on its own.
+    """
     want = PALETTE[scheme]
     if page.evaluate("document.body.getAttribute('data-md-color-scheme')") != want:
         page.locator("label.md-header__button[for^='__palette']:visible").first.click()
@@ -353,8 +380,9 @@ def test_figures_have_alt_text_in_words(built_site):
             assert alt.strip() and "\\" not in alt and "$" not in alt, f"{page}: alt text {alt[:80]!r}"
 
 
-def test_screenshots_cover_every_page(probes, built_site):
-    for rel in site_pages(built_site):
+def test_screenshots_cover_every_page_asked_for(probes, shot_pages):
+    assert shot_pages, "no page to take screenshots of"
+    for rel in shot_pages:
         for scheme, width in sorted(SHOTS_OF):
             shots = [p for kind in ("jpg", "png") if (p := _shot(rel, scheme, width, kind)).exists()]
             assert shots and shots[0].stat().st_size > 10_000, f"no screenshot of {rel} at {width}px, {scheme}"
