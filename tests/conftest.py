@@ -72,6 +72,41 @@ def built_site(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
+def server(built_site):
+    """Serve the built site from 127.0.0.1 on a free port for the run; return its URL."""
+    import functools
+    import http.server
+    import threading
+
+    from test_browser import Quiet
+
+    handler = functools.partial(Quiet, directory=str(built_site))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}/"
+    httpd.shutdown()
+    httpd.server_close()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Return Debian's chromium, driven by playwright: one per run (per worker under pytest-xdist).
+
+    Each test opens its own context or page and closes it; launching the browser once, not once a
+    module, saves about a second of CPU a module.
+    """
+    from test_browser import CHROMIUM, FLAGS
+
+    assert Path(CHROMIUM).exists(), f"chromium not found at {CHROMIUM}; install it with `apt-get install -y chromium`"
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture(scope="session")
 def mathjax(tmp_path_factory):
     """Return one MathJax renderer (a node process, about a second to start) for the run's math and graph tests.
 

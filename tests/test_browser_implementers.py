@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import functools
-import http.server
 import json
-import threading
 
 import numpy as np
 import pytest
-from test_browser import CHROMIUM, FLAGS, SHOTS, Quiet
+from test_browser import SHOTS
 
 from reference import epipolar as ref
 from reference import vectors
@@ -18,27 +15,13 @@ ERRORS: list[str] = []
 
 
 @pytest.fixture(scope="module")
-def page_url(built_site):
-    handler = functools.partial(Quiet, directory=str(built_site))
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{httpd.server_address[1]}/implementers/"
-    httpd.shutdown()
-    httpd.server_close()
-
-
-@pytest.fixture(scope="module")
-def page(page_url):
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        pg = browser.new_page(viewport={"width": 1280, "height": 900})
-        pg.on("pageerror", lambda e: ERRORS.append(str(e)))
-        pg.goto(page_url, wait_until="networkidle")
-        pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
-        yield pg
-        browser.close()
+def page(server, browser):
+    pg = browser.new_page(viewport={"width": 1280, "height": 900})
+    pg.on("pageerror", lambda e: ERRORS.append(str(e)))
+    pg.goto(server + "implementers/", wait_until="networkidle")
+    pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
+    yield pg
+    pg.close()
 
 
 def figure_F() -> np.ndarray:

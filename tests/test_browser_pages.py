@@ -24,7 +24,7 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 import pytest
-from test_browser import RAW_TEX, SHOTS, browser, server, site_pages  # noqa: F401  (browser and server are fixtures)
+from test_browser import RAW_TEX, SHOTS, site_pages
 
 WIDTHS = (390, 1280)
 SCHEMES = ("light", "dark")
@@ -160,7 +160,7 @@ def shot_pages(built_site, request) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def probes(built_site, server, browser, shot_pages):  # noqa: F811
+def probes(built_site, server, browser, shot_pages):
     """Load every page once and look at it in each scheme and at each width; return what the probe saw.
 
     The key is (page, width, scheme). A page is loaded at the widest width,
@@ -256,7 +256,7 @@ def test_the_palette_toggle_reaches_each_scheme(probes):
 
 
 @pytest.mark.parametrize("rel", ["", "references/"])  # Material's palette script is the same on every page
-def test_a_dark_system_loads_the_dark_palette(built_site, server, browser, rel):  # noqa: F811
+def test_a_dark_system_loads_the_dark_palette(built_site, server, browser, rel):
     context = browser.new_context(color_scheme="dark")
     page = context.new_page()
     page.goto(server + rel, wait_until="load")
@@ -283,7 +283,7 @@ def test_every_formula_has_an_accessible_name(probes):
     assert not unnamed, f"formulas without an accessible name: {unnamed}"
 
 
-def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, browser):  # noqa: F811
+def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, browser):
     page = browser.new_page()
     page.goto(server + "pinhole/", wait_until="load")
     first = page.locator("#eq-7 mjx-container").first

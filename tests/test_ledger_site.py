@@ -8,8 +8,6 @@ from __future__ import annotations
 import json
 import re
 
-from test_browser import browser, server  # noqa: F401  (the shared chromium and the local server)
-
 
 def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are_linked(built_site):
     report = json.loads((built_site / "report.json").read_text(encoding="utf-8"))
@@ -31,7 +29,7 @@ def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are
     assert 'href="#eq-21"' in line and 'href="../epipolar/#' in line  # users on this page and on the next
 
 
-def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):  # noqa: F811
+def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     page.goto(server + "claims/", wait_until="networkidle")
     form = page.locator("form.lp-ledger-filter")
@@ -58,7 +56,7 @@ def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, 
     page.close()
 
 
-def test_a_graph_node_links_to_its_claim(built_site, server, browser):  # noqa: F811
+def test_a_graph_node_links_to_its_claim(built_site, server, browser):
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     page.goto(server + "graphs/", wait_until="networkidle")
     assert page.locator(".lp-graph svg g.node").count() > 50
