@@ -8,6 +8,7 @@ vector path of every formula in Python.
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -15,6 +16,7 @@ import pypdfium2
 import yaml
 
 from litproof.pdf import build_pdf, load_chapters
+from litproof.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[1]
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
@@ -22,7 +24,10 @@ NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
 
 def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path):
     strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
-    result = build_pdf(ROOT / "mkdocs.yml", built_site, tmp_path / "notes.pdf", strings, work_dir=tmp_path)
+    remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
+    result = build_pdf(
+        ROOT / "mkdocs.yml", built_site, tmp_path / "notes.pdf", strings, work_dir=tmp_path, remember=remember
+    )
     document = pypdfium2.PdfDocument(str(result.path))
     pages = [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in document]
     text = " ".join(pages)
@@ -43,3 +48,41 @@ def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(
     assert text.count(strings["rerun"]) > 100, "the proof drawers are not open"
     assert re.search(r"\(p\. \d+\)", text), "no link to another chapter shows its page"
     assert "lp-" not in text and "\\tag" not in text and "\\(" not in text
+
+
+def _tiny_book(tmp_path: Path) -> tuple[Path, Path]:
+    """A two-chapter site, built by hand: the first chapter fills three pages and links into the second."""
+    (tmp_path / "docs").mkdir()
+    for name in ("a", "b"):
+        (tmp_path / "docs" / f"{name}.md").write_text(f"# {name}\n", encoding="utf-8")
+    config = tmp_path / "mkdocs.yml"
+    config.write_text("site_name: Tiny\nnav:\n  - Alpha: a.md\n  - Beta: b.md\n", encoding="utf-8")
+    filler = "".join(f'<p style="margin:0 0 3cm">Paragraph {n}.</p>' for n in range(24))
+    pages = {
+        "a": f'<h1>Alpha</h1><h2 id="start">Start</h2>{filler}<p><a href="../b/#goal">the goal</a></p>',
+        "b": '<h1>Beta</h1><h2 id="goal">Goal</h2><p>Here.</p>',
+    }
+    for name, body in pages.items():
+        (tmp_path / "site" / name).mkdir(parents=True)
+        (tmp_path / "site" / name / "index.html").write_text(
+            f'<html><body><article class="md-content__inner md-typeset">{body}</article></body></html>',
+            encoding="utf-8",
+        )
+    return config, tmp_path / "site"
+
+
+def test_a_stale_remembered_page_map_is_printed_over_until_its_numbers_stand_still(tmp_path):
+    strings = {"pdf_contents": "Contents", "page_ref": "p. {page}"}
+    config, site = _tiny_book(tmp_path)
+    remember = tmp_path / "pages.json"
+    remember.write_text(json.dumps({"ch-a": 40, "ch-b": 41, "start": 40, "goal": 41}), encoding="utf-8")  # wrong
+    stale = build_pdf(config, site, tmp_path / "stale.pdf", strings, work_dir=tmp_path, remember=remember)
+    document = pypdfium2.PdfDocument(str(stale.path))
+    text = [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in document]
+    beta = stale.chapter_pages["Beta"]
+    assert stale.passes >= 2 and beta > stale.chapter_pages["Alpha"] + 1, stale
+    assert "Goal" in text[beta - 1] and f"Beta {beta}" in text[1] and f"p. {beta}" in " ".join(text), text[:2]
+    settled = json.loads(remember.read_text(encoding="utf-8"))
+    assert settled["ch-b"] == beta and "40" not in json.dumps(settled)
+    again = build_pdf(config, site, tmp_path / "again.pdf", strings, work_dir=tmp_path, remember=remember)
+    assert again.passes == 1 and again.chapter_pages == stale.chapter_pages

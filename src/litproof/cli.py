@@ -53,7 +53,8 @@ def _pdf(args: argparse.Namespace) -> int:
 
     _, config = load_chapters(args.config, args.site)
     strings = yaml.safe_load(Path(config["plugins"]["litproof"].config.strings).read_text(encoding="utf-8"))
-    result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium)
+    remember = Settings.load(Path.cwd(), config_file=args.config).pdf_pages
+    result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium, remember=remember)
     shutil.copy2(result.path, args.site / result.path.name)
     print(
         f"pdf: {result.path}: {result.pages} pages in {result.seconds:.1f} s ({result.passes} passes); "

@@ -10,7 +10,10 @@ the document; every proof drawer is opened; ids that two pages share are made
 unique. :func:`build_pdf` prints it with Chromium through Playwright, reads
 back with pypdf the page that each chapter and each linked item landed on, and
 prints again with those numbers in the table of contents and after each link
-to another chapter, until the numbers stand still.
+to another chapter, until the numbers stand still. Given a file to remember
+them in, it starts from the numbers the last print settled on: when nothing
+that moves a page has changed, one print is enough (the numbers are still read
+back and must stand still).
 
 Chromium prints the paper's equation numbers inside the formulas' SVG, as
 vectors. So that they can also be searched and copied, each one gets an
@@ -20,6 +23,7 @@ invisible text twin laid over it (as a scanned book's text layer is).
 from __future__ import annotations
 
 import html
+import json
 import re
 import shutil
 import time
@@ -270,6 +274,19 @@ def _destinations(path: Path) -> dict[str, int]:
     return out
 
 
+def _remembered(path: Path | None) -> dict[str, int]:
+    """Return the page numbers a previous print settled on ({} when there are none, or they are unreadable)."""
+    if path is None or not path.exists():
+        return {}
+    try:
+        pages = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(pages, dict) or not all(isinstance(k, str) and type(v) is int for k, v in pages.items()):
+        return {}
+    return pages
+
+
 def build_pdf(
     config_file: Path,
     site_dir: Path,
@@ -278,8 +295,14 @@ def build_pdf(
     chromium: str | None = None,
     work_dir: Path | None = None,
     max_passes: int = 4,
+    remember: Path | None = None,
 ) -> PdfResult:
-    """Print the book to ``out``; return its page count, the seconds it took and the passes it needed."""
+    """Print the book to ``out``; return its page count, the seconds it took and the passes it needed.
+
+    ``remember`` is a JSON file of the page of every link target: read, when it exists, as the
+    first pass's numbers, and written with the numbers the print settled on. It is only a
+    starting point: whatever it holds, the book is printed until its numbers stand still.
+    """
     from playwright.sync_api import sync_playwright
     from pypdf import PdfReader
 
@@ -298,6 +321,9 @@ def build_pdf(
     # contents' numbers sit in boxes three digits wide; a page reference in the text is as wide
     # as its number, which can move a line break, and then the loop takes another pass)
     pages: Mapping[str, int] = _Placeholder()
+    remembered = _remembered(remember)
+    if remembered:  # the numbers the last print settled on: probably right, so print in full at once
+        pages = remembered
     passes = 0
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
@@ -318,16 +344,20 @@ def build_pdf(
                 header_template="<span></span>",
                 footer_template=footer,
                 prefer_css_page_size=True,
-                # the first pass is never the last (its numbers are placeholders): it only finds the pages,
-                # and bookmarks and tags do not move a line, so only later passes pay for them
-                outline=passes > 1,
-                tagged=passes > 1,
+                # a first pass with placeholder numbers is never the last: it only finds the pages, and
+                # bookmarks and tags do not move a line, so only later passes pay for them
+                outline=passes > 1 or bool(remembered),
+                tagged=passes > 1 or bool(remembered),
             )
             found = _destinations(out)
-            if found == pages:
+            if found == pages and (passes > 1 or remembered):
                 break
             pages = found
         browser.close()
+    if remember is not None:
+        from ._files import write_atomically
+
+        write_atomically(remember, json.dumps(pages, sort_keys=True))
     count = len(PdfReader(str(out)).pages)
     return PdfResult(
         out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters}

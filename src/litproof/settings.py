@@ -106,6 +106,11 @@ class Settings:
         """Where drawn figures are cached, next to the proofs."""
         return self.cache_dir / "figures"
 
+    @property
+    def pdf_pages(self) -> Path:
+        """Where the PDF edition remembers the page of every link target between prints."""
+        return self.cache_dir / "pdf" / "pages.json"
+
     def put_root_on_path(self) -> None:
         """Make the content package importable from the root (once, however often it is called)."""
         entry = str(self.root)
