@@ -174,10 +174,13 @@ def probes(built_site, server, browser, shot_pages):
     SHOTS.mkdir(parents=True, exist_ok=True)
     seen = {}
     context = browser.new_context(viewport={"width": max(WIDTHS), "height": 900})
+    # one tab goes from page to page, as a reader's does: a new tab for each page cost a third of the
+    # pass's CPU (a renderer started, and the theme's scripts compiled, afresh each time)
+    page = context.new_page()
+    requests: list[str] = []
+    page.on("request", lambda r: requests.append(r.url))
     for rel in site_pages(built_site):
-        page = context.new_page()
-        requests: list[str] = []
-        page.on("request", lambda r, log=requests: log.append(r.url))
+        requests.clear()
         page.goto(server + rel, wait_until="load")
         # Material keeps the palette a reader chose from page to page, so a page opens in the scheme the
         # page before it ended in: that scheme's two looks come first, and the palette switches once
@@ -199,7 +202,6 @@ def probes(built_site, server, browser, shot_pages):
         page.wait_for_load_state("networkidle")  # by now, usually long since reached
         for key in [k for k in seen if k[0] == rel]:
             seen[key]["outside"] = [u for u in requests if not _local(u)]
-        page.close()
     context.close()
     timings = {
         f"{_name(rel)} {width}px {scheme}": {
