@@ -107,6 +107,24 @@ def browser():
 
 
 @pytest.fixture(scope="session")
+def _one_tab(browser):
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    yield context.new_page()
+    context.close()
+
+
+@pytest.fixture
+def tab(_one_tab):
+    """Return a browser tab, 1280 by 900 px, that goes from test to test as a reader's tab goes from page to page.
+
+    A new tab costs about a second and a half of CPU (a renderer started, the theme's scripts
+    compiled). A test that needs a context of its own (a system setting, a page error log) opens one.
+    """
+    _one_tab.set_viewport_size({"width": 1280, "height": 900})
+    return _one_tab
+
+
+@pytest.fixture(scope="session")
 def mathjax(tmp_path_factory):
     """Return one MathJax renderer (a node process, about a second to start) for the run's math and graph tests.
 

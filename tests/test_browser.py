@@ -35,8 +35,8 @@ def site_pages(site: Path) -> list[str]:
     return out
 
 
-def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, browser):
-    page = browser.new_page()
+def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, tab):
+    page = tab
     page.goto(server + "pinhole/#eq-7", wait_until="load")
     block = page.locator("#eq-7")
     assert block.locator("svg").count() >= 1
@@ -45,11 +45,10 @@ def test_claim_blocks_show_svg_math_and_open_their_proof(built_site, server, bro
     assert "verify --only eq-7" in block.locator(".lp-proof").inner_text()
     link = page.locator('a[href="#eq-2-u"]').first
     assert link.count() == 1
-    page.close()
 
 
-def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, server, browser):
-    page = browser.new_page()
+def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, server, tab):
+    page = tab
     page.goto(server + "appendix-a/", wait_until="load")
     row = page.locator("tr#lc-count-k7")
     assert row.locator("svg").count() >= 1 and row.locator(".lp-badge-proved").count() == 1
@@ -59,4 +58,3 @@ def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, serve
     page.locator('table.lp-timing a[href="#lc-count-k7"]').click()
     assert page.evaluate("location.hash") == "#lc-count-k7"
     assert page.locator("tr#lc-count-k7").is_visible()
-    page.close()

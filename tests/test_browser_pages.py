@@ -285,14 +285,13 @@ def test_every_formula_has_an_accessible_name(probes):
     assert not unnamed, f"formulas without an accessible name: {unnamed}"
 
 
-def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, browser):
-    page = browser.new_page()
+def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, tab):
+    page = tab
     page.goto(server + "pinhole/", wait_until="load")
     first = page.locator("#eq-7 mjx-container").first
     label = first.get_attribute("aria-label")
     assert label and "\\" not in label and "bold" in label, label
     assert page.get_by_role("img", name=label, exact=True).count() >= 1
-    page.close()
 
 
 def test_no_id_repeats_on_a_page(probes):

@@ -29,8 +29,8 @@ def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are
     assert 'href="#eq-21"' in line and 'href="../epipolar/#' in line  # users on this page and on the next
 
 
-def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, browser):
-    page = browser.new_page(viewport={"width": 1280, "height": 900})
+def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, tab):
+    page = tab
     page.goto(server + "claims/", wait_until="networkidle")
     form = page.locator("form.lp-ledger-filter")
     form.wait_for(state="visible")  # the ledger script shows it once the whole table is parsed and read
@@ -53,11 +53,10 @@ def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, 
         "rows => rows.map(r => parseFloat(r.dataset.seconds))"
     )
     assert seconds == sorted(seconds, reverse=True) and seconds[0] > 0
-    page.close()
 
 
-def test_a_graph_node_links_to_its_claim(built_site, server, browser):
-    page = browser.new_page(viewport={"width": 1280, "height": 900})
+def test_a_graph_node_links_to_its_claim(built_site, server, tab):
+    page = tab
     page.goto(server + "graphs/", wait_until="networkidle")
     assert page.locator(".lp-graph svg g.node").count() > 50
     node = page.locator('.lp-graph svg g.node a[*|href$="#def-F"]')
@@ -72,4 +71,3 @@ def test_a_graph_node_links_to_its_claim(built_site, server, browser):
     step.click()
     page.wait_for_url("**/second-method/#second-method-step-1")
     assert page.locator("#second-method-step-1").is_visible()  # the step's row of the chain
-    page.close()
