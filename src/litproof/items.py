@@ -751,11 +751,15 @@ class Library:
         from .printing import paper_latex  # the printer decides what a reader sees
 
         owners: dict[Basic, Item] = {d.symbol: d for d in self.definitions.values()}
+        looked: set[Basic] = set(owners)  # a leaf is looked at once, however many formulas hold it
         for item in self.items.values():  # leaves no definition declares still print
             for expr in _expressions(item):
                 for leaf in _atoms(expr)[0]:
+                    if leaf in looked:
+                        continue
+                    looked.add(leaf)
                     if not str(leaf).endswith("__c") and not getattr(leaf, "is_integer", False):
-                        owners.setdefault(leaf, item)
+                        owners[leaf] = item
         seen: dict[str, Basic] = {}
         bare: dict[Basic, Basic] = {}
         out = []
