@@ -18,7 +18,7 @@ ERRORS: list[str] = []
 def page(server, browser):
     pg = browser.new_page(viewport={"width": 1280, "height": 900})
     pg.on("pageerror", lambda e: ERRORS.append(str(e)))
-    pg.goto(server + "implementers/", wait_until="networkidle")
+    pg.goto(server + "implementers/", wait_until="load")  # the figure says when it is ready (below)
     pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
     yield pg
     pg.close()

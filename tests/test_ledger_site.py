@@ -31,7 +31,7 @@ def test_the_ledger_lists_every_item_of_the_published_report_and_both_graphs_are
 
 def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, server, tab):
     page = tab
-    page.goto(server + "claims/", wait_until="networkidle")
+    page.goto(server + "claims/", wait_until="load")
     form = page.locator("form.lp-ledger-filter")
     form.wait_for(state="visible")  # the ledger script shows it once the whole table is parsed and read
     rows = page.locator("table.lp-ledger tbody tr")
@@ -57,7 +57,7 @@ def test_ledger_filters_by_chapter_and_verdict_and_sorts_by_seconds(built_site, 
 
 def test_a_graph_node_links_to_its_claim(built_site, server, tab):
     page = tab
-    page.goto(server + "graphs/", wait_until="networkidle")
+    page.goto(server + "graphs/", wait_until="load")  # the graph is inline SVG, there at load
     assert page.locator(".lp-graph svg g.node").count() > 50
     node = page.locator('.lp-graph svg g.node a[*|href$="#def-F"]')
     assert node.count() == 1
@@ -65,7 +65,7 @@ def test_a_graph_node_links_to_its_claim(built_site, server, tab):
     page.wait_for_url("**/second-method/#def-F")
     assert page.locator("#def-F").is_visible()
     assert page.locator("#def-F .lp-used-by a").count() > 3  # the fundamental matrix is used by much of chapter 5
-    page.goto(server + "graphs/second-method/", wait_until="networkidle")
+    page.goto(server + "graphs/second-method/", wait_until="load")
     step = page.locator('.lp-graph svg g.node a[*|href$="#second-method-step-1"]')
     assert step.count() == 1
     step.click()
