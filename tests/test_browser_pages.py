@@ -30,7 +30,7 @@ WIDTHS = (390, 1280)
 SCHEMES = ("light", "dark")
 #: the Material palette each system colour scheme selects (mkdocs.yml)
 PALETTE = {"light": "default", "dark": "slate"}
-#: the full-page screenshots taken of every page: light, dark, and a phone
+#: the full-page screenshots taken of each page shot (see shot_pages): light, dark, and a phone
 SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
 #: the order the page is looked at in: one scheme at both widths, then the other at both, so that the
 #: palette switches once a page (each switch restyles the whole page, about a second on the longest ones)
@@ -167,9 +167,9 @@ def probes(built_site, server, browser, shot_pages):
     narrowed and widened in place (Material and the build-time SVG reflow
     without a reload), and switched to the other scheme once, as a reader
     switches it: with Material's own palette toggle. That the palette follows
-    the system setting at load is :func:`test_a_dark_system_loads_the_dark_palette`. Once the page has been
-    looked at, the network must have gone idle, so that every request the page
-    made is in the log.
+    the system setting at load is :func:`test_a_dark_system_loads_the_dark_palette`.
+    Once the page has been looked at, the network must have gone idle, so that
+    every request the page made is in the log.
     """
     SHOTS.mkdir(parents=True, exist_ok=True)
     seen = {}

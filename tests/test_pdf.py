@@ -22,17 +22,21 @@ ROOT = Path(__file__).resolve().parents[1]
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
 
 
+def _page_texts(path: Path) -> list[str]:
+    """Return the text of each page of a PDF, read by PDFium, its runs of white space made single spaces."""
+    return [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in pypdfium2.PdfDocument(str(path))]
+
+
 def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path):
     strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
     remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
     result = build_pdf(
         ROOT / "mkdocs.yml", built_site, tmp_path / "notes.pdf", strings, work_dir=tmp_path, remember=remember
     )
-    document = pypdfium2.PdfDocument(str(result.path))
-    pages = [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in document]
+    pages = _page_texts(result.path)
     text = " ".join(pages)
     chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
-    assert len(chapters) >= 7 and result.pages == len(document) > len(chapters)
+    assert len(chapters) >= 7 and result.pages == len(pages) > len(chapters)
     contents = " ".join(pages[1 : min(result.chapter_pages.values()) - 1])
     for chapter in chapters:
         assert chapter.title in contents, f"{chapter.title!r} is not in the table of contents"
@@ -77,8 +81,7 @@ def test_a_stale_remembered_page_map_is_printed_over_until_its_numbers_stand_sti
     remember = tmp_path / "pages.json"
     remember.write_text(json.dumps({"ch-a": 40, "ch-b": 41, "start": 40, "goal": 41}), encoding="utf-8")  # wrong
     stale = build_pdf(config, site, tmp_path / "stale.pdf", strings, work_dir=tmp_path, remember=remember)
-    document = pypdfium2.PdfDocument(str(stale.path))
-    text = [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in document]
+    text = _page_texts(stale.path)
     beta = stale.chapter_pages["Beta"]
     assert stale.passes >= 2 and beta > stale.chapter_pages["Alpha"] + 1, stale
     assert "Goal" in text[beta - 1] and f"Beta {beta}" in text[1] and f"p. {beta}" in " ".join(text), text[:2]

@@ -357,7 +357,7 @@ def build_pdf(
     if remember is not None:
         from ._files import write_atomically
 
-        write_atomically(remember, json.dumps(pages, sort_keys=True))
+        write_atomically(remember, json.dumps(dict(pages), sort_keys=True))  # {} if no pass ran
     count = len(PdfReader(str(out)).pages)
     return PdfResult(
         out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters}
