@@ -97,7 +97,9 @@ def browser():
     """
     from test_browser import CHROMIUM, FLAGS
 
-    assert Path(CHROMIUM).exists(), f"chromium not found at {CHROMIUM}; install it with `apt-get install -y chromium`"
+    assert Path(CHROMIUM).exists(), (
+        f"no Chromium at {CHROMIUM}; install one with `apt-get install -y chromium-headless-shell` (or chromium)"
+    )
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:

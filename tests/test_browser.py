@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import http.server
-import os
-import shutil
 from pathlib import Path
+
+from litproof._browser import chromium
 
 ROOT = Path(__file__).resolve().parents[1]
 SHOTS = ROOT / "build" / "screenshots"
-CHROMIUM = os.environ.get("LITPROOF_CHROMIUM") or shutil.which("chromium") or "/usr/bin/chromium"
+CHROMIUM = chromium()  # $LITPROOF_CHROMIUM, else chromium-headless-shell or chromium on PATH
 FLAGS = [
     "--no-sandbox",
     "--disable-gpu",

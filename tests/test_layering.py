@@ -17,7 +17,7 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 
 #: Bottom to top. A module may import only from layers below its own.
 LAYERS: list[set[str]] = [
-    {"litproof._version", "litproof._files"},
+    {"litproof._version", "litproof._files", "litproof._browser"},
     {"litproof.algebra"},
     {
         "litproof.printing",

@@ -38,7 +38,9 @@ def _parser() -> argparse.ArgumentParser:
     pdf.add_argument("--site", type=Path, default=Path("site"), help="the built site")
     pdf.add_argument("--out", type=Path, default=Path("build/notes.pdf"), help="where to write the PDF")
     pdf.add_argument(
-        "--chromium", default=None, help="the browser to print with (default: chromium on PATH, else /usr/bin/chromium)"
+        "--chromium",
+        default=None,
+        help="the browser to print with (default: $LITPROOF_CHROMIUM, else chromium-headless-shell, else chromium)",
     )
     return parser
 

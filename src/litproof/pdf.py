@@ -25,13 +25,14 @@ from __future__ import annotations
 import html
 import json
 import re
-import shutil
 import time
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 from urllib.parse import urljoin, urlsplit
+
+from ._browser import chromium as default_chromium
 
 __all__ = ["Chapter", "PdfResult", "book_html", "build_pdf", "load_chapters"]
 
@@ -312,7 +313,7 @@ def build_pdf(
     work = work_dir or out.parent / "pdf"
     work.mkdir(parents=True, exist_ok=True)
     source = work / "notes.html"
-    browser_path = chromium or shutil.which("chromium") or "/usr/bin/chromium"
+    browser_path = chromium or default_chromium()
     footer = (
         '<div style="width:100%;font-size:8px;text-align:center;color:#666;"><span class="pageNumber"></span></div>'
     )
