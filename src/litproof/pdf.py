@@ -329,6 +329,9 @@ def build_pdf(
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
         page = browser.new_page()
+        # laid out for print from the start: page.pdf() then restyles and lays out the whole book
+        # neither into print media nor back out of it (two passes over 2 MB of HTML, a third of a print)
+        page.emulate_media(media="print")
         while passes < max_passes:
             passes += 1
             source.write_text(
