@@ -257,12 +257,14 @@ def test_the_palette_toggle_reaches_each_scheme(probes):
         assert p["scheme"] == PALETTE[scheme], f"{rel}: palette {p['scheme']} under a {scheme} system"
 
 
-@pytest.mark.parametrize("rel", ["", "references/"])  # Material's palette script is the same on every page
-def test_a_dark_system_loads_the_dark_palette(built_site, server, browser, rel):
+def test_a_dark_system_loads_the_dark_palette(built_site, server, browser):
     context = browser.new_context(color_scheme="dark")
     page = context.new_page()
-    page.goto(server + rel, wait_until="load")
-    assert page.evaluate("document.body.getAttribute('data-md-color-scheme')") == PALETTE["dark"]
+    for rel in ("", "references/"):  # Material's palette script is the same on every page
+        page.goto(server + rel, wait_until="load")
+        scheme = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+        assert scheme == PALETTE["dark"], f"{rel or 'index'}: palette {scheme} under a dark system"
+        page.evaluate("localStorage.clear()")  # Material stored the palette it chose: the next page chooses anew
     context.close()
 
 
@@ -291,7 +293,9 @@ def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, tab
     first = page.locator("#eq-7 mjx-container").first
     label = first.get_attribute("aria-label")
     assert label and "\\" not in label and "bold" in label, label
-    assert page.get_by_role("img", name=label, exact=True).count() >= 1
+    # the role and name the ARIA rules give it, looked up inside its claim block: looked up over the
+    # whole page, a name was computed for every element of the page
+    assert page.locator("#eq-7").get_by_role("img", name=label, exact=True).count() >= 1
 
 
 def test_no_id_repeats_on_a_page(probes):
