@@ -52,6 +52,16 @@ SETTLE = """
 () => { for (const a of document.getAnimations()) { try { a.finish(); } catch (e) { /* endless: leave it */ } } }
 """
 
+#: every text of the page outside scripts and styles, shown or not: a closed proof drawer's too, which
+#: ``innerText`` leaves out (and it needs no layout)
+ALL_TEXT = """
+() => {
+  const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT), out = [];
+  for (let n = walk.nextNode(); n; n = walk.nextNode()) if (!n.parentElement.closest('script, style')) out.push(n.data);
+  return out.join(' ');
+}
+"""
+
 PROBE = """
 ({badges, chain, quiet}) => {
   const doc = document.documentElement;
@@ -193,7 +203,7 @@ def probes(built_site, server, browser, shot_pages):
             p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
             p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
             if (scheme, width) == looks[0]:  # what the page holds, the same in every look
-                errors, text = page.locator(MATH_ERRORS).count(), page.evaluate("document.body.innerText")
+                errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
             p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
             seen[rel, width, scheme] = p
             if (scheme, width) in SHOTS_OF and rel in shot_pages:

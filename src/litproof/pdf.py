@@ -259,11 +259,11 @@ class _Placeholder(Mapping[str, int]):
         return 0
 
 
-def _destinations(path: Path) -> dict[str, int]:
-    """Return the 1-based page of every named destination Chromium wrote (one per link target)."""
+def _destinations(path: Path) -> tuple[dict[str, int], int]:
+    """Return the 1-based page of every named destination Chromium wrote (one per link target), and the page count."""
     from pypdf import PdfReader
 
-    reader = PdfReader(str(path))
+    reader = PdfReader(str(path))  # reading the cross-references is most of the time: read them once
     out: dict[str, int] = {}
     for name, dest in reader.named_destinations.items():
         try:
@@ -272,7 +272,7 @@ def _destinations(path: Path) -> dict[str, int]:
             continue
         if number is not None:  # a destination without a page
             out[name.lstrip("/")] = number + 1
-    return out
+    return out, len(reader.pages)
 
 
 def _remembered(path: Path | None) -> dict[str, int]:
@@ -305,7 +305,6 @@ def build_pdf(
     starting point: whatever it holds, the book is printed until its numbers stand still.
     """
     from playwright.sync_api import sync_playwright
-    from pypdf import PdfReader
 
     start = time.perf_counter()
     site_dir, out = site_dir.resolve(), out.resolve()
@@ -325,7 +324,7 @@ def build_pdf(
     remembered = _remembered(remember)
     if remembered:  # the numbers the last print settled on: probably right, so print in full at once
         pages = remembered
-    passes = 0
+    passes = count = 0
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
         page = browser.new_page()
@@ -353,7 +352,7 @@ def build_pdf(
                 outline=passes > 1 or bool(remembered),
                 tagged=passes > 1 or bool(remembered),
             )
-            found = _destinations(out)
+            found, count = _destinations(out)
             if found == pages and (passes > 1 or remembered):
                 break
             pages = found
@@ -362,7 +361,6 @@ def build_pdf(
         from ._files import write_atomically
 
         write_atomically(remember, json.dumps(dict(pages), sort_keys=True))  # {} if no pass ran
-    count = len(PdfReader(str(out)).pages)
     return PdfResult(
         out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters}
     )
