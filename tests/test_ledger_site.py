@@ -71,3 +71,12 @@ def test_a_graph_node_links_to_its_claim(built_site, server, tab):
     step.click()
     page.wait_for_url("**/second-method/#second-method-step-1")
     assert page.locator("#second-method-step-1").is_visible()  # the step's row of the chain
+
+
+def test_search_reads_a_graph_page_from_its_list_not_from_graphviz_names(built_site):
+    index = json.loads((built_site / "search" / "search_index.json").read_text(encoding="utf-8"))
+    graphs = {d["location"]: d["text"] for d in index["docs"] if d["location"].startswith("graphs/")}
+    assert "def-F" in graphs["graphs/"], "the graph page's list of items is not in the search index"
+    # Graphviz names every cluster cluster_<id> and every edge a->b in the drawing's <title>s
+    junk = {loc: m.group(0) for loc, text in graphs.items() if (m := re.search(r"cluster_\S+|\S+-(&gt;|>)\S+", text))}
+    assert not junk, f"the search index holds the drawing's Graphviz names: {junk}"

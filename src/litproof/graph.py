@@ -339,11 +339,16 @@ def to_dot(graph: Graph, rankdir: str = "TB", row: int = 6) -> str:
 
 
 def clean_svg(svg: str, title: str) -> str:
-    """Return Graphviz's SVG ready to inline: no prolog or comments, no ids that could clash, a title."""
+    """Return Graphviz's SVG ready to inline: no prolog or comments, no ids that could clash, a title.
+
+    The drawing is kept out of the site's search index (``data-search-exclude``, which the
+    theme's search honours): its texts are Graphviz's names for nodes, edges and clusters
+    (``def-F->eq-24``, ``cluster_pinhole``), and the list beside it says the same in words.
+    """
     svg = svg[svg.find("<svg") :]
     svg = re.sub(r"<!--.*?-->", "", svg, flags=re.DOTALL)
     svg = re.sub(r' id="[^"]*"', "", svg).replace("&#45;", "-")  # Graphviz writes every hyphen as an entity
-    svg = svg.replace("<svg ", f'<svg role="img" aria-label="{title}" class="lp-graph-svg" ', 1)
+    svg = svg.replace("<svg ", f'<svg role="img" aria-label="{title}" class="lp-graph-svg" data-search-exclude ', 1)
     return svg.strip()
 
 
