@@ -11,7 +11,7 @@ from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.graph import as_list, chapter_graph, clean_svg, paper_graph, reduce_edges, to_dot
-from litproof.mathjax import MathError
+from litproof.mathjax import MathError, MathRenderer
 from litproof.verify import Verifier, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -108,6 +108,16 @@ def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, re
     started = renderer.started
     [math] = renderer.render_many([(r"x_{\mathrm{graph}}", False)])  # the same process still renders math afterwards
     assert "<svg" in math and renderer.started == started
+
+
+def test_a_drawn_graph_is_served_from_the_cache_and_a_changed_one_is_drawn_afresh(renderer, tmp_path):
+    dot = 'digraph { "a" -> "b" }'
+    svg = renderer.render_dot(dot)
+    renderer.save()  # what close() writes, without stopping the shared process
+    second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=renderer.cache)
+    assert second.render_dot(dot) == svg and second.started == 0  # no node process: the cache drew it
+    with pytest.raises(OSError):  # another graph needs Graphviz, here a node that does not exist
+        second.render_dot('digraph { "a" -> "c" }')
 
 
 def test_a_broken_graph_fails_loudly(renderer):

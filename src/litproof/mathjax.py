@@ -18,6 +18,9 @@ Rendered formulas are kept in an optional JSON cache keyed by the script, the
 MathJax version and the speech locale, because speech costs far more than SVG.
 
 :meth:`MathRenderer.render_dot` lays out a Graphviz graph in the same process.
+Its drawings go in the same cache, by their DOT text (and the cache's key then
+holds @viz-js/viz's version too): a build whose formulas and graphs are all
+cached starts no node process.
 """
 
 from __future__ import annotations
@@ -71,17 +74,21 @@ class MathRenderer:
         self.cache = Path(cache) if cache else None
         self._stored: dict[str, dict[str, str]] = {}
         self._used: set[str] = set()
+        self._drawn: dict[str, str] = {}  # Graphviz SVG by the SHA-256 of its DOT text
+        self._drawn_used: set[str] = set()
         self._load()
 
     # -- the disk cache ------------------------------------------------------
 
     def _engine(self) -> str:
-        version = ""
-        package = self.node_modules / "mathjax" / "package.json"
-        if package.exists():
-            version = json.loads(package.read_text(encoding="utf-8")).get("version", "")
+        versions = []
+        for name in ("mathjax", "@viz-js/viz"):
+            package = self.node_modules / name / "package.json"
+            versions.append(
+                json.loads(package.read_text(encoding="utf-8")).get("version", "") if package.exists() else ""
+            )
         return hashlib.sha256(
-            json.dumps([SCRIPT.read_text(encoding="utf-8"), version, self.locale]).encode()
+            json.dumps([SCRIPT.read_text(encoding="utf-8"), *versions, self.locale]).encode()
         ).hexdigest()
 
     def _load(self) -> None:
@@ -93,12 +100,13 @@ class MathRenderer:
             return
         if data.get("engine") == self._engine():
             self._stored = data.get("formulas", {})
+            self._drawn = data.get("graphs", {})
             self.glyphs.update(data.get("glyphs", {}))
             self.css = data.get("css", "")
 
     def save(self) -> None:
         """Write the formulas rendered or reused by this renderer (and no others) to the cache."""
-        if self.cache is None or not self._used:
+        if self.cache is None or not (self._used or self._drawn_used):
             return
         self.cache.parent.mkdir(parents=True, exist_ok=True)
         formulas = {k: self._stored[k] for k in sorted(self._used) if k in self._stored}
@@ -107,6 +115,7 @@ class MathRenderer:
             "css": self.css,
             "formulas": formulas,
             "glyphs": dict(sorted(self.glyphs.items())),
+            "graphs": {k: self._drawn[k] for k in sorted(self._drawn_used) if k in self._drawn},
         }
         write_atomically(self.cache, json.dumps(data, sort_keys=True))
 
@@ -175,16 +184,20 @@ class MathRenderer:
         return [self.memo[f] for f in formulas]
 
     def render_dot(self, dot: str) -> str:
-        """Return Graphviz's SVG for the DOT text ``dot`` (laid out by @viz-js/viz in the same process)."""
+        """Return Graphviz's SVG for the DOT text ``dot`` (laid out by @viz-js/viz in the same process, or cached)."""
         if not (self.node_modules / "@viz-js" / "viz").is_dir():
             raise FileNotFoundError(f"@viz-js/viz is not installed under {self.node_modules}; run `npm ci`")
-        stdin, stdout = _pipes(self._start())
-        stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
-        stdin.flush()
-        reply = json.loads(stdout.readline())
-        if "error" in reply:
-            raise MathError(dot[:200], f"Graphviz: {reply['error']}")
-        return reply["svg"]
+        key = hashlib.sha256(dot.encode()).hexdigest()
+        if key not in self._drawn:
+            stdin, stdout = _pipes(self._start())
+            stdin.write(json.dumps({"id": "dot", "dot": dot}) + "\n")
+            stdin.flush()
+            reply = json.loads(stdout.readline())
+            if "error" in reply:
+                raise MathError(dot[:200], f"Graphviz: {reply['error']}")
+            self._drawn[key] = reply["svg"]
+        self._drawn_used.add(key)
+        return self._drawn[key]
 
     def close(self) -> None:
         """Stop the node process and write the cache."""
