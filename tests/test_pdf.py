@@ -8,6 +8,7 @@ vector path of every formula in Python.
 
 from __future__ import annotations
 
+import concurrent.futures
 import json
 import re
 from pathlib import Path
@@ -27,11 +28,17 @@ def _page_texts(path: Path) -> list[str]:
     return [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in pypdfium2.PdfDocument(str(path))]
 
 
-def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path):
+def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path, browser):
     strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
     remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
     result = build_pdf(
-        ROOT / "mkdocs.yml", built_site, tmp_path / "notes.pdf", strings, work_dir=tmp_path, remember=remember
+        ROOT / "mkdocs.yml",
+        built_site,
+        tmp_path / "notes.pdf",
+        strings,
+        work_dir=tmp_path,
+        remember=remember,
+        browser=browser,  # the run's Chromium (tests/conftest.py); the stale-map test starts one, as make pdf does
     )
     pages = _page_texts(result.path)
     text = " ".join(pages)
@@ -75,17 +82,24 @@ def _tiny_book(tmp_path: Path) -> tuple[Path, Path]:
     return config, tmp_path / "site"
 
 
-def test_a_stale_remembered_page_map_is_printed_over_until_its_numbers_stand_still(tmp_path):
+def test_a_stale_remembered_page_map_is_printed_over_until_its_numbers_stand_still(tmp_path, browser):
     strings = {"pdf_contents": "Contents", "page_ref": "p. {page}"}
     config, site = _tiny_book(tmp_path)
     remember = tmp_path / "pages.json"
     remember.write_text(json.dumps({"ch-a": 40, "ch-b": 41, "start": 40, "goal": 41}), encoding="utf-8")  # wrong
-    stale = build_pdf(config, site, tmp_path / "stale.pdf", strings, work_dir=tmp_path, remember=remember)
+    # this print starts a Chromium of its own, as make pdf does; on a thread of its own, since the run's
+    # Playwright (the browser fixture) holds this one
+    with concurrent.futures.ThreadPoolExecutor(1) as thread:
+        stale = thread.submit(
+            build_pdf, config, site, tmp_path / "stale.pdf", strings, work_dir=tmp_path, remember=remember
+        ).result()
     text = _page_texts(stale.path)
     beta = stale.chapter_pages["Beta"]
     assert stale.passes >= 2 and beta > stale.chapter_pages["Alpha"] + 1, stale
     assert "Goal" in text[beta - 1] and f"Beta {beta}" in text[1] and f"p. {beta}" in " ".join(text), text[:2]
     settled = json.loads(remember.read_text(encoding="utf-8"))
     assert settled["ch-b"] == beta and "40" not in json.dumps(settled)
-    again = build_pdf(config, site, tmp_path / "again.pdf", strings, work_dir=tmp_path, remember=remember)
+    again = build_pdf(
+        config, site, tmp_path / "again.pdf", strings, work_dir=tmp_path, remember=remember, browser=browser
+    )
     assert again.passes == 1 and again.chapter_pages == stale.chapter_pages

@@ -22,6 +22,7 @@ invisible text twin laid over it (as a scanned book's text layer is).
 
 from __future__ import annotations
 
+import contextlib
 import html
 import json
 import re
@@ -29,10 +30,13 @@ import time
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 from urllib.parse import urljoin, urlsplit
 
 from ._browser import chromium as default_chromium
+
+if TYPE_CHECKING:
+    from playwright.sync_api import Browser
 
 __all__ = ["Chapter", "PdfResult", "book_html", "build_pdf", "load_chapters"]
 
@@ -297,12 +301,16 @@ def build_pdf(
     work_dir: Path | None = None,
     max_passes: int = 4,
     remember: Path | None = None,
+    browser: Browser | None = None,
 ) -> PdfResult:
     """Print the book to ``out``; return its page count, the seconds it took and the passes it needed.
 
     ``remember`` is a JSON file of the page of every link target: read, when it exists, as the
     first pass's numbers, and written with the numbers the print settled on. It is only a
     starting point: whatever it holds, the book is printed until its numbers stand still.
+
+    ``browser`` is a Playwright browser already running, to print in a context of its own
+    (closed afterwards; the browser stays up); without one, ``chromium`` is started and stopped.
     """
     from playwright.sync_api import sync_playwright
 
@@ -325,9 +333,14 @@ def build_pdf(
     if remembered:  # the numbers the last print settled on: probably right, so print in full at once
         pages = remembered
     passes = count = 0
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
-        page = browser.new_page()
+    with contextlib.ExitStack() as stack:
+        if browser is None:
+            p = stack.enter_context(sync_playwright())
+            browser = p.chromium.launch(executable_path=browser_path, args=["--no-sandbox", "--disable-gpu"])
+            stack.callback(browser.close)
+        context = browser.new_context()
+        stack.callback(context.close)
+        page = context.new_page()
         # laid out for print from the start: page.pdf() then restyles and lays out the whole book
         # neither into print media nor back out of it (two passes over 2 MB of HTML, a third of a print)
         page.emulate_media(media="print")
@@ -356,7 +369,6 @@ def build_pdf(
             if found == pages and (passes > 1 or remembered):
                 break
             pages = found
-        browser.close()
     if remember is not None:
         from ._files import write_atomically
 
