@@ -170,7 +170,7 @@ def shot_pages(built_site, request) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def probes(built_site, server, browser, shot_pages):
+def probes(built_site, server, _one_tab, shot_pages):
     """Load every page once and look at it in each scheme and at each width; return what the probe saw.
 
     The key is (page, width, scheme). A page is loaded at the widest width,
@@ -183,12 +183,17 @@ def probes(built_site, server, browser, shot_pages):
     """
     SHOTS.mkdir(parents=True, exist_ok=True)
     seen = {}
-    context = browser.new_context(viewport={"width": max(WIDTHS), "height": 900})
     # one tab goes from page to page, as a reader's does: a new tab for each page cost a third of the
-    # pass's CPU (a renderer started, and the theme's scripts compiled, afresh each time)
-    page = context.new_page()
+    # pass's CPU (a renderer started, and the theme's scripts compiled, afresh each time); it is the
+    # run's tab (tests/conftest.py), which opens each page in whichever scheme it was left in
+    page = _one_tab
+    page.set_viewport_size({"width": max(WIDTHS), "height": 900})
     requests: list[str] = []
-    page.on("request", lambda r: requests.append(r.url))
+
+    def log(request) -> None:
+        requests.append(request.url)
+
+    page.on("request", log)
     for rel in site_pages(built_site):
         requests.clear()
         page.goto(server + rel, wait_until="load")
@@ -212,7 +217,8 @@ def probes(built_site, server, browser, shot_pages):
         page.wait_for_load_state("networkidle")  # by now, usually long since reached
         for key in [k for k in seen if k[0] == rel]:
             seen[key]["outside"] = [u for u in requests if not _local(u)]
-    context.close()
+    page.remove_listener("request", log)
+    page.evaluate("localStorage.clear()")  # the tab's next test finds no palette chosen
     timings = {
         f"{_name(rel)} {width}px {scheme}": {
             "load_ms": round(p["loadMs"] or 0),
