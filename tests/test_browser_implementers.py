@@ -15,13 +15,19 @@ ERRORS: list[str] = []
 
 
 @pytest.fixture(scope="module")
-def page(server, browser):
-    pg = browser.new_page(viewport={"width": 1280, "height": 900})
-    pg.on("pageerror", lambda e: ERRORS.append(str(e)))
+def page(server, _one_tab):
+    """The implementers' page in the run's tab (tests/conftest.py), its script errors logged while this module runs."""
+    pg = _one_tab
+    pg.set_viewport_size({"width": 1280, "height": 900})
+
+    def log(error) -> None:
+        ERRORS.append(str(error))
+
+    pg.on("pageerror", log)
     pg.goto(server + "implementers/", wait_until="load")  # the figure says when it is ready (below)
     pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
     yield pg
-    pg.close()
+    pg.remove_listener("pageerror", log)
 
 
 def figure_F() -> np.ndarray:
