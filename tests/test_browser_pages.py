@@ -393,6 +393,15 @@ def test_search_finds_a_claim_by_id_number_and_word(built_site):
     assert not gaps, f"search text with gaps where formulas were: {gaps[:5]}"
 
 
+def test_search_leaves_out_the_proof_drawers(built_site):
+    # a drawer's words are the same for every claim (how it was decided, its source file and listing, its
+    # re-run command): indexed, a search for "checker" or a file name listed every section of the notes
+    assert (built_site / "pinhole" / "index.html").read_text(encoding="utf-8").count("derivations/ch1") > 10
+    index = json.loads((built_site / "search" / "search_index.json").read_text(encoding="utf-8"))
+    drawers = [d["location"] for d in index["docs"] if "derivations/ch" in d["text"] or "c.claim(" in d["text"]]
+    assert not drawers, f"search entries that read a proof drawer: {drawers[:5]}"
+
+
 def test_figures_have_alt_text_in_words(built_site):
     for page in built_site.rglob("index.html"):
         for alt in re.findall(

@@ -599,7 +599,10 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
     rows.append(f'<pre class="lp-source"><code class="language-python">{html.escape(item.source.text())}</code></pre>')
     rerun = html.escape(ctx.rerun.format(id=item.id))
     rows.append(f'<p>{ctx.s("rerun")}</p><pre class="lp-rerun"><code>{rerun}</code></pre>')
-    return f'<details class="lp-proof"><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
+    # the drawer says how the claim was decided, where it is written and how to re-run it, in the same
+    # words for every claim: kept out of the search index (the theme's search honours the attribute),
+    # where it made a search for "checker" or "points" list every section of the notes
+    return f'<details class="lp-proof" data-search-exclude><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
 
 
 # -- counterexamples ----------------------------------------------------------------
