@@ -120,7 +120,8 @@ def tab(_one_tab):
     """Return a browser tab, 1280 by 900 px, that goes from test to test as a reader's tab goes from page to page.
 
     A new tab costs about a second and a half of CPU (a renderer started, the theme's scripts
-    compiled). A test that needs a context of its own (a system setting, a page error log) opens one.
+    compiled). A test that needs a context of its own (a system setting) opens one; one that listens
+    to the tab (a page error log, a request log) removes its listener when done.
     """
     _one_tab.set_viewport_size({"width": 1280, "height": 900})
     return _one_tab

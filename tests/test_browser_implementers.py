@@ -24,10 +24,12 @@ def page(server, _one_tab):
         ERRORS.append(str(error))
 
     pg.on("pageerror", log)
-    pg.goto(server + "implementers/", wait_until="load")  # the figure says when it is ready (below)
-    pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
-    yield pg
-    pg.remove_listener("pageerror", log)
+    try:
+        pg.goto(server + "implementers/", wait_until="load")  # the figure says when it is ready (below)
+        pg.wait_for_selector(".lp-epipolar.lp-epi-ready", state="attached", timeout=15000)
+        yield pg
+    finally:
+        pg.remove_listener("pageerror", log)
 
 
 def figure_F() -> np.ndarray:

@@ -194,31 +194,34 @@ def probes(built_site, server, _one_tab, shot_pages):
         requests.append(request.url)
 
     page.on("request", log)
-    for rel in site_pages(built_site):
-        requests.clear()
-        page.goto(server + rel, wait_until="load")
-        # Material keeps the palette a reader chose from page to page, so a page opens in the scheme the
-        # page before it ended in: that scheme's two looks come first, and the palette switches once
-        loaded = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-        looks = sorted(LOOKS, key=lambda look: PALETTE[look[0]] != loaded)
-        for scheme, width in looks:
-            page.set_viewport_size({"width": width, "height": 900})
-            _palette(page, scheme)
-            page.evaluate(SETTLE)
-            p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
-            p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
-            if (scheme, width) == looks[0]:  # what the page holds, the same in every look
-                errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
-            p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
-            seen[rel, width, scheme] = p
-            if (scheme, width) in SHOTS_OF and rel in shot_pages:
-                tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
-                page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
-        page.wait_for_load_state("networkidle")  # by now, usually long since reached
-        for key in [k for k in seen if k[0] == rel]:
-            seen[key]["outside"] = [u for u in requests if not _local(u)]
-    page.remove_listener("request", log)
-    page.evaluate("localStorage.clear()")  # the tab's next test finds no palette chosen
+    try:
+        for rel in site_pages(built_site):
+            requests.clear()
+            page.goto(server + rel, wait_until="load")
+            # Material keeps the palette a reader chose from page to page, so a page opens in the scheme the
+            # page before it ended in: that scheme's two looks come first, and the palette switches once
+            loaded = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+            looks = sorted(LOOKS, key=lambda look: PALETTE[look[0]] != loaded)
+            for scheme, width in looks:
+                page.set_viewport_size({"width": width, "height": 900})
+                _palette(page, scheme)
+                page.evaluate(SETTLE)
+                p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
+                p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
+                if (scheme, width) == looks[0]:  # what the page holds, the same in every look
+                    errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
+                p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
+                seen[rel, width, scheme] = p
+                if (scheme, width) in SHOTS_OF and rel in shot_pages:
+                    tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
+                    page.screenshot(path=str(_shot(rel, scheme, width, "png" if tall else "jpg")), full_page=True)
+            page.wait_for_load_state("networkidle")  # by now, usually long since reached
+            for key in [k for k in seen if k[0] == rel]:
+                seen[key]["outside"] = [u for u in requests if not _local(u)]
+    finally:
+        page.remove_listener("request", log)
+        # the tab's next test finds no palette chosen (quietly: an error here would hide the pass's own)
+        page.evaluate("() => { try { localStorage.clear(); } catch (e) { /* no page of the site is open */ } }")
     timings = {
         f"{_name(rel)} {width}px {scheme}": {
             "load_ms": round(p["loadMs"] or 0),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -113,11 +114,24 @@ def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, re
 def test_a_drawn_graph_is_served_from_the_cache_and_a_changed_one_is_drawn_afresh(renderer, tmp_path):
     dot = 'digraph { "a" -> "b" }'
     svg = renderer.render_dot(dot)
+    renderer.render_many([("x", False)])  # a build that rendered no formula leaves the cache as it was
     renderer.save()  # what close() writes, without stopping the shared process
     second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=renderer.cache)
     assert second.render_dot(dot) == svg and second.started == 0  # no node process: the cache drew it
     with pytest.raises(OSError):  # another graph needs Graphviz, here a node that does not exist
         second.render_dot('digraph { "a" -> "c" }')
+    second.save()  # a build that drew its graphs and failed before its first formula: the cache stays whole
+    assert json.dumps(["x", False]) in json.loads(renderer.cache.read_text(encoding="utf-8"))["formulas"]
+
+
+def test_the_cache_is_keyed_by_the_graphviz_version_too(tmp_path):
+    def engine(viz: str) -> str:
+        for name, version in (("mathjax", "4.0.0"), ("@viz-js/viz", viz)):
+            (tmp_path / viz / name).mkdir(parents=True)
+            (tmp_path / viz / name / "package.json").write_text(f'{{"version": "{version}"}}', encoding="utf-8")
+        return MathRenderer(tmp_path / viz)._engine()
+
+    assert engine("3.1.0") != engine("3.2.0")  # another Graphviz may lay a graph out otherwise
 
 
 def test_a_broken_graph_fails_loudly(renderer):

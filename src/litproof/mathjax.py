@@ -105,8 +105,8 @@ class MathRenderer:
             self.css = data.get("css", "")
 
     def save(self) -> None:
-        """Write the formulas rendered or reused by this renderer (and no others) to the cache."""
-        if self.cache is None or not (self._used or self._drawn_used):
+        """Write the formulas and graphs rendered or reused by this renderer (and no others) to the cache."""
+        if self.cache is None or not self._used:  # a build that failed before its first formula keeps the cache
             return
         self.cache.parent.mkdir(parents=True, exist_ok=True)
         formulas = {k: self._stored[k] for k in sorted(self._used) if k in self._stored}
