@@ -143,7 +143,23 @@ def mathjax(tmp_path_factory):
 #: The modules that take longest, in the order they start. pytest-xdist hands each worker two
 #: modules at first (the 1st and 3rd to one, the 2nd and 4th to the other), so one worker builds
 #: the site and looks at every page while the other runs the mutation tests, then prints the PDF.
-FIRST = ("test_browser_pages.py", "test_content.py", "test_layering.py", "test_pdf.py")
+#: The next ones go, longest first, to whichever worker is free, so that the run ends on small
+#: modules and both workers finish together.
+FIRST = (
+    "test_browser_pages.py",
+    "test_content.py",
+    "test_layering.py",
+    "test_pdf.py",
+    "test_ledger_site.py",
+    "test_browser.py",
+    "test_mkdocs_plugin.py",
+    "test_soundness.py",
+    "test_browser_implementers.py",
+    "test_reference.py",
+    "test_rings.py",
+    "test_graph.py",
+    "test_opencv.py",
+)
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
