@@ -90,7 +90,7 @@ def server(built_site):
 
 @pytest.fixture(scope="session")
 def browser():
-    """Return Debian's chromium, driven by playwright: one per run (per worker under pytest-xdist).
+    """Return the Chromium that ``litproof._browser`` chooses, driven by playwright: one per run (per worker).
 
     Each test opens its own context or page and closes it; launching the browser once, not once a
     module, saves about a second of CPU a module.

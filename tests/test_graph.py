@@ -111,7 +111,7 @@ def test_graphviz_lays_out_coloured_linked_nodes_in_the_mathjax_process(book, re
     assert "<svg" in math and renderer.started == started
 
 
-def test_a_drawn_graph_is_served_from_the_cache_and_a_changed_one_is_drawn_afresh(renderer, tmp_path):
+def test_a_drawn_graph_is_served_from_the_cache_and_a_changed_one_is_drawn_afresh(renderer):
     dot = 'digraph { "a" -> "b" }'
     svg = renderer.render_dot(dot)
     renderer.render_many([("x", False)])  # a build that rendered no formula leaves the cache as it was

@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING, Any
 from urllib.parse import urljoin, urlsplit
 
 from ._browser import chromium as default_chromium
+from ._files import write_atomically
 
 if TYPE_CHECKING:
     from playwright.sync_api import Browser
@@ -370,8 +371,6 @@ def build_pdf(
                 break
             pages = found
     if remember is not None:
-        from ._files import write_atomically
-
         write_atomically(remember, json.dumps(dict(pages), sort_keys=True))  # {} if no pass ran
     return PdfResult(
         out, count, time.perf_counter() - start, passes, {c.title: pages.get(f"ch-{c.slug}", 0) for c in chapters}
