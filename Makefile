@@ -52,7 +52,7 @@ test: setup
 	$(BIN)/python -m pytest -n auto --dist loadfile --no-loadscope-reorder
 
 ## check: lint and the fast tier (no mutation tests, no site build, no browser), in three processes at once
-check: $(PY_OK)
+check: setup
 	@$(MAKE) --no-print-directory -j3 $(if $(filter output-sync,$(.FEATURES)),--output-sync=target) \
 		lint check-content check-engine
 
@@ -71,10 +71,10 @@ CHECK_CONTENT := derivations src tests/test_content.py tests/test_errata.py test
                  tests/test_reference.py tests/test_opencv.py tests/test_mathjax.py tests/test_graph.py \
                  tests/test_indices.py tests/test_checker.py tests/test_render.py
 
-check-content: $(PY_OK)
+check-content: setup
 	$(BIN)/python -m pytest $(FAST) $(CHECK_CONTENT)
 
-check-engine: $(PY_OK)
+check-engine: setup
 	$(BIN)/python -m pytest $(FAST) tests $(addprefix --ignore=,$(filter tests/%,$(CHECK_CONTENT)))
 
 ## lint: ruff (lint and format) over the engine, the content, the tests and the benchmarks; mypy over the engine
