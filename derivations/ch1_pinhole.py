@@ -179,14 +179,6 @@ c.departure(
     ),
     uses=("def-alpha-printed", "def-alpha", "eq-2-v", "def-K"),
 )
-c.departure(
-    "dep-pixel-sizes-may-differ",
-    title="Pixel sizes that 'differ'",
-    printed="The text under (2) assumes that the pixel width and height differ.",
-    used="Any positive pixel width and height, square pixels included.",
-    why="Nothing needs the sizes to differ, and every claim that involves them holds when they agree; the condition is read as 'need not be equal'.",
-    uses=("def-alpha", "eq-2-v", "eq-1-v-general"),
-)
 
 # -- (3)-(4): matrices and homogeneous vectors --------------------------------
 
@@ -270,9 +262,12 @@ c.departure(
 c.departure(
     "dep-scene-point-bar",
     title="A bar on the scene point",
-    printed="In (9)-(12) the scene point carries a bar.",
-    used="The plain three-vector of the scene point.",
-    why="In the paper's notation (4) a bar marks a homogeneous vector, but the block of the camera matrix is 3 x 3 and acts on the ordinary point.",
+    printed="From (9) to (12) the scene point carries a bar, where (1)-(6) wrote it without one.",
+    used="One symbol for the scene point throughout, without a bar.",
+    why=(
+        "The paper's bars do not mark one kind of vector: the image vector of (4) is homogeneous, while the last column of (6) "
+        "and the vector of (15) are ordinary three-vectors. A new mark on the same point reads as a new object, so the notes keep the symbol of (1)."
+    ),
     section="fundamental",
     uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2", "eq-12"),
 )

@@ -88,9 +88,10 @@
   status: departure
 - at: "§1, under (2)"
   section: pinhole
-  says: "The pixel width and height are assumed to differ."
-  ids: [dep-pixel-sizes-may-differ]
-  status: departure
+  says: "The pixel sizes along the two axes are taken to differ, which is why the aspect ratio enters (2)."
+  ids: [def-alpha, eq-2-v]
+  status: checked
+  why: "This is the paper's reason for the aspect ratio, not a slip. Every claim that involves the two sizes holds for any positive ones, equal ones included."
 - at: "§1, eq. (3)"
   section: pinhole
   eq: "(3)"
@@ -165,7 +166,7 @@
   status: checked
 - at: "§2, eqs. (9)–(12)"
   section: fundamental
-  says: "The scene point is written with a bar, the paper's mark of a homogeneous vector."
+  says: "The scene point is written with a bar from (9) on, where (1)–(6) wrote it without one."
   ids: [dep-scene-point-bar]
   status: departure
 - at: "§2, eq. (10)"
