@@ -146,12 +146,12 @@
   status: departure
 - at: "§1, under (8)"
   section: pinhole
-  says: "A homogeneous image vector can be read as the set of points of that ray; the notes keep the form (7) so as not to lose constant factors."
+  says: "A homogeneous image vector can be read as the set of the points on that ray (or as one of them); the paper goes on with the form (7), to show which constant stands where and to keep the 'inessential' constant factors."
   status: prose
   why: "An interpretation and a choice of form; (8) is what is checked."
 - at: "§1, last paragraph"
   section: pinhole
-  says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no lens distortion."
+  says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no 'spherical' distortion of the lens, of the 'barrel' kind."
   ids: [principal-point]
   status: checked
   why: "The principal point can be checked; the other two assumptions are about the hardware, which the model leaves out."
@@ -218,7 +218,7 @@
   why: "True when the two columns are not parallel; the witness shows the condition is needed."
 - at: "§2, after (14)"
   section: fundamental
-  says: "It is done twice: a slow way with divisions, and a compact one without, since every division raises the question of a zero denominator."
+  says: "It is done twice: first in a way that shows a less prepared reader where each step comes from and why, then more compactly, by solving the vector equation without divisions, each of which raises the question of a zero denominator."
   status: prose
   why: "A plan of what follows."
 
