@@ -533,6 +533,14 @@ c.departure(
     uses=("a2-cols-n3", "a2-3x3-cols", "a2-3x3-rows"),
 )
 c.departure(
+    "dep-a4-rows-only",
+    title="Rows, or columns, under (a.4)",
+    printed="Under (a.4): swapping a pair of indices, in the first symbol or in the second, amounts to swapping rows of the determinant.",
+    used="The first symbol's indices label the rows, the second's the columns: a swap in the second symbol swaps two columns.",
+    why="Each delta takes its row from its first index and its column from its second. Either swap changes the sign, as the two checked claims show.",
+    uses=("a4-swap-rows", "a4-swap-cols"),
+)
+c.departure(
     "dep-a5-middle",
     title="The middle line of (a.5)",
     printed="The middle of (a.5) writes 1, 0, 0 in the first column while still summing over i.",

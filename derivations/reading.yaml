@@ -499,6 +499,11 @@
   ids: [a4-swap-rows, a4-swap-cols, a4-repeat, a9-1]
   status: checked
   why: "The properties are checked, and (a.9) checks the product with c = 1; that the properties force a constant multiple is argued in words."
+- at: "App. A §4, under (a.4)"
+  section: appendix-a
+  says: "A swap of two indices, in either symbol, is a swap of two rows of the determinant."
+  ids: [dep-a4-rows-only, a4-swap-rows, a4-swap-cols]
+  status: departure
 - at: "App. A §4, eq. (a.5)"
   section: appendix-a
   eq: "(a.5)"
