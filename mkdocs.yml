@@ -78,3 +78,5 @@ watch:
   - derivations
 extra_javascript:
   - assets/ledger.js
+validation:
+  anchors: warn
