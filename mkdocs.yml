@@ -7,6 +7,9 @@ strict: true
 exclude_docs: |
   strings/
   vectors/*.md
+# the per-chapter dependency graphs are reached from the whole paper's graph, not from the nav
+not_in_nav: |
+  graphs/*.md
 theme:
   name: material
   font: false
