@@ -67,8 +67,15 @@ def built_site(tmp_path_factory) -> Path:
             if run.returncode != 0:
                 failed.write_text(f"mkdocs build --strict failed:\n{run.stdout}\n{run.stderr}", encoding="utf-8")
                 pytest.fail(failed.read_text(encoding="utf-8"), pytrace=False)
+            (shared / "site.log").write_text(run.stderr, encoding="utf-8")
             (out / ".built").touch()
     return out
+
+
+@pytest.fixture
+def built_site_log(built_site: Path) -> str:
+    """Return what the run's ``mkdocs build --strict`` printed (its log goes to standard error)."""
+    return (built_site.parent / "site.log").read_text(encoding="utf-8")
 
 
 @pytest.fixture(scope="session")

@@ -82,3 +82,16 @@ def test_report_lists_every_shown_item(built_site):
     claims = {i for i, e in entries.items() if e["kind"] in {"claim", "derivation"}}
     assert claims <= shown, f"not shown on any page: {sorted(claims - shown)}"
     assert report["failures"] == []
+
+
+# MkDocs' own lines on a clean build; anything else it logs is a message for the author
+OWN_LINES = re.compile(r"Cleaning site directory|Building documentation to directory|Documentation built in")
+
+
+def test_a_clean_build_prints_nothing_but_its_own_lines(built_site_log):
+    said = [
+        line
+        for line in built_site_log.splitlines()
+        if re.match(r"\s*(INFO|WARNING|ERROR|DEBUG)\b", line) and not OWN_LINES.search(line)
+    ]
+    assert not said, "a clean mkdocs build printed more than its own lines:\n" + "\n".join(said)

@@ -20,6 +20,7 @@ import hashlib
 import importlib
 import inspect
 import logging
+import posixpath
 import re
 import shutil
 import string
@@ -236,6 +237,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             id: ("" if src == page.file.src_uri else get_relative_url(self.page_urls[src], here))
             for id, src in self.shown.items()
         }
+        folder = posixpath.dirname(page.file.src_uri) or "."
+        sources = {
+            id: ("" if src == page.file.src_uri else posixpath.relpath(src, folder)) for id, src in self.shown.items()
+        }
         figure_url: dict[str, str] = {}
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
@@ -249,6 +254,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             figure_url,
             source_url=self.source_url,
             used_by=self.used_by,
+            sources=sources,
         )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:

@@ -182,6 +182,9 @@ class PageContext:
     source_url: str | None = None
     used_by: dict[str, list[str]] = field(default_factory=dict)
     """For each id, the items that use it directly (:func:`litproof.ledger.used_by`)."""
+    sources: dict[str, str] = field(default_factory=dict)
+    """For each id shown on another page, that page's Markdown file relative to this one (``pinhole.md``):
+    the target of a claim link in the prose, which MkDocs then resolves and checks, anchor included."""
 
     def s(self, key: str) -> str:
         """Return the reader-facing string ``key``."""
@@ -997,7 +1000,8 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
                 what = f"link text {words!r} shows {number}, but {owner_id} is {labelled}"
                 raise RenderError(ctx.page, line, f"{what}; write [](claim:{id}) to print its label")
         words = words or _label(owner)
-        base = ctx.anchors.get(id) if id in ctx.anchors else ctx.anchors.get(owner.id, "")
+        links = ctx.sources or ctx.anchors
+        base = links.get(id) if id in links else links.get(owner.id, "")
         return f"[{words}]({base}#{anchor(id)})"
 
     return LINK.sub(swap, text)
