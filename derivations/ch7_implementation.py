@@ -15,6 +15,7 @@ Main definitions
 ----------------
 * impl-def-A, impl-def-xbar      the pixel map x = N u + c_x, y = N v + c_y
 * impl-def-tvec, impl-def-tvec1, impl-def-tvec2   OpenCV's tvec = -R t
+* impl-def-P-px                  the camera matrix in pixels, A_f M_f
 * impl-def-E                     the essential matrix E = [t]x R
 * impl-def-F-px                  the fundamental matrix in pixels, A_2^-T F A_1^-1
 * impl-def-W                     g f^T - f g^T, the scale-free mismatch of two matrices
@@ -28,6 +29,7 @@ Main statements
 * impl-pixel-edges         sensor edges u = -1/2, 1/2 are pixel edges -1/2, N - 1/2 when c_x = (N - 1)/2
 * impl-K-pixels            pixel_map_mul_calibration_eq_opencv_camera_matrix : A K = (f_x, f_y, c_x, c_y)
 * impl-opencv-P            camera_matrix_eq_calibration_mul_rotation_and_tvec : M = K (R | tvec)
+* impl-P-px-opencv         pixel_camera_matrix_eq_opencv_camera_matrix_mul_rotation_and_tvec : A M = (A K) (R | tvec)
 * impl-relative-pose       camera_2_coordinates_eq_relative_pose_of_camera_1_coordinates
 * impl-relative-tvec       relative_translation_eq_tvec_2_sub_rotation_mul_tvec_1
 * impl-F-from-E            fundamental_eq_det_K2_mul_K2_inv_transpose_mul_essential_mul_K1_inv
@@ -109,6 +111,12 @@ c.claim(
 
 tvec = c.define("impl-def-tvec", vector("tvec_f", r"\mathbf{t}^{\mathrm{cv}}_f"), -MatMul(pinhole.R, pinhole.t), name="opencv_tvec_eq_neg_rotation_mul_centre")
 c.claim("impl-opencv-P", eq(pinhole.M, MatMul(pinhole.K, HStack(pinhole.R, tvec))), name="camera_matrix_eq_calibration_mul_rotation_and_tvec")
+P_px = c.define("impl-def-P-px", matrix("P_px", r"\mathbf{P}^{\mathrm{px}}_f", 3, 4), MatMul(A, pinhole.M), name="pixel_camera_matrix_eq_pixel_map_mul_camera_matrix")
+c.claim(
+    "impl-P-px-opencv",
+    eq(P_px, MatMul(MatMul(A, pinhole.K), HStack(pinhole.R, tvec))),
+    name="pixel_camera_matrix_eq_opencv_camera_matrix_mul_rotation_and_tvec",
+)
 
 tvec1 = c.define("impl-def-tvec1", vector("tvec_1", r"\mathbf{t}^{\mathrm{cv}}_1"), -MatMul(R1, t1), name="opencv_tvec_1_eq_neg_rotation_mul_centre")
 tvec2 = c.define("impl-def-tvec2", vector("tvec_2", r"\mathbf{t}^{\mathrm{cv}}_2"), -MatMul(R2, t2), name="opencv_tvec_2_eq_neg_rotation_mul_centre")

@@ -3,7 +3,7 @@
 Each camera pair is given by rational quaternions, centres and sensor numbers.
 Every published number is computed by substituting those rationals into the
 SymPy definitions the checker proved (def-R, def-K, def-F, def-e1, impl-def-F-px,
-impl-def-r, impl-def-sampson, ...), so it is exact. The files are committed and
+impl-def-P-px, impl-def-r, impl-def-sampson, ...), so it is exact. The files are committed and
 ``tests/test_reference.py`` regenerates them and requires byte equality.
 
 Regenerate with ``.venv/bin/python -m reference.vectors --write``.
@@ -20,7 +20,7 @@ from fractions import Fraction
 from functools import cache
 from pathlib import Path
 
-from sympy import ImmutableMatrix, Rational
+from sympy import ImmutableMatrix, MatMul, Rational
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "vectors"
@@ -191,10 +191,12 @@ def camera_values(cam: Camera):
     R = model_value(pinhole.R, point)
     K = model_value(pinhole.K, optics)
     cx, cy = cam.pp()
-    A = model_value(impl.A, {pinhole.N: R_(cam.width), impl.cx: cx, impl.cy: cy})
-    Kpx = model_value(pinhole.K, optics)
-    Kpx = A * Kpx
-    return {"R": R, "K": K, "A": A, "K_pixels": Kpx, "Q": K * R, "t": ImmutableMatrix([R_(x) for x in cam.centre])}
+    pixels = {pinhole.N: R_(cam.width), impl.cx: cx, impl.cy: cy}
+    A = model_value(impl.A, pixels)
+    Kpx = model_value(MatMul(impl.A, pinhole.K), {**optics, **pixels})  # impl-K-pixels
+    t = ImmutableMatrix([R_(x) for x in cam.centre])
+    P_px = model_value(impl.P_px, {**point, **optics, **pixels, pinhole.t: t})  # impl-def-P-px = K_pixels (R | tvec)
+    return {"R": R, "K": K, "A": A, "K_pixels": Kpx, "Q": K * R, "t": t, "P_pixels": P_px}
 
 
 @cache
@@ -282,7 +284,7 @@ def document() -> dict:
             for key in ("R", "t", "K", "A", "K_pixels", "Q"):
                 entry[key] = _matrix(cam[key], _exact)
             entry["tvec"] = _matrix(-cam["R"] * cam["t"], _exact)
-            _both("P_pixels", cam["K_pixels"].row_join(-cam["K_pixels"] * cam["R"] * cam["t"]), entry)
+            _both("P_pixels", cam["P_pixels"], entry)
             cams.append(entry)
         item = {"name": pair.name, "description": pair.description, "short": pair.short, "cameras": cams}
         for key in ("F", "F_pixels", "e1", "e2", "e1_pixels", "e2_pixels"):
@@ -303,8 +305,13 @@ def document() -> dict:
         "conventions": {
             "constraint": "x2^T F x1 = 0, as OpenCV findFundamentalMat(pts1, pts2)",
             "F": "centred coordinates: F = [Q2 (t1 - t2)]x Q2 Q1^-1 with Q = K R",
-            "F_pixels": "A2^-T F A1^-1, pixels x = N u + c_x, y = N v + c_y, rows downward",
-            "camera": "R has rows i, j, k (camera axes in world coordinates); t is the centre; tvec = -R t; P_pixels = K_pixels (R | tvec)",
+            "F_pixels": "A2^-T F A1^-1, pixels x = N u + c_x, y = N v + c_y, rows downward (A maps centred coordinates to pixels); "
+            "the site's formula applied to the pixel cameras, [P2_pixels (c1; 1)]x Q2_pixels Q1_pixels^-1, is det(A2) F_pixels",
+            "camera": "quaternion (w, x, y, z), not normalised: R is the transpose of its rotation matrix, so R has rows i, j, k "
+            "(camera axes in world coordinates); rvec = Rodrigues(R); t is the centre; tvec = -R t; Q = K R; K_pixels = A K; "
+            "P_pixels = K_pixels (R | tvec)",
+            "epipoles": "e1 = Q1 (t2 - t1), the image of centre 2 in camera 1, and e2 = Q2 (t1 - t2), the image of centre 1 in camera 2, "
+            "with these signs and not normalised; e1_pixels = A1 e1, e2_pixels = A2 e2; F e1 = 0, F^T e2 = 0",
             "distances": "squared, in pixels^2, for the pixel points and F_pixels: residual = x2^T F_pixels x1, Sampson (HZ 11.9), symmetric (HZ 11.10)",
         },
         "pairs": pairs,
@@ -389,12 +396,12 @@ def _epipole(e) -> str:
 
 def table_md(doc: dict) -> str:
     lines = [
-        "| pair | what it exercises | e1 (pixels) | e2 (pixels) | centred F_33 | Sampson distance of the moved points (pixels) |",
+        "| pair | what it exercises | e1 (pixels) | e2 (pixels) | centred F_33 | squared Sampson distance of the moved points (pixels squared) |",
         "| --- | --- | --- | --- | --- | --- |",
     ]
     for pair in doc["pairs"]:
         moved = [r for r in pair["correspondences"] if r["kind"] == "perturbed"]
-        res = ", ".join(_g(r["sampson_float"] ** 0.5) for r in moved)
+        res = ", ".join(_g(r["sampson_float"]) for r in moved)  # squared, as in the JSON and OpenCV's sampsonDistance
         f33 = pair["F"][2][2] if len(pair["F"][2][2]) < 18 else _g(pair["F_float"][2][2])
         e1, e2 = _epipole(pair["e1_pixels_float"]), _epipole(pair["e2_pixels_float"])
         lines.append(f"| `{pair['name']}` | {pair['short']} | {e1} | {e2} | `{f33}` | {res} |")
