@@ -7,7 +7,14 @@ Conventions (the chapter "For implementers" checks each one):
 * ``F`` satisfies ``x2^T F x1 = 0``, as OpenCV's ``findFundamentalMat(pts1, pts2)``;
 * points are rows: ``N x 2`` (pixels, ``w = 1``) or ``N x 3`` (homogeneous);
 * distances are squared, in the units of the points, as OpenCV's ``sampsonDistance``
-  and Hartley-Zisserman (11.9), (11.10).
+  and Hartley-Zisserman (11.9), (11.10);
+* ``epipoles`` returns unit vectors whose last nonzero entry is positive (the
+  published vectors' ``e1 = Q1 (t2 - t1)`` and ``e2 = Q2 (t1 - t2)`` keep their own sign).
+
+Integer arrays are taken as float64. Where a value has no meaning the row is NaN,
+with no warning: an epipolar line of a point at its epipole, a distance of a point
+at infinity (``w = 0``), and a distance whose denominator vanishes because a point
+sits at its epipole (0/0).
 
 Every function works on float64 arrays and, unchanged, on NumPy object arrays of
 exact numbers (``fractions.Fraction``, or SymPy ``Rational`` where a square root is
@@ -42,6 +49,12 @@ RTOL = 1e-13
 
 class DegenerateError(ValueError):
     """The input has no fundamental matrix: the centres coincide, or F has rank below two."""
+
+
+def _array(a):
+    """Return ``a`` as an array; integers and booleans as float64 (their results are not integers)."""
+    a = np.asarray(a)
+    return a.astype(np.float64) if a.dtype.kind in "biu" else a
 
 
 def skew(a):
@@ -91,7 +104,7 @@ def fundamental_from_cameras(Q1, t1, Q2, t2, rtol=RTOL):
     same F in exact arithmetic but cancels digits when the centres are far from the
     origin. Raises DegenerateError when |t1 - t2| <= rtol max(|t1|, |t2|).
     """
-    Q1, t1, Q2, t2 = (np.asarray(a) for a in (Q1, t1, Q2, t2))
+    Q1, t1, Q2, t2 = (_array(a) for a in (Q1, t1, Q2, t2))
     baseline = t1 - t2
     if _sumsq(baseline) <= rtol**2 * max(_sumsq(t1), _sumsq(t2)):
         raise DegenerateError("the camera centres coincide: F = 0, and the images are related by the homography H12")
@@ -104,7 +117,7 @@ def fundamental_from_projections(P1, P2, rtol=RTOL):
     Camera 1's centre is -Q1^-1 q1; its image P2 (c1; 1) in camera 2 is the epipole e2.
     Raises DegenerateError when |e2| is at the rounding level of Q2 c1 and q2.
     """
-    P1, P2 = np.asarray(P1), np.asarray(P2)
+    P1, P2 = _array(P1), _array(P2)
     Q1, q1, Q2, q2 = P1[:, :3], P1[:, 3], P2[:, :3], P2[:, 3]
     Q1_inv = _inv3(Q1)
     moved = Q2 @ (-(Q1_inv @ q1))
@@ -126,8 +139,10 @@ def epipoles(F, rtol=RTOL):
 
     adj F = -det(H12) e1 e2^T: its largest column is e1, its largest row is e2. No
     entry is divided by e3, so an epipole at infinity (e3 = 0) is returned as it is.
+    The sign: each is scaled so that its last nonzero entry is positive, so e3 > 0
+    for a finite epipole (F fixes an epipole only up to a factor of either sign).
     """
-    F = np.asarray(F)
+    F = _array(F)
     adj = adjugate3(F)
     cols, rows = (adj**2).sum(axis=0), (adj**2).sum(axis=1)
     if max(cols) <= rtol**2 * _sumsq(F) ** 2:
@@ -155,15 +170,21 @@ def _line(G, x, y, w, rows=3):
     return out
 
 
-def _blocked(kernel, F, x1, x2):
-    """Apply a row-wise kernel to corresponding rows, BLOCK rows at a time."""
-    F, x1, x2 = np.asarray(F), np.asarray(x1), np.asarray(x2)
+def _blocked(kernel, F, x1, x2, *args):
+    """Apply a row-wise kernel to corresponding rows, BLOCK rows at a time (``args`` passed on to each block)."""
+    F, x1, x2 = _array(F), _array(x1), _array(x2)
     if len(x1) <= BLOCK:
-        return kernel(F, x1, x2)
+        return kernel(F, x1, x2, *args)
     out = np.empty(len(x1), dtype=np.result_type(F, x1, x2))
     for start in range(0, len(x1), BLOCK):
-        out[start : start + BLOCK] = kernel(F, x1[start : start + BLOCK], x2[start : start + BLOCK])
+        out[start : start + BLOCK] = kernel(F, x1[start : start + BLOCK], x2[start : start + BLOCK], *args)
     return out
+
+
+def _floors(F, x1, x2, rtol):
+    """Return rtol^2 |F|^2 and the size bounds of both sets of points: below that, a line is rounding noise."""
+    F, x1, x2 = _array(F), _array(x1), _array(x2)
+    return F, x1, x2, rtol**2 * _sumsq(F), _size_sq(x1), _size_sq(x2)
 
 
 def _apply(G, x):
@@ -171,9 +192,54 @@ def _apply(G, x):
     return np.stack(_line(G, *_columns(np.asarray(x))), axis=-1)
 
 
-def _dehomogenised(x):
-    x = np.asarray(x)
-    return x if x.shape[-1] == 2 else x[:, :2] / x[:, 2:3]
+def _finite(x):
+    """Return the columns x, y of points with w = 1, and where w = 0 (at infinity; divided by 1), or None for N x 2."""
+    if x.shape[-1] == 2:
+        return x[:, 0], x[:, 1], None
+    w = x[:, 2]
+    at_infinity = np.asarray(w == 0, dtype=bool)
+    w = np.where(at_infinity, 1, w) if at_infinity.any() else w
+    return x[:, 0] / w, x[:, 1] / w, at_infinity
+
+
+def _size_sq(x):
+    """Return a bound on |(x, y, 1)|^2 over points given as N x 2, or None for N x 3 (bounded block by block)."""
+    if x.shape[-1] != 2 or not len(x):
+        return None
+    big = max(x.max(), -x.min())
+    return 2 * big * big + 1
+
+
+def _block_size_sq(size, X, Y):
+    """Return ``size``, or the bound of this block's dehomogenised points when it is None."""
+    if size is not None:
+        return size
+    if not len(X):
+        return 1
+    big = max(X.max(), -X.min(), Y.max(), -Y.min())
+    return 2 * big * big + 1
+
+
+def _undefined(den, floor, *masks):
+    """Return where ``den <= floor`` or a mask is set (None: no point at infinity), or None when nowhere."""
+    low = den.min() <= floor if len(den) else False
+    masks = [m for m in masks if m is not None and m.any()]
+    if not low and not masks:
+        return None
+    out = np.asarray(den <= floor, dtype=bool)
+    for m in masks:
+        out |= m
+    return out
+
+
+def _divided(num, den, undefined):
+    """Return num / den, NaN where ``undefined`` (no 0/0, no warning); in place when nothing is undefined (None)."""
+    if undefined is None:
+        num /= den
+        return num
+    out = num / np.where(undefined, 1, den)
+    out[undefined] = np.nan
+    return out
 
 
 def epipolar_lines(F, points, which=1, rtol=RTOL):
@@ -183,9 +249,9 @@ def epipolar_lines(F, points, which=1, rtol=RTOL):
     lines F^T x2 in image 1 (OpenCV's computeCorrespondEpilines(points, which, F)).
     A point at the epipole has no line: where sqrt(a^2 + b^2) <= rtol |F| |x| the row is NaN.
     """
-    F = np.asarray(F)
+    F = _array(F)
     G = F if which == 1 else F.T
-    x = np.asarray(points)
+    x = _array(points)
     lines = _apply(G, x)
     norm_sq = lines[:, 0] ** 2 + lines[:, 1] ** 2
     size_sq = (x**2).sum(axis=1) + (1 if x.shape[-1] == 2 else 0)
@@ -216,10 +282,10 @@ def algebraic_residual(F, x1, x2):
     return _blocked(_residual, F, x1, x2)
 
 
-def _sampson(F, x1, x2):
-    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
-    X, Y = x2[:, 0], x2[:, 1]
-    a2, b2, c2 = _line(F, x1[:, 0], x1[:, 1], 1)  # l2 = F x1
+def _sampson(F, x1, x2, scale, size1, size2):
+    X1, Y1, far1 = _finite(x1)
+    X, Y, far2 = _finite(x2)
+    a2, b2, c2 = _line(F, X1, Y1, 1)  # l2 = F x1
     a1, b1 = _line(F.T, X, Y, 1, rows=2)  # l1 = F^T x2
     r = a2 * X
     r += b2 * Y
@@ -229,36 +295,50 @@ def _sampson(F, x1, x2):
     a2 += b2
     a2 += a1
     a2 += b1
+    # both points at their epipoles: both lines vanish (to rounding), and r^2 / |grad|^2 is 0/0
+    floor = scale * (_block_size_sq(size1, X1, Y1) + _block_size_sq(size2, X, Y))
+    undefined = _undefined(a2, floor, far1, far2)
     r *= r
-    r /= a2
-    return r  # r^2 / (a1^2 + b1^2 + a2^2 + b2^2)
+    return _divided(r, a2, undefined)  # r^2 / (a1^2 + b1^2 + a2^2 + b2^2)
 
 
-def sampson_distance(F, x1, x2):
+def sampson_distance(F, x1, x2, rtol=RTOL):
     """Return the squared Sampson distance r^2 / (l1_1^2 + l1_2^2 + l2_1^2 + l2_2^2) (definition impl-def-sampson).
 
     Points are taken with w = 1 (N x 3 rows are divided by w). This is OpenCV's
     sampsonDistance and Hartley-Zisserman (11.9): the squared length of the shortest
-    step of the four coordinates that zeroes the linearised residual.
+    step of the four coordinates that zeroes the linearised residual. A row is NaN
+    where either point is at infinity (w = 0), or where both sit at their epipoles,
+    so that both lines vanish and the quotient is 0/0: where the squared gradient is
+    at most rtol^2 |F|^2 times a bound on the points' squared sizes.
     """
-    return _blocked(_sampson, F, x1, x2)
+    return _blocked(_sampson, *_floors(F, x1, x2, rtol))
 
 
-def _symmetric(F, x1, x2):
-    x1, x2 = _dehomogenised(x1), _dehomogenised(x2)
-    X, Y = x2[:, 0], x2[:, 1]
-    a2, b2, c2 = _line(F, x1[:, 0], x1[:, 1], 1)
+def _symmetric(F, x1, x2, scale, size1, size2):
+    X1, Y1, far1 = _finite(x1)
+    X, Y, far2 = _finite(x2)
+    a2, b2, c2 = _line(F, X1, Y1, 1)
     a1, b1 = _line(F.T, X, Y, 1, rows=2)
     r = a2 * X
     r += b2 * Y
     r += c2
     r *= r
-    return r / (a2 * a2 + b2 * b2) + r / (a1 * a1 + b1 * b1)
+    n2, n1 = a2 * a2 + b2 * b2, a1 * a1 + b1 * b1
+    # a point at its epipole has no line: its distance to the other point's line is 0/0
+    at2 = _undefined(n2, scale * _block_size_sq(size1, X1, Y1), far1, far2)
+    at1 = _undefined(n1, scale * _block_size_sq(size2, X, Y), far1, far2)
+    undefined = at1 if at2 is None else at2 if at1 is None else at1 | at2
+    return _divided(r.copy(), n2, undefined) + _divided(r, n1, undefined)
 
 
-def symmetric_epipolar_distance(F, x1, x2):
-    """Return r^2/(l2_1^2 + l2_2^2) + r^2/(l1_1^2 + l1_2^2), the sum of both squared point-line distances (impl-def-symmetric)."""
-    return _blocked(_symmetric, F, x1, x2)
+def symmetric_epipolar_distance(F, x1, x2, rtol=RTOL):
+    """Return r^2/(l2_1^2 + l2_2^2) + r^2/(l1_1^2 + l1_2^2), the sum of both squared point-line distances (impl-def-symmetric).
+
+    A row is NaN where either point is at infinity (w = 0) or sits at its epipole, its line
+    rounding noise (as in ``epipolar_lines``) and the distance to it 0/0.
+    """
+    return _blocked(_symmetric, *_floors(F, x1, x2, rtol))
 
 
 def mismatch(F, G):

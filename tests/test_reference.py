@@ -8,9 +8,12 @@ The published vectors are regenerated from the model and compared byte for byte.
 
 from __future__ import annotations
 
+import inspect
+import json
 import math
 import warnings
 from fractions import Fraction
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -45,8 +48,17 @@ def rationals(m) -> np.ndarray:
     return a[:, 0] if m.cols == 1 else a
 
 
-def assert_exact(code, model, what: str) -> None:
-    """Fail, naming ``what`` and the first differing entry, unless code == model exactly."""
+def source(fn) -> str:
+    """Return where a reference function is written, ``reference/epipolar.py:NN (name)``."""
+    line = inspect.getsourcelines(fn)[1]
+    return f"{Path(inspect.getsourcefile(fn)).resolve().relative_to(vectors.ROOT)}:{line} ({fn.__name__})"
+
+
+def assert_exact(code, model, what: str, fn=None) -> None:
+    """Fail, naming ``what``, the reference function's file:line and the first differing entry, unless code == model."""
+    __tracebackhide__ = True
+    if fn is not None:
+        what = f"{source(fn)}: {what}"
     code, model = np.asarray(code, dtype=object), np.asarray(model, dtype=object)
     assert code.shape == model.shape, f"{what}: shape {code.shape} != proved {model.shape}"
     for index in np.ndindex(code.shape):
@@ -82,9 +94,10 @@ def cameras(c1, c2):
 def test_fundamental_from_cameras_eq_proved_form(pair):
     p, values, c1, c2 = pair
     code = ref.fundamental_from_cameras(frac(c1["Q"]), frac(c1["t"]), frac(c2["Q"]), frac(c2["t"]))
-    assert_exact(code, frac(values["F"]), f"{p.name}: F (def-F)")
+    fn = ref.fundamental_from_cameras
+    assert_exact(code, frac(values["F"]), f"{p.name}: F (def-F)", fn)
     claim = impl.chapter.items["impl-F-well-conditioned"].statement.rhs
-    assert_exact(code, frac(vectors.model_value(claim, cameras(c1, c2))), f"{p.name}: F (impl-F-well-conditioned)")
+    assert_exact(code, frac(vectors.model_value(claim, cameras(c1, c2))), f"{p.name}: F (impl-F-well-conditioned)", fn)
 
 
 def test_fundamental_from_projections_eq_proved_form(pair):
@@ -92,15 +105,21 @@ def test_fundamental_from_projections_eq_proved_form(pair):
     P = [frac(c["Q"].row_join(-c["Q"] * c["t"])) for c in (c1, c2)]
     code = ref.fundamental_from_projections(P[0], P[1])
     claim = impl.chapter.items["impl-F-from-projections"].statement.lhs
-    assert_exact(code, frac(vectors.model_value(claim, cameras(c1, c2))), f"{p.name}: F (impl-F-from-projections)")
-    assert_exact(code, frac(values["F"]), f"{p.name}: F (def-F)")
+    fn = ref.fundamental_from_projections
+    assert_exact(code, frac(vectors.model_value(claim, cameras(c1, c2))), f"{p.name}: F (impl-F-from-projections)", fn)
+    assert_exact(code, frac(values["F"]), f"{p.name}: F (def-F)", fn)
 
 
 def test_pixel_projection_gives_det_A2_times_pixel_F(pair):
     p, values, c1, c2 = pair
-    P = [frac(c["K_pixels"] * c["R"].row_join(-c["R"] * c["t"])) for c in (c1, c2)]
+    P = [frac(c["P_pixels"]) for c in (c1, c2)]
     code = ref.fundamental_from_projections(P[0], P[1])
-    assert_exact(code, frac(c2["A"].det() * values["F_pixels"]), f"{p.name}: F of pixel cameras (impl-F-px-cameras)")
+    assert_exact(
+        code,
+        frac(c2["A"].det() * values["F_pixels"]),
+        f"{p.name}: F of pixel cameras (impl-F-px-cameras)",
+        ref.fundamental_from_projections,
+    )
 
 
 def test_epipoles_are_the_proved_epipoles(pair):
@@ -110,13 +129,18 @@ def test_epipoles_are_the_proved_epipoles(pair):
     adj = ref.adjugate3(F)
     H = vectors.model_value(two.H, cameras(c1, c2))
     assert_exact(
-        adj, rationals(-H.det() * values["e1"] * values["e2"].T), f"{p.name}: adj F (adj-skew-mul, impl-adj-H-epipole)"
+        adj,
+        rationals(-H.det() * values["e1"] * values["e2"].T),
+        f"{p.name}: adj F (adj-skew-mul, impl-adj-H-epipole)",
+        ref.adjugate3,
     )
     for code, model, name in ((e1, values["e1"], "e1 (def-e1)"), (e2, values["e2"], "e2 (def-e2)")):
-        assert_exact(ref._cross(code, rationals(model)), np.zeros(3, dtype=object), f"{p.name}: {name} direction")
-        assert sympy.simplify(sum(x**2 for x in code)) == 1, f"{p.name}: {name} is not a unit vector"
-    assert_exact(F @ e1, np.zeros(3, dtype=object), f"{p.name}: F e1")
-    assert_exact(F.T @ e2, np.zeros(3, dtype=object), f"{p.name}: F^T e2")
+        # the sign rule: a unit vector along the proved epipole whose last nonzero entry is positive
+        last = next(x for x in reversed(list(model)) if x != 0)
+        unit = sympy.sign(last) * model / sympy.sqrt(sum(x**2 for x in model))
+        assert_exact(code, rationals(unit), f"{p.name}: {name}, unit, last nonzero entry positive", ref.epipoles)
+    assert_exact(F @ e1, np.zeros(3, dtype=object), f"{p.name}: F e1", ref.epipoles)
+    assert_exact(F.T @ e2, np.zeros(3, dtype=object), f"{p.name}: F^T e2", ref.epipoles)
 
 
 def test_residuals_and_distances_eq_proved_definitions(pair):
@@ -131,10 +155,11 @@ def test_residuals_and_distances_eq_proved_definitions(pair):
         (ref.symmetric_epipolar_distance, "symmetric", "impl-def-symmetric"),
     ):
         model = np.array([frac(r[key]) for r in rows], dtype=object)
-        assert_exact(fn(F, x1, x2), model, f"{p.name}: {fn.__name__} ({definition})")
+        assert_exact(fn(F, x1, x2), model, f"{p.name}: {fn.__name__} ({definition})", fn)
     # homogeneous rows with w != 1 give the same distances
     x1h = np.array([[3 * a, 3 * b, 3] for a, b in x1], dtype=object)
-    assert_exact(ref.sampson_distance(F, x1h, x2), ref.sampson_distance(F, x1, x2), f"{p.name}: Sampson of N x 3 rows")
+    for fn in (ref.sampson_distance, ref.symmetric_epipolar_distance):
+        assert_exact(fn(F, x1h, x2), fn(F, x1, x2), f"{p.name}: {fn.__name__} of N x 3 rows", fn)
 
 
 def test_epipolar_lines_are_unit_and_eq_proved_lines(pair):
@@ -150,7 +175,7 @@ def test_epipolar_lines_are_unit_and_eq_proved_lines(pair):
         for line, r in zip(lines, rows[:3], strict=True):
             model = proved(r[key])  # impl-def-l2 (which=1), impl-def-l1 (which=2)
             norm = sympy.sqrt(model[0] ** 2 + model[1] ** 2)
-            assert_exact(line, rationals(model / norm), f"{p.name}: epipolar line, which={which}")
+            assert_exact(line, rationals(model / norm), f"{p.name}: epipolar line, which={which}", ref.epipolar_lines)
 
 
 def test_mismatch_eq_proved_gap_and_is_scale_free():
@@ -174,9 +199,9 @@ def test_mismatch_eq_proved_gap_and_is_scale_free():
 def test_small_helpers_eq_sympy():
     m = ImmutableMatrix([[2, -1, 3], [5, 7, -2], [1, 4, 6]])
     a = frac(m)
-    assert ref.det3(a) == m.det()
-    assert_exact(ref.adjugate3(a), frac(m.adjugate()), "adjugate3")
-    assert_exact(ref.skew(a[0]) @ a[1], ref._cross(a[0], a[1]), "skew")
+    assert ref.det3(a) == m.det(), f"{source(ref.det3)}: {ref.det3(a)} != {m.det()}"
+    assert_exact(ref.adjugate3(a), frac(m.adjugate()), "adjugate3", ref.adjugate3)
+    assert_exact(ref.skew(a[0]) @ a[1], ref._cross(a[0], a[1]), "skew", ref.skew)
 
 
 # -- a planted fault is caught, and located -----------------------------------------------
@@ -214,16 +239,72 @@ def test_binding_catches_a_planted_fault():
     with pytest.raises(AssertionError, match=r"sampson\[8\]"):
         assert_exact(one_sided, model, "sampson")
 
+    # a whole-vector sign flip of an epipole (its direction is right, its sign rule broken)
+    e1, _ = ref.epipoles(rationals(values["F"]))
+    with pytest.raises(
+        AssertionError, match=r"reference/epipolar\.py:\d+ \(epipoles\): general: e1\[0\]: reference gives -"
+    ):
+        last = values["e1"][2]
+        unit = sympy.sign(last) * values["e1"] / sympy.sqrt(sum(x**2 for x in values["e1"]))
+        assert_exact(-e1, rationals(unit), "general: e1", ref.epipoles)
+
 
 # -- the published vectors ------------------------------------------------------------------
 
 
+def json_difference(model, published, path: str = "") -> str | None:
+    """Return the first JSON path where two trees differ, the pair named (``pairs[3] (convergent).F[0][1]``)."""
+    if isinstance(model, dict) and isinstance(published, dict):
+        for key in model.keys() | published.keys():
+            if key not in model or key not in published:
+                return f"{path}.{key}: {'only the file' if key in published else 'only the model'} has it"
+            found = json_difference(model[key], published[key], f"{path}.{key}" if path else key)
+            if found:
+                return found
+        return None
+    if isinstance(model, list) and isinstance(published, list):
+        if len(model) != len(published):
+            return f"{path}: the model has {len(model)} entries, the file {len(published)}"
+        for n, (a, b) in enumerate(zip(model, published, strict=True)):
+            name = f" ({a['name']})" if path == "pairs" and isinstance(a, dict) and "name" in a else ""
+            found = json_difference(a, b, f"{path}[{n}]{name}")
+            if found:
+                return found
+        return None
+    return None if model == published else f"{path}: the model gives {model!r}, the file has {published!r}"
+
+
+def drift(path: Path, text: str) -> str | None:
+    """Return where a published file differs from the model's text: the JSON path, else file:line."""
+    published = path.read_text(encoding="utf-8")
+    if published == text:
+        return None
+    rel = path.relative_to(vectors.ROOT)
+    if path.suffix == ".json":
+        try:
+            where = json_difference(json.loads(text), json.loads(published))
+        except json.JSONDecodeError as exc:
+            where = f"not JSON: {exc}"
+        if where:
+            return f"{rel}: {where}"
+    for n, (a, b) in enumerate(zip(text.splitlines(), published.splitlines(), strict=False), start=1):
+        if a != b:
+            return f"{rel}:{n}: the model gives {a!r}, the file has {b!r}"
+    return f"{rel}: the model has {len(text.splitlines())} lines, the file {len(published.splitlines())}"
+
+
 def test_published_vectors_are_regenerated_exactly():
+    stale = []
     for path, text in vectors.outputs().items():
-        assert path.exists(), f"{path} is missing; run .venv/bin/python -m reference.vectors --write"
-        assert path.read_text(encoding="utf-8") == text, (
-            f"{path.relative_to(vectors.ROOT)} drifted from the model; "
-            "run .venv/bin/python -m reference.vectors --write and review the diff"
+        if not path.exists():
+            stale.append(f"{path.relative_to(vectors.ROOT)} is missing")
+        elif found := drift(path, text):
+            stale.append(found)
+    if stale:
+        pytest.fail(
+            "the published vectors drifted from the model (run .venv/bin/python -m reference.vectors --write "
+            "and review the diff):\n  " + "\n  ".join(stale),
+            pytrace=False,
         )
 
 
@@ -251,6 +332,96 @@ def test_float_path_agrees_with_the_exact_vectors(pair):
 
 
 # -- floating point: conditioning and the degenerate cases ------------------------------------
+
+
+def test_integer_arrays_are_taken_as_float64():
+    F = np.array([[0, -2, 3], [2, 0, -1], [-3, 1, 0]]) @ np.diag([1, 2, 3])  # [a]x D: rank two
+    x1, x2 = np.array([[1, 2], [3, -1], [4, 4]]), np.array([[2, 1], [-1, 3], [5, 2]])
+    Q, t1, t2 = np.array([[2, 0, 1], [0, 3, 0], [0, 0, 1]]), np.array([0, 0, 0]), np.array([1, 2, 3])
+    P1, P2 = np.c_[Q, -Q @ t1], np.c_[Q, -Q @ t2]
+    lines = np.array([[3, 4, 5], [0, 1, -2], [1, 0, 1]])
+    for fn, args in (
+        (ref.fundamental_from_cameras, (Q, t1, Q, t2)),
+        (ref.fundamental_from_projections, (P1, P2)),
+        (ref.epipoles, (F,)),
+        (ref.epipolar_lines, (F, x1)),
+        (ref.algebraic_residual, (F, x1, x2)),
+        (ref.sampson_distance, (F, x1, x2)),
+        (ref.symmetric_epipolar_distance, (F, x1, x2)),
+        (ref.point_line_distance, (lines, x1)),
+        (ref.mismatch, (F, 2 * F + 1)),
+    ):
+        try:
+            ints = fn(*args)
+        except Exception as exc:  # the old reference: "Cannot cast ufunc 'divide' output ... to dtype('int64')"
+            pytest.fail(f"{source(fn)} refuses integer arrays: {type(exc).__name__}: {exc}", pytrace=False)
+        floats = fn(*(np.asarray(a, dtype=float) for a in args))
+        same = all(np.array_equal(a, b) for a, b in zip(np.atleast_1d(ints), np.atleast_1d(floats), strict=True))
+        assert same, f"{source(fn)}: integer input gives {ints}, the same as floats gives {floats}"
+
+
+def quietly(fn, *args, kind: str = ""):
+    """Call a reference function with warnings as errors; fail, naming its file:line, if it raises or warns."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        try:
+            return fn(*args)
+        except (ArithmeticError, RuntimeWarning, ValueError) as exc:
+            pytest.fail(f"{source(fn)}, {kind}: raised {type(exc).__name__}: {exc}", pytrace=False)
+
+
+def moved_rows():
+    """The general pair's exact F_pixels, its pixel epipoles, and its correspondences x1, x2 as Fractions."""
+    values = vectors.pair_values(PAIRS["general"])
+    rows = values["correspondences"]
+    x1 = np.array([frac(r["x1"])[:2] for r in rows], dtype=object)
+    x2 = np.array([frac(r["x2"])[:2] for r in rows], dtype=object)
+    e1, e2 = (frac(values[k]) for k in ("e1_pixels", "e2_pixels"))
+    return frac(values["F_pixels"]), e1[:2] / e1[2], e2[:2] / e2[2], x1, x2
+
+
+def test_points_at_infinity_have_a_residual_and_a_line_but_no_distance():
+    F, _, _, x1, x2 = moved_rows()
+    x1h = np.array([[a, b, 1] for a, b in x1], dtype=object)
+    x1h[2] = [x1[2][0] - x1[3][0], x1[2][1] - x1[3][1], 0]  # a direction: the point at infinity of a line
+    for kind, (G, p1, p2) in (
+        ("exact", (F, x1h, x2)),
+        ("float", (np.array(F, float), np.array(x1h, float), np.array(x2, float))),
+    ):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # no division by w = 0, no RuntimeWarning
+            for fn in (ref.sampson_distance, ref.symmetric_epipolar_distance):
+                d, finite = quietly(fn, G, p1, p2, kind=kind), fn(G, p1[[0, 1, 3]], p2[[0, 1, 3]])
+                assert math.isnan(d[2]), f"{source(fn)}, {kind}: a point at infinity has distance {d[2]}, not NaN"
+                assert all(a == b for a, b in zip(d[[0, 1, 3]], finite, strict=True)), (
+                    f"{source(fn)}, {kind}: other rows moved"
+                )
+            r = ref.algebraic_residual(G, p1, p2)[2]
+            expected = np.array([*p2[2], 1]) @ G @ p1[2]
+            ok = r == expected if kind == "exact" else math.isclose(r, expected, rel_tol=1e-12)
+            assert ok, f"{source(ref.algebraic_residual)}, {kind}: {r} != x2^T F x1 = {expected} for w1 = 0"
+            line = ref.epipolar_lines(G, p1[2:3], which=1)[0]
+            assert not any(isinstance(x, float) and math.isnan(x) for x in line), (
+                f"{source(ref.epipolar_lines)}: no line"
+            )
+
+
+def test_points_at_their_epipoles_have_no_distance_but_no_warning():
+    F, e1, e2, x1, x2 = moved_rows()
+    both = (np.array([e1, x1[0]], dtype=object), np.array([e2, x2[0]], dtype=object))
+    one = (np.array([e1, x1[0]], dtype=object), np.array([x2[8], x2[0]], dtype=object))  # x1 at e1, x2 anywhere
+    for kind, cast in (("exact", lambda a: a), ("float", lambda a: np.array(a, dtype=float))):
+        G = cast(F)  # 0/0 must not reach the division: no ZeroDivisionError, no RuntimeWarning
+        s_both, s_one = (quietly(ref.sampson_distance, G, cast(a), cast(b), kind=kind) for a, b in (both, one))
+        y_both, y_one = (
+            quietly(ref.symmetric_epipolar_distance, G, cast(a), cast(b), kind=kind) for a, b in (both, one)
+        )
+        where_s, where_y = source(ref.sampson_distance), source(ref.symmetric_epipolar_distance)
+        assert math.isnan(s_both[0]), f"{where_s}, {kind}: both points at their epipoles give {s_both[0]}, not NaN"
+        # one point at its epipole: r = 0 and the other line carries the gradient, so Sampson is 0
+        assert abs(s_one[0]) <= 1e-20, f"{where_s}, {kind}: x1 at its epipole gives {s_one[0]}, not 0"
+        assert math.isnan(y_both[0]) and math.isnan(y_one[0]), f"{where_y}, {kind}: {y_both[0]}, {y_one[0]}, not NaN"
+        assert not math.isnan(s_both[1]) and not math.isnan(y_one[1]), f"{kind}: an ordinary row became NaN"
 
 
 def digits_lost(p_name: str = "far") -> tuple[float, float]:
