@@ -4,7 +4,8 @@ Run with ``.venv/bin/python benchmarks/reference_speed.py [--n 1000000] [--runs 
 BLAS and OpenCV are pinned to one thread before NumPy is imported; medians are
 reported. Nothing here is a test: timings vary with the machine and its load.
 It also prints the digits lost by computing p21 as q2 - H12 q1 instead of
-Q2 (t1 - t2) at world coordinates near 5e6 (the test vector pair 'far').
+Q2 (t1 - t2) at world coordinates near 5e6 (the test vector pair 'far'), against
+the exact value for the rounded inputs, and both forms' error against the true F.
 """
 
 from __future__ import annotations
@@ -61,6 +62,26 @@ def digits_lost() -> tuple[float, float]:
     return tuple(float(np.linalg.norm(x - exact) / np.linalg.norm(exact)) for x in (good, naive))
 
 
+def error_against_true_F() -> tuple[float, float]:
+    """Return the relative errors of the float F of 'far' against the exact F at the published rationals."""
+    import json
+
+    doc = json.loads((ROOT / "docs" / "vectors" / "epipolar-vectors.json").read_text())
+    pair = next(p for p in doc["pairs"] if p["name"] == "far")
+    true_F = np.array([[Fraction(x) for x in row] for row in pair["F"]], dtype=object)
+    c1, c2 = pair["cameras"]
+    Q1, Q2 = (np.array([[float(Fraction(x)) for x in row] for row in c["Q"]]) for c in (c1, c2))
+    t1, t2 = (np.array([float(Fraction(x)) for x in c["t"]]) for c in (c1, c2))
+    good = ref.fundamental_from_cameras(Q1, t1, Q2, t2)
+    column = ref.skew(-Q2 @ t2 - (Q2 @ np.linalg.inv(Q1)) @ (-Q1 @ t1)) @ Q2 @ np.linalg.inv(Q1)
+
+    def rel(F) -> float:
+        d = np.array([Fraction(x) for x in F.reshape(-1)], dtype=object).reshape(3, 3) - true_F
+        return math.sqrt(float((d * d).sum()) / float((true_F * true_F).sum()))
+
+    return rel(good), rel(column)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--n", type=int, default=1_000_000)
@@ -115,6 +136,10 @@ def main() -> None:
     lost = math.log10(naive / np.finfo(float).eps)
     print(
         f"p21 near 5e6, relative error: Q2 (t1 - t2) {good:.1e}, q2 - H12 q1 {naive:.1e}: {lost:.1f} digits lost against machine epsilon"
+    )
+    good, naive = error_against_true_F()
+    print(
+        f"F near 5e6 against the true F (exact rationals, not doubles): difference form {good:.1e}, column form {naive:.1e}"
     )
 
 

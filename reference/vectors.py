@@ -234,6 +234,42 @@ def pair_values(pair: Pair) -> dict:
     return out
 
 
+#: how many correspondences per pair the OpenCV cross-checks use (published in epipolar-opencv-points.csv)
+OPENCV_POINTS = 60
+
+
+@cache
+def opencv_points(pair: Pair, count: int = OPENCV_POINTS) -> tuple:
+    """Return ``count`` exact (scene point, x1, x2) of the pair: seeded scene points near its scene, on both sensors.
+
+    Each scene point is the mean of the pair's scene plus offsets of k/100, k drawn from
+    ``random.Random(pair.name)``; it is kept when it is in front of both cameras and both
+    images fall within the pixel centres [0, N - 1] x [0, H - 1]. Its pixels are
+    P_pixels (s; 1) (impl-def-P-px), dehomogenised, in exact Fractions.
+    """
+    import random
+
+    values = pair_values(pair)
+    rng = random.Random(pair.name)
+    centre = [sum(Fraction(str(s[i])) for s in pair.scene) / len(pair.scene) for i in range(3)]
+    cams = [[[Fraction(str(x)) for x in row] for row in cam["P_pixels"].tolist()] for cam in values["cameras"]]
+    out = []
+    while len(out) < count:
+        s = [c + Fraction(rng.randint(-300, 300), 100) for c in centre]
+        xs = []
+        for P, spec in zip(cams, pair.cameras, strict=True):
+            h = [row[0] * s[0] + row[1] * s[1] + row[2] * s[2] + row[3] for row in P]
+            if h[2] <= 0:
+                break
+            x = (h[0] / h[2], h[1] / h[2])
+            if not (0 <= x[0] <= spec.width - 1 and 0 <= x[1] <= spec.height - 1):
+                break
+            xs.append(x)
+        if len(xs) == 2:
+            out.append((tuple(s), xs[0], xs[1]))
+    return tuple(out)
+
+
 def _residual_px(at):
     _, _, _, second, _, impl = _model()
     return model_value(impl.r, {second.F: at[impl.F_px], **{k: v for k, v in at.items() if k is not impl.F_px}}, keep=[second.F])
@@ -384,6 +420,18 @@ def matrices_csv(doc: dict) -> str:
     return buf.getvalue()
 
 
+def opencv_points_csv() -> str:
+    """Return the OpenCV cross-checks' correspondences: exact scene points and pixels, and the nearest doubles."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["pair", "index", "X", "Y", "Z", "x1", "y1", "x2", "y2", "x1_float", "y1_float", "x2_float", "y2_float"])
+    for pair in PAIRS:
+        for n, (s, x1, x2) in enumerate(opencv_points(pair)):
+            pixels = [*x1, *x2]
+            w.writerow([pair.name, n, *(str(v) for v in s), *(str(v) for v in pixels), *(repr(float(v)) for v in pixels)])
+    return buf.getvalue()
+
+
 def _g(x: float) -> str:
     return f"{x:.6g}"
 
@@ -429,6 +477,7 @@ def outputs() -> dict[Path, str]:
         OUT / "epipolar-vectors.json": json_text(doc),
         OUT / "epipolar-correspondences.csv": correspondences_csv(doc),
         OUT / "epipolar-matrices.csv": matrices_csv(doc),
+        OUT / "epipolar-opencv-points.csv": opencv_points_csv(),
         TABLE: table_md(doc),
         FIGURE: figure_js(doc),
     }

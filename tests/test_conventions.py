@@ -23,6 +23,7 @@ the value the convention gives and the value published, one line each.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import math
@@ -64,6 +65,15 @@ class Findings:
         self.compared += 1
         if not ok:
             self.lines.append(f"{path}: {message}")
+
+    @contextlib.contextmanager
+    def reading(self, path: str):
+        """Record a value the file holds that cannot be read (not p/q, a missing key) as a finding at ``path``."""
+        try:
+            yield
+        except (ValueError, TypeError, KeyError, IndexError, ZeroDivisionError) as exc:
+            self.compared += 1
+            self.lines.append(f"{path}: cannot be read: {type(exc).__name__}: {exc}")
 
     def close(self) -> None:
         assert self.compared, "nothing was compared"  # a check that reads nothing cannot fail
@@ -196,73 +206,82 @@ def test_the_file_states_the_conventions_this_test_checks():
 def test_cameras_are_built_as_the_conventions_state():
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        for f, (cam, spec) in enumerate(zip(cameras(n), pair["cameras"], strict=True)):
+        with found.reading(where(n)):
+            for f, (cam, spec) in enumerate(zip(cameras(n), pair["cameras"], strict=True)):
 
-            def at(key: str, n: int = n, f: int = f) -> str:
-                return where(n, "cameras", f, key)
+                def at(key: str, n: int = n, f: int = f) -> str:
+                    return where(n, "cameras", f, key)
 
-            R = cam["R"]
-            compare(
-                found,
-                at("R"),
-                spec["R"],
-                quaternion_rotation(*[q(x) for x in spec["quaternion"]]).T,
-                "the transpose of the quaternion's rotation",
-            )
-            compare(
-                found,
-                at("R") + " R^T",
-                R @ R.T,
-                np.eye(3, dtype=int).astype(object) * Fraction(1),
-                "R R^T = I",
-            )
-            compare(found, at("tvec"), spec["tvec"], -(R @ cam["t"]), "tvec = -R t")
-            compare(found, at("Q"), spec["Q"], cam["K"] @ R, "Q = K R")
-            compare(found, at("K_pixels"), spec["K_pixels"], cam["A"] @ cam["K"], "K_pixels = A K")
-            expected_P = cam["K_pixels"] @ np.column_stack([R, cam["tvec"]])
-            compare(found, at("P_pixels"), spec["P_pixels"], expected_P, "K_pixels (R | tvec)")
+                R = cam["R"]
+                compare(
+                    found,
+                    at("R"),
+                    spec["R"],
+                    quaternion_rotation(*[q(x) for x in spec["quaternion"]]).T,
+                    "the transpose of the quaternion's rotation",
+                )
+                compare(
+                    found,
+                    at("R") + " R^T",
+                    R @ R.T,
+                    np.eye(3, dtype=int).astype(object) * Fraction(1),
+                    "R R^T = I",
+                )
+                compare(found, at("tvec"), spec["tvec"], -(R @ cam["t"]), "tvec = -R t")
+                compare(found, at("Q"), spec["Q"], cam["K"] @ R, "Q = K R")
+                compare(found, at("K_pixels"), spec["K_pixels"], cam["A"] @ cam["K"], "K_pixels = A K")
+                expected_P = cam["K_pixels"] @ np.column_stack([R, cam["tvec"]])
+                compare(found, at("P_pixels"), spec["P_pixels"], expected_P, "K_pixels (R | tvec)")
     found.close()
 
 
 def test_scene_points_project_through_the_published_cameras_to_the_published_pixels():
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        cams = cameras(n)
-        for m, row in enumerate(pair["correspondences"]):
-            s = homogeneous(row["scene"])
-            for f, (cam, spec) in enumerate(zip(cams, pair["cameras"], strict=True)):
-                h = cam["P_pixels"] @ s
-                path = where(n, "correspondences", m, f"x{f + 1}")
-                found.true(
-                    path, h[2] > 0, f"the scene point {row['scene']} is not in front of camera {f + 1} (depth {h[2]})"
-                )
-                x = h[:2] / h[2]
-                half = Fraction(1, 2)
-                on_sensor = -half <= x[0] <= spec["width"] - half and -half <= x[1] <= spec["height"] - half
-                found.true(path, on_sensor, f"projects off the sensor, to {[str(v) for v in x]}")
-                if f == 0 or row["kind"] == "exact":
-                    compare(found, path, row[f"x{f + 1}"], x, f"P_pixels of camera {f + 1} times the scene point")
-                else:  # a moved point: off its exact image, by the published offset
-                    found.true(path, list(mat(row["x2"])) != list(x), "a moved point sits on its exact image")
+        with found.reading(where(n)):
+            cams = cameras(n)
+            for m, row in enumerate(pair["correspondences"]):
+                s = homogeneous(row["scene"])
+                for f, (cam, spec) in enumerate(zip(cams, pair["cameras"], strict=True)):
+                    h = cam["P_pixels"] @ s
+                    path = where(n, "correspondences", m, f"x{f + 1}")
+                    found.true(
+                        path,
+                        h[2] > 0,
+                        f"the scene point {row['scene']} is not in front of camera {f + 1} (depth {h[2]})",
+                    )
+                    x = h[:2] / h[2]
+                    half = Fraction(1, 2)
+                    on_sensor = -half <= x[0] <= spec["width"] - half and -half <= x[1] <= spec["height"] - half
+                    found.true(path, on_sensor, f"projects off the sensor, to {[str(v) for v in x]}")
+                    if f == 0 or row["kind"] == "exact":
+                        compare(found, path, row[f"x{f + 1}"], x, f"P_pixels of camera {f + 1} times the scene point")
+                    else:  # a moved point: off its exact image, by the published offset
+                        found.true(path, list(mat(row["x2"])) != list(x), "a moved point sits on its exact image")
     found.close()
 
 
 def test_fundamental_matrices_follow_from_the_published_cameras():
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        c1, c2 = cameras(n)
-        F = cross_matrix(c2["Q"] @ (c1["t"] - c2["t"])) @ c2["Q"] @ inverse(c1["Q"])
-        compare(found, where(n, "F"), pair["F"], F, "[Q2 (t1 - t2)]x Q2 Q1^-1")
-        compare(
-            found, where(n, "F_pixels"), pair["F_pixels"], inverse(c2["A"]).T @ F @ inverse(c1["A"]), "A2^-T F A1^-1"
-        )
-        # the site's formula on the pixel cameras: [P2 (c1; 1)]x Q2 Q1^-1, with c1 = -Q1^-1 q1, is det(A2) F_pixels
-        P1, P2 = c1["P_pixels"], c2["P_pixels"]
-        centre_1 = np.array([*(-(inverse(P1[:, :3]) @ P1[:, 3])), Fraction(1)], dtype=object)
-        from_P = cross_matrix(P2 @ centre_1) @ P2[:, :3] @ inverse(P1[:, :3])
-        rule = "[P2 c1]x Q2 Q1^-1 / det(A2), from P_pixels"
-        compare(found, where(n, "F_pixels"), pair["F_pixels"], from_P / det3(c2["A"]), rule)
-        found.equal(where(n, "F_pixels") + " det", det3(mat(pair["F_pixels"])), Fraction(0), "rank two")
+        with found.reading(where(n)):
+            c1, c2 = cameras(n)
+            F = cross_matrix(c2["Q"] @ (c1["t"] - c2["t"])) @ c2["Q"] @ inverse(c1["Q"])
+            compare(found, where(n, "F"), pair["F"], F, "[Q2 (t1 - t2)]x Q2 Q1^-1")
+            compare(
+                found,
+                where(n, "F_pixels"),
+                pair["F_pixels"],
+                inverse(c2["A"]).T @ F @ inverse(c1["A"]),
+                "A2^-T F A1^-1",
+            )
+            # the site's formula on the pixel cameras: [P2 (c1; 1)]x Q2 Q1^-1, with c1 = -Q1^-1 q1, is det(A2) F_pixels
+            P1, P2 = c1["P_pixels"], c2["P_pixels"]
+            centre_1 = np.array([*(-(inverse(P1[:, :3]) @ P1[:, 3])), Fraction(1)], dtype=object)
+            from_P = cross_matrix(P2 @ centre_1) @ P2[:, :3] @ inverse(P1[:, :3])
+            rule = "[P2 c1]x Q2 Q1^-1 / det(A2), from P_pixels"
+            compare(found, where(n, "F_pixels"), pair["F_pixels"], from_P / det3(c2["A"]), rule)
+            found.equal(where(n, "F_pixels") + " det", det3(mat(pair["F_pixels"])), Fraction(0), "rank two")
     found.close()
 
 
@@ -270,28 +289,31 @@ def test_epipoles_follow_the_stated_sign_rule_and_are_null_vectors():
     found = Findings()
     zero = np.zeros(3, dtype=object) * Fraction(1)
     for n, pair in enumerate(PAIRS):
-        c1, c2 = cameras(n)
-        compare(found, where(n, "e1"), pair["e1"], c1["Q"] @ (c2["t"] - c1["t"]), "e1 = Q1 (t2 - t1)")
-        compare(found, where(n, "e2"), pair["e2"], c2["Q"] @ (c1["t"] - c2["t"]), "e2 = Q2 (t1 - t2)")
-        for f, cam in ((1, c1), (2, c2)):
-            compare(found, where(n, f"e{f}_pixels"), pair[f"e{f}_pixels"], cam["A"] @ mat(pair[f"e{f}"]), f"A{f} e{f}")
-        F, Fp = mat(pair["F"]), mat(pair["F_pixels"])
-        compare(found, where(n, "F") + " e1", F @ mat(pair["e1"]), zero, "F e1 = 0")
-        compare(found, where(n, "F") + "^T e2", F.T @ mat(pair["e2"]), zero, "F^T e2 = 0")
-        compare(
-            found,
-            where(n, "F_pixels") + " e1_pixels",
-            Fp @ mat(pair["e1_pixels"]),
-            zero,
-            "F_pixels e1_pixels = 0",
-        )
-        compare(
-            found,
-            where(n, "F_pixels") + "^T e2_pixels",
-            Fp.T @ mat(pair["e2_pixels"]),
-            zero,
-            "F_pixels^T e2_pixels = 0",
-        )
+        with found.reading(where(n)):
+            c1, c2 = cameras(n)
+            compare(found, where(n, "e1"), pair["e1"], c1["Q"] @ (c2["t"] - c1["t"]), "e1 = Q1 (t2 - t1)")
+            compare(found, where(n, "e2"), pair["e2"], c2["Q"] @ (c1["t"] - c2["t"]), "e2 = Q2 (t1 - t2)")
+            for f, cam in ((1, c1), (2, c2)):
+                compare(
+                    found, where(n, f"e{f}_pixels"), pair[f"e{f}_pixels"], cam["A"] @ mat(pair[f"e{f}"]), f"A{f} e{f}"
+                )
+            F, Fp = mat(pair["F"]), mat(pair["F_pixels"])
+            compare(found, where(n, "F") + " e1", F @ mat(pair["e1"]), zero, "F e1 = 0")
+            compare(found, where(n, "F") + "^T e2", F.T @ mat(pair["e2"]), zero, "F^T e2 = 0")
+            compare(
+                found,
+                where(n, "F_pixels") + " e1_pixels",
+                Fp @ mat(pair["e1_pixels"]),
+                zero,
+                "F_pixels e1_pixels = 0",
+            )
+            compare(
+                found,
+                where(n, "F_pixels") + "^T e2_pixels",
+                Fp.T @ mat(pair["e2_pixels"]),
+                zero,
+                "F_pixels^T e2_pixels = 0",
+            )
     found.close()
 
 
@@ -307,18 +329,21 @@ def distances(F: np.ndarray, x1: np.ndarray, x2: np.ndarray) -> tuple[Fraction, 
 def test_residuals_and_distances_are_those_of_the_published_points():
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        Fp = mat(pair["F_pixels"])
-        for m, row in enumerate(pair["correspondences"]):
-            values = distances(Fp, homogeneous(row["x1"]), homogeneous(row["x2"]))
-            for key, value in zip(("residual", "sampson", "symmetric"), values, strict=True):
-                found.equal(where(n, "correspondences", m, key), q(row[key]), value, f"{key} of x1, x2 and F_pixels")
-            if row["kind"] == "exact":
-                found.equal(
-                    where(n, "correspondences", m, "residual"),
-                    q(row["residual"]),
-                    Fraction(0),
-                    "an exact correspondence",
-                )
+        with found.reading(where(n)):
+            Fp = mat(pair["F_pixels"])
+            for m, row in enumerate(pair["correspondences"]):
+                values = distances(Fp, homogeneous(row["x1"]), homogeneous(row["x2"]))
+                for key, value in zip(("residual", "sampson", "symmetric"), values, strict=True):
+                    found.equal(
+                        where(n, "correspondences", m, key), q(row[key]), value, f"{key} of x1, x2 and F_pixels"
+                    )
+                if row["kind"] == "exact":
+                    found.equal(
+                        where(n, "correspondences", m, "residual"),
+                        q(row["residual"]),
+                        Fraction(0),
+                        "an exact correspondence",
+                    )
     found.close()
 
 
@@ -349,7 +374,8 @@ def floats(node, path: str, found: Findings) -> None:
 def test_every_float_is_the_nearest_double_of_its_exact_value():
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        floats(pair, where(n), found)
+        with found.reading(where(n)):
+            floats(pair, where(n), found)
     found.close()
 
 
@@ -364,52 +390,87 @@ def test_the_csv_files_say_what_the_json_says():
         f"{len(rows)} rows, the JSON has {len(published)} correspondences",
     )
     for line, (row, (pair, n, r)) in enumerate(zip(rows, published, strict=False), start=2):
-        at = f"epipolar-correspondences.csv:{line} ({pair['name']}, correspondence {n})"
-        found.equal(
-            at + " pair, index, kind",
-            (row["pair"], int(row["index"]), row["kind"]),
-            (pair["name"], n, r["kind"]),
-            "the JSON",
-        )
-        for col, value in (
-            ("x1", r["x1"][0]),
-            ("y1", r["x1"][1]),
-            ("x2", r["x2"][0]),
-            ("y2", r["x2"][1]),
-            ("residual", r["residual"]),
-            ("sampson", r["sampson"]),
-            ("symmetric", r["symmetric"]),
-        ):
-            found.equal(f"{at} {col}", q(row[col]), q(value), "the JSON")
+        with found.reading(f"epipolar-correspondences.csv:{line}"):
+            at = f"epipolar-correspondences.csv:{line} ({pair['name']}, correspondence {n})"
             found.equal(
-                f"{at} {col}_float",
-                float(row[col + "_float"]),
-                float(q(value)),
-                "the nearest double of the exact value",
+                at + " pair, index, kind",
+                (row["pair"], int(row["index"]), row["kind"]),
+                (pair["name"], n, r["kind"]),
+                "the JSON",
             )
+            for col, value in (
+                ("x1", r["x1"][0]),
+                ("y1", r["x1"][1]),
+                ("x2", r["x2"][0]),
+                ("y2", r["x2"][1]),
+                ("residual", r["residual"]),
+                ("sampson", r["sampson"]),
+                ("symmetric", r["symmetric"]),
+            ):
+                found.equal(f"{at} {col}", q(row[col]), q(value), "the JSON")
+                found.equal(
+                    f"{at} {col}_float",
+                    float(row[col + "_float"]),
+                    float(q(value)),
+                    "the nearest double of the exact value",
+                )
     with (VECTORS / "epipolar-matrices.csv").open(encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))
     seen = 0
     for line, row in enumerate(rows, start=2):
-        at = f"epipolar-matrices.csv:{line} ({row['pair']} {row['quantity']})"
-        pair = next((p for p in PAIRS if p["name"] == row["pair"]), None)
-        if pair is None:
-            found.true(at, False, "names a pair the JSON does not have")
-            continue
-        m = re.fullmatch(r"camera (\d) (\w+)", row["quantity"])
-        source = pair["cameras"][int(m[1]) - 1][m[2]] if m else pair[row["quantity"]]
-        flat = [x for r in source for x in (r if isinstance(r, list) else [r])]
-        exact, approx = row["exact (row by row)"].split(), row["float (row by row)"].split()
-        found.true(
-            at,
-            len(exact) == len(approx) == len(flat),
-            f"{len(exact)} and {len(approx)} entries, the JSON has {len(flat)}",
-        )
-        for k, (e, a, x) in enumerate(zip(exact, approx, flat, strict=False)):
-            found.equal(f"{at} exact entry {k}", q(e), q(x), "the JSON")
-            found.equal(f"{at} float entry {k}", float(a), float(q(x)), "the nearest double of the exact value")
-        seen += 1
+        with found.reading(f"epipolar-matrices.csv:{line}"):
+            at = f"epipolar-matrices.csv:{line} ({row['pair']} {row['quantity']})"
+            pair = next((p for p in PAIRS if p["name"] == row["pair"]), None)
+            if pair is None:
+                found.true(at, False, "names a pair the JSON does not have")
+                continue
+            m = re.fullmatch(r"camera (\d) (\w+)", row["quantity"])
+            source = pair["cameras"][int(m[1]) - 1][m[2]] if m else pair[row["quantity"]]
+            flat = [x for r in source for x in (r if isinstance(r, list) else [r])]
+            exact, approx = row["exact (row by row)"].split(), row["float (row by row)"].split()
+            found.true(
+                at,
+                len(exact) == len(approx) == len(flat),
+                f"{len(exact)} and {len(approx)} entries, the JSON has {len(flat)}",
+            )
+            for k, (e, a, x) in enumerate(zip(exact, approx, flat, strict=False)):
+                found.equal(f"{at} exact entry {k}", q(e), q(x), "the JSON")
+                found.equal(f"{at} float entry {k}", float(a), float(q(x)), "the nearest double of the exact value")
+            seen += 1
     found.true("epipolar-matrices.csv", seen == len(rows) > 0, "no rows")
+    found.close()
+
+
+def test_the_opencv_points_project_through_the_published_cameras():
+    """epipolar-opencv-points.csv: 60 rows a pair, each scene point's exact pixels through P_pixels, on the sensor."""
+    found = Findings("docs/vectors/epipolar-opencv-points.csv")
+    with (VECTORS / "epipolar-opencv-points.csv").open(encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    for n, pair in enumerate(PAIRS):
+        with found.reading(where(n)):
+            mine = [(line, r) for line, r in enumerate(rows, start=2) if r["pair"] == pair["name"]]
+            found.true(f"epipolar-opencv-points.csv ({pair['name']})", len(mine) == 60, f"{len(mine)} rows, not 60")
+            cams = cameras(n)
+            for line, r in mine:
+                with found.reading(f"epipolar-opencv-points.csv:{line}"):
+                    at = f"epipolar-opencv-points.csv:{line} ({pair['name']}, point {r['index']})"
+                    s = homogeneous([r[k] for k in "XYZ"])
+                    for f, (cam, spec) in enumerate(zip(cams, pair["cameras"], strict=True), start=1):
+                        h = cam["P_pixels"] @ s
+                        x = h[:2] / h[2] if h[2] > 0 else None
+                        found.true(f"{at} camera {f}", x is not None, "behind the camera")
+                        if x is None:
+                            continue
+                        inside = 0 <= x[0] <= spec["width"] - 1 and 0 <= x[1] <= spec["height"] - 1
+                        found.true(f"{at} camera {f}", inside, f"off the pixel centres: {[str(v) for v in x]}")
+                        for col, v in zip((f"x{f}", f"y{f}"), x, strict=True):
+                            found.equal(
+                                f"{at} {col}",
+                                q(r[col]),
+                                v,
+                                f"pairs[{n}].cameras[{f - 1}].P_pixels times the scene point",
+                            )
+                            found.equal(f"{at} {col}_float", float(r[col + "_float"]), float(v), "the nearest double")
     found.close()
 
 
@@ -433,24 +494,25 @@ def test_the_pages_table_shows_what_its_header_says():
         f"the Sampson column {header[sampson_col]!r} says neither squared nor square root",
     )
     for line, (row, pair) in enumerate(zip(rows, PAIRS, strict=True), start=3):
-        at = f"table.md:{line} ({pair['name']})"
-        found.equal(at + " pair", row[0], f"`{pair['name']}`", "the JSON")
-        for col, key in ((2, "e1_pixels"), (3, "e2_pixels")):
-            e = [q(x) for x in pair[key]]
-            shown = (
-                f"at infinity, direction ({six(float(e[0]))}, {six(float(e[1]))})"
-                if e[2] == 0
-                else f"({six(float(e[0] / e[2]))}, {six(float(e[1] / e[2]))})"
+        with found.reading(f"table.md:{line}"):
+            at = f"table.md:{line} ({pair['name']})"
+            found.equal(at + " pair", row[0], f"`{pair['name']}`", "the JSON")
+            for col, key in ((2, "e1_pixels"), (3, "e2_pixels")):
+                e = [q(x) for x in pair[key]]
+                shown = (
+                    f"at infinity, direction ({six(float(e[0]))}, {six(float(e[1]))})"
+                    if e[2] == 0
+                    else f"({six(float(e[0] / e[2]))}, {six(float(e[1] / e[2]))})"
+                )
+                found.equal(f"{at} {header[col]}", row[col], shown, f"{key} dehomogenised, 6 digits")
+            moved = [q(r["sampson"]) for r in pair["correspondences"] if r["kind"] == "perturbed"]
+            shown = ", ".join(six(float(s) if squared else math.sqrt(float(s))) for s in moved)
+            found.equal(
+                f"{at} {header[sampson_col]}",
+                row[sampson_col],
+                shown,
+                "the JSON's sampson of the moved points" + ("" if squared else ", square-rooted"),
             )
-            found.equal(f"{at} {header[col]}", row[col], shown, f"{key} dehomogenised, 6 digits")
-        moved = [q(r["sampson"]) for r in pair["correspondences"] if r["kind"] == "perturbed"]
-        shown = ", ".join(six(float(s) if squared else math.sqrt(float(s))) for s in moved)
-        found.equal(
-            f"{at} {header[sampson_col]}",
-            row[sampson_col],
-            shown,
-            "the JSON's sampson of the moved points" + ("" if squared else ", square-rooted"),
-        )
     found.close()
 
 
@@ -480,33 +542,34 @@ def test_opencv_projects_the_published_scene_points_with_rvec_from_R_and_the_pub
     cv2 = pytest.importorskip("cv2")
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        scene = np.array([[float(q(x)) for x in r["scene"]] for r in pair["correspondences"]])
-        for f, spec in enumerate(pair["cameras"]):
-            R = np.array([[float(q(x)) for x in r] for r in spec["R"]])
-            K = np.array([[float(q(x)) for x in r] for r in spec["K_pixels"]])
-            tvec = np.array([float(q(x)) for x in spec["tvec"]])
-            rvec, _ = cv2.Rodrigues(R)
-            projected = cv2.projectPoints(scene, rvec, tvec, K, None)[0].reshape(-1, 2)
-            P = np.array(spec["P_pixels_float"])
-            h = np.c_[scene, np.ones(len(scene))] @ P.T
-            through_P = h[:, :2] / h[:, 2:]
-            # 'far': tvec is 5e6 long, and rounding rvec and R moves the points by about 1e-4 pixels
-            tol = 1e-3 if np.abs(tvec).max() > 1e6 else 1e-9
-            for m, r in enumerate(pair["correspondences"]):
-                if f == 1 and r["kind"] != "exact":
-                    continue
-                pixel = np.array(r[f"x{f + 1}_float"])
-                path = where(n, "correspondences", m, f"x{f + 1}_float")
-                for how, got in (
-                    ("OpenCV projectPoints(rvec = Rodrigues(R), tvec, K_pixels)", projected[m]),
-                    ("P_pixels_float times the scene point", through_P[m]),
-                ):
-                    off = float(np.abs(got - pixel).max())
-                    found.true(
-                        path,
-                        off <= tol,
-                        f"{how} gives {got.tolist()}, {off:.2e} px from the file's {pixel.tolist()} (within {tol:g})",
-                    )
+        with found.reading(where(n)):
+            scene = np.array([[float(q(x)) for x in r["scene"]] for r in pair["correspondences"]])
+            for f, spec in enumerate(pair["cameras"]):
+                R = np.array([[float(q(x)) for x in r] for r in spec["R"]])
+                K = np.array([[float(q(x)) for x in r] for r in spec["K_pixels"]])
+                tvec = np.array([float(q(x)) for x in spec["tvec"]])
+                rvec, _ = cv2.Rodrigues(R)
+                projected = cv2.projectPoints(scene, rvec, tvec, K, None)[0].reshape(-1, 2)
+                P = np.array(spec["P_pixels_float"])
+                h = np.c_[scene, np.ones(len(scene))] @ P.T
+                through_P = h[:, :2] / h[:, 2:]
+                # 'far': tvec is 5e6 long, and rounding rvec and R moves the points by about 1e-4 pixels
+                tol = 1e-3 if np.abs(tvec).max() > 1e6 else 1e-9
+                for m, r in enumerate(pair["correspondences"]):
+                    if f == 1 and r["kind"] != "exact":
+                        continue
+                    pixel = np.array(r[f"x{f + 1}_float"])
+                    path = where(n, "correspondences", m, f"x{f + 1}_float")
+                    for how, got in (
+                        ("OpenCV projectPoints(rvec = Rodrigues(R), tvec, K_pixels)", projected[m]),
+                        ("P_pixels_float times the scene point", through_P[m]),
+                    ):
+                        off = float(np.abs(got - pixel).max())
+                        found.true(
+                            path,
+                            off <= tol,
+                            f"{how} gives {got.tolist()}, {off:.2e} px from the file's {pixel.tolist()} (<= {tol:g})",
+                        )
     found.close()
 
 
@@ -514,16 +577,17 @@ def test_opencv_sampson_distance_of_the_published_floats_is_the_published_sampso
     cv2 = pytest.importorskip("cv2")
     found = Findings()
     for n, pair in enumerate(PAIRS):
-        F = np.array(pair["F_pixels_float"])
-        for m, r in enumerate(pair["correspondences"]):
-            a, b = (np.array([*r[k], 1.0]) for k in ("x1_float", "x2_float"))
-            theirs = cv2.sampsonDistance(a, b, F)
-            exact = r["sampson_float"]
-            # floats rounded from the exact points: an exact correspondence gives rounding noise, not 0
-            ok = abs(theirs - exact) <= 1e-9 * exact + 1e-20
-            found.true(
-                where(n, "correspondences", m, "sampson_float"),
-                ok,
-                f"OpenCV sampsonDistance gives {theirs!r}, the file has {exact!r}",
-            )
+        with found.reading(where(n)):
+            F = np.array(pair["F_pixels_float"])
+            for m, r in enumerate(pair["correspondences"]):
+                a, b = (np.array([*r[k], 1.0]) for k in ("x1_float", "x2_float"))
+                theirs = cv2.sampsonDistance(a, b, F)
+                exact = r["sampson_float"]
+                # floats rounded from the exact points: an exact correspondence gives rounding noise, not 0
+                ok = abs(theirs - exact) <= 1e-9 * exact + 1e-20
+                found.true(
+                    where(n, "correspondences", m, "sampson_float"),
+                    ok,
+                    f"OpenCV sampsonDistance gives {theirs!r}, the file has {exact!r}",
+                )
     found.close()

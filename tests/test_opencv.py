@@ -6,8 +6,8 @@ points of ``findFundamentalMat`` to float32, and works in float64 elsewhere.
 
 from __future__ import annotations
 
+import csv
 import functools
-import random
 from fractions import Fraction
 
 import numpy as np
@@ -37,37 +37,33 @@ def pair(request):
     return correspondences(request.param)
 
 
-def fractions(m) -> np.ndarray:
-    """Return a SymPy matrix as an object array of Fractions (exact, and far quicker to multiply)."""
-    return np.array([[Fraction(int(x.p), int(x.q)) for x in row] for row in ImmutableMatrix(m).tolist()], dtype=object)
+POINTS = vectors.OUT / "epipolar-opencv-points.csv"
 
 
 @functools.cache
-def correspondences(name: str, count: int = 60):
-    """Return the pair's exact values and `count` exact correspondences in pixels, as floats."""
+def published_points() -> dict[str, list[dict[str, str]]]:
+    """Return the rows of the published epipolar-opencv-points.csv, by pair."""
+    with POINTS.open(encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    out: dict[str, list[dict[str, str]]] = {}
+    for row in rows:
+        out.setdefault(row["pair"], []).append(row)
+    return out
+
+
+@functools.cache
+def correspondences(name: str):
+    """Return the pair's exact values and its published correspondences (epipolar-opencv-points.csv), as floats."""
     p = PAIRS[name]
     values = vectors.pair_values(p)
-    c1, c2 = values["cameras"]
-    rng = random.Random(name)
-    centre = fractions(sum((ImmutableMatrix(s) for s in p.scene), ImmutableMatrix([0, 0, 0])) / len(p.scene))[:, 0]
-    projections = [(fractions(cam["K_pixels"] * cam["R"]), fractions(cam["t"])[:, 0]) for cam in (c1, c2)]
-    x1, x2, scene = [], [], []
-    while len(x1) < count:
-        s = centre + np.array([Fraction(rng.randint(-300, 300), 100) for _ in range(3)], dtype=object)
-        xs = []
-        for (P, t), spec in zip(projections, p.cameras, strict=True):
-            h = P @ (s - t)
-            if h[2] <= 0:
-                break
-            x = (h[0] / h[2], h[1] / h[2])
-            if not (0 <= x[0] <= spec.width - 1 and 0 <= x[1] <= spec.height - 1):
-                break
-            xs.append([float(v) for v in x])
-        if len(xs) == 2:
-            x1.append(xs[0])
-            x2.append(xs[1])
-            scene.append([float(v) for v in s])
-    return p, values, np.array(x1), np.array(x2), np.array(scene)
+    rows = published_points()[name]
+    assert len(rows) == vectors.OPENCV_POINTS, (
+        f"{POINTS.name}: {len(rows)} rows for {name}, not {vectors.OPENCV_POINTS}"
+    )
+    x1 = np.array([[float(r["x1_float"]), float(r["y1_float"])] for r in rows])
+    x2 = np.array([[float(r["x2_float"]), float(r["y2_float"])] for r in rows])
+    scene = np.array([[float(Fraction(r[k])) for k in "XYZ"] for r in rows])
+    return p, values, x1, x2, scene
 
 
 def test_opencv_find_fundamental_mat_8point_eq_site_F_up_to_scale():
@@ -127,10 +123,7 @@ def test_opencv_project_points_eq_site_pixels_tvec_eq_neg_R_t(pair):
 
 
 def test_opencv_recover_pose_eq_relative_pose():
-    for name in ESTIMABLE:
-        if name == "far":
-            # normalised points near 5e6 centres are fine, but the pose is the same as 'general'; keep the run short
-            continue
+    for name in sorted(PAIRS):
         _, values, x1, x2, _ = correspondences(name)
         c1, c2 = values["cameras"]
         R1, R2 = as_float(c1["R"]), as_float(c2["R"])
@@ -140,6 +133,10 @@ def test_opencv_recover_pose_eq_relative_pose():
         n1 = np.c_[x1, np.ones(len(x1))] @ np.linalg.inv(as_float(c1["K_pixels"])).T
         n2 = np.c_[x2, np.ones(len(x2))] @ np.linalg.inv(as_float(c2["K_pixels"])).T
         inliers, R_cv, t_cv, _ = cv2.recoverPose(E, n1[:, :2] / n1[:, 2:], n2[:, :2] / n2[:, 2:])
+        if name == "short-baseline":
+            # recoverPose drops points more than distanceThresh = 50 baselines away: these are about 10^6 away
+            assert inliers == 0, f"{name}: recoverPose kept {inliers} points; the page says it rejects all of them"
+            continue
         assert inliers == len(x1), f"{name}: cheirality rejected {len(x1) - inliers} points"
         assert np.abs(R_cv - R).max() <= 1e-9, f"{name}: recoverPose R differs from R2 R1^T"
         assert np.abs(t_cv.ravel() - t / np.linalg.norm(t)).max() <= 1e-9, (

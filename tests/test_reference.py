@@ -438,6 +438,36 @@ def digits_lost(p_name: str = "far") -> tuple[float, float]:
     return err[0], err[1]
 
 
+def test_against_the_true_F_the_error_is_the_rounding_of_the_centres():
+    """The page's second measurement: the float path against the exact F at the published rationals (not doubles)."""
+    values = vectors.pair_values(PAIRS["far"])
+    c1, c2 = values["cameras"]
+    exact = [frac(x) for x in (c1["Q"], c1["t"], c2["Q"], c2["t"])]
+    floats = [np.array(x, dtype=float) for x in exact]
+    rounded = [np.array([Fraction(x) for x in a.reshape(-1)], dtype=object).reshape(a.shape) for a in floats]
+    true_F = frac(values["F"])
+
+    def rel(F, G) -> float:
+        d = np.array(F, dtype=object) - G
+        return math.sqrt(float((d * d).sum()) / float((G * G).sum()))
+
+    fn = ref.fundamental_from_cameras
+    good = rel(np.array([Fraction(x) for x in fn(*floats).reshape(-1)], dtype=object).reshape(3, 3), true_F)
+    inputs = rel(fn(*rounded), true_F)  # the rounding of the inputs alone, carried exactly
+    Q1, t1, Q2, t2 = floats
+    column = ref.skew(-Q2 @ t2 - (Q2 @ np.linalg.inv(Q1)) @ (-Q1 @ t1)) @ Q2 @ np.linalg.inv(Q1)  # p21 = q2 - H12 q1
+    naive = rel(np.array([Fraction(x) for x in column.reshape(-1)], dtype=object).reshape(3, 3), true_F)
+    print(
+        f"\nF near 5e6 against the true F: {source(fn)} {good:.2e}, the inputs' rounding {inputs:.2e},"
+        f" column form {naive:.2e}"
+    )
+    assert 2e-10 < inputs < 5e-10, f"far: rounding 5e6 + 1/5 to a double moves F by {inputs:.2e}, the page says 3.4e-10"
+    assert abs(good - inputs) <= 1e-3 * inputs, (
+        f"{source(fn)}: {good:.3e} against the true F, the inputs' rounding {inputs:.3e}"
+    )
+    assert 6e-10 < naive < 1.2e-9, f"far: the column form is off the true F by {naive:.2e}, the page says 8.5e-10"
+
+
 def test_well_conditioned_form_keeps_the_digits_the_naive_form_loses():
     good, naive = digits_lost()
     assert good < 1e-14, f"Q2 (t1 - t2) lost digits: {good:.2e}"
