@@ -497,6 +497,10 @@ def test_the_pages_table_shows_what_its_header_says():
         with found.reading(f"table.md:{line}"):
             at = f"table.md:{line} ({pair['name']})"
             found.equal(at + " pair", row[0], f"`{pair['name']}`", "the JSON")
+            found.equal(at + " " + header[1], row[1], pair["short"], "the JSON's short description")
+            f33, shown = q(pair["F"][2][2]), row[4].strip("`")
+            expected = str(f33) if re.fullmatch(r"-?\d+(/\d+)?", shown) else six(float(f33))
+            found.equal(f"{at} {header[4]}", shown, expected, "the JSON's F[2][2], exact or to 6 digits")
             for col, key in ((2, "e1_pixels"), (3, "e2_pixels")):
                 e = [q(x) for x in pair[key]]
                 shown = (
