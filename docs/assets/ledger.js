@@ -2,6 +2,8 @@
 // Without this script every row shows, in the report's order.
 // A graph too wide for its frame opens scrolled to its first box, not to blank margin.
 // Before printing, every proof drawer opens (and closes again afterwards).
+// A formula, table or graph wider than its box scrolls: it is then made reachable by the keyboard
+// (tabindex 0) and marked (data-lp-scrolls, which draws a shadow at the edge that hides more).
 (function () {
   "use strict";
 
@@ -54,10 +56,43 @@
     box.scrollTop += r.top - b.top - 16;
   }
 
+  var BOXES = 'mjx-container[display="true"], div.lp-math, .lp-chain, .lp-lhs, .lp-rhs, .lp-table-wrap, ' +
+    ".lp-table-statement, .lp-graph, .md-typeset__scrollwrap";
+
+  function scrolls(box) {
+    var x = getComputedStyle(box).overflowX;
+    return (x === "auto" || x === "scroll") && box.scrollWidth > box.clientWidth + 1;
+  }
+
+  function reachable() {
+    Array.prototype.forEach.call(document.querySelectorAll(BOXES), function (box) {
+      if (scrolls(box)) {
+        box.setAttribute("data-lp-scrolls", "");
+        if (!box.hasAttribute("tabindex")) {
+          box.setAttribute("tabindex", "0");
+          box.setAttribute("data-lp-tabindex", "");
+        }
+      } else {
+        box.removeAttribute("data-lp-scrolls");
+        if (box.hasAttribute("data-lp-tabindex")) {
+          box.removeAttribute("tabindex");
+          box.removeAttribute("data-lp-tabindex");
+        }
+      }
+    });
+  }
+
   function start() {
     var form = document.querySelector("form.lp-ledger-filter");
     if (form) ledger(form);
     Array.prototype.forEach.call(document.querySelectorAll(".lp-graph"), frame);
+    reachable();
+    document.addEventListener("toggle", reachable, true); // a drawer that opens may hold a wide formula
+    var pending = 0;
+    window.addEventListener("resize", function () {
+      clearTimeout(pending);
+      pending = setTimeout(reachable, 150);
+    });
   }
 
   var opened = [];

@@ -383,10 +383,10 @@ def as_list(graph: Graph, strings: Mapping[str, str]) -> str:
         )
         return f"<ul>{inner}</ul>"
 
-    parts = [f"<h3>{html.escape(graph.clusters[c])}</h3>{cluster(c)}" for c in graph.clusters if c not in graph.inner]
+    parts = [f"<h2>{html.escape(graph.clusters[c])}</h2>{cluster(c)}" for c in graph.clusters if c not in graph.inner]
     outside = [n for n in graph.nodes.values() if n.cluster is None or n.cluster not in graph.clusters]
     if outside:
-        parts.append(f"<h3>{html.escape(strings['graph_external'])}</h3><ul>{''.join(item(n) for n in outside)}</ul>")
+        parts.append(f"<h2>{html.escape(strings['graph_external'])}</h2><ul>{''.join(item(n) for n in outside)}</ul>")
     summary = f"<summary>{html.escape(strings['graph_as_list'])}</summary>"
     return f'<details class="lp-graph-list">{summary}{"".join(parts)}</details>'
 

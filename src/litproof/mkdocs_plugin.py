@@ -49,6 +49,7 @@ from .pages import (
     break_names_at_underscores,
     claim_entries,
     figure_alt_in_words,
+    name_search_dialog,
     unique_code_ids,
     unique_heading_ids,
 )
@@ -302,9 +303,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
     def on_post_page(self, output: str, page: Page, config: MkDocsConfig) -> str:
         """MkDocs ``post_page`` event: drop each formula's hidden words, which the search index has read.
 
-        The formula keeps its ``aria-label``.
+        The formula keeps its ``aria-label``. The theme's search dialog is given a name.
         """
-        return drop_speech_text(output)
+        return name_search_dialog(drop_speech_text(output))
 
     @event_priority(-50)  # after the theme's search plugin has written its index
     def on_post_build(self, config: MkDocsConfig) -> None:

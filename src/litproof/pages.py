@@ -30,6 +30,7 @@ __all__ = [
     "break_names_at_underscores",
     "claim_entries",
     "figure_alt_in_words",
+    "name_search_dialog",
     "unique_code_ids",
     "unique_heading_ids",
 ]
@@ -101,6 +102,26 @@ def figure_alt_in_words(page_html: str) -> str:
         return m.group(1) + html.escape(words, quote=True) + m.group(3) + m.group(4) + m.group(5)
 
     return _FIGURE.sub(swap, page_html)
+
+
+_SEARCH_DIALOG = re.compile(r'<div class="md-search" data-md-component="search" role="dialog"(?![^>]*aria-label)')
+_SEARCH_INPUT = re.compile(r'<input [^>]*class="md-search__input"[^>]*aria-label="([^"]+)"')
+
+
+def name_search_dialog(page_html: str) -> str:
+    """Give the theme's search dialog an accessible name: the words its own search field is labelled with.
+
+    Examples
+    --------
+    >>> page = ('<div class="md-search" data-md-component="search" role="dialog">'
+    ...         '<input type="text" class="md-search__input" name="query" aria-label="Search">')
+    >>> name_search_dialog(page).split(">")[0]
+    '<div class="md-search" data-md-component="search" role="dialog" aria-label="Search"'
+    """
+    field = _SEARCH_INPUT.search(page_html)
+    if field is None:
+        return page_html
+    return _SEARCH_DIALOG.sub(lambda m: f'{m.group(0)} aria-label="{field.group(1)}"', page_html, count=1)
 
 
 def _words(name: str) -> str:
