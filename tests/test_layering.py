@@ -25,6 +25,7 @@ LAYERS: list[set[str]] = [
         "litproof.decide.numeric",
         "litproof.decide.rings",
         "litproof.decide.substitute",
+        "litproof.numbering",
     },
     {"litproof.items"},
     {"litproof.verdict", "litproof.decide.expand", "litproof.decide.limits"},

@@ -14,7 +14,7 @@ from sympy import Symbol
 
 x = Symbol("x")
 c = Chapter("demo")
-c.claim("good", eq(x + x, 2 * x), name="double")
+c.claim("good", eq((x + 1) ** 2, x**2 + 2 * x + 1), name="square_of_successor")
 """
 
 MKDOCS = """site_name: x

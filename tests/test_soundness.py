@@ -141,7 +141,7 @@ def test_soundness_fingerprint_covers_the_array_behind_an_indexed_name():
     def fingerprint(base: IndexedBase) -> str:
         def build(ch):
             ch.variable("var-fp-a", a, name="vector_a")
-            ch.claim("fp", eq(base[1], base[1]), name="entry")
+            ch.claim("fp", eq(base[1] * (base[2] + 1), base[1] * base[2] + base[1]), name="entry")
 
         lib = lib_of(build)
         return lib.fingerprint(lib["fp"])
@@ -733,3 +733,168 @@ def test_soundness_derivation_ranges_may_be_a_list():
         )
 
     assert check(lib_of(build), lib_of(build)["d"]).verdict is Verdict.PROVED
+
+
+# -- 11. nothing that checks nothing; the paper's numbering is a closed list -------------------------
+
+
+def test_soundness_a_claim_that_checks_nothing_is_a_located_error_at_load(tmp_path, cli):
+    # SymPy cancels a / b * b to a as it builds it: the checker would see a = a and no divisor, PROVED
+    text = CHAPTER.format(name="cancelled", id="cancelled", rhs="x**2 + 2*x*y + y**2")
+    text += "    c.claim('a-over-b-times-b', eq(x / y * y, x), name='quotient_times_divisor')\n"
+    write_package(tmp_path, {"taut/__init__.py": "", "taut/ch.py": text})
+    status, out, err = cli(tmp_path, "taut")
+    assert status == 2, out + err
+    assert "taut/ch.py:7: a-over-b-times-b: both sides are x once SymPy has built them" in err
+    assert "Write the division as a definition" in err
+
+
+NUMBERED = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("ch")
+    c.claim("eq-1", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square", label="(1)")
+    c.claim("eq-1-diff", eq((x - y) ** 2, x**2 - 2*x*y + y**2), name="square_of_difference", label="(1a)")
+    c.claim("eq-2", eq((x + y) * (x - y), x**2 - y**2), name="difference_of_squares", label="(2)")
+    c.claim("eq-2-printed", eq((x + y) * (x - y), x**2 + y**2), name="printed", label="(2), as printed",
+            as_printed=True, corrects="eq-2")
+"""
+
+TABLE = """
+- at: "eq. (1)"
+  section: ch
+  eq: "(1)"
+  says: "Two squares."
+  ids: [eq-1, eq-1-diff]
+  status: checked
+- at: "eq. (2)"
+  section: ch
+  eq: "(2)"
+  says: "The difference of two squares, printed with a plus."
+  ids: [eq-2-printed, eq-2]
+  status: corrected
+"""
+
+NUMBERING_FAULTS = {
+    # fault: (file, old, new, the located message)
+    "two items share a label": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(1)"',
+        r"ch\.py:7: eq-1-diff carries the label \(1\), like eq-1",
+    ),
+    "a typo matches no other label": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(1b)"',
+        r"ch\.py:7: eq-1-diff: the label \(1b\) skips \(1a\)",
+    ),
+    "a number the paper does not print": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(3)"',
+        r"ch\.py:7: eq-1-diff: the label \(3\): the paper prints no number \(3\)",
+    ),
+    "a label the table gives to another id": (
+        "ch.py",
+        'name="square", label="(1)"',
+        'name="square"',
+        r"reading\.yaml:1: the row for \(1\) names no item labelled \(1\)",
+    ),
+    "a checked row names an unrelated id": (
+        "reading.yaml",
+        "ids: [eq-1, eq-1-diff]",
+        "ids: [eq-2]",
+        r"reading\.yaml:1: the row for \(1\) names no item labelled \(1\): eq-2",
+    ),
+    "a printed label off its correction": (
+        "ch.py",
+        'label="(2), as printed"',
+        'label="(1), as printed"',
+        r"ch\.py:9: eq-2-printed is labelled \(1\), as printed but corrects eq-2, labelled \(2\)",
+    ),
+    "corrects an unrelated claim": (
+        "ch.py",
+        'label="(2), as printed",\n        as_printed=True, corrects="eq-2"',
+        'as_printed=True, corrects="eq-1"',
+        r"ch\.py:9: eq-2-printed corrects eq-1, but no row of .*reading\.yaml names both",
+    ),
+    "a row whose eq is not a number": (
+        "reading.yaml",
+        'eq: "(2)"',
+        'eq: "(2b)"',
+        r"reading\.yaml:7: eq '\(2b\)' is not one of the paper's numbers",
+    ),
+}
+
+
+@pytest.mark.parametrize("fault", ["as written", *NUMBERING_FAULTS])
+def test_soundness_the_paper_numbering_is_held_to_the_reading_table(tmp_path, cli, fault):
+    files = {"ch.py": textwrap.dedent(NUMBERED), "reading.yaml": textwrap.dedent(TABLE).lstrip("\n")}
+    if fault != "as written":
+        where, old, new, message = NUMBERING_FAULTS[fault]
+        assert old in files[where]
+        files[where] = files[where].replace(old, new)
+    package = "numbered_" + re.sub(r"\W", "_", fault)
+    write_package(tmp_path, {f"{package}/__init__.py": "", **{f"{package}/{k}": v for k, v in files.items()}})
+    status, out, err = cli(tmp_path, package)
+    if fault == "as written":
+        assert status == 0, out + err
+    else:
+        assert status == 2, out + err
+        assert re.search(rf"{package}/{message}", err), err
+
+
+def _book_copy(tmp_path: Path, package: str, where: str, old: str, new: str) -> None:
+    """Copy the notes' content into ``tmp_path/package``, with one planted edit."""
+    shutil.copytree(ROOT / "derivations", tmp_path / package, ignore=shutil.ignore_patterns("__pycache__"))
+    path = tmp_path / package / where
+    text = path.read_text(encoding="utf-8")
+    assert text.count(old) == 1, f"{where}: {old!r}"
+    path.write_text(text.replace(old, new), encoding="utf-8")
+
+
+BOOK_FAULTS = {
+    "(1e) mistyped (1f)": (
+        "ch1_pinhole.py",
+        'label="(1e)"',
+        'label="(1f)"',
+        r"ch1_pinhole\.py:\d+: eq-1-v-general: the label \(1f\) skips \(1e\)",
+    ),
+    "(7) moved onto (8)": (
+        "ch1_pinhole.py",
+        'label="(8)"',
+        'label="(7)"',
+        r"ch1_pinhole\.py:\d+: eq-8 carries the label \(7\), like eq-7",
+    ),
+    "the row of (7) names eq-8": (
+        "reading.yaml",
+        "  ids: [eq-7]\n",
+        "  ids: [eq-8]\n",
+        r"reading\.yaml:\d+: the row for \(7\) names no item labelled \(7\): eq-8",
+    ),
+    "eq-21 as printed corrects eq-22": (
+        "ch4_second_method.py",
+        'corrects="eq-21"',
+        'corrects="eq-22"',
+        r"ch4_second_method\.py:\d+: eq-21-as-printed is labelled \(21\), as printed but corrects eq-22",
+    ),
+    "k! < k^k corrects tr adj": (
+        "ch6_levi_civita.py",
+        'corrects="lc-fewer"',
+        'corrects="a15-trace-adj"',
+        r"ch6_levi_civita\.py:\d+: lc-fewer-as-printed corrects a15-trace-adj, but no row",
+    ),
+}
+
+
+@pytest.mark.parametrize("fault", BOOK_FAULTS)
+def test_soundness_a_numbering_fault_planted_in_the_notes_stops_make_verify(tmp_path, cli, fault):
+    """The same checks on a copy of the notes themselves, not only on a planted toy."""
+    where, old, new, message = BOOK_FAULTS[fault]
+    package = "book_" + re.sub(r"\W", "_", fault)
+    _book_copy(tmp_path, package, where, old, new)
+    status, out, err = cli(tmp_path, package)
+    assert status == 2, out + err
+    assert re.search(rf"{package}/{message}", err), err

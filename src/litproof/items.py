@@ -34,6 +34,7 @@ from dataclasses import KW_ONLY, dataclass, field, replace
 from pathlib import Path
 from typing import Any, ClassVar
 
+import yaml
 from sympy import (
     Basic,
     IndexedBase,
@@ -45,6 +46,7 @@ from sympy import (
 
 from .algebra import free_components, latex_of, target_of, without_notation
 from .decide.numeric import NumericEvaluator
+from .numbering import READING_FILE, label_problems, reading_problems, reading_rows
 
 __all__ = [
     "Chapter",
@@ -793,9 +795,53 @@ class Library:
                 out.append(f"{item.source}: {id} has the same page anchor as {seen[key]}; rename one")
         return out
 
+    def content_problems(self) -> list[str]:
+        """Return what a book's content may not do, each at its file and line: claims that check nothing, bad labels.
+
+        :meth:`from_package`, the way every front end loads the content (``make
+        verify``, ``make site``, the pytest items), raises on them. A library built by hand, as in a unit
+        test, may still state ``x = x`` as a placeholder.
+        """
+        return self._tautology_problems() + self._label_problems()
+
+    def _tautology_problems(self) -> list[str]:
+        """Return a located error for each claim or step whose sides are one expression once SymPy has built them.
+
+        SymPy simplifies as it builds: ``a / b * b`` is ``a`` before the checker
+        sees it, so the divisor ``b`` is gone and no hypothesis is asked for it.
+        """
+        out = []
+        for claim in [c for c in self.items.values() if isinstance(c, Claim)] + list(self.steps.values()):
+            s = claim.statement
+            if s.op in ("=", "<=", ">=") and s.lhs == s.rhs:
+                out.append(
+                    f"{claim.source}: {claim.id}: both sides are {s.lhs} once SymPy has built them, so the "
+                    "claim checks nothing (SymPy cancels as it builds: a / b * b is a, and b is never checked). "
+                    "Write the division as a definition, c.define(id, symbol, a / b, ...), so that its divisor "
+                    "is checked, and state the claim about that symbol"
+                )
+        return out
+
+    def _label_problems(self) -> list[str]:
+        """Return what is wrong with the labels alone (:func:`litproof.numbering.label_problems`)."""
+        return label_problems(list(self.items.values()))
+
+    def reading_problems(self, rows: list[dict[str, Any]], table: str) -> list[str]:
+        """Return what breaks the paper's numbering against its table (:func:`litproof.numbering.reading_problems`).
+
+        ``rows`` come from :func:`~litproof.numbering.reading_rows`, each with its
+        ``__line__``; ``table`` is the table's path, for the messages.
+        """
+        return reading_problems(self.items, rows, table)
+
     @classmethod
     def from_package(cls, package: str) -> Library:
-        """Import every module of ``package``, subpackages included, and gather its chapters."""
+        """Import every module of ``package``, subpackages included, and gather its chapters.
+
+        The content is then held to :meth:`content_problems`, and, when the package
+        has a reading table (``reading.yaml`` beside its ``__init__.py``), to
+        :meth:`reading_problems`: its ``eq`` rows are the paper's numbers.
+        """
         root = importlib.import_module(package)
         modules = [root]
         infos = pkgutil.walk_packages(root.__path__, prefix=f"{package}.")
@@ -813,7 +859,18 @@ class Library:
                     f"{stray[0]}:1: this module of {package!r} is never imported "
                     "(its folder has no __init__.py); add one, or move the file"
                 )
-        return cls.from_modules(modules)
+        library = cls.from_modules(modules)
+        problems = library.content_problems()
+        table = Path(str(root.__file__)).parent / READING_FILE if getattr(root, "__file__", None) else None
+        if not problems and table is not None and table.is_file():  # the paper's numbers, one row each
+            try:
+                rows = reading_rows(table)
+            except (ValueError, yaml.YAMLError) as exc:
+                raise LibraryError(f"{table}:1: cannot read the reading table: {exc}") from None
+            problems = library.reading_problems(rows, Source(str(table), 0).relative)
+        if problems:
+            raise LibraryError("\n".join(problems))
+        return library
 
     @classmethod
     def from_modules(cls, modules: Iterable[Any]) -> Library:
