@@ -898,3 +898,54 @@ def test_soundness_a_numbering_fault_planted_in_the_notes_stops_make_verify(tmp_
     status, out, err = cli(tmp_path, package)
     assert status == 2, out + err
     assert re.search(rf"{package}/{message}", err), err
+
+
+# -- 12. the cache says what it rejected -------------------------------------------------------------
+
+MANY = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("many")
+    c.claim("false", eq((x + y) ** 2, x**2 + y**2), name="square_wrong", as_printed=True, corrects="true")
+    c.claim("true", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square_right")
+    for n in range(2, 36):  # enough claims for the cache to be read on worker processes, as the notes' are
+        c.claim(f"power-{n}", eq((x + 1) ** n - (x + 1) ** (n - 1), x * (x + 1) ** (n - 1)), name=f"power_{n}")
+"""
+
+
+def test_soundness_the_summary_and_the_report_say_what_the_cache_rejected(tmp_path, cli):
+    write_package(tmp_path, {"forged/__init__.py": "", "forged/many.py": MANY})
+    status, out, err = cli(tmp_path, "forged")
+    assert status == 0 and "warning: the proof cache" not in out, out + err
+    from litproof.settings import Settings
+
+    lib = Settings.load(tmp_path, package="forged").library()
+    cache = tmp_path / "cache"
+    # a forged PROVED of the printed statement, with the right key and metadata: served, fails re-confirmation
+    claim = lib["false"]
+    key, meta = cache_key(lib, claim), cache_meta(lib, claim, 24)
+    forged = {"id": "false", "verdict": "PROVED", "points": 24}
+    (cache / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": forged}))
+    # an entry with the right key and another engine digest recorded: dropped for the mismatch
+    path = cache / f"{cache_key(lib, lib['power-7'])}.json"
+    entry = json.loads(path.read_text())
+    entry["meta"]["engine"] = "0.0.0+forged"
+    path.write_text(json.dumps(entry))
+    status, out, err = cli(tmp_path, "forged")
+    assert status == 0, out + err  # both were checked afresh, and are what they must be
+    warnings = [line for line in out.splitlines() if line.startswith("warning: the proof cache")]
+    assert len(warnings) == 2, out
+    assert "entry for false was dropped: a cached PROVED did not re-confirm" in warnings[0]
+    assert warnings[0].endswith("(forged/many.py:6)")
+    assert "entry for power-7 was dropped: the entry's engine is \"0.0.0+forged\", this run's" in warnings[1]
+    assert warnings[1].endswith("(forged/many.py:9)")
+    report = json.loads((tmp_path / "report.json").read_text())
+    rejected = {r["id"]: r for r in report["cache_rejected"]}
+    assert set(rejected) == {"false", "power-7"} and rejected["power-7"]["source"] == "forged/many.py:9"
+    by_id = {e["id"]: e for e in report["items"]}
+    assert "did not re-confirm" in by_id["false"]["cache_rejected"] and by_id["true"]["cache_rejected"] is None
+    status, out, err = cli(tmp_path, "forged")  # the fresh entries stored are served, and say nothing
+    assert status == 0 and "warning: the proof cache" not in out, out + err
+    assert json.loads((tmp_path / "report.json").read_text())["cache_rejected"] == []
+

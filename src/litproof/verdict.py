@@ -50,6 +50,8 @@ class Result:
     rhs_latex: str | None = None
     warnings: list[str] = field(default_factory=list)
     reconfirmed: int = 0
+    #: why this run dropped the proof cache's entry for the claim, which was then checked afresh (never stored)
+    cache_rejected: str | None = None
 
     def to_json(self) -> dict[str, Any]:
         """Return a JSON-ready dict.

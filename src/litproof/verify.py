@@ -163,21 +163,33 @@ class ProofCache:
 
     def get(self, key: str, meta: dict[str, Any] | None = None) -> Result | None:
         """Return the cached result for ``key`` when its recorded metadata match ``meta``."""
+        return self.lookup(key, meta)[0]
+
+    def lookup(self, key: str, meta: dict[str, Any] | None = None) -> tuple[Result | None, str | None]:
+        """Return the cached result for ``key`` when it may be served, else None and why the entry was dropped.
+
+        No entry is no reason; an entry under ``key`` that is unreadable, records
+        another key, other metadata (fingerprint, engine digest, SymPy version,
+        settings) or a verdict that is never cached is dropped, and said to be.
+        """
         path = self.directory / f"{key}.json"
         self.used.add(key)
         if not path.exists():
-            return None
+            return None, None
         try:
             entry = json.loads(path.read_text())
-            if entry.get("key") != key or (meta is not None and entry.get("meta") != meta):
-                return None
+            if entry.get("key") != key:
+                return None, f"the entry filed under its key records another key, {str(entry.get('key'))[:12]}"
+            if meta is not None and entry.get("meta") != meta:
+                return None, "the entry's " + _mismatch(entry.get("meta"), meta)
             result = Result.from_json(entry["result"])
-        except (ValueError, TypeError, KeyError, AttributeError):
-            return None
+        except (ValueError, TypeError, KeyError, AttributeError) as exc:
+            return None, f"the entry cannot be read ({type(exc).__name__}: {exc})"
         if result.verdict not in {Verdict.PROVED, Verdict.REFUTED}:
-            return None
+            return None, f"the entry records {result.verdict.value}, which is never cached"
         result.cached = True
-        return result
+        result.cache_rejected = None
+        return result, None
 
     def put(self, key: str, result: Result, meta: dict[str, Any] | None = None) -> None:
         """Store ``result`` under ``key``, with the metadata it was made under."""
@@ -194,6 +206,18 @@ class ProofCache:
                 path.unlink()
                 removed += 1
         return removed
+
+
+def _mismatch(recorded: Any, wanted: dict[str, Any]) -> str:
+    """Say which recorded metadata differ from this run's, with both values (a fingerprint shortened)."""
+    recorded = recorded if isinstance(recorded, dict) else {}
+    out = []
+    for field_ in sorted(set(wanted) | set(recorded)):
+        old, new = recorded.get(field_), wanted.get(field_)
+        if old != new:
+            shown = [str(v)[:16] if field_ == "fingerprint" else json.dumps(v, sort_keys=True) for v in (old, new)]
+            out.append(f"{field_} is {shown[0]}, this run's {shown[1]}")
+    return "; ".join(out) or "metadata differ"
 
 
 ProgressFn = Callable[[int, int, str], None]
@@ -229,6 +253,8 @@ class Verifier:
     samples: int = 24
     jobs: int | None = None
     warnings: list[str] = field(default_factory=list)
+    #: the claims whose cache entry this run dropped, by id, with why (also in each result's ``cache_rejected``)
+    rejected: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.samples < MIN_SAMPLES:
@@ -255,32 +281,37 @@ class Verifier:
         """Return the claim's cache key and its cached result, if the cache may serve it.
 
         A hit is served only after the numeric evaluator re-confirms it in this
-        run (:func:`~litproof.checker.reconfirm`); one that does not is dropped,
-        with a warning, and the claim is checked afresh.
+        run (:func:`~litproof.checker.reconfirm`); one that does not, and an entry
+        dropped for its metadata, is reported (:meth:`_rejected`) and the claim
+        is checked afresh.
         """
-        key, hit = self._cached(claim, cache)
-        if hit is not None and not self._reconfirmed(claim, hit, reconfirm(self.library, claim, hit, random.Random())):
-            return key, None
+        key, hit, why = self._serve(claim, cache)
+        self._rejected(claim, why)
         return key, hit
 
-    def _cached(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None]:
-        """Return the claim's cache key and the entry under it, if its metadata match (not yet re-confirmed)."""
+    def _cached(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None, str | None]:
+        """Return the claim's cache key, the entry under it if its metadata match, and why it was dropped if not."""
         meta = cache_meta(self.library, claim, self.samples)
         key = cache_key(self.library, claim, self.samples, meta)
         cache.used.add(key)
-        return key, cache.get(key, meta) if self.use_cache else None
+        return (key, *cache.lookup(key, meta)) if self.use_cache else (key, None, None)
 
-    def _reconfirmed(self, claim: Claim, hit: Result, why: str | None) -> bool:
-        """Return True when a cached result stood its re-confirmation; warn when it did not."""
+    def _rejected(self, claim: Claim, why: str | None) -> None:
+        """Remember, for the summary and the report, whether this run dropped the cache's entry for ``claim``."""
+        self.rejected.pop(claim.id, None)
         if why is not None:
-            self.warnings.append(f"{claim.id}: a cached {hit.verdict.value} did not re-confirm ({why}); checked afresh")
-        return why is None
+            self.rejected[claim.id] = why
+            self.warnings.append(f"{claim.id}: {why}; checked afresh")
 
     def _serve(self, claim: Claim, cache: ProofCache) -> tuple[str, Result | None, str | None]:
-        """Return the claim's key, its cached entry (metadata matched) and why re-confirmation failed, if it did."""
-        key, hit = self._cached(claim, cache)
-        why = reconfirm(self.library, claim, hit, random.Random()) if hit is not None else None
-        return key, hit, why
+        """Return the claim's key, its cached entry if it may be served, and why it may not, if there was one."""
+        key, hit, dropped = self._cached(claim, cache)
+        if hit is None:
+            return key, None, dropped
+        why = reconfirm(self.library, claim, hit, random.Random())
+        if why is not None:
+            return key, None, f"a cached {hit.verdict.value} did not re-confirm ({why})"
+        return key, hit, None
 
     def _serve_all(self, claims: list[Claim], cache: ProofCache) -> list[tuple[str, Result | None, str | None]]:
         """Look up and re-confirm every claim's entry, on worker processes when there are many.
@@ -302,10 +333,16 @@ class Verifier:
         return out
 
     def _store(self, claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
-        """Keep a decided result (PROVED or REFUTED) in the cache; UNKNOWN is tried again next time."""
+        """Keep a decided result (PROVED or REFUTED) in the cache; UNKNOWN is tried again next time.
+
+        A result checked afresh because the cache's entry was dropped says so
+        (``cache_rejected``), in this run only: the entry stored does not.
+        """
         result.id = claim.id
+        result.cache_rejected = None
         if result.verdict in {Verdict.PROVED, Verdict.REFUTED}:
             cache.put(key, result, cache_meta(self.library, claim, self.samples))
+        result.cache_rejected = self.rejected.get(claim.id)
         return result
 
     def check_one(self, claim: Claim, cache: ProofCache | None = None) -> Result:
@@ -359,7 +396,8 @@ class Verifier:
         todo: list[tuple[Claim, str]] = []
         for claim, (key, hit, why) in zip(claims, self._serve_all(claims, cache), strict=True):
             cache.used.add(key)
-            if hit is not None and self._reconfirmed(claim, hit, why):
+            self._rejected(claim, why)
+            if hit is not None:
                 hit.id = claim.id
                 checked[claim.id] = hit
                 done += 1
@@ -468,6 +506,7 @@ def _entry(library: Library, item: Item, result: Result) -> dict[str, Any]:
         "message": result.message,
         "falsifier_points": result.points,
         "source": f"{item.source.relative}:{item.source.line}",
+        "cache_rejected": result.cache_rejected,
     }
 
 
@@ -499,6 +538,11 @@ def write_report(
         "seconds": round(seconds, 3),
         "counts": dict(sorted(counts.items())),
         "failures": [r.id for r in failures(library, results)],
+        "cache_rejected": [
+            {"id": id, "reason": r.cache_rejected, "source": source_of(library, id)}
+            for id, r in results.items()
+            if r.cache_rejected is not None
+        ],
         "items": entries,
     }
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -533,9 +577,7 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
         lines.append(
             "slowest: " + ", ".join(f"{id} {s:.2f} s" + (" (cached)" if c else "") for s, id, c in ranked[:slowest])
         )
-    for r in results.values():
-        for warning in r.warnings:
-            lines.append(f"warning: {warning} ({source_of(library, r.id)})")
+    lines += _warning_lines(library, results)
     bad = failures(library, results)
     for r in bad:
         detail = r.message or r.residual or ""
@@ -549,6 +591,18 @@ def summary_table(library: Library, results: dict[str, Result], seconds: float, 
         if item is not None and item.doc:
             lines.append(f"     meaning: {item.doc}")
     return "\n".join(lines)
+
+
+def _warning_lines(library: Library, results: dict[str, Result]) -> list[str]:
+    """Return the summary's warnings: the checker's (unneeded citations), then each cache entry the run dropped."""
+    lines = [f"warning: {w} ({source_of(library, r.id)})" for r in results.values() for w in r.warnings]
+    lines += [
+        f"warning: the proof cache's entry for {id} was dropped: {r.cache_rejected}; checked afresh "
+        f"({source_of(library, id)})"
+        for id, r in results.items()
+        if r.cache_rejected is not None
+    ]
+    return lines
 
 
 def source_of(library: Library, id: str) -> str:
