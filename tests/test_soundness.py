@@ -949,3 +949,53 @@ def test_soundness_the_summary_and_the_report_say_what_the_cache_rejected(tmp_pa
     assert status == 0 and "warning: the proof cache" not in out, out + err
     assert json.loads((tmp_path / "report.json").read_text())["cache_rejected"] == []
 
+
+# -- 13. everything the proof used is printed with the claim ---------------------------------------------
+
+
+def _drawer(lib: Library, id: str) -> str:
+    """Render claim ``id`` as a page shows it, and return its proof drawer."""
+    import yaml
+
+    from litproof.render import PageContext, render_page
+
+    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    results = {id: check(lib, lib[id])}
+    assert results[id].verdict is Verdict.PROVED
+    out, _ = render_page(f"```claim\n{id}\n```\n", PageContext(lib, results, strings, "page.md"))
+    return out[out.index('<details class="lp-proof"') :]
+
+
+def test_soundness_an_assumption_the_proof_used_is_printed_in_its_drawer():
+    from sympy import sqrt
+
+    pos, nz = scalar("ppos", "p", positive=True), scalar("znz", "z", nonzero=True)
+    lib = lib_of(
+        lambda ch: ch.claim("root", eq(sqrt(pos**2), pos), name="root_of_square"),  # true only for x >= 0
+        lambda ch: ch.claim("ratio", eq(nz * (1 / nz + 1), 1 + nz), name="ratio_is_one"),  # 1 / z needs z != 0
+        lambda ch: ch.claim("plain", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="square_of_sum"),
+    )
+    root = _drawer(lib, "root")
+    assert "No hypotheses were needed" not in root
+    assert "Assumed of its symbols, as they are declared:" in root and "p &gt; 0" in root, root
+    assert r"z \neq 0" in _drawer(lib, "ratio")
+    assert "No hypotheses were needed" in _drawer(lib, "plain")  # real=True, every scalar's, is not repeated
+
+
+def test_soundness_the_size_a_matrix_identity_holds_for_is_printed_in_its_drawer():
+    a, b = matrix("A1", "A", 1, 1), matrix("B1", "B", 1, 1)
+    lib = lib_of(lambda ch: ch.claim("commute", eq(a * b, b * a), name="one_by_one_matrices_commute"))
+    drawer = _drawer(lib, "commute")
+    assert "Sizes:" in drawer and "No hypotheses were needed" not in drawer
+    assert r"A, B \in \mathbb{R}^{1 \times 1}" in drawer, drawer
+
+
+def test_soundness_the_notes_print_the_assumptions_their_proofs_use():
+    """On the notes themselves: g_f is l_f / (u_f N), three symbols declared positive."""
+    from litproof.settings import Settings
+
+    lib = Settings.load(ROOT).library()
+    drawer = _drawer(lib, "g-positive")
+    assert "No hypotheses were needed" not in drawer
+    for tex in (r"l_f &gt; 0", r"N &gt; 0", r"\tilde{u}^{e}_f &gt; 0"):
+        assert tex in drawer, (tex, drawer)

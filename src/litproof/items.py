@@ -1070,6 +1070,50 @@ class Library:
             stack.extend(self.direct_dependencies(self.items[current]))
         return sorted(seen)
 
+    def declared(self, item: Item) -> tuple[list[tuple[Symbol, str, bool]], list[MatrixSymbol]]:
+        """Return what a check of ``item`` may rely on without a hypothesis: its symbols' assumptions, its sizes.
+
+        The first list holds ``(symbol, assumption, value)`` for every assumption a
+        symbol the check reaches was declared with (``positive=True`` lets the
+        checker take ``sqrt(x**2)`` to be ``x``, ``nonzero=True`` lets ``z / z``
+        be 1), except ``real=True``, which every scalar of the notes is
+        (:func:`~litproof.algebra.scalar`). The second holds every vector and
+        matrix the check reaches, whose sizes the statement may depend on
+        (``A B = B A`` holds for 1 by 1 matrices). "Reaches": the statement, the
+        hypotheses, ``where``, and every definition the checker expands; index
+        symbols bound by a sum, a permutation, an index matrix or a range are
+        left out (the claim prints their values).
+        """
+        return self._remembered("declared", item, lambda: self._declared(item))
+
+    def _declared(self, item: Item) -> tuple[list[tuple[Symbol, str, bool]], list[MatrixSymbol]]:
+        claims = item.step_claims() if isinstance(item, Derivation) else [item] if isinstance(item, Claim) else []
+        exprs: list[Basic] = []
+        bound: set[Basic] = set()
+        for claim in claims:
+            exprs += [claim.statement.lhs, claim.statement.rhs]
+            exprs += [x for h in claim.hypotheses for x in (h.lhs, h.rhs)] + [x for pair in claim.where for x in pair]
+            exprs += [d.expr for d in self.expanded_definitions(replace(claim, cites=None)) if d.expr is not None]
+            bound |= {v for v, _, _ in claim.ranges} | set(claim.permutations)
+        leaves: set[Basic] = set()
+        free: set[Basic] = set()  # what no sum, permutation or index matrix binds
+        for expr in exprs:
+            leaves |= self.leaves(expr)
+            free |= expr.free_symbols
+            targets = [target_of(b) for b in _atoms(expr)[1]]
+            free |= {x for t in targets if t is not None for x in t.free_symbols}
+        scalars, matrices = [], []
+        for leaf in sorted(leaves - bound, key=str):
+            if isinstance(leaf, MatrixSymbol):
+                matrices.append(leaf)
+            elif isinstance(leaf, Symbol) and leaf in free and not str(leaf).endswith("__c"):
+                told = dict(getattr(leaf, "_assumptions_orig", {}))
+                told.pop("commutative", None)
+                if told.get("real") is True:
+                    told.pop("real")
+                scalars += [(leaf, key, bool(value)) for key, value in sorted(told.items())]
+        return scalars, matrices
+
     def inherited_hypotheses(self, item: Item) -> tuple[Relation, ...]:
         """Return the hypotheses carried by the definitions ``item`` depends on."""
         out: list[Relation] = []

@@ -91,6 +91,7 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "step_mark": frozenset({"n", "verdict"}),
     "for_permutations": frozenset({"indices", "n"}),
     "jacobian_at": frozenset({"theta", "point", "blocks"}),
+    "declared_as": frozenset({"assumption"}),
     # the ledger, the graphs and the PDF edition (filter_shown is filled in by the ledger's script)
     "ledger_intro": frozenset({"graph", "seconds"}),
     "ledger_counts": frozenset({"definition", "figure", "printed", "proved", "total", "witness"}),
@@ -127,6 +128,9 @@ STRING_KEYS = (
     "falsifier_once",
     "hypotheses_used",
     "no_hypotheses",
+    "declared",
+    "declared_as",
+    "sizes",
     "source",
     "rerun",
     "counterexample",
@@ -573,7 +577,48 @@ def _used_hypotheses(ctx: PageContext, item: Item) -> str:
         parts.append(f"{ctx.s('hypotheses_used')} " + ", ".join(_math(_relation(h)) for h in own))
     if carried:
         parts.append(f"{ctx.s('carried')} " + ", ".join(_math(_relation(h)) for h in carried))
+    parts += _declared(ctx, item)
     return "<p>" + ("; ".join(parts) if parts else ctx.s("no_hypotheses")) + "</p>"
+
+
+#: How a declared assumption reads as a condition: a relation to 0, or membership of a number set.
+_SIGNS = {
+    ("positive", True): ">",
+    ("negative", True): "<",
+    ("nonnegative", True): ">=",
+    ("nonpositive", True): "<=",
+    ("nonzero", True): "!=",
+    ("zero", True): "=",
+    ("positive", False): "<=",
+    ("negative", False): ">=",
+    ("zero", False): "!=",
+    ("nonzero", False): "=",
+}
+
+
+def _declared(ctx: PageContext, item: Item) -> list[str]:
+    """Return what the check may use without a hypothesis: the symbols' declared assumptions, the matrices' sizes."""
+    from sympy import Contains, Integer, S
+
+    scalars, matrices = ctx.library.declared(item)
+    sets = {"integer": S.Integers, "rational": S.Rationals, "natural": S.Naturals}
+    conditions = []
+    for leaf, key, value in scalars:
+        if (key, value) in _SIGNS:
+            conditions.append(_math(relation_latex(leaf, _SIGNS[key, value], Integer(0))))
+        elif value and key in sets:
+            conditions.append(_math(paper_latex(Contains(leaf, sets[key], evaluate=False))))
+        else:
+            words = ctx.s("declared_as").format(assumption=key if value else f"not {key}")
+            conditions.append(f"{_math(paper_latex(leaf))} {words}")
+    parts = [f"{ctx.s('declared')} " + ", ".join(conditions)] if conditions else []
+    shapes: dict[tuple[int, int], list[str]] = {}
+    for leaf in matrices:
+        shapes.setdefault((int(leaf.shape[0]), int(leaf.shape[1])), []).append(paper_latex(leaf))
+    if shapes:
+        sizes = (_math(rf"{', '.join(names)} \in \mathbb{{R}}^{{{n} \times {m}}}") for (n, m), names in shapes.items())
+        parts.append(f"{ctx.s('sizes')} " + ", ".join(sizes))
+    return parts
 
 
 def _proof(ctx: PageContext, item: Item, result: Result) -> str:
