@@ -8,7 +8,8 @@
 #   status   checked | corrected | departure | prose
 #   why      for prose-only rows, why there is nothing to check; otherwise a note
 #
-# Rendered by the ```sentences``` block of docs/reading.md; tests/test_errata.py checks it.
+# Rendered by the ```sentences``` block of docs/reading.md; tests/test_errata.py checks it. Loading the
+# content holds every label to it: the eq rows are the paper's numbers, a closed list (see litproof.numbering).
 
 # -- Equations for the pinhole camera ---------------------------------------------------
 

@@ -131,6 +131,11 @@ def test_every_numbered_equation_has_a_row():
     assert missing_numbers(READING) == []
 
 
+def test_the_reading_tables_numbers_are_the_papers_in_order():
+    """The closed list the labels are held to at load is the table's eq rows: exactly the numbers the paper prints."""
+    assert [row["eq"] for row in READING if row.get("eq")] == NUMBERS
+
+
 def test_a_missing_equation_row_is_caught():
     rows = [r for r in READING if r.get("eq") != "(17)"]
     assert missing_numbers(rows) == ["(17)"]

@@ -3,7 +3,9 @@
 Each test plants one fault of the kinds a hostile reviewer tried (a forged
 cache entry, an edited array, a cancelled denominator, an empty range, a
 chapter in a subpackage, a wrong citation, two symbols that print alike, a
-numeric tolerance that forgives too much, a failure without a place) and
+numeric tolerance that forgives too much, a failure without a place, a claim
+SymPy has made a = a, a label off the paper's numbering, a forged entry whose
+rejection goes unsaid, an assumption or a size the drawer leaves out) and
 asserts that it is caught, with a located message. ``pytest -k soundness``
 runs them all.
 """
@@ -980,6 +982,9 @@ def test_soundness_an_assumption_the_proof_used_is_printed_in_its_drawer():
     assert "Assumed of its symbols, as they are declared:" in root and "p &gt; 0" in root, root
     assert r"z \neq 0" in _drawer(lib, "ratio")
     assert "No hypotheses were needed" in _drawer(lib, "plain")  # real=True, every scalar's, is not repeated
+    prime = scalar("qprime", "q", prime=True)
+    odd = lib_of(lambda ch: ch.claim("odd", eq((prime + 1) ** 2, prime**2 + 2 * prime + 1), name="square_of_next"))
+    assert "is declared prime" in _drawer(odd, "odd")  # an assumption with no sign or set prints in words
 
 
 def test_soundness_the_size_a_matrix_identity_holds_for_is_printed_in_its_drawer():
