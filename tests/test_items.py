@@ -65,3 +65,21 @@ def test_steps_become_claims_with_their_own_lines():
     steps = lib["d"].step_claims()
     assert [s.id for s in steps] == ["d/step-1", "d/step-2"]
     assert steps[0].source.line != steps[1].source.line
+
+
+def test_the_label_scheme_parses_the_labels_in_use_and_nothing_else():
+    from litproof.numbering import parse_label
+
+    assert parse_label("(1e)") == ("(1)", "e", False) and parse_label("(a.15d)") == ("(a.15)", "d", False)
+    printed = parse_label("(6g), as printed")
+    assert printed == ("(6)", "g", True) and printed is not None and printed.stem == "(6g)"
+    for bad in ("(1ee)", "1e", "(1) as printed", "(e)", "(1E)", "(1e), as-printed", " (1)"):
+        assert parse_label(bad) is None, bad
+
+
+def test_a_gap_in_a_numbers_letters_is_found():
+    from litproof.numbering import suffix_gaps
+
+    assert suffix_gaps({"(1)": ["", "a", "b", "c", "d", "e"], "(6)": ["a", "b"]}) == {}
+    assert suffix_gaps({"(1)": ["", "a", "b", "c", "d", "f"]}) == {"(1)": ("e", "f")}
+    assert suffix_gaps({"(2)": ["", "b"]}) == {"(2)": ("a", "b")}

@@ -92,3 +92,28 @@ def test_a_cached_counterexample_keeps_the_order_it_was_found_in(tmp_path):
     cache.put("k", result)
     back = cache.get("k")
     assert back is not None and list(back.counterexample_latex.items()) == list(shown.items())
+
+
+def test_the_cache_says_why_it_drops_an_entry_filed_under_the_right_key(tmp_path):
+    from litproof.verify import ProofCache, cache_key, cache_meta
+
+    lib = library()
+    Verifier(lib, cache_dir=tmp_path).run()
+    claim = lib["uses-a"]
+    key, meta = cache_key(lib, claim), cache_meta(lib, claim, 24)
+    path, cache = tmp_path / f"{key}.json", ProofCache(tmp_path)
+    good = json.loads(path.read_text())
+    assert cache.lookup(key, meta)[1] is None and cache.lookup("0" * 64, meta) == (None, None)  # no entry, no reason
+    plants = {
+        "another key": ({**good, "key": "f" * 64}, "records another key, ffffffffffff"),
+        "another SymPy": ({**good, "meta": {**meta, "sympy": "0.1"}}, 'sympy is "0.1", this run\'s'),
+        "other settings": ({**good, "meta": {**meta, "settings": {"samples": 3}}}, 'settings is {"samples": 3}'),
+        "another fingerprint": ({**good, "meta": {**meta, "fingerprint": "0" * 64}}, "fingerprint is 0000000000000000"),
+        "UNKNOWN": ({**good, "result": {**good["result"], "verdict": "UNKNOWN"}}, "records UNKNOWN, which is never"),
+    }
+    for what, (entry, reason) in plants.items():
+        path.write_text(json.dumps(entry))
+        hit, why = cache.lookup(key, meta)
+        assert hit is None and why is not None and reason in why, (what, why)
+    path.write_text("{not json")
+    assert "cannot be read (JSONDecodeError" in (cache.lookup(key, meta)[1] or "")
