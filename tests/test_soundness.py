@@ -3,7 +3,9 @@
 Each test plants one fault of the kinds a hostile reviewer tried (a forged
 cache entry, an edited array, a cancelled denominator, an empty range, a
 chapter in a subpackage, a wrong citation, two symbols that print alike, a
-numeric tolerance that forgives too much, a failure without a place) and
+numeric tolerance that forgives too much, a failure without a place, a claim
+SymPy has made a = a, a label off the paper's numbering, a forged entry whose
+rejection goes unsaid, an assumption or a size the drawer leaves out) and
 asserts that it is caught, with a located message. ``pytest -k soundness``
 runs them all.
 """
@@ -141,7 +143,7 @@ def test_soundness_fingerprint_covers_the_array_behind_an_indexed_name():
     def fingerprint(base: IndexedBase) -> str:
         def build(ch):
             ch.variable("var-fp-a", a, name="vector_a")
-            ch.claim("fp", eq(base[1], base[1]), name="entry")
+            ch.claim("fp", eq(base[1] * (base[2] + 1), base[1] * base[2] + base[1]), name="entry")
 
         lib = lib_of(build)
         return lib.fingerprint(lib["fp"])
@@ -733,3 +735,272 @@ def test_soundness_derivation_ranges_may_be_a_list():
         )
 
     assert check(lib_of(build), lib_of(build)["d"]).verdict is Verdict.PROVED
+
+
+# -- 11. nothing that checks nothing; the paper's numbering is a closed list -------------------------
+
+
+def test_soundness_a_claim_that_checks_nothing_is_a_located_error_at_load(tmp_path, cli):
+    # SymPy cancels a / b * b to a as it builds it: the checker would see a = a and no divisor, PROVED
+    text = CHAPTER.format(name="cancelled", id="cancelled", rhs="x**2 + 2*x*y + y**2")
+    text += "    c.claim('a-over-b-times-b', eq(x / y * y, x), name='quotient_times_divisor')\n"
+    write_package(tmp_path, {"taut/__init__.py": "", "taut/ch.py": text})
+    status, out, err = cli(tmp_path, "taut")
+    assert status == 2, out + err
+    assert "taut/ch.py:7: a-over-b-times-b: both sides are x once SymPy has built them" in err
+    assert "Write the division as a definition" in err
+
+
+NUMBERED = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("ch")
+    c.claim("eq-1", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square", label="(1)")
+    c.claim("eq-1-diff", eq((x - y) ** 2, x**2 - 2*x*y + y**2), name="square_of_difference", label="(1a)")
+    c.claim("eq-2", eq((x + y) * (x - y), x**2 - y**2), name="difference_of_squares", label="(2)")
+    c.claim("eq-2-printed", eq((x + y) * (x - y), x**2 + y**2), name="printed", label="(2), as printed",
+            as_printed=True, corrects="eq-2")
+"""
+
+TABLE = """
+- at: "eq. (1)"
+  section: ch
+  eq: "(1)"
+  says: "Two squares."
+  ids: [eq-1, eq-1-diff]
+  status: checked
+- at: "eq. (2)"
+  section: ch
+  eq: "(2)"
+  says: "The difference of two squares, printed with a plus."
+  ids: [eq-2-printed, eq-2]
+  status: corrected
+"""
+
+NUMBERING_FAULTS = {
+    # fault: (file, old, new, the located message)
+    "two items share a label": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(1)"',
+        r"ch\.py:7: eq-1-diff carries the label \(1\), like eq-1",
+    ),
+    "a typo matches no other label": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(1b)"',
+        r"ch\.py:7: eq-1-diff: the label \(1b\) skips \(1a\)",
+    ),
+    "a number the paper does not print": (
+        "ch.py",
+        'label="(1a)"',
+        'label="(3)"',
+        r"ch\.py:7: eq-1-diff: the label \(3\): the paper prints no number \(3\)",
+    ),
+    "a label the table gives to another id": (
+        "ch.py",
+        'name="square", label="(1)"',
+        'name="square"',
+        r"reading\.yaml:1: the row for \(1\) names no item labelled \(1\)",
+    ),
+    "a checked row names an unrelated id": (
+        "reading.yaml",
+        "ids: [eq-1, eq-1-diff]",
+        "ids: [eq-2]",
+        r"reading\.yaml:1: the row for \(1\) names no item labelled \(1\): eq-2",
+    ),
+    "a printed label off its correction": (
+        "ch.py",
+        'label="(2), as printed"',
+        'label="(1), as printed"',
+        r"ch\.py:9: eq-2-printed is labelled \(1\), as printed but corrects eq-2, labelled \(2\)",
+    ),
+    "corrects an unrelated claim": (
+        "ch.py",
+        'label="(2), as printed",\n        as_printed=True, corrects="eq-2"',
+        'as_printed=True, corrects="eq-1"',
+        r"ch\.py:9: eq-2-printed corrects eq-1, but no row of .*reading\.yaml names both",
+    ),
+    "a row whose eq is not a number": (
+        "reading.yaml",
+        'eq: "(2)"',
+        'eq: "(2b)"',
+        r"reading\.yaml:7: eq '\(2b\)' is not one of the paper's numbers",
+    ),
+}
+
+
+@pytest.mark.parametrize("fault", ["as written", *NUMBERING_FAULTS])
+def test_soundness_the_paper_numbering_is_held_to_the_reading_table(tmp_path, cli, fault):
+    files = {"ch.py": textwrap.dedent(NUMBERED), "reading.yaml": textwrap.dedent(TABLE).lstrip("\n")}
+    if fault != "as written":
+        where, old, new, message = NUMBERING_FAULTS[fault]
+        assert old in files[where]
+        files[where] = files[where].replace(old, new)
+    package = "numbered_" + re.sub(r"\W", "_", fault)
+    write_package(tmp_path, {f"{package}/__init__.py": "", **{f"{package}/{k}": v for k, v in files.items()}})
+    status, out, err = cli(tmp_path, package)
+    if fault == "as written":
+        assert status == 0, out + err
+    else:
+        assert status == 2, out + err
+        assert re.search(rf"{package}/{message}", err), err
+
+
+def _book_copy(tmp_path: Path, package: str, where: str, old: str, new: str) -> None:
+    """Copy the notes' content into ``tmp_path/package``, with one planted edit."""
+    shutil.copytree(ROOT / "derivations", tmp_path / package, ignore=shutil.ignore_patterns("__pycache__"))
+    path = tmp_path / package / where
+    text = path.read_text(encoding="utf-8")
+    assert text.count(old) == 1, f"{where}: {old!r}"
+    path.write_text(text.replace(old, new), encoding="utf-8")
+
+
+BOOK_FAULTS = {
+    "(1e) mistyped (1f)": (
+        "ch1_pinhole.py",
+        'label="(1e)"',
+        'label="(1f)"',
+        r"ch1_pinhole\.py:\d+: eq-1-v-general: the label \(1f\) skips \(1e\)",
+    ),
+    "(7) moved onto (8)": (
+        "ch1_pinhole.py",
+        'label="(8)"',
+        'label="(7)"',
+        r"ch1_pinhole\.py:\d+: eq-8 carries the label \(7\), like eq-7",
+    ),
+    "the row of (7) names eq-8": (
+        "reading.yaml",
+        "  ids: [eq-7]\n",
+        "  ids: [eq-8]\n",
+        r"reading\.yaml:\d+: the row for \(7\) names no item labelled \(7\): eq-8",
+    ),
+    "eq-21 as printed corrects eq-22": (
+        "ch4_second_method.py",
+        'corrects="eq-21"',
+        'corrects="eq-22"',
+        r"ch4_second_method\.py:\d+: eq-21-as-printed is labelled \(21\), as printed but corrects eq-22",
+    ),
+    "k! < k^k corrects tr adj": (
+        "ch6_levi_civita.py",
+        'corrects="lc-fewer"',
+        'corrects="a15-trace-adj"',
+        r"ch6_levi_civita\.py:\d+: lc-fewer-as-printed corrects a15-trace-adj, but no row",
+    ),
+}
+
+
+@pytest.mark.parametrize("fault", BOOK_FAULTS)
+def test_soundness_a_numbering_fault_planted_in_the_notes_stops_make_verify(tmp_path, cli, fault):
+    """The same checks on a copy of the notes themselves, not only on a planted toy."""
+    where, old, new, message = BOOK_FAULTS[fault]
+    package = "book_" + re.sub(r"\W", "_", fault)
+    _book_copy(tmp_path, package, where, old, new)
+    status, out, err = cli(tmp_path, package)
+    assert status == 2, out + err
+    assert re.search(rf"{package}/{message}", err), err
+
+
+# -- 12. the cache says what it rejected -------------------------------------------------------------
+
+MANY = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("many")
+    c.claim("false", eq((x + y) ** 2, x**2 + y**2), name="square_wrong", as_printed=True, corrects="true")
+    c.claim("true", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square_right")
+    for n in range(2, 36):  # enough claims for the cache to be read on worker processes, as the notes' are
+        c.claim(f"power-{n}", eq((x + 1) ** n - (x + 1) ** (n - 1), x * (x + 1) ** (n - 1)), name=f"power_{n}")
+"""
+
+
+def test_soundness_the_summary_and_the_report_say_what_the_cache_rejected(tmp_path, cli):
+    write_package(tmp_path, {"forged/__init__.py": "", "forged/many.py": MANY})
+    status, out, err = cli(tmp_path, "forged")
+    assert status == 0 and "warning: the proof cache" not in out, out + err
+    from litproof.settings import Settings
+
+    lib = Settings.load(tmp_path, package="forged").library()
+    cache = tmp_path / "cache"
+    # a forged PROVED of the printed statement, with the right key and metadata: served, fails re-confirmation
+    claim = lib["false"]
+    key, meta = cache_key(lib, claim), cache_meta(lib, claim, 24)
+    forged = {"id": "false", "verdict": "PROVED", "points": 24}
+    (cache / f"{key}.json").write_text(json.dumps({"key": key, "meta": meta, "result": forged}))
+    # an entry with the right key and another engine digest recorded: dropped for the mismatch
+    path = cache / f"{cache_key(lib, lib['power-7'])}.json"
+    entry = json.loads(path.read_text())
+    entry["meta"]["engine"] = "0.0.0+forged"
+    path.write_text(json.dumps(entry))
+    status, out, err = cli(tmp_path, "forged")
+    assert status == 0, out + err  # both were checked afresh, and are what they must be
+    warnings = [line for line in out.splitlines() if line.startswith("warning: the proof cache")]
+    assert len(warnings) == 2, out
+    assert "entry for false was dropped: a cached PROVED did not re-confirm" in warnings[0]
+    assert warnings[0].endswith("(forged/many.py:6)")
+    assert "entry for power-7 was dropped: the entry's engine is \"0.0.0+forged\", this run's" in warnings[1]
+    assert warnings[1].endswith("(forged/many.py:9)")
+    report = json.loads((tmp_path / "report.json").read_text())
+    rejected = {r["id"]: r for r in report["cache_rejected"]}
+    assert set(rejected) == {"false", "power-7"} and rejected["power-7"]["source"] == "forged/many.py:9"
+    by_id = {e["id"]: e for e in report["items"]}
+    assert "did not re-confirm" in by_id["false"]["cache_rejected"] and by_id["true"]["cache_rejected"] is None
+    status, out, err = cli(tmp_path, "forged")  # the fresh entries stored are served, and say nothing
+    assert status == 0 and "warning: the proof cache" not in out, out + err
+    assert json.loads((tmp_path / "report.json").read_text())["cache_rejected"] == []
+
+
+# -- 13. everything the proof used is printed with the claim ---------------------------------------------
+
+
+def _drawer(lib: Library, id: str) -> str:
+    """Render claim ``id`` as a page shows it, and return its proof drawer."""
+    import yaml
+
+    from litproof.render import PageContext, render_page
+
+    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    results = {id: check(lib, lib[id])}
+    assert results[id].verdict is Verdict.PROVED
+    out, _ = render_page(f"```claim\n{id}\n```\n", PageContext(lib, results, strings, "page.md"))
+    return out[out.index('<details class="lp-proof"') :]
+
+
+def test_soundness_an_assumption_the_proof_used_is_printed_in_its_drawer():
+    from sympy import sqrt
+
+    pos, nz = scalar("ppos", "p", positive=True), scalar("znz", "z", nonzero=True)
+    lib = lib_of(
+        lambda ch: ch.claim("root", eq(sqrt(pos**2), pos), name="root_of_square"),  # true only for x >= 0
+        lambda ch: ch.claim("ratio", eq(nz * (1 / nz + 1), 1 + nz), name="ratio_is_one"),  # 1 / z needs z != 0
+        lambda ch: ch.claim("plain", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="square_of_sum"),
+    )
+    root = _drawer(lib, "root")
+    assert "No hypotheses were needed" not in root
+    assert "Assumed of its symbols, as they are declared:" in root and "p &gt; 0" in root, root
+    assert r"z \neq 0" in _drawer(lib, "ratio")
+    assert "No hypotheses were needed" in _drawer(lib, "plain")  # real=True, every scalar's, is not repeated
+    prime = scalar("qprime", "q", prime=True)
+    odd = lib_of(lambda ch: ch.claim("odd", eq((prime + 1) ** 2, prime**2 + 2 * prime + 1), name="square_of_next"))
+    assert "is declared prime" in _drawer(odd, "odd")  # an assumption with no sign or set prints in words
+
+
+def test_soundness_the_size_a_matrix_identity_holds_for_is_printed_in_its_drawer():
+    a, b = matrix("A1", "A", 1, 1), matrix("B1", "B", 1, 1)
+    lib = lib_of(lambda ch: ch.claim("commute", eq(a * b, b * a), name="one_by_one_matrices_commute"))
+    drawer = _drawer(lib, "commute")
+    assert "Sizes:" in drawer and "No hypotheses were needed" not in drawer
+    assert r"A, B \in \mathbb{R}^{1 \times 1}" in drawer, drawer
+
+
+def test_soundness_the_notes_print_the_assumptions_their_proofs_use():
+    """On the notes themselves: g_f is l_f / (u_f N), three symbols declared positive."""
+    from litproof.settings import Settings
+
+    lib = Settings.load(ROOT).library()
+    drawer = _drawer(lib, "g-positive")
+    assert "No hypotheses were needed" not in drawer
+    for tex in (r"l_f &gt; 0", r"N &gt; 0", r"\tilde{u}^{e}_f &gt; 0"):
+        assert tex in drawer, (tex, drawer)

@@ -34,6 +34,7 @@ from dataclasses import KW_ONLY, dataclass, field, replace
 from pathlib import Path
 from typing import Any, ClassVar
 
+import yaml
 from sympy import (
     Basic,
     IndexedBase,
@@ -45,6 +46,7 @@ from sympy import (
 
 from .algebra import free_components, latex_of, target_of, without_notation
 from .decide.numeric import NumericEvaluator
+from .numbering import READING_FILE, label_problems, reading_problems, reading_rows
 
 __all__ = [
     "Chapter",
@@ -793,9 +795,53 @@ class Library:
                 out.append(f"{item.source}: {id} has the same page anchor as {seen[key]}; rename one")
         return out
 
+    def content_problems(self) -> list[str]:
+        """Return what a book's content may not do, each at its file and line: claims that check nothing, bad labels.
+
+        :meth:`from_package`, the way every front end loads the content (``make
+        verify``, ``make site``, the pytest items), raises on them. A library built by hand, as in a unit
+        test, may still state ``x = x`` as a placeholder.
+        """
+        return self._tautology_problems() + self._label_problems()
+
+    def _tautology_problems(self) -> list[str]:
+        """Return a located error for each claim or step whose sides are one expression once SymPy has built them.
+
+        SymPy simplifies as it builds: ``a / b * b`` is ``a`` before the checker
+        sees it, so the divisor ``b`` is gone and no hypothesis is asked for it.
+        """
+        out = []
+        for claim in [c for c in self.items.values() if isinstance(c, Claim)] + list(self.steps.values()):
+            s = claim.statement
+            if s.op in ("=", "<=", ">=") and s.lhs == s.rhs:
+                out.append(
+                    f"{claim.source}: {claim.id}: both sides are {s.lhs} once SymPy has built them, so the "
+                    "claim checks nothing (SymPy cancels as it builds: a / b * b is a, and b is never checked). "
+                    "Write the division as a definition, c.define(id, symbol, a / b, ...), so that its divisor "
+                    "is checked, and state the claim about that symbol"
+                )
+        return out
+
+    def _label_problems(self) -> list[str]:
+        """Return what is wrong with the labels alone (:func:`litproof.numbering.label_problems`)."""
+        return label_problems(list(self.items.values()))
+
+    def reading_problems(self, rows: list[dict[str, Any]], table: str) -> list[str]:
+        """Return what breaks the paper's numbering against its table (:func:`litproof.numbering.reading_problems`).
+
+        ``rows`` come from :func:`~litproof.numbering.reading_rows`, each with its
+        ``__line__``; ``table`` is the table's path, for the messages.
+        """
+        return reading_problems(self.items, rows, table)
+
     @classmethod
     def from_package(cls, package: str) -> Library:
-        """Import every module of ``package``, subpackages included, and gather its chapters."""
+        """Import every module of ``package``, subpackages included, and gather its chapters.
+
+        The content is then held to :meth:`content_problems`, and, when the package
+        has a reading table (``reading.yaml`` beside its ``__init__.py``), to
+        :meth:`reading_problems`: its ``eq`` rows are the paper's numbers.
+        """
         root = importlib.import_module(package)
         modules = [root]
         infos = pkgutil.walk_packages(root.__path__, prefix=f"{package}.")
@@ -813,7 +859,18 @@ class Library:
                     f"{stray[0]}:1: this module of {package!r} is never imported "
                     "(its folder has no __init__.py); add one, or move the file"
                 )
-        return cls.from_modules(modules)
+        library = cls.from_modules(modules)
+        problems = library.content_problems()
+        table = Path(str(root.__file__)).parent / READING_FILE if getattr(root, "__file__", None) else None
+        if not problems and table is not None and table.is_file():  # the paper's numbers, one row each
+            try:
+                rows = reading_rows(table)
+            except (ValueError, yaml.YAMLError) as exc:
+                raise LibraryError(f"{table}:1: cannot read the reading table: {exc}") from None
+            problems = library.reading_problems(rows, Source(str(table), 0).relative)
+        if problems:
+            raise LibraryError("\n".join(problems))
+        return library
 
     @classmethod
     def from_modules(cls, modules: Iterable[Any]) -> Library:
@@ -1012,6 +1069,50 @@ class Library:
             seen[current] = None
             stack.extend(self.direct_dependencies(self.items[current]))
         return sorted(seen)
+
+    def declared(self, item: Item) -> tuple[list[tuple[Symbol, str, bool]], list[MatrixSymbol]]:
+        """Return what a check of ``item`` may rely on without a hypothesis: its symbols' assumptions, its sizes.
+
+        The first list holds ``(symbol, assumption, value)`` for every assumption a
+        symbol the check reaches was declared with (``positive=True`` lets the
+        checker take ``sqrt(x**2)`` to be ``x``, ``nonzero=True`` lets ``z / z``
+        be 1), except ``real=True``, which every scalar of the notes is
+        (:func:`~litproof.algebra.scalar`). The second holds every vector and
+        matrix the check reaches, whose sizes the statement may depend on
+        (``A B = B A`` holds for 1 by 1 matrices). "Reaches": the statement, the
+        hypotheses, ``where``, and every definition the checker expands; index
+        symbols bound by a sum, a permutation, an index matrix or a range are
+        left out (the claim prints their values).
+        """
+        return self._remembered("declared", item, lambda: self._declared(item))
+
+    def _declared(self, item: Item) -> tuple[list[tuple[Symbol, str, bool]], list[MatrixSymbol]]:
+        claims = item.step_claims() if isinstance(item, Derivation) else [item] if isinstance(item, Claim) else []
+        exprs: list[Basic] = []
+        bound: set[Basic] = set()
+        for claim in claims:
+            exprs += [claim.statement.lhs, claim.statement.rhs]
+            exprs += [x for h in claim.hypotheses for x in (h.lhs, h.rhs)] + [x for pair in claim.where for x in pair]
+            exprs += [d.expr for d in self.expanded_definitions(replace(claim, cites=None)) if d.expr is not None]
+            bound |= {v for v, _, _ in claim.ranges} | set(claim.permutations)
+        leaves: set[Basic] = set()
+        free: set[Basic] = set()  # what no sum, permutation or index matrix binds
+        for expr in exprs:
+            leaves |= self.leaves(expr)
+            free |= expr.free_symbols
+            targets = [target_of(b) for b in _atoms(expr)[1]]
+            free |= {x for t in targets if t is not None for x in t.free_symbols}
+        scalars, matrices = [], []
+        for leaf in sorted(leaves - bound, key=str):
+            if isinstance(leaf, MatrixSymbol):
+                matrices.append(leaf)
+            elif isinstance(leaf, Symbol) and leaf in free and not str(leaf).endswith("__c"):
+                told = dict(getattr(leaf, "_assumptions_orig", {}))
+                told.pop("commutative", None)
+                if told.get("real") is True:
+                    told.pop("real")
+                scalars += [(leaf, key, bool(value)) for key, value in sorted(told.items())]
+        return scalars, matrices
 
     def inherited_hypotheses(self, item: Item) -> tuple[Relation, ...]:
         """Return the hypotheses carried by the definitions ``item`` depends on."""
