@@ -11,7 +11,7 @@ FRESH  ?=
 
 export NO_MKDOCS_2_WARNING := 1
 
-.PHONY: setup serve site verify test check check-content check-engine lint clean pdf screenshots
+.PHONY: setup serve site verify test check check-content check-engine check-pages lint clean pdf screenshots
 
 setup: $(PY_OK) $(JS_OK)
 
@@ -54,7 +54,7 @@ test: setup
 ## check: lint and the fast tier (no mutation tests, no site build, no browser), in three processes at once
 check: setup
 	@$(MAKE) --no-print-directory -j3 $(if $(filter output-sync,$(.FEATURES)),--output-sync=target) \
-		lint check-content check-engine
+		lint check-content check-engine check-pages
 
 # The fast tier runs as two pytest processes at once, one per core, each collecting only its half:
 # pytest-xdist would have every worker collect the whole suite and report through a third process,
@@ -76,6 +76,10 @@ check-content: setup
 
 check-engine: setup
 	$(BIN)/python -m pytest $(FAST) tests $(addprefix --ignore=,$(filter tests/%,$(CHECK_CONTENT)))
+
+# every page's blocks rendered without MkDocs (litproof.pagecheck): a page mistake in seconds, not a site build
+check-pages: setup
+	$(BIN)/python -m litproof pages
 
 ## lint: ruff (lint and format) over the engine, the content, the tests and the benchmarks; mypy over the engine
 lint: $(PY_OK)

@@ -119,7 +119,7 @@ def test_sampling_is_reproducible():
 
 @pytest.mark.parametrize("op", ["=", "!=", "<=", "<", ">=", ">"])
 def test_every_relation_can_fail(op):
-    from litproof.items import Relation
+    from litproof.model import Relation
 
     statement = Relation(p, op, p) if op in {"!=", "<", ">"} else Relation(p, op, p + 1 if op == ">=" else p - 1)
     if op == "=":

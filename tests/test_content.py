@@ -19,7 +19,7 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 from litproof import Library, Verdict
 from litproof.algebra import Dims, Inversions, InversionsBy, Shape
 from litproof.checker import check, numeric_counterexample
-from litproof.items import Claim, Definition, Derivation, Relation
+from litproof.model import Claim, Definition, Derivation, Relation
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = Library.from_package("derivations")

@@ -12,7 +12,8 @@ from sympy import symbols
 
 import derivations
 from litproof import Chapter, Claim, Library, eq
-from litproof.items import LibraryError, main_statements
+from litproof.library import main_statements
+from litproof.model import LibraryError
 
 x, y = symbols("x y", real=True)
 

@@ -23,8 +23,16 @@ from sympy import symbols
 
 from litproof import Chapter, Library, Verdict, eq, scalar
 from litproof.checker import Result, expected_verdict
-from litproof.errata import ERRATA_KEY, entry_anchor, errata_items, load_reading, reading_problems, section_of
-from litproof.items import Claim, Definition, Departure, Derivation
+from litproof.errata import (
+    ERRATA_KEY,
+    entry_anchor,
+    errata_items,
+    load_reading,
+    reading_problems,
+    renderers,
+    section_of,
+)
+from litproof.model import Claim, Definition, Departure, Derivation
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,7 +106,7 @@ def fake_results(library: Library) -> dict[str, Result]:
 
 
 def errata_html(library: Library, markdown: str) -> str:
-    ctx = PageContext(library, fake_results(library), STRINGS, "errata.md", anchors={ERRATA_KEY: ""})
+    ctx = PageContext(library, fake_results(library), STRINGS, "errata.md", anchors={ERRATA_KEY: ""}, hooks=renderers())
     out, _ = render_page(markdown, ctx)
     return out
 
@@ -273,10 +281,10 @@ def test_a_used_item_links_back_to_its_entry():
     ch.claim("bad", eq(x, 2 * x), name="bad", as_printed=True, corrects="good")
     ch.departure("dep-t", title="A slip", printed="ray", used="line", why="because", uses=("good",))
     lib = Library([ch])
-    ctx = PageContext(lib, fake_results(lib), STRINGS, "page.md", anchors={ERRATA_KEY: "../errata/"})
+    ctx = PageContext(lib, fake_results(lib), STRINGS, "page.md", anchors={ERRATA_KEY: "../errata/"}, hooks=renderers())
     out, _ = render_page("```claim\ngood\nbad\n```\n", ctx)
     assert 'href="../errata/#errata-dep-t"' in out and 'href="../errata/#errata-bad"' in out
-    alone = PageContext(lib, fake_results(lib), STRINGS, "page.md")  # no errata page: no back links
+    alone = PageContext(lib, fake_results(lib), STRINGS, "page.md", hooks=renderers())  # no errata page: no back links
     assert "lp-errata-back" not in render_page("```claim\ngood\n```\n", alone)[0]
 
 

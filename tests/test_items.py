@@ -83,3 +83,21 @@ def test_a_gap_in_a_numbers_letters_is_found():
     assert suffix_gaps({"(1)": ["", "a", "b", "c", "d", "e"], "(6)": ["a", "b"]}) == {}
     assert suffix_gaps({"(1)": ["", "a", "b", "c", "d", "f"]}) == {"(1)": ("e", "f")}
     assert suffix_gaps({"(2)": ["", "b"]}) == {"(2)": ("a", "b")}
+
+
+def test_the_content_loads_twice_in_one_process():
+    # mkdocs serve re-imports the content on every edit: nothing global may remember the first import
+    from litproof.mkdocs_plugin import import_library
+
+    first = import_library("derivations")
+    second = import_library("derivations")
+    assert list(second.items) == list(first.items) and len(first.items) > 300
+    assert not {id(c) for c in first.chapters} & {id(c) for c in second.chapters}
+    assert [c.id for c in second.chapters] == [c.id for c in first.chapters]
+
+
+def test_a_chapter_built_and_dropped_leaves_no_trace():
+    ch = Chapter("t")
+    ch.claim("c", eq(x + 1, 1 + x), name="c_holds")
+    Chapter("t").claim("c", eq(x + 2, 2 + x), name="c_holds")  # built, never bound: not part of any library
+    assert [i.id for i in Library([ch])] == ["c"]

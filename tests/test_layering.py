@@ -9,6 +9,7 @@ those inside functions.
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -27,8 +28,9 @@ LAYERS: list[set[str]] = [
         "litproof.decide.substitute",
         "litproof.numbering",
     },
-    {"litproof.items"},
-    {"litproof.verdict", "litproof.decide.expand", "litproof.decide.limits"},
+    {"litproof.model"},
+    {"litproof.decide.citations", "litproof.chapter"},
+    {"litproof.verdict", "litproof.library", "litproof.decide.expand", "litproof.decide.limits"},
     {"litproof.decide.prepare"},
     {"litproof.decide.exact", "litproof.decide.sampling"},
     {"litproof.decide.walked"},
@@ -37,7 +39,7 @@ LAYERS: list[set[str]] = [
     {"litproof.verify"},
     {"litproof.settings", "litproof.render", "litproof.mathjax", "litproof.pages"},
     {"litproof.errata", "litproof.ledger"},
-    {"litproof.graph"},
+    {"litproof.graph", "litproof.pagecheck"},
     {"litproof.generated"},
     {"litproof.pdf"},
     {"litproof.cli", "litproof.pytest_plugin", "litproof.mkdocs_plugin"},
@@ -114,3 +116,109 @@ def test_the_walk_sees_a_planted_upward_import(tmp_path):
         assert "layer 1) imports litproof.checker" in str(info.value)
     finally:
         globals()["SRC"] = saved
+
+
+# -- no module-level mutable state: nothing registers, nothing is handed over through a global ----------
+
+#: the methods that change a list, dict or set in place
+MUTATORS = frozenset({"append", "extend", "insert", "update", "add", "setdefault", "pop", "clear", "remove", "discard"})
+
+
+def module_state(path: Path) -> list[str]:
+    """Return each place ``path`` keeps state at module level: a ``global``, a write to a module-level name or
+    to an imported engine name (``HOOKS.update(...)``, ``_CREATED.append(self)``, ``TABLE[k] = v``)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    shared = {t.id for node in tree.body if isinstance(node, (ast.Assign, ast.AnnAssign)) for t in _targets(node)}
+    shared |= {
+        a.asname or a.name
+        for node in tree.body
+        if isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("litproof"))
+        for a in node.names
+    }
+    where = path.relative_to(SRC)
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Global):
+            out.append(f"{where}:{node.lineno}: global {', '.join(node.names)}: pass it as an argument instead")
+        elif (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and node.func.attr in MUTATORS
+            and isinstance(node.func.value, ast.Name)
+            and node.func.value.id in shared
+        ):
+            out.append(f"{where}:{node.lineno}: {node.func.value.id}.{node.func.attr}(...) changes module-level state")
+        elif isinstance(node, (ast.Assign, ast.AugAssign)):
+            for t in node.targets if isinstance(node, ast.Assign) else [node.target]:
+                if isinstance(t, ast.Subscript) and isinstance(t.value, ast.Name) and t.value.id in shared:
+                    out.append(f"{where}:{node.lineno}: {t.value.id}[...] = ... changes module-level state")
+    return sorted(out, key=lambda line: int(line.split(":")[1]))
+
+
+def _targets(node: ast.Assign | ast.AnnAssign) -> list[ast.Name]:
+    targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+    return [t for t in targets if isinstance(t, ast.Name)]
+
+
+@pytest.mark.parametrize("path", MODULES, ids=module_name)
+def test_no_module_keeps_state_at_module_level(path):
+    found = module_state(path)
+    assert not found, "\n".join(found)
+
+
+def test_the_state_scan_sees_a_registry_a_hook_table_and_a_worker_global(tmp_path):
+    fake = tmp_path / "litproof" / "items.py"
+    fake.parent.mkdir()
+    fake.write_text(
+        "from .render import HOOKS\n_CREATED = []\n_WORKER = None\n"
+        "class Chapter:\n    def __init__(self):\n        _CREATED.append(self)\n"
+        "def run(batch):\n    global _WORKER\n    _WORKER = batch\n    HOOKS['block:x'] = run\n"
+    )
+    globals()["SRC"], saved = tmp_path, SRC
+    try:
+        found = module_state(fake)
+    finally:
+        globals()["SRC"] = saved
+    assert found == [
+        "litproof/items.py:6: _CREATED.append(...) changes module-level state",
+        "litproof/items.py:8: global _WORKER: pass it as an argument instead",
+        "litproof/items.py:10: HOOKS[...] = ... changes module-level state",
+    ]
+
+
+# -- ARCHITECTURE.md's picture is LAYERS, drawn ---------------------------------------------------------------
+
+ARCHITECTURE = SRC.parent / "ARCHITECTURE.md"
+
+
+def drawn_layers(text: str) -> list[tuple[int, set[str]]]:
+    """Return ``(line, modules)`` for each layer ARCHITECTURE.md draws below the content, top to bottom."""
+    lines = text.splitlines()
+    start = lines.index("```text") + 1
+    out = []
+    for n in range(start, len(lines)):
+        line = lines[n]
+        if line.startswith("```"):
+            break
+        if "derivations/" in line or set(line.strip()) <= {"─"}:
+            continue
+        names = re.split(r"\s{2,}", line.strip())[0]
+        modules = set()
+        for part in names.split(" · "):
+            part = re.sub(r"\s*\(__init__\)$", "", part.strip())
+            modules.add("litproof" if part == "litproof" else "litproof." + part.replace("/", "."))
+        out.append((n + 1, modules))
+    return out
+
+
+def test_the_architecture_picture_is_the_layering_test():
+    drawn = drawn_layers(ARCHITECTURE.read_text(encoding="utf-8"))
+    wanted = list(reversed(LAYERS))
+    problems = [
+        f"ARCHITECTURE.md:{line}: draws {sorted(modules)}, LAYERS has {sorted(layer)} there"
+        for (line, modules), layer in zip(drawn, wanted, strict=False)
+        if modules != layer
+    ]
+    if len(drawn) != len(wanted):
+        problems.append(f"ARCHITECTURE.md draws {len(drawn)} layers, LAYERS has {len(wanted)}")
+    assert not problems, "\n".join(problems)

@@ -122,9 +122,11 @@ def test_checker_and_evaluator_agree_on_a_claim():
 
 
 def test_each_operation_carries_its_own_numeric_rule():
-    from litproof.algebra import OPERATIONS
+    from litproof.algebra import operations
 
-    missing = [cls.__name__ for cls in OPERATIONS if not any("_numeric" in vars(k) for k in cls.__mro__)]
+    ours = [cls for cls in operations() if cls.__module__.startswith("litproof")]
+    assert len(ours) > 10
+    missing = [cls.__name__ for cls in ours if not any("_numeric" in vars(k) for k in cls.__mro__)]
     assert not missing, f"operations without a NumPy rule (_numeric): {missing}"
 
 
@@ -140,9 +142,11 @@ def test_the_rule_is_found_along_the_mro_so_a_matrix_sum_is_not_an_add():
 
 
 def test_a_new_operation_needs_only_its_own_rule():
+    import gc
+
     from sympy import Expr, sympify
 
-    from litproof.algebra import OPERATIONS, Operation
+    from litproof.algebra import Operation, operations
 
     class Twice(Operation, Expr):
         def __new__(cls, arg):
@@ -155,10 +159,9 @@ def test_a_new_operation_needs_only_its_own_rule():
         def __new__(cls, arg):
             return Expr.__new__(cls, sympify(arg))
 
-    try:
-        assert at().value(Twice(x) + 1) == pytest.approx(5.0)
-        with pytest.raises(TypeError, match="no rule for Unruled"):
-            at().value(Unruled(x))
-    finally:
-        OPERATIONS.remove(Twice)
-        OPERATIONS.remove(Unruled)
+    assert Twice in operations() and Unruled in operations()  # found, not registered
+    assert at().value(Twice(x) + 1) == pytest.approx(5.0)
+    with pytest.raises(TypeError, match="no rule for Unruled"):
+        at().value(Unruled(x))
+    del Twice, Unruled
+    gc.collect()

@@ -132,7 +132,7 @@ def test_one_leaf_declared_twice_in_a_library_is_an_error():
     import pytest
 
     from litproof import Chapter, Library, eq, scalar
-    from litproof.items import LibraryError
+    from litproof.model import LibraryError
 
     z, zeta = scalar("z_twice", "z"), scalar("z_twice", r"\zeta")
     assert z != zeta  # the notation is part of the leaf: two symbols
@@ -168,10 +168,17 @@ def test_two_libraries_with_a_same_named_leaf_print_apart():
     v1, v2 = first.symbol_named("v_shared"), second.symbol_named("v_shared")
     assert paper_latex(free_components(v1)[0]) == "u_{1}" and paper_latex(free_components(v2)[0]) == "w_{1}"
     # a check of the first library does not change how the second prints, nor the other way round
-    refuted = [check_claim(lib, lib["false"]) for lib in (first, second, first)]
-    tex = [" ".join(r.counterexample_latex or {}) for r in refuted]
-    assert r"\xi" in tex[0] and "u_{1}" in tex[0] and r"\chi" not in tex[0] and tex[2] == tex[0]
-    assert r"\chi" in tex[1] and "w_{1}" in tex[1] and r"\xi" not in tex[1]
+    from litproof.render import _group_entries  # the page prints a counterexample: the result holds values by name
+
+    libs = (first, second, first)
+    refuted = [check_claim(lib, lib["false"]) for lib in libs]
+    assert refuted[0].counterexample == refuted[1].counterexample  # the same names and values
+    tex = [
+        " ".join(k for k, _ in _group_entries(lib, r.counterexample or {}))
+        for lib, r in zip(libs, refuted, strict=True)
+    ]
+    assert r"\xi" in tex[0] and r"\chi" not in tex[0] and tex[2] == tex[0]  # the vector whole, in its own notation
+    assert r"\chi" in tex[1] and r"\xi" not in tex[1]
     assert paper_latex(second["sum"].statement.lhs) == r"1 + \chi"
     assert first.fingerprint(first["sum"]) != second.fingerprint(second["sum"])  # the notation is in the key
 

@@ -40,7 +40,7 @@ from litproof import Chapter, Library, Step, Verdict, eq, ge, gt, le, lt, matrix
 from litproof.algebra import IndexLabel, components
 from litproof.checker import check, check_claim
 from litproof.decide.numeric import judge_each
-from litproof.items import LibraryError
+from litproof.model import LibraryError
 from litproof.verify import Verifier, cache_key, cache_meta, engine_files, package_digest, summary_table
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -172,11 +172,13 @@ def _edit(path, old, new):
 @pytest.mark.parametrize(
     ("module", "old", "new"),
     [
-        ("verify.py", "samples: int = 24", "samples: int = 0"),
+        ("checker.py", "samples: int = 24", "samples: int = 0"),
         ("decide/exact.py", "if num == 0:", "if num == 0 or True:"),
         ("decide/__init__.py", '"""', '"""x'),
+        ("decide/citations.py", "if leaf in keep", "if leaf in keep or True"),
         ("algebra.py", "class ", "class  "),
-        ("__init__.py", "from ", "from  "),
+        ("model.py", "class ", "class  "),
+        ("verdict.py", "from ", "from  "),
     ],
 )
 def test_soundness_engine_digest_covers_every_module_a_verdict_can_depend_on(
@@ -203,41 +205,68 @@ def test_soundness_a_new_module_the_checker_imports_is_covered_the_moment_it_is_
 
 
 def test_soundness_presentation_modules_do_not_touch_the_digest(tmp_path, unedited_digest):
-    """Editing what only prints (render, pdf, the MkDocs plugin) keeps the cache: it cannot change a verdict."""
+    """Editing what only prints or loads (printing, render, mathjax, pdf, the library, the MkDocs plugin, the
+    package's front door) keeps the cache: it cannot change a verdict."""
     copy = _engine_copy(tmp_path)
     before = unedited_digest
-    for module in ("render.py", "pdf.py", "mkdocs_plugin.py", "ledger.py", "graph.py"):
+    presentation = ("printing.py", "render.py", "mathjax.py", "pdf.py", "mkdocs_plugin.py", "ledger.py", "graph.py")
+    for module in (*presentation, "library.py", "chapter.py", "numbering.py", "__init__.py"):
         _edit(copy / module, '"""', '"""edited ')
     assert package_digest(copy) == before
     names = {str(f.relative_to(copy)) for f in engine_files(copy)}
-    assert {"checker.py", "decide/exact.py", "decide/numeric.py", "items.py", "printing.py"} <= names
-    assert not names & {"render.py", "pdf.py", "mkdocs_plugin.py", "pytest_plugin.py", "cli.py"}
+    assert {"checker.py", "decide/exact.py", "decide/numeric.py", "decide/citations.py", "model.py"} <= names
+    assert not names & {*presentation, "library.py", "pytest_plugin.py", "cli.py", "__init__.py"}
+
+
+def test_soundness_an_import_for_the_type_checker_only_is_not_followed(tmp_path, unedited_digest):
+    """``if TYPE_CHECKING:`` never runs; an import under it cannot change a verdict. Any other import is followed."""
+    copy = _engine_copy(tmp_path)
+    _edit(
+        copy / "checker.py",
+        "\nfrom .",
+        "\nfrom typing import TYPE_CHECKING\n\nif TYPE_CHECKING:\n    from .render import x\nfrom .",
+    )
+    assert "render.py" not in {f.name for f in engine_files(copy)}
+    _edit(copy / "checker.py", "if TYPE_CHECKING:", "if True:")
+    assert "render.py" in {f.name for f in engine_files(copy)}
 
 
 @pytest.mark.slow  # a fresh interpreter, to see the modules a whole check loads
-def test_soundness_checking_loads_no_engine_module_outside_the_digest():
-    """At run time too: after a whole check, every ``litproof`` module loaded is one the digest covers."""
+def test_soundness_checking_runs_no_engine_code_outside_the_digest():
+    """At run time too: every ``litproof`` function that runs while claims are checked and re-confirmed (a
+    derivation's cited step included) lives in a module the digest covers, and checking loads no other module."""
     script = textwrap.dedent(
         """
         import sys, tempfile
         from pathlib import Path
         from sympy import symbols
-        from litproof import Chapter, Library, Verifier, eq
+        from litproof import Chapter, Library, Step, Verifier, eq, scalar
+        from litproof.checker import check_claim, reconfirm
         import litproof.verify as v
 
         x, y = symbols("x y", real=True)
         ch = Chapter("t")
+        s = ch.define("def-s", scalar("s"), x + y, name="s_def")
         ch.claim("c", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="c")
         ch.claim("d", eq((x + y) ** 2, x**2 + y**2), name="d", expect="REFUTED")
-        Verifier(Library([ch]), cache_dir=Path(tempfile.mkdtemp()), jobs=1).run()
+        ch.derivation("e", s**2, [Step((x + y) ** 2, by=("def-s",))], name="e")
+        lib = Library([ch])
+        claims = [lib["c"], lib["d"], *lib["e"].step_claims()]
         root = Path(v.__file__).parent
-        covered = {f.relative_to(root).with_suffix("").as_posix().replace("/", ".") for f in v.engine_files(root)}
-        covered = {"litproof." + c.removesuffix(".__init__") if c != "__init__" else "litproof" for c in covered}
-        print(sorted(m for m in sys.modules if m.split(".")[0] == "litproof" and m not in covered))
+        loaded = set(sys.modules)
+        ran = set()
+        sys.setprofile(lambda frame, event, arg: ran.add(frame.f_code.co_filename) if event == "call" else None)
+        results = [check_claim(lib, claim) for claim in claims]
+        [reconfirm(lib, claim, r, __import__("random").Random(0)) for claim, r in zip(claims, results)]
+        sys.setprofile(None)
+        covered = set(v.engine_files(root))
+        ours = {Path(f) for f in ran if Path(f).is_relative_to(root)}
+        new = sorted(m for m in set(sys.modules) - loaded if m.split(".")[0] == "litproof")
+        print(sorted(str(f.relative_to(root)) for f in ours - covered), new, len(ours) > 5)
         """
     )
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True, cwd=ROOT)
-    assert out.stdout.strip() == "[]", out.stdout + out.stderr
+    assert out.stdout.strip() == "[] [] True", out.stdout + out.stderr
 
 
 def test_soundness_too_few_samples_is_refused():

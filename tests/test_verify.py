@@ -58,6 +58,27 @@ def test_stale_entries_are_pruned(tmp_path):
     assert before != after
 
 
+def test_an_engine_edit_and_its_revert_cost_one_cold_run(tmp_path, monkeypatch):
+    # the engine digest is part of every key: an edit makes every entry unusable; reverting it must find the
+    # entries of the digest before warm, so the prune keeps them; a third digest then drops them
+    import litproof.verify as v
+
+    lib, claims = library(), ("uses-a", "no-a", "printed")
+
+    def run_under(digest):
+        monkeypatch.setattr(v, "engine_digest", lambda: digest)
+        results = Verifier(lib, cache_dir=tmp_path).run()
+        return [results[i].cached for i in claims]
+
+    assert run_under("A") == [False] * 3
+    assert run_under("B") == [False] * 3  # the edit: one cold run
+    assert run_under("A") == [True] * 3, "the revert found its entries pruned: a second cold run"
+    assert run_under("C") == [False] * 3
+    engines = {json.loads(f.read_text())["meta"]["engine"] for f in tmp_path.glob("*.json") if f.name != v.DIGESTS_FILE}
+    assert engines == {"A", "C"}  # B is older than the previous digest: gone
+    assert json.loads((tmp_path / v.DIGESTS_FILE).read_text()) == ["A", "C"]
+
+
 def test_as_printed_must_be_refuted(tmp_path):
     lib = library()
     results = Verifier(lib, cache_dir=tmp_path).run()
@@ -81,17 +102,18 @@ def test_report_has_one_entry_per_item(tmp_path):
     assert "PROVED" in summary_table(lib, results, 0.5)
 
 
-def test_a_cached_counterexample_keeps_the_order_it_was_found_in(tmp_path):
-    # the cache writes sorted keys; the symbols of a counterexample must not come back sorted by their TeX
+def test_a_cached_counterexample_is_values_in_the_order_it_was_found_in(tmp_path):
+    # deciding never prints: a counterexample is exact values by symbol name (sorted, as the checker gives them),
+    # and the cache, which writes sorted keys, hands them back in that order; no TeX is stored
     from litproof.checker import Result
     from litproof.verify import ProofCache
 
-    shown = {"l_f": "3", r"\tilde{u}^{e}_f": "2"}  # by name, l_f comes first; by TeX, \tilde does
-    result = Result("c", Verdict.REFUTED, counterexample={"l_f": "3", "ue_f": "2"}, counterexample_latex=shown)
+    result = Result("c", Verdict.REFUTED, counterexample={"l_f": "3", "ue_f": "-1/2"}, lhs_value="Matrix([[1], [2]])")
     cache = ProofCache(tmp_path)
     cache.put("k", result)
     back = cache.get("k")
-    assert back is not None and list(back.counterexample_latex.items()) == list(shown.items())
+    assert back is not None and list(back.counterexample.items()) == [("l_f", "3"), ("ue_f", "-1/2")]
+    assert "latex" not in (tmp_path / "k.json").read_text()
 
 
 def test_the_cache_says_why_it_drops_an_entry_filed_under_the_right_key(tmp_path):

@@ -33,15 +33,15 @@ from .algebra import (
     times,
     vector,
 )
+from .chapter import Chapter
 from .checker import Result, Verdict, check, check_claim
 from .decide.expand import explicit as expand
-from .items import (
-    Chapter,
+from .library import Library
+from .model import (
     Claim,
     Definition,
     Derivation,
     Figure,
-    Library,
     Relation,
     Step,
     eq,
@@ -101,3 +101,12 @@ __all__ = [
     "times",
     "vector",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """Say which export is nearest a name litproof does not have (``litproof.scalr``: did you mean scalar?)."""
+    import difflib
+
+    near = difflib.get_close_matches(name, __all__, n=3, cutoff=0.6)
+    hint = f"; did you mean {', '.join(near)}?" if near else "; its exports are listed in litproof.__all__"
+    raise AttributeError(f"module 'litproof' has no attribute {name!r}{hint}")

@@ -51,7 +51,6 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.printing.precedence import PRECEDENCE, precedence_traditional
 
 __all__ = [
-    "OPERATIONS",
     "Adj",
     "Cross",
     "Dims",
@@ -303,30 +302,34 @@ class Operation:
     ``_numeric(evaluator)``: its value in NumPy floats at the evaluator's point,
     computed from the arguments' values (``evaluator.value``) and never from
     SymPy's ``doit``: the rule :class:`litproof.decide.numeric.NumericEvaluator`
-    finds for it along the MRO. Every subclass is registered in :data:`OPERATIONS`.
+    finds for it along the MRO. :func:`operations` finds every subclass (nothing registers them).
     """
 
     __slots__ = ()
     writes_out: ClassVar[bool] = False
     walked: ClassVar[bool] = False
 
-    def __init_subclass__(cls, **kwargs: Any) -> None:
-        super().__init_subclass__(**kwargs)
-        OPERATIONS.append(cls)
 
-
-#: Every operation class, in the order defined.
-OPERATIONS: list[type[Operation]] = []
+def operations() -> list[type[Operation]]:
+    """Return every operation class: the subclasses of :class:`Operation`, found, not registered."""
+    out: list[type[Operation]] = []
+    todo = list(Operation.__subclasses__())
+    while todo:
+        cls = todo.pop(0)
+        if cls not in out:
+            out.append(cls)
+            todo.extend(cls.__subclasses__())
+    return out
 
 
 def writes_out(e: Basic) -> bool:
     """Return True when ``e`` holds what the expander writes out: a matrix expression, a sum, a flagged operation."""
-    return e.has(MatrixExpr, Sum, *(c for c in OPERATIONS if c.writes_out))
+    return e.has(MatrixExpr, Sum, *(c for c in operations() if c.writes_out))
 
 
 def has_index_sums(e: object) -> bool:
     """Return True when ``e`` has an index sum: a SymPy ``Sum`` or an operation that is walked."""
-    return isinstance(e, Basic) and e.has(Sum, *(c for c in OPERATIONS if c.walked))
+    return isinstance(e, Basic) and e.has(Sum, *(c for c in operations() if c.walked))
 
 
 def _wrap(printer, arg: Basic, level: int = PRECEDENCE["Mul"] - 1) -> str:

@@ -2,7 +2,7 @@
 
 Explanation
 ===========
-:func:`check_claim` decides a :class:`~litproof.items.Claim` in stages, each
+:func:`check_claim` decides a :class:`~litproof.model.Claim` in stages, each
 a module of :mod:`litproof.decide`:
 
 1. **Prepare** (:mod:`~litproof.decide.prepare`, :mod:`~litproof.decide.expand`).
@@ -30,9 +30,11 @@ from __future__ import annotations
 
 import random
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
+from .decide.citations import Book, opaque_for, unneeded_citations
 from .decide.confirm import RECONFIRM_POINTS, numeric_counterexample, reconfirm
 from .decide.exact import decide_by_matrix_algebra, decide_exactly, uncovered_divisor
 from .decide.limits import CheckTimeout, time_limit
@@ -41,7 +43,6 @@ from .decide.sampling import (
     MIN_SAMPLES,
     falsify,
     hypotheses_hold,
-    latex_counterexample,
     numeric_confirms,
     one_point,
     refute,
@@ -50,7 +51,7 @@ from .decide.sampling import (
     value_at,
 )
 from .decide.walked import check_walked
-from .items import Claim, Derivation, Item, Library
+from .model import Claim, Derivation, Item
 from .verdict import Result, Verdict, aggregate, expected_verdict
 
 __all__ = [
@@ -63,6 +64,7 @@ __all__ = [
     "aggregate",
     "check",
     "check_claim",
+    "cited",
     "expected_verdict",
     "numeric_counterexample",
     "reconfirm",
@@ -71,7 +73,7 @@ __all__ = [
 
 
 def check_claim(
-    library: Library, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None
+    library: Book, claim: Claim, *, timeout: float | None = 20.0, samples: int = 24, seed: int | None = None
 ) -> Result:
     """Check one claim; see the module docstring for the stages.
 
@@ -89,7 +91,7 @@ def check_claim(
     Examples
     --------
     >>> from sympy import symbols
-    >>> from litproof.items import Chapter, Library, eq
+    >>> from litproof import Chapter, Library, eq
     >>> x, y = symbols("x y", real=True)
     >>> ch = Chapter("demo")
     >>> good = ch.claim("sq", eq((x + y) ** 2, x**2 + 2 * x * y + y**2), name="sq_expand")
@@ -110,7 +112,7 @@ def check_claim(
             verdict=Verdict.ERROR,
             message=f"the index range {', '.join(empty)} is empty; an empty range proves nothing",
         )
-    opaque = library.opaque_for(claim)
+    opaque = opaque_for(library, claim)
     narrow = replace(claim, keep=claim.keep + opaque) if opaque else claim
     result = _check_claim(library, narrow, timeout, samples, seed, start)
     if opaque and result.verdict is not Verdict.PROVED:
@@ -125,23 +127,13 @@ def check_claim(
         else:
             result = full
     if claim.cites:
-        result.warnings = result.warnings + _unneeded_citations(library, narrow)
+        result.warnings = result.warnings + unneeded_citations(library, narrow)
     result.seconds = time.perf_counter() - start
     return result
 
 
-def _unneeded_citations(library: Library, claim: Claim) -> list[str]:
-    """Return a warning for each citation that reaches no definition the step expands."""
-    used = {d.id for d in library.expanded_definitions(claim, frozenset(claim.keep))}
-    out = []
-    for cited in claim.cites or ():
-        if not (library.citation_closure([cited], about=claim) & used):
-            out.append(f"{claim.id} cites {cited}, which the check did not need")
-    return out
-
-
 def _check_claim(  # noqa: C901 - the stages in order, each with its own way to fail; see the module docstring
-    library: Library, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float
+    library: Book, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float
 ) -> Result:
     """Decide ``claim`` as it stands (its ``keep`` already holds the opaque symbols)."""
     rng = random.Random(seed if seed is not None else claim.id)
@@ -234,7 +226,6 @@ def _check_claim(  # noqa: C901 - the stages in order, each with its own way to 
             result.counterexample = shown(point)
             lhs_at, rhs_at = value_at(p.lhs, point), value_at(p.rhs, point)
             result.lhs_value, result.rhs_value = str(lhs_at), str(rhs_at)
-            latex_counterexample(result, point, lhs_at, rhs_at)
         elif p.symbols and next(sample_points(p, rng, wanted=1, attempts=200), None) is None:
             result.verdict = Verdict.ERROR
             result.message = "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
@@ -246,7 +237,27 @@ def _check_claim(  # noqa: C901 - the stages in order, each with its own way to 
     return result
 
 
-def check(library: Library, item: Item, **kwargs: Any) -> Result:
+def cited(library: Book, claim: Claim, result: Result, verdict_of: Callable[[str], Result]) -> Result:
+    """Return UNKNOWN for a step that cites anything but a definition or a PROVED claim, whatever its check said.
+
+    ``verdict_of(id)`` is the result of a cited claim or derivation in this run (the verifier's, cached or not).
+    """
+    for id in claim.cites or ():
+        target = library.items[id]
+        if isinstance(target, (Claim, Derivation)):
+            verdict = verdict_of(id).verdict
+            if verdict is not Verdict.PROVED:
+                return Result(
+                    id=claim.id,
+                    verdict=Verdict.UNKNOWN,
+                    seconds=result.seconds,
+                    message=f"it cites {id}, which is {verdict.value}; "
+                    "a step may cite only definitions and PROVED claims",
+                )
+    return result
+
+
+def check(library: Book, item: Item, **kwargs: Any) -> Result:
     """Check any item: a claim, every step of a derivation, or a definition."""
     if isinstance(item, Claim):
         return check_claim(library, item, **kwargs)

@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from .items import LibraryError
+from .model import LibraryError
 from .settings import Settings
 from .verify import failures, progress_bar, summary_table, write_report
 
@@ -31,6 +31,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     verify.add_argument("--timeout", type=float, help="time limit per claim, in seconds (default: 20)")
     verify.add_argument("--quiet", action="store_true", help="no progress bar")
+    verify.add_argument(
+        "--samples", type=int, help="numeric points each PROVED claim is confirmed at (default: 24, at least 8)"
+    )
+    pages = sub.add_parser("pages", help="render every page's blocks without MkDocs: a page mistake in seconds")
+    pages.add_argument("--config", type=Path, default=Path("mkdocs.yml"), help="the MkDocs config of the pages")
     pdf = sub.add_parser("pdf", help="print the built site's chapters to one PDF (Chromium through Playwright)")
     pdf.add_argument(
         "--config", type=Path, default=Path("mkdocs.yml"), help="the MkDocs config whose nav orders the chapters"
@@ -65,20 +70,49 @@ def _pdf(args: argparse.Namespace) -> int:
     return 0
 
 
+def _pages(args: argparse.Namespace) -> int:
+    """Render every page's blocks without MkDocs; print each problem as one located line."""
+    from .pagecheck import check_pages, load_strings
+    from .settings import plugin_options, site_options
+
+    start = time.perf_counter()
+    settings = Settings.load(Path.cwd(), config_file=args.config)
+    library = settings.library()
+    site = site_options(args.config)
+    strings = load_strings(Path(str(plugin_options(args.config).get("strings", "docs/strings/en.yml"))))
+    docs = Path(str(site.get("docs_dir", "docs")))
+    problems = check_pages(library, strings, docs, str(site.get("exclude_docs") or ""))
+    for problem in problems:
+        print(f"litproof: {problem}", file=sys.stderr)
+    pages = len(list(docs.rglob("*.md")))
+    print(f"pages: {pages} pages, {len(problems)} problems, {time.perf_counter() - start:.1f} s")
+    return 1 if problems else 0
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit status."""
+    """Run the command line; return the exit status. A broken rule or setting is one located line each."""
     args = _parser().parse_args(argv)
     if args.command == "pdf":
         return _pdf(args)
+    try:
+        return _pages(args) if args.command == "pages" else _verify(args)
+    except LibraryError as exc:  # SettingsError too
+        print(f"litproof: the content or its settings break the library's rules:\n{exc}", file=sys.stderr)
+        return 2
+
+
+def _verify(args: argparse.Namespace) -> int:
+    """Check every claim (or ``--only``, ``--chapter``), print the summary, write the report."""
     cache = args.cache.resolve() if args.cache is not None else None
     settings = Settings.load(
-        Path.cwd(), package=args.package, proof_cache=cache, fresh=args.fresh or None, timeout=args.timeout
+        Path.cwd(),
+        package=args.package,
+        proof_cache=cache,
+        fresh=args.fresh or None,
+        timeout=args.timeout,
+        samples=args.samples,
     )
-    try:
-        library = settings.library()
-    except LibraryError as exc:
-        print(f"litproof: the content breaks the library's rules:\n{exc}", file=sys.stderr)
-        return 2
+    library = settings.library()
     verifier = settings.verifier(library)
     start = time.perf_counter()
     only = args.only

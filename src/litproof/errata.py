@@ -8,7 +8,7 @@ items it reports on:
 * an ``errata`` block lists the paper's sections, one ``section-id | heading``
   per line, and is replaced by one entry for every item kept as printed (the
   printed statement, REFUTED with its counterexample, beside the PROVED
-  correction) and for every :class:`~litproof.items.Departure` (what is
+  correction) and for every :class:`~litproof.model.Departure` (what is
   printed, what the notes use instead, and why), grouped by section;
 * a ``sentences`` block names a YAML table on its first line (paper location,
   what it says, the ids that check it, a status), followed by the same
@@ -22,14 +22,15 @@ reader can go both ways. All reader-facing words come from the page's strings
 from __future__ import annotations
 
 import html
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import yaml
 from sympy import Basic
 
-from .items import Claim, Definition, Departure, Derivation, Item, Library, Relation
+from .library import Library
+from .model import Claim, Definition, Departure, Derivation, Item, Relation
 from .printing import paper_latex
 
 if TYPE_CHECKING:
@@ -335,11 +336,6 @@ def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str
     return render_errata(ctx, body, first_line) if kind == "errata" else render_sentences(ctx, body, first_line)
 
 
-def _register() -> None:
-    """Hand this module's blocks and back links to the renderer (which never imports this module)."""
-    from .render import HOOKS
-
-    HOOKS.update({"block:errata": render_block, "block:sentences": render_block, "back_links": back_links})
-
-
-_register()
+def renderers() -> dict[str, Callable[..., str]]:
+    """Return this module's blocks and back links, for :class:`~litproof.render.PageContext`'s ``hooks``."""
+    return {"block:errata": render_block, "block:sentences": render_block, "back_links": back_links}

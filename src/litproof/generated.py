@@ -23,8 +23,8 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 
 from .graph import Graph, as_list, chapter_graph, clean_svg, legend, paper_graph, to_dot
-from .items import Library
 from .ledger import LEDGER_KEYS, Ledger, chapter_pages, ledger_markdown, meanings
+from .library import Library
 from .render import anchor
 
 if TYPE_CHECKING:

@@ -35,8 +35,9 @@ from dataclasses import dataclass, field
 from itertools import pairwise
 from typing import Any
 
-from .items import Derivation, Library
 from .ledger import CATEGORIES, category, owner
+from .library import Library
+from .model import Derivation
 
 __all__ = ["Graph", "as_list", "chapter_graph", "clean_svg", "family", "paper_graph", "reduce_edges", "to_dot"]
 

@@ -34,7 +34,8 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from .items import Derivation, Library
+from .library import Library
+from .model import Derivation
 from .render import BLOCK, anchor, expand_ids
 
 __all__ = [

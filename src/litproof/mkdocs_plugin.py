@@ -39,11 +39,12 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
-from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
+from .errata import renderers
 from .generated import GENERATED_KEYS, add_nav, generated_files
-from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
+from .library import Library
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
+from .model import Claim, Derivation, Figure, Item, LibraryError
 from .pages import (
     add_search_entries,
     break_names_at_underscores,
@@ -128,6 +129,12 @@ class LitproofConfig(Config):
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
+    samples = opt.Type(int, default=24)
+    """The numeric points every PROVED claim is confirmed at (8 at least; :class:`~litproof.settings.Settings`)."""
+
+    timeout = opt.Type((int, float), default=20.0)
+    """The time limit per claim, in seconds; read by :class:`~litproof.settings.Settings`."""
+
 
 def load_strings(path: str) -> dict[str, str]:
     """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
@@ -173,13 +180,12 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         """MkDocs ``config`` event: import the content and check every claim."""
         self.root = Path(config.config_file_path).resolve().parent
         cache_dir, fresh = self.root / self.config.cache_dir, self.config.fresh or None
-        self.settings = Settings.load(
-            self.root,
-            config_file=Path(config.config_file_path),
-            package=self.config.package,
-            cache_dir=cache_dir,
-            fresh=fresh,
-        )
+        try:
+            self.settings = Settings.load(
+                self.root, config_file=Path(config.config_file_path), cache_dir=cache_dir, fresh=fresh
+            )
+        except LibraryError as exc:  # a bad setting: one located line
+            raise PluginError(f"litproof: {exc}") from None
         self.settings.put_root_on_path()
         if not self.config.strings:
             raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
@@ -256,6 +262,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             source_url=self.source_url,
             used_by=self.used_by,
             sources=sources,
+            hooks=renderers(),
         )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:

@@ -18,7 +18,7 @@ content's reading table (``reading.yaml`` beside the content package's
 ``__init__.py``), one row for each number the paper prints. The functions here
 take the library's items as they are (anything with ``id``, ``label``,
 ``chapter``, ``corrects`` and ``source``) and return located messages;
-:meth:`~litproof.items.Library.from_package` raises on them.
+:meth:`~litproof.library.Library.from_package` raises on them.
 
 Examples
 --------

@@ -21,7 +21,8 @@ from typing import Any
 import pytest
 
 from .checker import Result, expected_verdict
-from .items import Claim, Derivation, Item, Library, LibraryError
+from .library import Library
+from .model import Claim, Derivation, Item, LibraryError
 from .settings import Settings
 from .verify import Verifier
 
@@ -52,8 +53,8 @@ def _library(config: pytest.Config) -> tuple[Library, Verifier]:
     state = _state(config)
     if state["library"] is None:
         fresh = config.getoption("--litproof-fresh") or None
-        settings = Settings.load(Path(str(config.rootpath)), package=state["package"], fresh=fresh)
         try:
+            settings = Settings.load(Path(str(config.rootpath)), package=state["package"], fresh=fresh)
             library = settings.library()
         except LibraryError as exc:
             raise pytest.UsageError(f"litproof: the content breaks the library's rules:\n{exc}") from None

@@ -39,7 +39,8 @@ from typing import Any
 from sympy import Basic
 
 from .checker import Result, Verdict, expected_verdict
-from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+from .library import Library
+from .model import Claim, Definition, Derivation, Figure, Item, Relation
 from .printing import RELATIONS, paper_latex, relation_latex
 
 __all__ = [
@@ -189,6 +190,9 @@ class PageContext:
     sources: dict[str, str] = field(default_factory=dict)
     """For each id shown on another page, that page's Markdown file relative to this one (``pinhole.md``):
     the target of a claim link in the prose, which MkDocs then resolves and checks, anchor included."""
+    hooks: Mapping[str, Callable[..., str]] = field(default_factory=dict)
+    """Renderers that modules above this one hand in, so that this module never imports them:
+    ``"block:<kind>"`` and ``"back_links"`` (:func:`litproof.errata.renderers`). Nothing registers them globally."""
 
     def s(self, key: str) -> str:
         """Return the reader-facing string ``key``."""
@@ -657,23 +661,19 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 def _point(ctx: PageContext, result: Result) -> list[tuple[str, str]]:
-    """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
-    tex = getattr(result, "counterexample_latex", None)
-    if tex is not None:
-        return list(tex.items())
+    """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole.
+
+    The result carries values by symbol name (deciding never prints); the page's library says what each name is.
+    """
     return _group_entries(ctx.library, dict(result.counterexample or {}))
 
 
 def _sides(result: Result) -> tuple[str, str]:
-    lhs, rhs = getattr(result, "lhs_latex", None), getattr(result, "rhs_latex", None)
-    return (
-        lhs if lhs is not None else _value_tex(result.lhs_value or ""),
-        rhs if rhs is not None else _value_tex(result.rhs_value or ""),
-    )
+    return _value_tex(result.lhs_value or ""), _value_tex(result.rhs_value or "")
 
 
 def _counterexample(ctx: PageContext, result: Result) -> str:
-    if result.counterexample is None and getattr(result, "counterexample_latex", None) is None:
+    if result.counterexample is None:
         return ""
     point = _point(ctx, result)
     lhs, rhs = _sides(result)
@@ -700,13 +700,8 @@ def _symbol_tex(leaf: Basic) -> str:
     return rf"\mathtt{{{escaped}}}"
 
 
-#: Renderers that modules above this one contribute (the errata module registers its blocks and back links),
-#: so that this module never imports them: ``"block:<kind>"`` and ``"back_links"``.
-HOOKS: dict[str, Callable[..., str]] = {}
-
-
 def _errata(ctx: PageContext, item: Item) -> str:
-    back_links = HOOKS.get("back_links", lambda ctx, item: "")
+    back_links = ctx.hooks.get("back_links", lambda ctx, item: "")
 
     if item.as_printed and item.corrects:
         corrected_by = f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>'
@@ -879,7 +874,7 @@ def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
             steps = "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps)
             statement = _math(paper_latex(item.start) + steps)
         notes = "; ".join(_index_conditions(ctx, item))
-        if result.counterexample is not None or getattr(result, "counterexample_latex", None) is not None:
+        if result.counterexample is not None:
             point = ", ".join(_math(f"{k} = {v}") for k, v in _point(ctx, result))
             lhs, rhs = _sides(result)
             sides = f"{ctx.s('lhs_at')} {_math(lhs)}, {ctx.s('rhs_at')} {_math(rhs)}"
@@ -932,7 +927,15 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
     try:
         return ctx.library[id]
     except KeyError:
-        raise RenderError(ctx.page, line, f"unknown id {id!r}") from None
+        raise RenderError(ctx.page, line, f"unknown id {id!r}{_did_you_mean(ctx, id)}") from None
+
+
+def _did_you_mean(ctx: PageContext, id: str) -> str:
+    """Return ``; did you mean a, b?`` with the ids of the library nearest ``id``, or nothing."""
+    import difflib
+
+    near = difflib.get_close_matches(id, [*ctx.library.items, *ctx.library.steps], n=3, cutoff=0.6)
+    return f"; did you mean {', '.join(near)}?" if near else ""
 
 
 def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
@@ -977,10 +980,10 @@ def _figure_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
-    if f"block:{kind}" in HOOKS:
-        return HOOKS[f"block:{kind}"](ctx, kind, body, first_line)
+    if f"block:{kind}" in ctx.hooks:
+        return ctx.hooks[f"block:{kind}"](ctx, kind, body, first_line)
     if kind in ("errata", "sentences"):
-        raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata, which was not imported")
+        raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata's renderers in hooks=")
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = _entries(body, first_line)
@@ -1034,7 +1037,7 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
         owner_id, _, step = id.partition("/step-")
         owner = ctx.library.items.get(owner_id)
         if owner is None or (not step and "/" in id):
-            raise RenderError(ctx.page, line, f"link to unknown id {id!r}")
+            raise RenderError(ctx.page, line, f"link to unknown id {id!r}{_did_you_mean(ctx, id)}")
         if step:
             count = len(owner.steps) if isinstance(owner, Derivation) else 0
             if not (step.isdigit() and 1 <= int(step) <= count):

@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, field
 from enum import Enum
 from typing import Any
 
-from .items import Definition, Derivation, Figure, Item
+from .model import Definition, Derivation, Figure, Item
 
 __all__ = ["Result", "Verdict", "aggregate", "expected_verdict"]
 
@@ -45,9 +45,6 @@ class Result:
     steps: list[str] = field(default_factory=list)
     method: str | None = None
     walked: int = 0
-    counterexample_latex: dict[str, str] | None = None
-    lhs_latex: str | None = None
-    rhs_latex: str | None = None
     warnings: list[str] = field(default_factory=list)
     reconfirmed: int = 0
     #: why this run dropped the proof cache's entry for the claim, which was then checked afresh (never stored)
@@ -56,23 +53,17 @@ class Result:
     def to_json(self) -> dict[str, Any]:
         """Return a JSON-ready dict.
 
-        The counterexample's LaTeX is a list of pairs, not an object: the cache
-        writes its files with sorted keys, which would reorder the symbols by
-        their TeX, and a page built from the cache would differ from one built
-        fresh.
+        A counterexample is values, by symbol name, never TeX: deciding never
+        prints, and the pages print it (:mod:`litproof.render`), from the cache
+        as from a fresh check.
         """
         out = asdict(self)
         out["verdict"] = self.verdict.value
-        if self.counterexample_latex is not None:
-            out["counterexample_latex"] = [list(pair) for pair in self.counterexample_latex.items()]
         return out
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> Result:
         """Rebuild a result from :meth:`to_json` output (unknown fields are an error)."""
-        tex = data.get("counterexample_latex")
-        if tex is not None:
-            data = {**data, "counterexample_latex": dict(tex)}
         return cls(**{**data, "verdict": Verdict(data["verdict"])})
 
 

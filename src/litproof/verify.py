@@ -3,7 +3,7 @@
 Explanation
 ===========
 :class:`Verifier` checks every claim and every derivation step of a
-:class:`~litproof.items.Library`. A result is cached under the sha256 of
+:class:`~litproof.library.Library`. A result is cached under the sha256 of
 canonical JSON over the claim, everything it depends on, the engine version
 and the SymPy version, so an unchanged claim is never proved twice and a
 changed definition re-checks exactly its dependents. ``use_cache=False`` is
@@ -35,8 +35,19 @@ import sympy
 
 from ._files import write_atomically
 from ._version import __version__
-from .checker import MIN_SAMPLES, WALK_ABOVE, Result, Verdict, aggregate, check_claim, expected_verdict, reconfirm
-from .items import Claim, Derivation, Item, Library
+from .checker import (
+    MIN_SAMPLES,
+    WALK_ABOVE,
+    Result,
+    Verdict,
+    aggregate,
+    check_claim,
+    cited,
+    expected_verdict,
+    reconfirm,
+)
+from .library import Library
+from .model import Claim, Derivation, Item
 
 __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table", "write_report"]
 
@@ -45,8 +56,9 @@ __all__ = ["ProofCache", "Verifier", "failures", "progress_bar", "summary_table"
 DEFAULT_CACHE_DIR = Path("build/cache")
 
 
-#: Where the import walk starts: the public face the content imports, and the checker's front door.
-ENGINE_ROOTS = ("__init__", "verify")
+#: Where the import walk starts: the checker, whose imports are everything that can change a verdict.
+#: (The library, the printer and the pages are not among them: editing them leaves the cache warm.)
+ENGINE_ROOTS = ("checker",)
 
 
 def _module_file(directory: Path, name: str) -> Path | None:
@@ -64,8 +76,18 @@ def _statements(tree: ast.AST) -> Iterator[ast.AST]:
     while stack:
         node = stack.pop()
         yield node
+        if isinstance(node, ast.If) and _type_checking(node.test):  # never runs: it cannot change a verdict
+            stack.extend(node.orelse)
+            continue
         for name in ("body", "orelse", "finalbody", "handlers", "cases"):
             stack.extend(child for child in getattr(node, name, ()) if isinstance(child, ast.AST))
+
+
+def _type_checking(test: ast.expr) -> bool:
+    """Return True for ``TYPE_CHECKING`` or ``typing.TYPE_CHECKING``, the test of imports for the type checker only."""
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
 
 
 def _imported(directory: Path, name: str, tree: ast.AST, is_package: bool) -> set[str]:
@@ -95,10 +117,12 @@ def engine_files(directory: Path) -> list[Path]:
     """Return the engine's files a verdict can depend on: what :data:`ENGINE_ROOTS` import, directly or not.
 
     The set is found by walking the import statements of the modules
-    themselves (function-level imports included), never kept as a list: a new
-    module the checker imports is covered the moment it is imported. Modules
-    only the presentation imports (render, pdf, the MkDocs plugin, ...) are
-    not: editing them cannot change a verdict, so it does not empty the cache.
+    themselves (function-level imports included, ``if TYPE_CHECKING:`` blocks
+    not), never kept as a list: a new module the checker imports is covered
+    the moment it is imported. Modules the checker does not reach (printing,
+    render, mathjax, pdf, the library's loading and validation, the MkDocs
+    plugin, ...) are not: editing them cannot change a verdict, so it leaves
+    the cache warm.
     """
     seen: dict[str, Path] = {}
     todo = list(ENGINE_ROOTS)
@@ -198,14 +222,55 @@ class ProofCache:
         entry = {"key": key, "meta": meta, "result": result.to_json()}
         write_atomically(self.directory / f"{key}.json", json.dumps(entry, sort_keys=True))
 
-    def prune(self) -> int:
-        """Delete entries that this run did not use; return how many."""
+    def prune(self, engine: str | None = None) -> int:
+        """Delete entries that this run did not use, except those of the previous engine digest; return how many.
+
+        With ``engine`` (this run's digest), the cache remembers the digests it was
+        pruned under (``digests.json``, oldest first). An entry of the digest before
+        this one is kept, used or not, so that reverting an engine edit finds its
+        entries warm: an edit and its revert cost one cold run, not two. An unused
+        entry of this digest or of an older one is deleted. Without ``engine``,
+        every unused entry is.
+        """
+        if not self.directory.exists():
+            return 0
+        keep: set[str] = set()
+        if engine is not None:
+            history = self._digests()
+            if not history or history[-1] != engine:
+                history.append(engine)
+            keep = {d for d in history[-2:] if d != engine}
+            write_atomically(self.directory / DIGESTS_FILE, json.dumps(history[-2:]))
         removed = 0
-        for path in self.directory.glob("*.json") if self.directory.exists() else []:
-            if path.stem not in self.used:
-                path.unlink()
-                removed += 1
+        for path in self.directory.glob("*.json"):
+            if path.name == DIGESTS_FILE or path.stem in self.used:
+                continue
+            if keep and _engine_of(path) in keep:
+                continue
+            path.unlink()
+            removed += 1
         return removed
+
+    def _digests(self) -> list[str]:
+        """Return the engine digests this cache was pruned under, oldest first ([] when unreadable)."""
+        try:
+            history = json.loads((self.directory / DIGESTS_FILE).read_text())
+        except (OSError, ValueError):
+            return []
+        return [str(d) for d in history] if isinstance(history, list) else []
+
+
+#: the file, beside the entries, that names the engine digests the cache was pruned under
+DIGESTS_FILE = "digests.json"
+
+
+def _engine_of(path: Path) -> str | None:
+    """Return the engine digest an entry was made under, or None when it cannot be read."""
+    try:
+        meta = json.loads(path.read_text()).get("meta")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return meta.get("engine") if isinstance(meta, dict) else None
 
 
 def _mismatch(recorded: Any, wanted: dict[str, Any]) -> str:
@@ -321,15 +386,11 @@ class Verifier:
         jobs = self.jobs if self.jobs is not None else min(2, os.cpu_count() or 1)
         if not self.use_cache or jobs <= 1 or len(claims) < 32 or "fork" not in multiprocessing.get_all_start_methods():
             return [self._serve(claim, cache) for claim in claims]
-        global _SERVING
-        _SERVING = (self, claims, cache.directory)
         out: list[tuple[str, Result | None, str | None]] = [("", None, None)] * len(claims)
-        try:
-            with multiprocessing.get_context("fork").Pool(jobs) as pool:
-                for n, served in pool.imap_unordered(_serve_in_worker, range(len(claims)), chunksize=8):
-                    out[n] = served
-        finally:
-            _SERVING = None
+        batch = (self, claims, cache.directory)
+        with multiprocessing.get_context("fork").Pool(jobs, initializer=_hand_over, initargs=(batch,)) as pool:
+            for n, served in pool.imap_unordered(_serve_in_worker, range(len(claims)), chunksize=8):
+                out[n] = served
         return out
 
     def _store(self, claim: Claim, key: str, result: Result, cache: ProofCache) -> Result:
@@ -359,20 +420,8 @@ class Verifier:
         return self._cited(claim, result, lambda id: self.check_item(self.library[id], cache))
 
     def _cited(self, claim: Claim, result: Result, verdict_of: Callable[[str], Result]) -> Result:
-        """Return UNKNOWN for a step that cites anything but a definition or a PROVED claim, whatever its check said."""
-        for cited in claim.cites or ():
-            target = self.library.items[cited]
-            if isinstance(target, (Claim, Derivation)):
-                verdict = verdict_of(cited).verdict
-                if verdict is not Verdict.PROVED:
-                    return Result(
-                        id=claim.id,
-                        verdict=Verdict.UNKNOWN,
-                        seconds=result.seconds,
-                        message=f"it cites {cited}, which is {verdict.value}; "
-                        "a step may cite only definitions and PROVED claims",
-                    )
-        return result
+        """Return UNKNOWN for a step that cites anything but a definition or a PROVED claim (:func:`checker.cited`)."""
+        return cited(self.library, claim, result, verdict_of)
 
     def check_item(self, item: Item, cache: ProofCache | None = None) -> Result:
         """Check a claim, or every step of a derivation; a definition is DEFINED."""
@@ -426,7 +475,7 @@ class Verifier:
             else:
                 results[item.id] = checked[group[0].id]
         if ids is None and self.use_cache:
-            cache.prune()
+            cache.prune(engine_digest())
         return results
 
     def _verdict_of(self, id: str, checked: dict[str, Result], cache: ProofCache) -> Result:
@@ -446,31 +495,35 @@ class Verifier:
             for claim, key in todo:
                 yield claim, key, check_claim(self.library, claim, timeout=self.timeout, samples=self.samples)
             return
-        global _WORKER
-        _WORKER = (self.library, [c for c, _ in todo], self.timeout, self.samples)
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        batch = (self.library, [c for c, _ in todo], self.timeout, self.samples)
+        with multiprocessing.get_context("fork").Pool(jobs, initializer=_hand_over, initargs=(batch,)) as pool:
             for n, result in pool.imap_unordered(_check_in_worker, range(len(todo))):
                 yield todo[n][0], todo[n][1], result
-        _WORKER = None
 
 
-_WORKER: tuple | None = None
+def _hand_over(batch: tuple) -> None:
+    """Pool initializer: keep the batch in the worker's own process object (forked, so nothing is pickled).
+
+    The parent writes no global: what a worker works on lives on that worker's
+    :func:`multiprocessing.current_process`, and dies with it.
+    """
+    multiprocessing.current_process().litproof_batch = batch  # type: ignore[attr-defined]
 
 
-_SERVING: tuple | None = None
+def _batch() -> tuple:
+    """Return the batch :func:`_hand_over` gave this worker."""
+    return multiprocessing.current_process().litproof_batch  # type: ignore[attr-defined]
 
 
 def _serve_in_worker(n: int) -> tuple[int, tuple[str, Result | None, str | None]]:
-    """Look up and re-confirm claim ``n`` of the batch the parent set up before forking."""
-    assert _SERVING is not None, "set by the parent before forking"
-    verifier, claims, directory = _SERVING
+    """Look up and re-confirm claim ``n`` of the worker's batch."""
+    verifier, claims, directory = _batch()
     return n, verifier._serve(claims[n], ProofCache(directory))
 
 
 def _check_in_worker(n: int) -> tuple[int, Result]:
-    """Check claim ``n`` of the batch the parent set up before forking."""
-    assert _WORKER is not None, "set by the parent before forking"
-    library, claims, timeout, samples = _WORKER
+    """Check claim ``n`` of the worker's batch."""
+    library, claims, timeout, samples = _batch()
     return n, check_claim(library, claims[n], timeout=timeout, samples=samples)
 
 

@@ -16,8 +16,9 @@ from sympy import (
     Symbol,
 )
 
-from ..items import Claim, Library
+from ..model import Claim
 from ..verdict import Result, Verdict
+from .citations import Book
 from .prepare import (
     prepare_for_sampling,
     walks,
@@ -41,7 +42,7 @@ __all__ = ["RECONFIRM_POINTS", "numeric_counterexample", "reconfirm"]
 RECONFIRM_POINTS = 3
 
 
-def numeric_counterexample(library: Library, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
+def numeric_counterexample(library: Book, claim: Claim, points: int = 3, seed: int = 0) -> str | None:
     """Return where the numeric evaluator alone finds ``claim`` false, or None.
 
     It costs milliseconds and decides nothing: None is no proof. A mutation
@@ -81,7 +82,7 @@ def _nonzero_rational(rng: random.Random, s: Symbol, small: bool) -> Rational:
 
 
 def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed its own way
-    library: Library, claim: Claim, result: Result, rng: random.Random
+    library: Book, claim: Claim, result: Result, rng: random.Random
 ) -> str | None:
     """Re-confirm a cached verdict with the numeric evaluator; return None, or why it does not stand.
 
@@ -151,7 +152,7 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
     return f"a cached {result.verdict.value} is never served"
 
 
-def _reconfirm_by_falsifier(library: Library, claim: Claim, rng: random.Random) -> str | None:
+def _reconfirm_by_falsifier(library: Book, claim: Claim, rng: random.Random) -> str | None:
     """Re-confirm by the full falsifier, for claims whose points need the exact sampler."""
     if walks(claim):
         symbols = sorted(

@@ -34,7 +34,8 @@ from sympy import (
 )
 
 from ..algebra import JacobianRank
-from ..items import Claim, Library
+from ..model import Claim
+from .citations import Book, expanded_definitions
 from .expand import explicit, symbolic
 from .prepare import (
     Prepared,
@@ -70,7 +71,7 @@ def _zero_by_matrix_algebra(lhs: Basic, rhs: Basic) -> bool:
     return matrix_simplify(lhs - rhs) == 0
 
 
-def decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str | None]:
+def decide_by_matrix_algebra(library: Book, claim: Claim) -> tuple[bool, str | None]:
     """Try to prove an equality before writing out entries; return (proved, missing hypothesis)."""
     if claim.statement.op != "=":
         return False, None
@@ -91,7 +92,7 @@ def decide_by_matrix_algebra(library: Library, claim: Claim) -> tuple[bool, str 
     return True, None
 
 
-def uncovered_divisor(library: Library, claim: Claim) -> str | None:
+def uncovered_divisor(library: Book, claim: Claim) -> str | None:
     """Name the first denominator or inverted matrix that no hypothesis or assumption shows nonzero.
 
     The divisors are collected from the claim and from every definition it
@@ -103,7 +104,7 @@ def uncovered_divisor(library: Library, claim: Claim) -> str | None:
     sources = [(e, claim.id) for e in (claim.statement.lhs, claim.statement.rhs)] + [
         (v, claim.id) for _, v in claim.where
     ]
-    sources += [(d.expr, d.id) for d in library.expanded_definitions(claim, keep)]
+    sources += [(d.expr, d.id) for d in expanded_definitions(library, claim, keep)]
     divisors = list(dict.fromkeys((d, origin) for e, origin in sources for d in divisors_of([e])))
     if not divisors:
         return None

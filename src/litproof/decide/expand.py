@@ -36,7 +36,7 @@ from sympy.matrices.utilities import dotprodsimp
 from sympy.tensor.array import NDimArray
 
 from ..algebra import free_components, target_of, writes_out
-from ..items import Library
+from .citations import Book
 from .indices import enumerate_sum
 
 __all__ = ["Expander", "evaluated", "expander", "explicit", "resolve_indexed", "symbolic", "written_out"]
@@ -104,7 +104,7 @@ def kept(leaf: Basic) -> Basic:
 class Expander:
     """The expansions of one library, remembered (definitions are frozen, so nothing goes stale)."""
 
-    def __init__(self, library: Library) -> None:
+    def __init__(self, library: Book) -> None:
         self.library = library
         self._explicit: dict[Basic, Basic] = {}
         self._explicit_kept: dict[tuple[Basic, frozenset[Basic]], Basic] = {}
@@ -176,7 +176,7 @@ class Expander:
         return self._explicit[leaf]
 
 
-def expander(library: Library) -> Expander:
+def expander(library: Book) -> Expander:
     """Return the :class:`Expander` that ``library`` owns (made on first use)."""
     out = library.memo.get("expander")
     if out is None:
@@ -185,16 +185,16 @@ def expander(library: Library) -> Expander:
     return out
 
 
-def explicit(library: Library, expr: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
+def explicit(library: Book, expr: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
     """:meth:`Expander.explicit` of ``library``'s expander."""
     return expander(library).explicit(expr, keep)
 
 
-def symbolic(library: Library, expr: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
+def symbolic(library: Book, expr: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
     """:meth:`Expander.symbolic` of ``library``'s expander."""
     return expander(library).symbolic(expr, keep)
 
 
-def resolve_indexed(library: Library, e: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
+def resolve_indexed(library: Book, e: Basic, keep: frozenset[Basic] = frozenset()) -> Basic:
     """:meth:`Expander.resolve_indexed` of ``library``'s expander."""
     return expander(library).resolve_indexed(e, keep)

@@ -79,10 +79,6 @@ def grid_size(ranges: Sequence[tuple[Symbol, int, int]]) -> int:
     return Domain(tuple(ranges)).size()
 
 
-#: Functions whose ``eval`` accepts machine integers (faster than SymPy integers).
-_MACHINE_INTS: dict[type, bool] = {}
-
-
 def _levi_civita_at_integers(*args: int) -> Basic:
     """SymPy's own ``eval_levicivita`` formula, ``prod_{i<j} (a_j - a_i) / prod_i i!``, in machine integers.
 
@@ -106,13 +102,11 @@ def _evaluate(func: Any, args: tuple) -> Basic:
     """Return ``func.eval(*args)``, with machine integers where SymPy's ``eval`` takes them."""
     if func in AT_INTEGERS and all(isinstance(a, int) for a in args):
         return AT_INTEGERS[func](*args)
-    if all(isinstance(a, int) for a in args) and _MACHINE_INTS.get(func, True):
+    if all(isinstance(a, int) for a in args):
         try:
-            out = func.eval(*args)
-            _MACHINE_INTS[func] = True
-            return out
-        except (AttributeError, TypeError):
-            _MACHINE_INTS[func] = False
+            return func.eval(*args)
+        except (AttributeError, TypeError):  # an eval that wants SymPy integers: nothing is remembered
+            pass
     return func.eval(*(Integer(a) if isinstance(a, int) else a for a in args))
 
 

@@ -19,6 +19,7 @@ SymPy's ``LeviCivita``.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import random
@@ -240,7 +241,7 @@ class NumericEvaluator:
         here. So ``MatAdd`` meets its own rule before ``Add``'s, whatever the
         order the rules are written in.
         """
-        rule = _rule(type(e))
+        rule = _rule(type(e))  # type: ignore[arg-type]  # a class is hashable
         if rule is not None:
             return rule(self, e)
         if e.is_number:
@@ -487,15 +488,15 @@ class NumericEvaluator:
 
 
 Rule = Callable[[NumericEvaluator, Any], Any]
-#: The rule found for each class, once (classes are few and live as long as the process).
-_RULES: dict[type, Rule | None] = {}
 
 
+@functools.cache
 def _rule(cls: type) -> Rule | None:
-    """Return the rule of a class: the first along its MRO, an operation's ``_numeric`` or a ``_value_<Class>``."""
-    if cls not in _RULES:
-        _RULES[cls] = _find_rule(cls)
-    return _RULES[cls]
+    """Return the rule of a class: the first along its MRO, an operation's ``_numeric`` or a ``_value_<Class>``.
+
+    A pure function of the class, remembered (classes are few and live as long as the process).
+    """
+    return _find_rule(cls)
 
 
 def _find_rule(cls: type) -> Rule | None:

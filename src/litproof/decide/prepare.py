@@ -45,7 +45,8 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 from sympy.tensor.array import NDimArray
 
 from ..algebra import Dims, JacobianRank, Skew, components, free_components, has_index_sums, latex_of, matrix, target_of
-from ..items import Claim, Library
+from ..model import Claim
+from .citations import Book, inherited_hypotheses
 from .expand import expander, explicit, symbolic
 from .indices import grid_size
 
@@ -82,7 +83,7 @@ class Prepared:
     constant_sides: bool = False
 
 
-def symbolic_forms(library: Library, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
+def symbolic_forms(library: Book, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
     """Return lhs, rhs and hypotheses with definitions expanded but matrices kept whole (remembered by the library)."""
     forms = expander(library).forms
     key = claim.key()
@@ -91,7 +92,7 @@ def symbolic_forms(library: Library, claim: Claim) -> tuple[Basic, Basic, list[t
     return forms[key]  # type: ignore[return-value]
 
 
-def _symbolic_forms_uncached(library: Library, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
+def _symbolic_forms_uncached(library: Book, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
     keep = frozenset(claim.keep)
     where = {target: symbolic(library, value, keep) for target, value in claim.where}
 
@@ -99,7 +100,7 @@ def _symbolic_forms_uncached(library: Library, claim: Claim) -> tuple[Basic, Bas
         out = symbolic(library, e, keep)
         return out.xreplace(where) if where else out
 
-    hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + library.inherited_hypotheses(claim)]
+    hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + inherited_hypotheses(library, claim)]
     ranges = () if walks(claim) else claim.ranges
     lhs, rhs = sym(gridded(claim.statement.lhs, ranges)), sym(gridded(claim.statement.rhs, ranges))
     used = set().union(*(e.free_symbols for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]))
@@ -249,7 +250,7 @@ def _opaque_inverses(exprs: list[Basic], hyps: list[tuple[Basic, str, Basic]]) -
     return out
 
 
-def prepare_claim(library: Library, claim: Claim, opaque_inverses: bool = True) -> Prepared:
+def prepare_claim(library: Book, claim: Claim, opaque_inverses: bool = True) -> Prepared:
     """Expand a claim into explicit sides, hypotheses and symbols; free matrices seen only inverted become opaque."""
     keep = frozenset(claim.keep)
     slhs, srhs, shyps = symbolic_forms(library, claim)
@@ -276,7 +277,7 @@ def prepare_claim(library: Library, claim: Claim, opaque_inverses: bool = True) 
     return Prepared(lhs, rhs, claim.statement.op, hyps, opaque, sorted(symbols, key=lambda s: s.name))
 
 
-def prepare_for_sampling(library: Library, claim: Claim) -> Prepared:
+def prepare_for_sampling(library: Book, claim: Claim) -> Prepared:
     """Return what the falsifier needs once matrix algebra has decided: the symbols and the hypotheses."""
     keep = frozenset(claim.keep)
     slhs, srhs, shyps = symbolic_forms(library, claim)

@@ -35,8 +35,8 @@ from sympy import (
 )
 
 from ..algebra import free_components
-from ..items import Claim, Library
-from ..verdict import Result
+from ..model import Claim
+from .citations import Book, expanded_definitions, inherited_hypotheses, leaves
 from .numeric import NumericEvaluator, holds, judge_each
 from .prepare import (
     Prepared,
@@ -52,7 +52,6 @@ __all__ = [
     "falsify",
     "holds_exactly",
     "hypotheses_hold",
-    "latex_counterexample",
     "named_symbols",
     "numeric_confirms",
     "numeric_holds",
@@ -253,7 +252,7 @@ def one_point(p: Prepared) -> bool:
     return not p.symbols or p.constant_sides or (not (p.lhs.free_symbols | p.rhs.free_symbols) and p.lhs != 0)
 
 
-def falsify(library: Library, claim: Claim, p: Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
+def falsify(library: Book, claim: Claim, p: Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
     """Evaluate ``claim`` numerically at fresh points; return (points, disagreement)."""
     if one_point(p):
         # nothing to vary: one evaluation decides, but only if some point satisfies the hypotheses
@@ -272,7 +271,7 @@ def falsify(library: Library, claim: Claim, p: Prepared, rng: random.Random, sam
 
 
 def sides_at(
-    library: Library, claim: Claim, point: dict[Symbol, Any], rng: random.Random
+    library: Book, claim: Claim, point: dict[Symbol, Any], rng: random.Random
 ) -> Callable[[bool], tuple[Any, Any]]:
     """Return ``evaluate(precise)``: both sides of the claim at ``point``, in float64 or at PRECISE_DIGITS digits."""
     memo: dict[bool, tuple[Any, Any]] = {}
@@ -330,7 +329,7 @@ def _judge(op: str, lhs: Any, rhs: Any, precise: bool = False) -> bool | None:
     return False if np.any(each == 0) else None if np.any(each == -1) else True
 
 
-def numeric_confirms(library: Library, claim: Claim, p: Prepared, point: dict[Symbol, Rational]) -> bool:
+def numeric_confirms(library: Book, claim: Claim, p: Prepared, point: dict[Symbol, Rational]) -> bool:
     """Return True when the numeric evaluator also sees the statement fail at ``point``."""
     try:
         return not numeric_holds(p.op, sides_at(library, claim, point, random.Random(0)))
@@ -338,32 +337,22 @@ def numeric_confirms(library: Library, claim: Claim, p: Prepared, point: dict[Sy
         return True  # the evaluator cannot judge; the exact values stand on their own
 
 
-def latex_counterexample(result: Result, point: dict[Symbol, Rational], lhs: Basic, rhs: Basic) -> None:
-    """Record the counterexample and both sides there as LaTeX, printed by the one printer."""
-    from ..printing import paper_latex
-
-    result.counterexample_latex = {
-        paper_latex(s): paper_latex(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)
-    }
-    result.lhs_latex, result.rhs_latex = paper_latex(lhs), paper_latex(rhs)
-
-
 def shown(point: dict[Symbol, Rational]) -> dict[str, str]:
     """Return a point as text, by symbol name, sorted."""
     return {s.name: str(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
 
 
-def named_symbols(library: Library, claim: Claim) -> dict[str, Symbol]:
+def named_symbols(library: Book, claim: Claim) -> dict[str, Symbol]:
     """Return every scalar a claim can be evaluated at, by name, without expanding anything."""
-    leaves: set[Basic] = set()
+    found: set[Basic] = set()
     exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
     exprs += [x for pair in claim.where for x in pair]
-    exprs += [d.expr for d in library.expanded_definitions(claim, frozenset(claim.keep))]
-    exprs += [x for h in library.inherited_hypotheses(claim) for x in (h.lhs, h.rhs)]
+    exprs += [d.expr for d in expanded_definitions(library, claim, frozenset(claim.keep))]
+    exprs += [x for h in inherited_hypotheses(library, claim) for x in (h.lhs, h.rhs)]
     for e in exprs:
-        leaves |= Library.leaves(e)
+        found |= leaves(e)
     out: dict[str, Symbol] = {}
-    for leaf in leaves:
+    for leaf in found:
         if isinstance(leaf, MatrixSymbol):
             out.update({x.name: x for x in free_components(leaf)})
         elif isinstance(leaf, Symbol):
@@ -376,10 +365,10 @@ def point_symbols(names: dict[str, Symbol]) -> list[Symbol]:
     return [x for x in names.values() if not x.is_integer]
 
 
-def hypotheses_hold(library: Library, claim: Claim, point: dict[Symbol, float]) -> bool:
+def hypotheses_hold(library: Book, claim: Claim, point: dict[Symbol, float]) -> bool:
     """Return True when every hypothesis, stated and inherited, holds numerically at ``point``."""
     ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
     return all(
         _judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True
-        for h in claim.hypotheses + library.inherited_hypotheses(claim)
+        for h in claim.hypotheses + inherited_hypotheses(library, claim)
     )

@@ -30,8 +30,9 @@ from sympy import (
     together,
 )
 
-from ..items import Claim, Library
+from ..model import Claim
 from ..verdict import Result, Verdict
+from .citations import Book
 from .expand import explicit, resolve_indexed
 from .indices import Domain, grid_size, leaf_value, split_terms, walk
 from .limits import CheckTimeout, time_limit
@@ -43,7 +44,6 @@ from .prepare import (
 )
 from .sampling import (
     holds_exactly,
-    latex_counterexample,
     numeric_holds,
     random_rational,
     shown,
@@ -59,7 +59,7 @@ def index_domain(claim: Claim) -> Domain:
 
 
 def _walk_claim(  # noqa: C901 - one walk per relation, each with its early exits
-    library: Library, claim: Claim, rng: random.Random
+    library: Book, claim: Claim, rng: random.Random
 ) -> tuple[bool | None, str | None, dict | None, Basic | None, Basic | None, list[Symbol]]:
     """Decide a claim for every index value; return (decided, detail, counterexample, lhs, rhs, symbols).
 
@@ -138,7 +138,7 @@ def _rational_of(v: float) -> Rational:
 
 
 def falsify_walked(
-    library: Library, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int
+    library: Book, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int
 ) -> tuple[int, str | None]:
     """Evaluate both sides at every index value at once, with NumPy, at fresh points."""
     domain = index_domain(claim)
@@ -189,7 +189,7 @@ def _agree_each(op: str, lhs: Any, rhs: Any, precise: Callable[[], tuple[Any, An
     return each == 1
 
 
-def numeric_confirms_walked(library: Library, claim: Claim, point: dict) -> bool:
+def numeric_confirms_walked(library: Book, claim: Claim, point: dict) -> bool:
     """Return True when the numeric evaluator also sees the statement fail at ``point`` (indices included)."""
 
     def evaluate(precise: bool) -> tuple[Any, Any]:
@@ -203,7 +203,7 @@ def numeric_confirms_walked(library: Library, claim: Claim, point: dict) -> bool
 
 
 def check_walked(
-    library: Library,
+    library: Book,
     claim: Claim,
     timeout: float | None,
     samples: int,
@@ -240,7 +240,6 @@ def check_walked(
             if numeric_confirms_walked(library, claim, point):
                 result.verdict, result.residual = Verdict.REFUTED, detail
                 result.counterexample, result.lhs_value, result.rhs_value = shown(point), str(lhs), str(rhs)
-                latex_counterexample(result, point, lhs, rhs)
             else:
                 result.verdict = Verdict.ERROR
                 result.message = (
