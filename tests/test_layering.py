@@ -222,3 +222,57 @@ def test_the_architecture_picture_is_the_layering_test():
     if len(drawn) != len(wanted):
         problems.append(f"ARCHITECTURE.md draws {len(drawn)} layers, LAYERS has {len(wanted)}")
     assert not problems, "\n".join(problems)
+
+
+# -- deciding never prints: nothing under decide/ (nor the checker, nor the data model) imports a presentation module
+
+#: the modules that print or present: what deciding may never import (their edits leave the proof cache warm)
+PRESENTATION = frozenset(
+    {
+        "litproof.printing",
+        "litproof.render",
+        "litproof.mathjax",
+        "litproof.pages",
+        "litproof.pdf",
+        "litproof.errata",
+        "litproof.ledger",
+        "litproof.graph",
+        "litproof.generated",
+        "litproof.pagecheck",
+    }
+)
+DECIDING = frozenset({"litproof.checker", "litproof.verdict", "litproof.model", "litproof.algebra"})
+
+
+def deciding_prints(path: Path) -> list[str]:
+    """Return a located line for each import of a presentation module by a module that decides."""
+    name = module_name(path)
+    if not (name.startswith("litproof.decide") or name in DECIDING):
+        return []
+    where = path.relative_to(SRC)
+    return [
+        f"{where}:{line}: {name} imports {target}: deciding never prints; carry values in the Result, print them "
+        "in the pages"
+        for line, target in imports(path)
+        if target in PRESENTATION
+    ]
+
+
+@pytest.mark.parametrize("path", MODULES, ids=module_name)
+def test_deciding_never_imports_the_printer(path):
+    found = deciding_prints(path)
+    assert not found, "\n".join(found)
+
+
+def test_the_printer_scan_sees_a_planted_import_in_a_function(tmp_path):
+    fake = tmp_path / "litproof" / "decide" / "sampling.py"
+    fake.parent.mkdir(parents=True)
+    fake.write_text('"""x"""\n\n\ndef f():\n    from ..printing import paper_latex\n')
+    globals()["SRC"], saved = tmp_path, SRC
+    try:
+        found = deciding_prints(fake)
+    finally:
+        globals()["SRC"] = saved
+    assert found and found[0].startswith(
+        "litproof/decide/sampling.py:5: litproof.decide.sampling imports litproof.printing"
+    )
