@@ -125,3 +125,14 @@ def test_every_relation_can_fail(op):
     if op == "=":
         statement = Relation(p, op, p + 1)
     assert decide(statement)[2].verdict is Verdict.REFUTED
+
+
+def test_a_definitions_hypothesis_is_carried_into_every_claim_that_expands_it():
+    # w := l / k holds only where k != 0; a claim about w inherits that hypothesis from the definition, through
+    # the claim's Scope (decide.citations), at every stage: the divisor check, the exact one and the sampler
+    k, l = symbols("k l", real=True)
+    ch = Chapter("inherit")
+    w = ch.define("def-w", scalar("w"), l / k, name="w_def", hypotheses=[ne(k)])
+    claim = ch.claim("k-w", eq(k * w, l), name="k_mul_w_eq_l")
+    result = check_claim(Library([ch]), claim)
+    assert result.verdict is Verdict.PROVED, result.message

@@ -34,11 +34,11 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
-from .decide.citations import Book, opaque_for, unneeded_citations
+from .decide.citations import Book, Scope, narrowed, scope_of, unneeded_citations
 from .decide.confirm import RECONFIRM_POINTS, numeric_counterexample, reconfirm
 from .decide.exact import decide_by_matrix_algebra, decide_exactly, uncovered_divisor
 from .decide.limits import CheckTimeout, time_limit
-from .decide.prepare import WALK_ABOVE, prepare_claim, prepare_for_sampling, walks
+from .decide.prepare import WALK_ABOVE, Prepared, prepare_claim, prepare_for_sampling, walks
 from .decide.sampling import (
     MIN_SAMPLES,
     falsify,
@@ -112,13 +112,12 @@ def check_claim(
             verdict=Verdict.ERROR,
             message=f"the index range {', '.join(empty)} is empty; an empty range proves nothing",
         )
-    opaque = opaque_for(library, claim)
-    narrow = replace(claim, keep=claim.keep + opaque) if opaque else claim
-    result = _check_claim(library, narrow, timeout, samples, seed, start)
-    if opaque and result.verdict is not Verdict.PROVED:
-        full = _check_claim(library, replace(claim, cites=None), timeout, samples, seed, start)
+    scope = narrowed(library, claim)
+    result = _check_claim(scope, timeout, samples, seed, start)
+    if scope.opaque and result.verdict is not Verdict.PROVED:
+        full = _check_claim(scope_of(library, replace(claim, cites=None)), timeout, samples, seed, start)
         if full.verdict is Verdict.PROVED:
-            needed = [library.definitions[x].id for x in opaque]
+            needed = [library.definitions[x].id for x in scope.opaque]
             result = Result(
                 id=claim.id,
                 verdict=Verdict.UNKNOWN,
@@ -127,114 +126,131 @@ def check_claim(
         else:
             result = full
     if claim.cites:
-        result.warnings = result.warnings + unneeded_citations(library, narrow)
+        result.warnings = result.warnings + unneeded_citations(library, scope.claim)
     result.seconds = time.perf_counter() - start
     return result
 
 
-def _check_claim(  # noqa: C901 - the stages in order, each with its own way to fail; see the module docstring
-    library: Book, claim: Claim, timeout: float | None, samples: int, seed: int | None, start: float
-) -> Result:
-    """Decide ``claim`` as it stands (its ``keep`` already holds the opaque symbols)."""
+def _check_claim(scope: Scope, timeout: float | None, samples: int, seed: int | None, start: float) -> Result:
+    """Decide ``scope.claim`` as it stands (its ``keep`` already holds the opaque symbols), stage by stage."""
+    claim = scope.claim
     rng = random.Random(seed if seed is not None else claim.id)
     result = Result(id=claim.id, verdict=Verdict.UNKNOWN)
     try:
         with time_limit(timeout):
-            uncovered = uncovered_divisor(library, claim)
+            uncovered = uncovered_divisor(scope)
     except CheckTimeout:
-        uncovered = None
         result.message = f"timed out after {timeout} s while checking the denominators"
         return result
     if uncovered is not None:
         result.message = uncovered
-        result.seconds = time.perf_counter() - start
-        return result
-    if walks(claim):
-        return check_walked(library, claim, timeout, samples, rng, result, start)
+    elif walks(claim):
+        return check_walked(scope, timeout, samples, rng, result, start)
+    else:
+        decision = _decide(scope, timeout, result)
+        if decision is not None:
+            p, decided, detail = decision
+            if decided is True:
+                _confirm(scope, p, rng, samples, result)
+            else:
+                _refute(scope, p, decided, detail, rng, timeout, result)
+    result.seconds = time.perf_counter() - start
+    return result
+
+
+def _decide(scope: Scope, timeout: float | None, result: Result) -> tuple[Prepared, bool | None, str | None] | None:
+    """Stages 1 and 2: prepare and decide exactly; return (prepared, decided, detail), or None with ``result`` set."""
+    claim = scope.claim
     decided: bool | None
     try:
         with time_limit(timeout):
-            by_algebra, missing = decide_by_matrix_algebra(library, claim)
+            by_algebra, missing = decide_by_matrix_algebra(scope)
             if by_algebra:
-                p, decided, detail = prepare_for_sampling(library, claim), True, None
+                p, decided, detail = prepare_for_sampling(scope), True, None
             else:
-                p = prepare_claim(library, claim)
+                p = prepare_claim(scope)
                 decided, detail = (None, missing) if missing else decide_exactly(p)
     except CheckTimeout:
         result.message = f"timed out after {timeout} s"
-        result.seconds = time.perf_counter() - start
-        return result
+        return None
     except Exception as exc:  # a malformed statement is loud, never a pass
-        result.verdict, result.message = (
-            Verdict.ERROR,
-            f"the statement could not be expanded: {type(exc).__name__}: {exc}",
-        )
-        result.seconds = time.perf_counter() - start
-        return result
+        result.verdict = Verdict.ERROR
+        result.message = f"the statement could not be expanded: {type(exc).__name__}: {exc}"
+        return None
     result.method = (
         "matrix algebra"
         if by_algebra
         else {"=": "expand and cancel", "!=": "factors nonzero"}.get(claim.statement.op, "sign by assumptions")
     )
-    if decided is True:
-        try:
-            points, disagreement = falsify(library, claim, p, rng, samples)
-        except Exception as exc:
-            points, disagreement = 0, f"the numeric evaluator failed: {type(exc).__name__}: {exc}"
-        result.points = points
-        if disagreement:
-            result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
-        elif points == 0:
-            result.verdict, result.message = (
-                Verdict.ERROR,
-                "the hypotheses exclude every point sampled; a claim about nothing proves nothing",
-            )
-        elif points < samples and not one_point(p):
-            result.verdict = Verdict.ERROR
-            result.message = (
-                f"the numeric evaluator confirmed it at only {points} of {samples} points satisfying the hypotheses"
-            )
-        else:
-            result.verdict = Verdict.PROVED
+    return p, decided, detail
+
+
+def _confirm(scope: Scope, p: Prepared, rng: random.Random, samples: int, result: Result) -> None:
+    """Stage 4 for an exact PROVED: the independent numeric evaluator must agree at ``samples`` points."""
+    try:
+        points, disagreement = falsify(scope, p, rng, samples)
+    except Exception as exc:
+        points, disagreement = 0, f"the numeric evaluator failed: {type(exc).__name__}: {exc}"
+    result.points = points
+    if disagreement:
+        result.verdict, result.message = Verdict.ERROR, f"engines disagree: exact says PROVED, {disagreement}"
+    elif points == 0:
+        result.verdict = Verdict.ERROR
+        result.message = "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
+    elif points < samples and not one_point(p):
+        result.verdict = Verdict.ERROR
+        result.message = (
+            f"the numeric evaluator confirmed it at only {points} of {samples} points satisfying the hypotheses"
+        )
     else:
-        if p.opaque:  # look for a counterexample in the faithful form, entries of Q^{-1} from Q
-            try:
-                with time_limit(timeout):
-                    p = prepare_claim(library, claim, opaque_inverses=False)
-                    decided, detail = decide_exactly(p)
-            except CheckTimeout:
-                result.message = f"timed out after {timeout} s"
-                result.seconds = time.perf_counter() - start
-                return result
-        result.residual = detail
-        point = refute(p, rng) if decided is not True else None
-        agrees = point is not None and numeric_confirms(library, claim, p, point)
-        if point is not None and not hypotheses_hold(library, claim, {x: float(v) for x, v in point.items()}):
-            result.verdict = Verdict.ERROR  # held to the test a cached counterexample must pass (decide.confirm)
-            result.message = (
-                f"engines disagree: exact sampling takes the hypotheses to hold at {shown(point)}, "
-                "the numeric evaluator does not find them true there"
-            )
-        elif point is not None and not agrees:
-            result.verdict = Verdict.ERROR
-            result.message = (
-                f"engines disagree: exact finds a counterexample at {shown(point)}, "
-                "the numeric evaluator finds the sides equal there"
-            )
-        elif point is not None:
-            result.verdict = Verdict.REFUTED
-            result.counterexample = shown(point)
-            lhs_at, rhs_at = value_at(p.lhs, point), value_at(p.rhs, point)
-            result.lhs_value, result.rhs_value = str(lhs_at), str(rhs_at)
-        elif p.symbols and next(sample_points(p, rng, wanted=1, attempts=200), None) is None:
+        result.verdict = Verdict.PROVED
+
+
+def _refute(
+    scope: Scope,
+    p: Prepared,
+    decided: bool | None,
+    detail: str | None,
+    rng: random.Random,
+    timeout: float | None,
+    result: Result,
+) -> None:
+    """Stage 3 for anything not proved: an exact rational counterexample, confirmed by the numeric evaluator."""
+    if p.opaque:  # look for a counterexample in the faithful form, entries of Q^{-1} from Q
+        try:
+            with time_limit(timeout):
+                p = prepare_claim(scope, opaque_inverses=False)
+                decided, detail = decide_exactly(p)
+        except CheckTimeout:
+            result.message = f"timed out after {timeout} s"
+            return
+    result.residual = detail
+    point = refute(p, rng) if decided is not True else None
+    if point is None:
+        if p.symbols and next(sample_points(p, rng, wanted=1, attempts=200), None) is None:
             result.verdict = Verdict.ERROR
             result.message = "the hypotheses exclude every point sampled; a claim about nothing proves nothing"
         else:
             result.message = (
                 detail if decided is None else f"exact check failed ({detail}) but no counterexample was found"
             )
-    result.seconds = time.perf_counter() - start
-    return result
+    elif not hypotheses_hold(scope, {x: float(v) for x, v in point.items()}):
+        result.verdict = Verdict.ERROR  # held to the test a cached counterexample must pass (decide.confirm)
+        result.message = (
+            f"engines disagree: exact sampling takes the hypotheses to hold at {shown(point)}, "
+            "the numeric evaluator does not find them true there"
+        )
+    elif not numeric_confirms(scope, p, point):
+        result.verdict = Verdict.ERROR
+        result.message = (
+            f"engines disagree: exact finds a counterexample at {shown(point)}, "
+            "the numeric evaluator finds the sides equal there"
+        )
+    else:
+        result.verdict = Verdict.REFUTED
+        result.counterexample = shown(point)
+        lhs_at, rhs_at = value_at(p.lhs, point), value_at(p.rhs, point)
+        result.lhs_value, result.rhs_value = str(lhs_at), str(rhs_at)
 
 
 def cited(library: Book, claim: Claim, result: Result, verdict_of: Callable[[str], Result]) -> Result:

@@ -12,7 +12,9 @@ digest; the library calls them for its reports and fingerprints.
 * :func:`inherited_hypotheses`: the hypotheses its definitions carry;
 * :func:`expanded_definitions`: the definitions the checker expands for a claim;
 * :func:`citation_closure`, :func:`opaque_for`: what a derivation step may expand, and what stays opaque;
-* :func:`unneeded_citations`: a warning for each citation the check did not need.
+* :func:`unneeded_citations`: a warning for each citation the check did not need;
+* :class:`Scope`: one claim as the checker decides it, built once (:func:`scope_of`, :func:`narrowed`)
+  and handed to every stage, so that no stage returns to the library to ask what the claim may use.
 
 Results are remembered per item in the book's ``memo`` (items are frozen, so
 nothing goes stale); an item the book does not hold (a mutant built by a test)
@@ -22,6 +24,7 @@ is computed afresh.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, replace
 from typing import Any, Protocol
 
 from sympy import Basic, MatrixSymbol
@@ -31,13 +34,16 @@ from ..model import Claim, Definition, Derivation, Figure, Item, Relation, atoms
 
 __all__ = [
     "Book",
+    "Scope",
     "all_dependencies",
     "citation_closure",
     "direct_dependencies",
     "expanded_definitions",
     "inherited_hypotheses",
     "leaves",
+    "narrowed",
     "opaque_for",
+    "scope_of",
     "unneeded_citations",
 ]
 
@@ -206,3 +212,46 @@ def unneeded_citations(book: Book, claim: Claim) -> list[str]:
         for cited in claim.cites or ()
         if not (citation_closure(book, [cited], about=claim) & used)
     ]
+
+
+@dataclass(frozen=True, eq=False)
+class Scope:
+    """One claim as the checker decides it: what every stage reads of it, built once (:func:`scope_of`).
+
+    Parameters
+    ----------
+    book : the library the claim belongs to (its definitions, its memos).
+    claim : the claim as checked: a derivation step's ``keep`` already holds the symbols no citation reaches.
+    keep : the defined symbols that stay free (``claim.keep``).
+    definitions : the definitions the check expands (:func:`expanded_definitions`, ``keep`` left out).
+    inherited : the hypotheses those definitions carry (:func:`inherited_hypotheses`).
+    opaque : the defined symbols the step may not expand, added to ``keep`` by :func:`narrowed`.
+    """
+
+    book: Book
+    claim: Claim
+    keep: frozenset[Basic]
+    definitions: tuple[Definition, ...]
+    inherited: tuple[Relation, ...]
+    opaque: tuple[Basic, ...] = ()
+
+    @property
+    def hypotheses(self) -> tuple[Relation, ...]:
+        """Return every hypothesis the check holds the claim to: its own, then those its definitions carry."""
+        return self.claim.hypotheses + self.inherited
+
+
+def scope_of(book: Book, claim: Claim, opaque: tuple[Basic, ...] = ()) -> Scope:
+    """Return the :class:`Scope` of ``claim`` as it stands (its ``keep`` as given)."""
+    keep = frozenset(claim.keep)
+    definitions = tuple(expanded_definitions(book, claim, keep))
+    return Scope(book, claim, keep, definitions, inherited_hypotheses(book, claim), opaque)
+
+
+def narrowed(book: Book, claim: Claim) -> Scope:
+    """Return the :class:`Scope` a derivation step is checked in: every defined symbol no citation reaches kept opaque.
+
+    A plain claim (``cites`` is None) is checked as it stands.
+    """
+    opaque = opaque_for(book, claim)
+    return scope_of(book, replace(claim, keep=claim.keep + opaque) if opaque else claim, opaque)

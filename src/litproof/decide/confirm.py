@@ -18,7 +18,7 @@ from sympy import (
 
 from ..model import Claim
 from ..verdict import Result, Verdict
-from .citations import Book
+from .citations import Book, Scope, scope_of
 from .prepare import (
     prepare_for_sampling,
     walks,
@@ -49,16 +49,17 @@ def numeric_counterexample(library: Book, claim: Claim, points: int = 3, seed: i
     test uses it to catch a mutant without the symbolic work.
     """
     rng = random.Random(seed)
-    names = point_symbols(named_symbols(library, claim))
+    scope = scope_of(library, claim)
+    names = point_symbols(named_symbols(scope))
     try:
         if walks(claim):
             symbols = sorted(set(names) - set(index_domain(claim).variables), key=lambda x: x.name)
-            return falsify_walked(library, claim, symbols, rng, points)[1]
+            return falsify_walked(scope, symbols, rng, points)[1]
         for _ in range(points * 20):
             point = {x: random_rational(rng, x) for x in names}
-            if not hypotheses_hold(library, claim, {x: float(v) for x, v in point.items()}):
+            if not hypotheses_hold(scope, {x: float(v) for x, v in point.items()}):
                 continue
-            if not numeric_holds(claim.statement.op, sides_at(library, claim, point, random.Random(rng.random()))):
+            if not numeric_holds(claim.statement.op, sides_at(scope, point, random.Random(rng.random()))):
                 return f"false at {shown(point)}"
             points -= 1
             if points <= 0:
@@ -88,13 +89,15 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
 
     A PROVED is evaluated at :data:`RECONFIRM_POINTS` fresh points that satisfy
     the hypotheses; a REFUTED at its stored counterexample, which must satisfy
-    the hypotheses and make the statement fail.
+    the hypotheses and make the statement fail. The claim is taken as it stands (a step's citations
+    are not narrowed), as the cache entry's verdict was decided for it.
     """
-    names = named_symbols(library, claim)
+    scope = scope_of(library, claim)
+    names = named_symbols(scope)
     try:
         if result.verdict is Verdict.PROVED:
             if walks(claim):
-                return _reconfirm_by_falsifier(library, claim, rng)
+                return _reconfirm_by_falsifier(scope, rng)
             confirmed = 0
             symbols = point_symbols(names)
             wanted = RECONFIRM_POINTS if symbols else 1  # nothing varies: one evaluation decides
@@ -104,9 +107,9 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
                 else:  # then small integers, then rationals (where a product of small integers would vanish)
                     point = {x: float(_nonzero_rational(rng, x, small=confirmed < 2)) for x in symbols}
                 try:
-                    if not hypotheses_hold(library, claim, point):
+                    if not hypotheses_hold(scope, point):
                         continue
-                    sides = sides_at(library, claim, point, random.Random(rng.random()))
+                    sides = sides_at(scope, point, random.Random(rng.random()))
                     holds = numeric_holds(claim.statement.op, sides)
                 except (ZeroDivisionError, np.linalg.LinAlgError):
                     continue  # a point where a side is undefined says nothing
@@ -116,7 +119,7 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
                 if confirmed >= wanted:
                     result.reconfirmed = confirmed
                     return None
-            return _reconfirm_by_falsifier(library, claim, rng)
+            return _reconfirm_by_falsifier(scope, rng)
         if result.verdict is Verdict.REFUTED:
             if result.counterexample is None:
                 return "a cached REFUTED carries no counterexample"
@@ -135,33 +138,32 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
                 permutation = sorted(at.get(v, 0) for v in claim.permutations)
                 if outside or (claim.permutations and permutation != list(range(1, len(claim.permutations) + 1))):
                     return f"the cached counterexample puts {', '.join(outside) or 'the permutation'} outside its range"
-                if not hypotheses_hold(library, claim, at):
+                if not hypotheses_hold(scope, at):
                     return "the cached counterexample does not satisfy the hypotheses"
                 return (
                     None
-                    if numeric_confirms_walked(library, claim, at)
+                    if numeric_confirms_walked(scope, at)
                     else "the cached counterexample does not refute the claim"
                 )
-            if not hypotheses_hold(library, claim, at):
+            if not hypotheses_hold(scope, at):
                 return "the cached counterexample does not satisfy the hypotheses"
             exact = {x: Rational(result.counterexample[x.name]) for x in at}
-            refuted = not numeric_holds(claim.statement.op, sides_at(library, claim, exact, random.Random(0)))
+            refuted = not numeric_holds(claim.statement.op, sides_at(scope, exact, random.Random(0)))
             return None if refuted else "the cached counterexample does not refute the claim"
     except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError) as exc:
         return f"the numeric evaluator could not re-confirm it: {type(exc).__name__}: {exc}"
     return f"a cached {result.verdict.value} is never served"
 
 
-def _reconfirm_by_falsifier(library: Book, claim: Claim, rng: random.Random) -> str | None:
+def _reconfirm_by_falsifier(scope: Scope, rng: random.Random) -> str | None:
     """Re-confirm by the full falsifier, for claims whose points need the exact sampler."""
+    claim = scope.claim
     if walks(claim):
-        symbols = sorted(
-            set(named_symbols(library, claim).values()) - set(index_domain(claim).variables), key=lambda x: x.name
-        )
-        _, disagreement = falsify_walked(library, claim, symbols, rng, 1)
+        symbols = sorted(set(named_symbols(scope).values()) - set(index_domain(claim).variables), key=lambda x: x.name)
+        _, disagreement = falsify_walked(scope, symbols, rng, 1)
         return disagreement
-    p = prepare_for_sampling(library, claim)
-    points, disagreement = falsify(library, claim, p, rng, RECONFIRM_POINTS)
+    p = prepare_for_sampling(scope)
+    points, disagreement = falsify(scope, p, rng, RECONFIRM_POINTS)
     if disagreement:
         return disagreement
     return None if points >= 1 else "no point satisfies the hypotheses"

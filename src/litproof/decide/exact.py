@@ -34,8 +34,7 @@ from sympy import (
 )
 
 from ..algebra import JacobianRank
-from ..model import Claim
-from .citations import Book, expanded_definitions
+from .citations import Scope
 from .expand import explicit, symbolic
 from .prepare import (
     Prepared,
@@ -71,14 +70,14 @@ def _zero_by_matrix_algebra(lhs: Basic, rhs: Basic) -> bool:
     return matrix_simplify(lhs - rhs) == 0
 
 
-def decide_by_matrix_algebra(library: Book, claim: Claim) -> tuple[bool, str | None]:
+def decide_by_matrix_algebra(scope: Scope) -> tuple[bool, str | None]:
     """Try to prove an equality before writing out entries; return (proved, missing hypothesis)."""
+    library, claim, keep = scope.book, scope.claim, scope.keep
     if claim.statement.op != "=":
         return False, None
-    slhs, srhs, shyps = symbolic_forms(library, claim)
+    slhs, srhs, shyps = symbolic_forms(scope)
     if not _zero_by_matrix_algebra(slhs, srhs):
         return False, None
-    keep = frozenset(claim.keep)
     stated = {a for a, op, b in shyps if op == "!=" and b == 0}
     pending = [d for d in divisors_of([slhs, srhs]) if d not in stated]  # a divisor stated nonzero as it stands
     if not pending:
@@ -92,7 +91,7 @@ def decide_by_matrix_algebra(library: Book, claim: Claim) -> tuple[bool, str | N
     return True, None
 
 
-def uncovered_divisor(library: Book, claim: Claim) -> str | None:
+def uncovered_divisor(scope: Scope) -> str | None:
     """Name the first denominator or inverted matrix that no hypothesis or assumption shows nonzero.
 
     The divisors are collected from the claim and from every definition it
@@ -100,15 +99,15 @@ def uncovered_divisor(library: Book, claim: Claim) -> str | None:
     ``w := l/(k (s - t))`` needs ``k (s - t) != 0`` wherever ``w`` is used,
     even in a claim such as ``k (s - t) w = l`` whose two sides cancel it.
     """
-    keep = frozenset(claim.keep)
+    library, claim, keep = scope.book, scope.claim, scope.keep
     sources = [(e, claim.id) for e in (claim.statement.lhs, claim.statement.rhs)] + [
         (v, claim.id) for _, v in claim.where
     ]
-    sources += [(d.expr, d.id) for d in expanded_definitions(library, claim, keep)]
+    sources += [(d.expr, d.id) for d in scope.definitions]
     divisors = list(dict.fromkeys((d, origin) for e, origin in sources for d in divisors_of([e])))
     if not divisors:
         return None
-    _, _, shyps = symbolic_forms(library, claim)
+    _, _, shyps = symbolic_forms(scope)
     stated = {a for a, op, b in shyps if op == "!=" and b == 0}
     where = {target: symbolic(library, value, keep) for target, value in claim.where}
     # a Jacobian rank is a statement at one point: what it divides by must be nonzero there

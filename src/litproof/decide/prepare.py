@@ -46,7 +46,7 @@ from sympy.tensor.array import NDimArray
 
 from ..algebra import Dims, JacobianRank, Skew, components, free_components, has_index_sums, latex_of, matrix, target_of
 from ..model import Claim
-from .citations import Book, inherited_hypotheses
+from .citations import Scope
 from .expand import expander, explicit, symbolic
 from .indices import grid_size
 
@@ -83,24 +83,24 @@ class Prepared:
     constant_sides: bool = False
 
 
-def symbolic_forms(library: Book, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
+def symbolic_forms(scope: Scope) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
     """Return lhs, rhs and hypotheses with definitions expanded but matrices kept whole (remembered by the library)."""
-    forms = expander(library).forms
-    key = claim.key()
+    forms = expander(scope.book).forms
+    key = scope.claim.key()
     if key not in forms:
-        forms[key] = _symbolic_forms_uncached(library, claim)
+        forms[key] = _symbolic_forms_uncached(scope)
     return forms[key]  # type: ignore[return-value]
 
 
-def _symbolic_forms_uncached(library: Book, claim: Claim) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
-    keep = frozenset(claim.keep)
+def _symbolic_forms_uncached(scope: Scope) -> tuple[Basic, Basic, list[tuple[Basic, str, Basic]]]:
+    library, claim, keep = scope.book, scope.claim, scope.keep
     where = {target: symbolic(library, value, keep) for target, value in claim.where}
 
     def sym(e: Basic) -> Basic:
         out = symbolic(library, e, keep)
         return out.xreplace(where) if where else out
 
-    hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in claim.hypotheses + inherited_hypotheses(library, claim)]
+    hyps = [(sym(h.lhs), h.op, sym(h.rhs)) for h in scope.hypotheses]
     ranges = () if walks(claim) else claim.ranges
     lhs, rhs = sym(gridded(claim.statement.lhs, ranges)), sym(gridded(claim.statement.rhs, ranges))
     used = set().union(*(e.free_symbols for e in [lhs, rhs] + [x for h in hyps for x in (h[0], h[2])]))
@@ -250,10 +250,10 @@ def _opaque_inverses(exprs: list[Basic], hyps: list[tuple[Basic, str, Basic]]) -
     return out
 
 
-def prepare_claim(library: Book, claim: Claim, opaque_inverses: bool = True) -> Prepared:
+def prepare_claim(scope: Scope, opaque_inverses: bool = True) -> Prepared:
     """Expand a claim into explicit sides, hypotheses and symbols; free matrices seen only inverted become opaque."""
-    keep = frozenset(claim.keep)
-    slhs, srhs, shyps = symbolic_forms(library, claim)
+    library, claim, keep = scope.book, scope.claim, scope.keep
+    slhs, srhs, shyps = symbolic_forms(scope)
     slhs, srhs = simplified(slhs), simplified(srhs)
     # entries taken through components(...) come from their own expanded definitions
     targets = {
@@ -277,10 +277,10 @@ def prepare_claim(library: Book, claim: Claim, opaque_inverses: bool = True) -> 
     return Prepared(lhs, rhs, claim.statement.op, hyps, opaque, sorted(symbols, key=lambda s: s.name))
 
 
-def prepare_for_sampling(library: Book, claim: Claim) -> Prepared:
+def prepare_for_sampling(scope: Scope) -> Prepared:
     """Return what the falsifier needs once matrix algebra has decided: the symbols and the hypotheses."""
-    keep = frozenset(claim.keep)
-    slhs, srhs, shyps = symbolic_forms(library, claim)
+    library, claim, keep = scope.book, scope.claim, scope.keep
+    slhs, srhs, shyps = symbolic_forms(scope)
     hyps = [(explicit(library, a, keep), op, explicit(library, b, keep)) for a, op, b in shyps]
     symbols: set[Symbol] = set()
     exprs = [slhs, srhs] + [

@@ -35,8 +35,7 @@ from sympy import (
 )
 
 from ..algebra import free_components
-from ..model import Claim
-from .citations import Book, expanded_definitions, inherited_hypotheses, leaves
+from .citations import Scope, leaves
 from .numeric import NumericEvaluator, holds, judge_each
 from .prepare import (
     Prepared,
@@ -252,15 +251,16 @@ def one_point(p: Prepared) -> bool:
     return not p.symbols or p.constant_sides or (not (p.lhs.free_symbols | p.rhs.free_symbols) and p.lhs != 0)
 
 
-def falsify(library: Book, claim: Claim, p: Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
-    """Evaluate ``claim`` numerically at fresh points; return (points, disagreement)."""
+def falsify(scope: Scope, p: Prepared, rng: random.Random, samples: int) -> tuple[int, str | None]:
+    """Evaluate the claim numerically at fresh points; return (points, disagreement)."""
+    claim = scope.claim
     if one_point(p):
         # nothing to vary: one evaluation decides, but only if some point satisfies the hypotheses
         points: list[dict] = [{}] if not p.hyps else [{} for _ in sample_points(p, rng, wanted=1, attempts=200)]
     else:
         points = list(sample_points(p, rng, wanted=samples, attempts=samples * 60))
     for point in points:
-        sides = sides_at(library, claim, point, random.Random(rng.random()))
+        sides = sides_at(scope, point, random.Random(rng.random()))
         if not numeric_holds(claim.statement.op, sides):
             return (
                 len(points),
@@ -270,10 +270,9 @@ def falsify(library: Book, claim: Claim, p: Prepared, rng: random.Random, sample
     return len(points), None
 
 
-def sides_at(
-    library: Book, claim: Claim, point: dict[Symbol, Any], rng: random.Random
-) -> Callable[[bool], tuple[Any, Any]]:
+def sides_at(scope: Scope, point: dict[Symbol, Any], rng: random.Random) -> Callable[[bool], tuple[Any, Any]]:
     """Return ``evaluate(precise)``: both sides of the claim at ``point``, in float64 or at PRECISE_DIGITS digits."""
+    library, claim = scope.book, scope.claim
     memo: dict[bool, tuple[Any, Any]] = {}
     drawn: dict[Symbol, Any] = {}  # values the evaluator draws on demand: the same in both precisions
 
@@ -285,7 +284,7 @@ def sides_at(
                 values,
                 dict(claim.where),
                 rng=random.Random(rng.random()),
-                free=frozenset(claim.keep),
+                free=scope.keep,
                 precise=precise,
             )
             memo[precise] = (
@@ -329,10 +328,10 @@ def _judge(op: str, lhs: Any, rhs: Any, precise: bool = False) -> bool | None:
     return False if np.any(each == 0) else None if np.any(each == -1) else True
 
 
-def numeric_confirms(library: Book, claim: Claim, p: Prepared, point: dict[Symbol, Rational]) -> bool:
+def numeric_confirms(scope: Scope, p: Prepared, point: dict[Symbol, Rational]) -> bool:
     """Return True when the numeric evaluator also sees the statement fail at ``point``."""
     try:
-        return not numeric_holds(p.op, sides_at(library, claim, point, random.Random(0)))
+        return not numeric_holds(p.op, sides_at(scope, point, random.Random(0)))
     except (TypeError, ValueError, ZeroDivisionError, np.linalg.LinAlgError, mpmath.libmp.NoConvergence):
         return True  # the evaluator cannot judge; the exact values stand on their own
 
@@ -342,13 +341,14 @@ def shown(point: dict[Symbol, Rational]) -> dict[str, str]:
     return {s.name: str(v) for s, v in sorted(point.items(), key=lambda kv: kv[0].name)}
 
 
-def named_symbols(library: Book, claim: Claim) -> dict[str, Symbol]:
+def named_symbols(scope: Scope) -> dict[str, Symbol]:
     """Return every scalar a claim can be evaluated at, by name, without expanding anything."""
+    claim = scope.claim
     found: set[Basic] = set()
     exprs = [claim.statement.lhs, claim.statement.rhs] + [x for h in claim.hypotheses for x in (h.lhs, h.rhs)]
     exprs += [x for pair in claim.where for x in pair]
-    exprs += [d.expr for d in expanded_definitions(library, claim, frozenset(claim.keep))]
-    exprs += [x for h in inherited_hypotheses(library, claim) for x in (h.lhs, h.rhs)]
+    exprs += [d.expr for d in scope.definitions]
+    exprs += [x for h in scope.inherited for x in (h.lhs, h.rhs)]
     for e in exprs:
         found |= leaves(e)
     out: dict[str, Symbol] = {}
@@ -365,10 +365,8 @@ def point_symbols(names: dict[str, Symbol]) -> list[Symbol]:
     return [x for x in names.values() if not x.is_integer]
 
 
-def hypotheses_hold(library: Book, claim: Claim, point: dict[Symbol, float]) -> bool:
+def hypotheses_hold(scope: Scope, point: dict[Symbol, float]) -> bool:
     """Return True when every hypothesis, stated and inherited, holds numerically at ``point``."""
-    ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep))
-    return all(
-        _judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True
-        for h in claim.hypotheses + inherited_hypotheses(library, claim)
-    )
+    where = dict(scope.claim.where)
+    ev = NumericEvaluator(scope.book, dict(point), where, rng=random.Random(0), free=scope.keep)
+    return all(_judge(h.op, ev.value(h.lhs), ev.value(h.rhs)) is True for h in scope.hypotheses)

@@ -32,7 +32,7 @@ from sympy import (
 
 from ..model import Claim
 from ..verdict import Result, Verdict
-from .citations import Book
+from .citations import Scope
 from .expand import explicit, resolve_indexed
 from .indices import Domain, grid_size, leaf_value, split_terms, walk
 from .limits import CheckTimeout, time_limit
@@ -59,7 +59,7 @@ def index_domain(claim: Claim) -> Domain:
 
 
 def _walk_claim(  # noqa: C901 - one walk per relation, each with its early exits
-    library: Book, claim: Claim, rng: random.Random
+    scope: Scope, rng: random.Random
 ) -> tuple[bool | None, str | None, dict | None, Basic | None, Basic | None, list[Symbol]]:
     """Decide a claim for every index value; return (decided, detail, counterexample, lhs, rhs, symbols).
 
@@ -67,8 +67,8 @@ def _walk_claim(  # noqa: C901 - one walk per relation, each with its early exit
     prefixes where every term vanishes; other relations are checked at every
     assignment. The first failing assignment is the counterexample.
     """
-    keep = frozenset(claim.keep)
-    slhs, srhs, shyps = symbolic_forms(library, claim)
+    library, claim, keep = scope.book, scope.claim, scope.keep
+    slhs, srhs, shyps = symbolic_forms(scope)
     lhs, rhs = explicit(library, slhs, keep), explicit(library, srhs, keep)
     domain = index_domain(claim)
     indices = set(domain.variables)
@@ -137,22 +137,19 @@ def _rational_of(v: float) -> Rational:
     return Rational(v).limit_denominator(10**12)
 
 
-def falsify_walked(
-    library: Book, claim: Claim, symbols: list[Symbol], rng: random.Random, samples: int
-) -> tuple[int, str | None]:
+def falsify_walked(scope: Scope, symbols: list[Symbol], rng: random.Random, samples: int) -> tuple[int, str | None]:
     """Evaluate both sides at every index value at once, with NumPy, at fresh points."""
+    library, claim = scope.book, scope.claim
     domain = index_domain(claim)
     count = samples if symbols else 1
     for _ in range(count):
         point = {x: float(random_rational(rng, x)) for x in symbols}
-        ev = NumericEvaluator(
-            library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=frozenset(claim.keep)
-        )
+        ev = NumericEvaluator(library, dict(point), dict(claim.where), rng=random.Random(rng.random()), free=scope.keep)
         exact = NumericEvaluator(
             library,
             {x: _rational_of(v) for x, v in point.items()},
             dict(claim.where),
-            free=frozenset(claim.keep),
+            free=scope.keep,
             precise=True,
         )
 
@@ -189,13 +186,14 @@ def _agree_each(op: str, lhs: Any, rhs: Any, precise: Callable[[], tuple[Any, An
     return each == 1
 
 
-def numeric_confirms_walked(library: Book, claim: Claim, point: dict) -> bool:
+def numeric_confirms_walked(scope: Scope, point: dict) -> bool:
     """Return True when the numeric evaluator also sees the statement fail at ``point`` (indices included)."""
+    library, claim = scope.book, scope.claim
 
     def evaluate(precise: bool) -> tuple[Any, Any]:
         values = dict(point) if precise else {s: float(v) for s, v in point.items()}
         ev = NumericEvaluator(
-            library, values, dict(claim.where), rng=random.Random(0), free=frozenset(claim.keep), precise=precise
+            library, values, dict(claim.where), rng=random.Random(0), free=scope.keep, precise=precise
         )
         return ev.value(claim.statement.lhs), ev.value(claim.statement.rhs)
 
@@ -203,8 +201,7 @@ def numeric_confirms_walked(library: Book, claim: Claim, point: dict) -> bool:
 
 
 def check_walked(
-    library: Book,
-    claim: Claim,
+    scope: Scope,
     timeout: float | None,
     samples: int,
     rng: random.Random,
@@ -212,9 +209,10 @@ def check_walked(
     start: float,
 ) -> Result:
     """Decide a claim over index values by walking them, then confirm it numerically at every index value."""
+    claim = scope.claim
     try:
         with time_limit(timeout):
-            decided, detail, point, lhs, rhs, symbols = _walk_claim(library, claim, rng)
+            decided, detail, point, lhs, rhs, symbols = _walk_claim(scope, rng)
     except CheckTimeout:
         result.message = f"timed out after {timeout} s"
     except Exception as exc:
@@ -231,13 +229,13 @@ def check_walked(
         )
         if decided is True:
             try:
-                result.points, disagreement = falsify_walked(library, claim, symbols, rng, samples)
+                result.points, disagreement = falsify_walked(scope, symbols, rng, samples)
             except Exception as exc:
                 disagreement = f"the numeric evaluator failed: {type(exc).__name__}: {exc}"
             result.verdict = Verdict.ERROR if disagreement else Verdict.PROVED
             result.message = f"engines disagree: exact says PROVED, {disagreement}" if disagreement else None
         elif point is not None:
-            if numeric_confirms_walked(library, claim, point):
+            if numeric_confirms_walked(scope, point):
                 result.verdict, result.residual = Verdict.REFUTED, detail
                 result.counterexample, result.lhs_value, result.rhs_value = shown(point), str(lhs), str(rhs)
             else:
