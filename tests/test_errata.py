@@ -22,7 +22,7 @@ import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Verdict, eq, scalar
-from litproof.checker import Result, expected_verdict
+from litproof.checker import expected_verdict
 from litproof.errata import (
     ERRATA_KEY,
     entry_anchor,
@@ -32,7 +32,8 @@ from litproof.errata import (
     renderers,
     section_of,
 )
-from litproof.model import Claim, Definition, Departure, Derivation
+from litproof.model import Claim, Definition, Departure
+from litproof.pagecheck import placeholder_results
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -94,19 +95,10 @@ def unaccounted(library: Library, rows: list[dict]) -> list[str]:
     return out
 
 
-def fake_results(library: Library) -> dict[str, Result]:
-    """Every item with the verdict it must have: enough to render pages without checking."""
-    results = {}
-    for item in library:
-        results[item.id] = Result(id=item.id, verdict=expected_verdict(item))
-        if isinstance(item, Derivation):
-            for step in item.step_claims():
-                results[step.id] = Result(id=step.id, verdict=expected_verdict(item))
-    return results
-
-
 def errata_html(library: Library, markdown: str) -> str:
-    ctx = PageContext(library, fake_results(library), STRINGS, "errata.md", anchors={ERRATA_KEY: ""}, hooks=renderers())
+    ctx = PageContext(
+        library, placeholder_results(library), STRINGS, "errata.md", anchors={ERRATA_KEY: ""}, hooks=renderers()
+    )
     out, _ = render_page(markdown, ctx)
     return out
 
@@ -281,10 +273,14 @@ def test_a_used_item_links_back_to_its_entry():
     ch.claim("bad", eq(x, 2 * x), name="bad", as_printed=True, corrects="good")
     ch.departure("dep-t", title="A slip", printed="ray", used="line", why="because", uses=("good",))
     lib = Library([ch])
-    ctx = PageContext(lib, fake_results(lib), STRINGS, "page.md", anchors={ERRATA_KEY: "../errata/"}, hooks=renderers())
+    ctx = PageContext(
+        lib, placeholder_results(lib), STRINGS, "page.md", anchors={ERRATA_KEY: "../errata/"}, hooks=renderers()
+    )
     out, _ = render_page("```claim\ngood\nbad\n```\n", ctx)
     assert 'href="../errata/#errata-dep-t"' in out and 'href="../errata/#errata-bad"' in out
-    alone = PageContext(lib, fake_results(lib), STRINGS, "page.md", hooks=renderers())  # no errata page: no back links
+    alone = PageContext(
+        lib, placeholder_results(lib), STRINGS, "page.md", hooks=renderers()
+    )  # no errata page: no back links
     assert "lp-errata-back" not in render_page("```claim\ngood\n```\n", alone)[0]
 
 

@@ -6,6 +6,7 @@ import pytest
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
+from litproof.model import LibraryError
 
 x, y = symbols("x y", real=True)
 
@@ -101,3 +102,18 @@ def test_a_chapter_built_and_dropped_leaves_no_trace():
     ch.claim("c", eq(x + 1, 1 + x), name="c_holds")
     Chapter("t").claim("c", eq(x + 2, 2 + x), name="c_holds")  # built, never bound: not part of any library
     assert [i.id for i in Library([ch])] == ["c"]
+
+
+def test_a_field_the_item_does_not_have_is_located_with_the_nearest_names():
+    ch = Chapter("t")
+    with pytest.raises(
+        LibraryError, match=r"test_items\.py:\d+: claim 'c' has no field 'hypothesis'; did you mean hypotheses\?"
+    ):
+        ch.claim("c", eq(x + 1, 1 + x), name="c_holds", hypothesis=[])
+    with pytest.raises(
+        LibraryError, match=r"test_items\.py:\d+: claim 'd': missing 1 required keyword-only argument: 'name'"
+    ):
+        ch.claim("d", eq(x + 1, 1 + x))
+    with pytest.raises(LibraryError, match=r"test_items\.py:\d+: departure 'dep-x' needs why="):
+        ch.departure("dep-x", title="a title", printed="p", used="u")
+    assert not ch.items

@@ -11,21 +11,24 @@ A content module creates a :class:`Chapter` and registers items on it:
 * :meth:`Chapter.figure` -- a picture drawn from the chapter's own definitions;
 * :meth:`Chapter.departure` -- a place where the notes depart from the printed text.
 
-Each method names its parameters for the author (and the type checker); one
-helper, :meth:`Chapter._register`, turns them into the frozen item of
-:mod:`litproof.model`, with the file and line of the call. Nothing global
+Each method takes what its item is made of positionally and the item's other
+fields by keyword; one helper, :meth:`Chapter._register`, turns them into the
+frozen item of :mod:`litproof.model`, with the file and line of the call. The
+fields are listed once, by the item's dataclass: an unknown one is a located
+error with the nearest names (``hypothesis=``: did you mean hypotheses?). Nothing global
 remembers a chapter: the library finds it in the module that holds it.
 """
 
 from __future__ import annotations
 
+import difflib
 import sys
 from collections.abc import Callable, Iterable
 from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
-from sympy import Basic, Symbol, sympify
+from sympy import Basic, sympify
 
 from .model import Claim, Definition, Departure, Derivation, Figure, Item, LibraryError, Relation, Step, caller_source
 
@@ -66,18 +69,26 @@ class Chapter:
         copy.items = {k: (item if k == item.id else v) for k, v in self.items.items()}
         return copy
 
-    def _register(self, kind: type[Item], given: dict[str, Any]) -> Any:
-        """Build a ``kind`` from a registering method's own arguments (its ``locals()``), add it, return it.
+    def _register(self, kind: type[Item], **given: Any) -> Any:
+        """Build a ``kind`` from a registering method's arguments, add it, return it: the one registration helper.
 
-        ``where`` (a dict) becomes its pairs, the fields of :data:`_TUPLES` tuples,
-        those of :data:`_EXPRESSIONS` SymPy objects; the source is the line that
-        called the registering method.
+        The fields are the frozen item's own (:mod:`litproof.model`), and nowhere
+        else: a field the item does not have is a located error with the nearest
+        names, and so is one it needs and was not given. ``where`` (a dict) becomes
+        its pairs, the fields of :data:`_TUPLES` tuples, those of
+        :data:`_EXPRESSIONS` SymPy objects; the source is the line that called the
+        registering method.
         """
-        names = {f.name for f in fields(kind)}
+        source = caller_source(3)
+        allowed = sorted(f.name for f in fields(kind) if f.init and f.name not in ("chapter", "source"))
+        what = f"{source}: {kind.__name__.lower()} {given.get('id')!r}"
+        for key in given:
+            if key not in allowed:
+                near = difflib.get_close_matches(key, allowed, n=2, cutoff=0.6)
+                hint = f"did you mean {', '.join(near)}?" if near else f"its fields are {', '.join(allowed)}"
+                raise LibraryError(f"{what} has no field {key!r}; {hint}")
         values: dict[str, Any] = {}
         for key, value in given.items():
-            if key not in names:
-                continue
             if key == "where":
                 value = tuple((value or {}).items())
             elif key in _TUPLES:
@@ -85,7 +96,10 @@ class Chapter:
             elif key in _EXPRESSIONS:
                 value = sympify(value)
             values[key] = value
-        item = kind(chapter=self.id, source=caller_source(3), **values)
+        try:
+            item = kind(chapter=self.id, source=source, **values)
+        except TypeError as exc:  # a field it needs: "missing 1 required keyword-only argument: 'name'"
+            raise LibraryError(f"{what}: {str(exc).split('__init__() ', 1)[-1]}") from None
         if item.id in self.items:
             raise LibraryError(
                 f"{item.source}: duplicate id {item.id!r} in chapter {self.id!r} (also at {self.items[item.id].source})"
@@ -93,100 +107,42 @@ class Chapter:
         self.items[item.id] = item
         return item
 
-    def variable(
-        self,
-        id: str,
-        symbol: Basic,
-        *,
-        name: str,
-        hypotheses: Iterable[Relation] = (),
-        label: str | None = None,
-        doc: str | None = None,
-    ) -> Basic:
-        """Register a free symbol of the vocabulary and return it."""
-        return self._register(Definition, locals()).symbol
+    # Each method takes what its item is made of positionally, and its other fields (those of the item's class
+    # in litproof.model: name=, hypotheses=, label=, doc=, ...) by keyword, checked by _register.
 
-    def define(
-        self,
-        id: str,
-        symbol: Basic,
-        expr: Basic,
-        *,
-        name: str,
-        hypotheses: Iterable[Relation] = (),
-        label: str | None = None,
-        doc: str | None = None,
-    ) -> Basic:
-        """Register ``symbol := expr`` and return the symbol."""
-        return self._register(Definition, locals()).symbol
+    def variable(self, id: str, symbol: Basic, **given: Any) -> Basic:
+        """Register a free symbol of the vocabulary and return it (fields: :class:`~litproof.model.Definition`)."""
+        return self._register(Definition, id=id, symbol=symbol, **given).symbol
 
-    def claim(
-        self,
-        id: str,
-        statement: Relation,
-        *,
-        name: str,
-        hypotheses: Iterable[Relation] = (),
-        where: dict[Basic, Basic] | None = None,
-        keep: Iterable[Basic] = (),
-        ranges: Iterable[tuple[Symbol, int, int]] = (),
-        permutations: Iterable[Symbol] = (),
-        label: str | None = None,
-        as_printed: bool = False,
-        corrects: str | None = None,
-        expect: str | None = None,
-        doc: str | None = None,
-    ) -> Claim:
-        """Register the claim ``statement`` under ``hypotheses`` and return it."""
-        return self._register(Claim, locals())
+    def define(self, id: str, symbol: Basic, expr: Basic, **given: Any) -> Basic:
+        """Register ``symbol := expr`` and return the symbol (the fields of a :class:`~litproof.model.Definition`)."""
+        return self._register(Definition, id=id, symbol=symbol, expr=expr, **given).symbol
 
-    def derivation(
-        self,
-        id: str,
-        start: Basic,
-        steps: Iterable[Step],
-        *,
-        name: str,
-        hypotheses: Iterable[Relation] = (),
-        where: dict[Basic, Basic] | None = None,
-        ranges: Iterable[tuple[Symbol, int, int]] = (),
-        label: str | None = None,
-        as_printed: bool = False,
-        corrects: str | None = None,
-        doc: str | None = None,
-    ) -> Derivation:
-        """Register a chain ``start = steps[0].expr = ...`` and return it."""
-        return self._register(Derivation, locals())
+    def claim(self, id: str, statement: Relation, **given: Any) -> Claim:
+        """Register the claim ``statement`` and return it (the fields of a :class:`~litproof.model.Claim`).
 
-    def figure(
-        self,
-        id: str,
-        draw: Callable[[Path], None],
-        *,
-        name: str,
-        uses: Iterable[str] = (),
-        label: str | None = None,
-        doc: str | None = None,
-    ) -> Figure:
-        """Register a figure drawn by ``draw(path)`` and return it."""
-        return self._register(Figure, locals())
+        ``hypotheses=[ne(x), ...]``, ``where={symbol: value}``, ``keep``, ``ranges``,
+        ``permutations``, ``label``, ``as_printed``/``corrects``, ``expect="REFUTED"``, ``doc``.
+        """
+        return self._register(Claim, id=id, statement=statement, **given)
 
-    def departure(
-        self,
-        id: str,
-        *,
-        title: str,
-        printed: Any,
-        used: Any,
-        why: str,
-        section: str | None = None,
-        uses: Iterable[str] = (),
-        name: str | None = None,
-        label: str | None = None,
-    ) -> Departure:
+    def derivation(self, id: str, start: Basic, steps: Iterable[Step], **given: Any) -> Derivation:
+        """Register the chain ``start = steps[0].expr = ...`` and return it (fields: a model.Derivation's)."""
+        return self._register(Derivation, id=id, start=start, steps=steps, **given)
+
+    def figure(self, id: str, draw: Callable[[Path], None], **given: Any) -> Figure:
+        """Register a figure drawn by ``draw(path)`` and return it (the fields of a :class:`~litproof.model.Figure`)."""
+        return self._register(Figure, id=id, draw=draw, **given)
+
+    def departure(self, id: str, **given: Any) -> Departure:
         """Register a departure from the printed text and return it (:class:`~litproof.model.Departure`).
 
-        ``name`` defaults to the id in snake case, ``section`` to this chapter.
+        ``title``, ``printed``, ``used`` and ``why`` are needed; ``name`` defaults to the id in
+        snake case, ``section`` to this chapter.
         """
-        name, section = name or id.replace("-", "_"), section or self.id
-        return self._register(Departure, locals())
+        missing = [k for k in ("title", "printed", "used", "why") if k not in given]
+        if missing:
+            raise LibraryError(f"{caller_source(2)}: departure {id!r} needs {', '.join(f'{k}=' for k in missing)}")
+        given["name"] = given.get("name") or id.replace("-", "_")
+        given["section"] = given.get("section") or self.id
+        return self._register(Departure, id=id, **given)

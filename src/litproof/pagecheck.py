@@ -28,7 +28,7 @@ from .model import Derivation, Figure
 from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
 from .verdict import Result, expected_verdict
 
-__all__ = ["check_pages", "page_files"]
+__all__ = ["check_pages", "page_files", "placeholder_results"]
 
 
 def page_files(docs: Path, exclude: str = "") -> list[Path]:
@@ -43,7 +43,7 @@ def page_files(docs: Path, exclude: str = "") -> list[Path]:
     return out
 
 
-def _placeholder_results(library: Library) -> dict[str, Result]:
+def placeholder_results(library: Library) -> dict[str, Result]:
     """Every item and step with the verdict it must have: enough to render, nothing checked."""
     results = {}
     for item in library:
@@ -77,7 +77,7 @@ def check_pages(library: Library, strings: dict[str, Any], docs: Path, exclude: 
             item = library.items.get(id)
             if isinstance(item, Derivation):
                 shown.update({step.id: page for step in item.step_claims()})
-    results = _placeholder_results(library)
+    results = placeholder_results(library)
     figures = {item.id: f"figures/{item.id}.svg" for item in library if isinstance(item, Figure)}
     for page, text in texts.items():
         here = _url(page)
