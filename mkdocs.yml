@@ -68,18 +68,14 @@ plugins:
   - search
   - litproof:
       package: derivations
+      # the words litproof prints are its packaged English defaults; this file holds the paper's own
+      language: en
       strings: docs/strings/en.yml
       node_modules: node_modules
       cache_dir: build/cache
       report: build/report.json
-extra_css:
-  - assets/mathjax-svg.css
-  - assets/litproof.css
-  - assets/errata.css
 # `mkdocs serve` rebuilds when the chapters' mathematics changes, not only the Markdown.
 watch:
   - derivations
-extra_javascript:
-  - assets/ledger.js
 validation:
   anchors: warn

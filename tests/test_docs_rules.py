@@ -10,15 +10,15 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.render import RELATION, PageContext, RenderError, check_prose, render_page
 from litproof.verify import Verifier
+from litproof.words import load_strings
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
-STRINGS = yaml.safe_load((DOCS / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(DOCS / "strings" / "en.yml")
 x, y = symbols("x y", real=True)
 
 

@@ -18,7 +18,6 @@ from collections import defaultdict
 from pathlib import Path
 
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Verdict, eq, scalar
@@ -26,11 +25,12 @@ from litproof.checker import Result, expected_verdict
 from litproof.errata import ERRATA_KEY, entry_anchor, errata_items, load_reading, reading_problems, section_of
 from litproof.items import Claim, Definition, Departure, Derivation
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = Library.from_package("derivations")
 READING = load_reading(ROOT / "derivations" / "reading.yaml")
-STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(ROOT / "docs" / "strings" / "en.yml")
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
 
 

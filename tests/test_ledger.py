@@ -7,16 +7,16 @@ import re
 from pathlib import Path
 
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.ledger import LEDGER_KEYS, Ledger, category, docstring_glosses, ledger_markdown, meanings, used_by
 from litproof.render import PageContext, render_page
 from litproof.verify import Verifier, write_report
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
-STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(ROOT / "docs" / "strings" / "en.yml")
 x, y = symbols("x y", real=True)
 
 

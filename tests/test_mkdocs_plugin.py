@@ -22,9 +22,10 @@ from litproof import Chapter, Library, Step, eq, scalar
 from litproof.mkdocs_plugin import FenceError, custom_fences
 from litproof.render import PageContext, RenderError, format_fence, prepare_page, scan_fences, unrendered
 from litproof.verify import Verifier
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
-STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(ROOT / "docs" / "strings" / "en.yml")
 x, y = symbols("x y", real=True)
 
 

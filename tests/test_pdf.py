@@ -14,10 +14,10 @@ import re
 from pathlib import Path
 
 import pypdfium2
-import yaml
 
 from litproof.pdf import build_pdf, load_chapters
 from litproof.settings import Settings
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
@@ -29,7 +29,7 @@ def _page_texts(path: Path) -> list[str]:
 
 
 def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path, browser):
-    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
     remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
     result = build_pdf(
         ROOT / "mkdocs.yml",

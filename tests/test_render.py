@@ -3,19 +3,18 @@
 from __future__ import annotations
 
 import copy
-from pathlib import Path
 
 import markdown
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Dot, Library, Step, eq, ne, scalar
 from litproof.render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
 from litproof.verify import Verifier
+from litproof.words import load_strings
 
 x, y = symbols("x y", real=True)
-STRINGS = yaml.safe_load(Path("docs/strings/en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings("docs/strings/en.yml")
 
 
 @pytest.fixture(scope="module")

@@ -664,7 +664,7 @@ def test_soundness_a_mistyped_placeholder_in_the_strings_is_located(tmp_path):
 
     from litproof.mkdocs_plugin import load_strings
 
-    text = (ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8")
+    text = (ROOT / "src" / "litproof" / "strings" / "en.yml").read_text(encoding="utf-8")  # the packaged defaults
     for good, bad, why in [
         ("{seconds}", "{secs}", "no field {secs}"),
         ("at {points} ", "at every ", "it must show {points}"),
@@ -957,11 +957,10 @@ def test_soundness_the_summary_and_the_report_say_what_the_cache_rejected(tmp_pa
 
 def _drawer(lib: Library, id: str) -> str:
     """Render claim ``id`` as a page shows it, and return its proof drawer."""
-    import yaml
-
     from litproof.render import PageContext, render_page
+    from litproof.words import load_strings
 
-    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
     results = {id: check(lib, lib[id])}
     assert results[id].verdict is Verdict.PROVED
     out, _ = render_page(f"```claim\n{id}\n```\n", PageContext(lib, results, strings, "page.md"))

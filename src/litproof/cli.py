@@ -42,19 +42,36 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         help="the browser to print with (default: $LITPROOF_CHROMIUM, else chromium-headless-shell, else chromium)",
     )
+    init = sub.add_parser("init", help="write a minimal project for another paper into DIR")
+    init.add_argument("dir", type=Path, metavar="DIR", help="the new project's folder (new, or without its files)")
+    init.add_argument("--title", help="the site's title (default: the folder's name)")
     return parser
+
+
+def _init(args: argparse.Namespace) -> int:
+    """Write the template project into ``args.dir`` and say what to run next."""
+    from .scaffold import ScaffoldError, write_project
+
+    title = args.title or args.dir.resolve().name.replace("-", " ").replace("_", " ").capitalize()
+    try:
+        written = write_project(args.dir, title)
+    except ScaffoldError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    print(f"init: wrote {len(written)} files into {args.dir}; next: cd {args.dir} && make verify site")
+    return 0
 
 
 def _pdf(args: argparse.Namespace) -> int:
     """Print the PDF edition and say how many pages it has and how long it took."""
     import shutil
 
-    import yaml
-
     from .pdf import build_pdf, load_chapters
+    from .words import load_strings
 
     _, config = load_chapters(args.config, args.site)
-    strings = yaml.safe_load(Path(config["plugins"]["litproof"].config.strings).read_text(encoding="utf-8"))
+    options = config["plugins"]["litproof"].config
+    strings = load_strings(options.strings, options.language)
     remember = Settings.load(Path.cwd(), config_file=args.config).pdf_pages
     result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium, remember=remember)
     shutil.copy2(result.path, args.site / result.path.name)
@@ -68,8 +85,9 @@ def _pdf(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = _parser().parse_args(argv)
-    if args.command == "pdf":
-        return _pdf(args)
+    verb = {"pdf": _pdf, "init": _init}.get(args.command)
+    if verb is not None:
+        return verb(args)
     cache = args.cache.resolve() if args.cache is not None else None
     settings = Settings.load(
         Path.cwd(), package=args.package, proof_cache=cache, fresh=args.fresh or None, timeout=args.timeout

@@ -23,16 +23,16 @@ import logging
 import posixpath
 import re
 import shutil
-import string
 import sys
 import time
 from collections.abc import Callable
+from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import yaml
 from mkdocs.config import config_options as opt
 from mkdocs.config.base import Config
+from mkdocs.config.config_options import ExtraScriptValue
 from mkdocs.exceptions import PluginError
 from mkdocs.plugins import BasePlugin, event_priority
 from mkdocs.structure.files import File
@@ -40,7 +40,7 @@ from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
 from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
-from .generated import GENERATED_KEYS, add_nav, generated_files
+from .generated import add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
@@ -55,8 +55,6 @@ from .pages import (
 )
 from .render import (
     KINDS,
-    STRING_FIELDS,
-    STRING_KEYS,
     PageContext,
     RenderError,
     anchor,
@@ -69,6 +67,8 @@ from .render import (
 )
 from .settings import Settings
 from .verify import failures, write_report
+from .words import StringsError
+from .words import load_strings as load_words
 
 if TYPE_CHECKING:
     from mkdocs.config.defaults import MkDocsConfig
@@ -79,8 +79,10 @@ __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
 
-#: the stylesheet MathJax's SVG output expects, written by MathJax itself (listed in extra_css)
+#: the stylesheet MathJax's SVG output expects, written by MathJax itself (the plugin lists it in extra_css)
 MATHJAX_CSS = "assets/mathjax-svg.css"
+#: the packaged stylesheets and scripts (``litproof/assets/``), each at its URL in the site; the plugin adds them
+ASSETS = ("assets/litproof/litproof.css", "assets/litproof/errata.css", "assets/litproof/ledger.js")
 
 
 class FenceError(SuperFencesException, PluginError):
@@ -110,8 +112,11 @@ class LitproofConfig(Config):
     package = opt.Type(str, default="derivations")
     """The content package whose modules define the chapters."""
 
-    strings = opt.File(exists=True)
-    """A YAML file with every reader-facing word the blocks use (badges, headings)."""
+    strings = opt.Optional(opt.File(exists=True))
+    """A YAML file of the paper's own words, each overriding a packaged default of the same key."""
+
+    language = opt.Type(str, default="en")
+    """The language of the packaged default words (``litproof/strings/<language>.yml``), e.g. ``ru``."""
 
     node_modules = opt.Type(str, default="node_modules")
     """Where ``npm ci`` installed MathJax, relative to mkdocs.yml."""
@@ -129,33 +134,30 @@ class LitproofConfig(Config):
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
 
-def load_strings(path: str) -> dict[str, str]:
-    """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
-    text = Path(path).read_text(encoding="utf-8")
-    data = yaml.safe_load(text) or {}
-    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
-    if missing:
-        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
-    lines = {
-        m.group(1): text.count("\n", 0, m.start()) + 1
-        for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)
-    }
-    for key, value in data.items():
-        try:
-            used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
-        except ValueError as exc:
-            where = f"{path}:{lines.get(key, 0)}"
-            raise PluginError(f"litproof: {where}: the string {key!r} is not a valid format string: {exc}") from exc
-        wanted = STRING_FIELDS.get(key, frozenset())
-        if used != wanted:
-            unknown, lost = ", ".join(sorted(used - wanted)), ", ".join(sorted(wanted - used))
-            parts = (
-                f"no field {{{unknown}}} is passed to it" if unknown else "",
-                f"it must show {{{lost}}}" if lost else "",
-            )
-            detail = "; ".join(x for x in parts if x)
-            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
-    return {k: str(v) for k, v in data.items()}
+def load_strings(path: str | None, language: str = "en") -> dict[str, str]:
+    """Load the packaged words of ``language`` with the project's file ``path`` over them (see :mod:`.words`)."""
+    try:
+        return load_words(path, language)
+    except StringsError as exc:
+        raise PluginError(str(exc)) from None
+
+
+def add_assets(config: MkDocsConfig) -> None:
+    """List the packaged stylesheets and scripts first in ``extra_css`` and ``extra_javascript``.
+
+    The project's own come after, so that its rules win; one it lists itself is not listed twice.
+    """
+    css = [MATHJAX_CSS, *(a for a in ASSETS if a.endswith(".css"))]
+    config.extra_css[:0] = [a for a in css if a not in config.extra_css]
+    listed = {str(s) for s in config.extra_javascript}
+    scripts: list[Any] = [ExtraScriptValue(a) for a in ASSETS if a.endswith(".js") and a not in listed]
+    config.extra_javascript[:0] = scripts
+
+
+def asset_files(config: MkDocsConfig) -> list[File]:
+    """Return the packaged stylesheets and scripts as generated files of the site."""
+    folder = resources.files("litproof") / "assets"
+    return [File.generated(config, a, content=(folder / posixpath.basename(a)).read_bytes()) for a in ASSETS]
 
 
 def import_library(package: str) -> Library:
@@ -181,9 +183,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             fresh=fresh,
         )
         self.settings.put_root_on_path()
-        if not self.config.strings:
-            raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
-        self.strings = load_strings(self.config.strings)
+        self.strings = load_strings(self.config.strings, self.config.language)
         try:
             self.library = import_library(self.config.package)
         except (ImportError, ValueError) as exc:
@@ -203,6 +203,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         repo = (config.repo_url or "").rstrip("/")
         self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
         add_nav(config, self.strings)
+        add_assets(config)
         return config
 
     def on_files(self, files: Files, config: MkDocsConfig) -> Files:
@@ -221,6 +222,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
+        for file in asset_files(config):
+            files.append(file)
         report = write_report(
             self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown
         )
