@@ -46,6 +46,7 @@ nav:
   - "Errata": errata.md
   - "The paper, sentence by sentence": reading.md
   - References: references.md
+  - "Using litproof for another paper": another-paper.md
 markdown_extensions:
   - admonition
   - attr_list
