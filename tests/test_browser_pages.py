@@ -297,8 +297,9 @@ def test_no_page_is_wider_than_the_viewport(probes):
 
 
 def test_every_formula_has_an_accessible_name(probes):
-    # every chapter shows formulas; the home page, the references, the ledger and the graphs need none
-    prose = {"", "references/", "claims/"}
+    # every chapter shows formulas; the home page, the references, the ledger, the graphs and the page on
+    # using litproof for another paper need none
+    prose = {"", "references/", "claims/", "another-paper/"}
     assert all(
         p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in prose and not rel.startswith("graphs/")
     )

@@ -107,6 +107,22 @@ def test_the_repository_lists_no_packaged_asset_and_keeps_no_copy():
         assert (PACKAGE / "assets" / name).is_file()
 
 
+def test_the_plugin_lists_its_assets_before_the_projects_own_and_once():
+    from types import SimpleNamespace
+
+    from litproof.mkdocs_plugin import add_assets
+
+    config = SimpleNamespace(extra_css=["mine.css", "assets/litproof/errata.css"], extra_javascript=["mine.js"])
+    add_assets(config)  # type: ignore[arg-type]
+    assert config.extra_css == [
+        "assets/mathjax-svg.css",
+        "assets/litproof/litproof.css",
+        "mine.css",
+        "assets/litproof/errata.css",
+    ]
+    assert [str(s) for s in config.extra_javascript] == ["assets/litproof/ledger.js", "mine.js"]
+
+
 def test_the_templates_lock_is_this_repositorys_for_what_it_installs():
     ours = json.loads((ROOT / "package-lock.json").read_text(encoding="utf-8"))["packages"]
     lock = json.loads((PACKAGE / "template" / "package-lock.json").read_text(encoding="utf-8"))
