@@ -77,7 +77,7 @@ PAIRS = (
         "alpha",
         "non-square pixels in camera 2 (alpha = 4/5)",
         (Camera((1, 0, 0, 0), (0, 0, 0)), Camera((20, -1, -2, 0), (R_(4, 5), 0, R_(1, 5)), pixel_height=R_(1, 80))),
-        "alpha = 4/5 in camera 2",
+        "alpha of 4/5 in camera 2",
         _grid((0, 0, 0), 7),
     ),
     Pair(
@@ -91,7 +91,7 @@ PAIRS = (
         "convergent",
         "optical axes that meet at the origin, so F_33 = 0 in centred coordinates",
         (Camera((3, 0, 1, 0), (-3, 0, -4)), Camera((3, 0, -1, 0), (3, 0, -4))),
-        "axes meet: centred F_33 = 0",
+        "axes meet, so the centred F_33 is 0",
         _grid((0, 0, -1), 1),
     ),
     Pair(

@@ -62,6 +62,24 @@ ALL_TEXT = """
 }
 """
 
+#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent)
+BADGE_WORDS = """
+() => [...document.querySelectorAll('.lp-badge')].map(b => ({
+  cls: [...b.classList].filter(c => c.startsWith('lp-badge-')).join(' '),
+  text: b.textContent.replace(/\\s+/g, ' ').trim(),
+  id: (b.closest('[id]') || {}).id || '',
+}))
+"""
+#: what a badge of each verdict class must say: written here, not read from the engine's table, so that a
+#: table or strings file edited to swap two words fails on the page
+BADGE_SAYS = {
+    "lp-badge-proved": {"PROVED"},
+    "lp-badge-refuted": {"REFUTED", "REFUTED · as printed"},
+    "lp-badge-unknown": {"UNKNOWN"},
+    "lp-badge-error": {"ERROR"},
+    "lp-badge-defined": {"DEFINITION"},
+}
+
 PROBE = """
 ({badges, chain, quiet}) => {
   const doc = document.documentElement;
@@ -210,7 +228,9 @@ def probes(built_site, server, _one_tab, shot_pages):
                 p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
                 if (scheme, width) == looks[0]:  # what the page holds, the same in every look
                     errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
+                    badge_words = page.evaluate(BADGE_WORDS)
                 p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
+                p["badgeWords"] = badge_words
                 seen[rel, width, scheme] = p
                 if (scheme, width) in SHOTS_OF and rel in shot_pages:
                     tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
@@ -332,6 +352,17 @@ def test_every_badge_has_enough_contrast(probes):
         "no badge found; is BADGES still the badges' class?"
     )
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
+
+
+def test_every_badge_says_its_own_verdict(probes):
+    wrong, seen = {}, set()
+    for (rel, _, _), p in probes.items():
+        for b in p["badgeWords"]:
+            seen.add(b["cls"])
+            if b["text"] not in BADGE_SAYS.get(b["cls"], set()):
+                wrong.setdefault(rel or "index", []).append(f"{b['id']}: {b['cls']} says {b['text']!r}")
+    assert {"lp-badge-proved", "lp-badge-refuted", "lp-badge-defined"} <= seen, f"badge classes found: {seen}"
+    assert not wrong, f"badges whose word is not their verdict's: { {k: v[:4] for k, v in wrong.items()} }"
 
 
 def test_no_chain_row_is_drawn_below_display_size(probes):

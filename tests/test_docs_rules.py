@@ -3,6 +3,8 @@
 The rule lives in the engine (:func:`litproof.render.check_prose`, and the checks on block
 words and claim links), so ``make site`` fails on a break with page:line. Each
 ``test_soundness_docs_rule_*`` plants one fault and asserts the located failure.
+What a relation is, MathJax decides (TeX's class REL, :mod:`litproof.texclass`): the
+tests below plant relations that no list of ours names, in every place Markdown holds math.
 """
 
 from __future__ import annotations
@@ -11,10 +13,13 @@ from pathlib import Path
 
 import pytest
 import yaml
+from mkdocs.exceptions import PluginError
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
-from litproof.render import RELATION, PageContext, RenderError, check_prose, render_page
+from litproof.mkdocs_plugin import check_nav_titles, check_snippets, load_strings
+from litproof.render import PageContext, RenderError, check_prose, render_page
+from litproof.texclass import default_classes
 from litproof.verify import Verifier
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
@@ -34,7 +39,11 @@ def test_every_chapter_keeps_the_docs_rule():
             pytest.fail(str(exc))
 
 
-def test_the_relation_pattern_bites_and_spares_names():
+def relations(tex: str) -> list[tuple[str, str]]:
+    return default_classes().relations([tex])[0]
+
+
+def test_mathjax_finds_the_relations_and_spares_names():
     for tex in (
         "a = b",
         "a < b",
@@ -44,23 +53,28 @@ def test_the_relation_pattern_bites_and_spares_names():
         "a \\neq b",
         "a \\ne b",
         "x \\in X",
-        "a \\leq b",
         "a \\geq b",
-        "a \\ge b",
         "a ≤ b",
+        "f: A",
+        "a \\to b",
     ):
-        assert RELATION.search(tex), tex
+        assert relations(tex), tex
     for tex in (
         "\\mathbf{K}_f",
         "\\left(a\\right)",
         "\\lambda_{fp}",
         "\\bar{\\mathbf{u}}",
+        "\\vec{a}",
+        "\\overrightarrow{AB}",
         "\\infty",
         "\\theta",
         "\\nu",
         "\\lvert a \\rvert",
+        "(\\mathbf{Q}_f \\;\\vert\\; \\bar{\\mathbf{q}}_f)",
+        "f \\colon A",
+        "a \\cdot b \\times c",
     ):
-        assert not RELATION.search(tex), tex
+        assert not relations(tex), tex
 
 
 @pytest.fixture(scope="module")
@@ -153,3 +167,126 @@ def test_soundness_docs_rule_link_text_overriding_a_label(ctx):
 def test_fenced_examples_and_code_spans_are_not_prose(ctx):
     text = "# T\n\n````markdown\n$$a = b$$\n```claim\neq-1-u\n```\n````\n\nand `$a = b$` in code\n"
     render_page(text, ctx)
+
+
+# -- relations decided by class, not by list ------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "what"),
+    [
+        ("the point $a$ = $b$ here", "a relation ('=') is typed between two formulas in the prose, ' = '"),
+        ("so $x$ ≠ $0$ here", "a relation ('≠') is typed between two formulas"),
+        ("so $x$=$y$ here", "a relation ('=') is typed between two formulas"),
+        ("the ratio $a$ : $b$ here", "a relation (':') is typed between two formulas"),
+        ("so $x$ &#61; $y$ here", "a relation ('=') is typed between two formulas in the prose, ' &#61; '"),
+        ("so $x$ = 0 here", "the words in the prose type a relation sign, '='"),
+    ],
+)
+def test_soundness_docs_rule_relation_typed_between_two_formulas(ctx, text, what):
+    located(ctx, f"# T\n\nwords\n{text}\n", 4, what)
+
+
+def test_words_between_two_formulas_are_fine(ctx):
+    render_page("# T\n\n$a$ is less than $b$, and $a$, $b$: the two ends; for $f$: the map.\n", ctx)
+
+
+@pytest.mark.parametrize(
+    "tex",
+    [
+        "a \\triangleq b",
+        "a \\asymp b",
+        "a \\lesssim b",
+        "a \\to b",
+        "x \\mapsto y",
+        "A \\Longrightarrow B",
+        "a \\xrightarrow{f} b",
+        "a \\mathrel{R} b",
+        "a \\stackrel{?}{b} c",
+        'a \\char"3D b',
+        "a \\unicode{x2264} b",
+        "a \\text{=} b",
+        "\\def\\r{=} a \\r b",
+        "f: A",
+    ],
+)
+def test_soundness_docs_rule_tex_relations_outside_any_list(ctx, tex):
+    located(ctx, f"# T\n\nwords\nthen ${tex}$ here\n", 4, "inline math states a relation")
+
+
+@pytest.mark.parametrize("sign", ["⩽", "＝", "≔", "⟹", "↦", "≍", "⊏"])
+def test_soundness_docs_rule_unicode_relations_outside_any_list(ctx, sign):
+    located(ctx, f"# T\n\nwords\nthen $a {sign} b$ here\n", 4, "inline math states a relation")
+    located(ctx, f"# T\n\nwords\n\nthen a {sign} b in words\n", 5, f"type a relation sign, {sign!r}")
+
+
+@pytest.mark.parametrize(
+    ("text", "what"),
+    [
+        ("$a &#61; b$", "inline math states a relation ('=', TeX class REL, in '$a &#61; b$')"),
+        ("$a &#x3C; b$", "inline math states a relation ('<'"),
+        ("$a &lt; b$", "inline math states a relation ('<'"),
+        ("$a &le; b$", "inline math states a relation ('≤'"),
+        ("a &#x2264; b", "type a relation sign, '&#x2264;' (read as '≤')"),
+        ("a &equals; b", "type a relation sign, '&equals;' (read as '=')"),
+        ("a &rarr; b", "type a relation sign, '&rarr;' (read as '→')"),
+    ],
+)
+def test_soundness_docs_rule_html_entities_are_read_first(ctx, text, what):
+    located(ctx, f"# T\n\nwords\nthen {text} here\n", 4, what)
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [
+        ("# The case $a \\asymp b$\n", 3),  # a heading
+        ("| a | b |\n| --- | --- |\n| x | $a \\triangleq b$ |\n", 5),  # a table cell
+        ("see[^1].\n\n[^1]: when $a \\lesssim b$.\n", 5),  # a footnote
+        ("![the map $f \\to g$](f.png)\n", 3),  # an image's alt text
+        ('[the map](f.md "$f \\to g$")\n', 3),  # a link's title
+        ('!!! note "When $a \\le b$"\n\n    words\n', 3),  # an admonition's title
+        ("<details><summary>If $a \\asymp b$</summary>\nwords\n</details>\n", 3),  # a drawer's summary
+        ('<img src="f.png" alt="a ≤ b">\n', 3),  # an HTML alt text, in words
+        ("# The case a ⩽ b\n", 3),  # a heading, in words
+        ("| a | b |\n| --- | --- |\n| x | a = b |\n", 5),  # a table cell, in words
+    ],
+)
+def test_soundness_docs_rule_every_place_markdown_holds_math(ctx, text, line):
+    located(ctx, f"# T\n\n{text}", line, "relation")
+
+
+def test_markup_is_not_words(ctx):
+    text = (
+        "Title\n=====\n\n> quoted $x$\n\n[a link](page.md?a=b) and <a href='x?y=z'>an anchor</a>.\n\n"
+        '[ref]: https://example.org/?q=1\n\n## A heading { #an-id data-x=1 }\n\n--8<-- "docs/vectors/table.md"\n'
+    )
+    render_page(text, ctx)
+
+
+def test_soundness_docs_rule_relation_in_the_strings_file(tmp_path):
+    text = (DOCS / "strings" / "en.yml").read_text(encoding="utf-8")
+    for planted in ('"where $a \\\\to b$"', '"where a ≤ b"', '"where a &#61; b"'):
+        broken = tmp_path / "en.yml"
+        broken.write_text(text.replace('where: "where"', f"where: {planted}"), encoding="utf-8")
+        line = next(n for n, t in enumerate(text.splitlines(), 1) if t.startswith("where:"))
+        with pytest.raises(PluginError) as info:
+            load_strings(str(broken))
+        message = str(info.value)
+        assert f"en.yml:{line}: " in message and "of the string 'where'" in message and "relation" in message, message
+
+
+def test_soundness_docs_rule_relation_in_a_nav_title(tmp_path):
+    config = tmp_path / "mkdocs.yml"
+    config.write_text('site_name: x\nnav:\n  - Home: index.md\n  - "When a ≤ b": a.md\n', encoding="utf-8")
+    nav = yaml.safe_load(config.read_text(encoding="utf-8"))["nav"]
+    with pytest.raises(PluginError, match=r"mkdocs.yml:4: the words of a nav title type a relation sign, '≤'"):
+        check_nav_titles(nav, config)
+    check_nav_titles([{"Home": "index.md"}, {"Chapters": [{"1. The pinhole camera": "a.md"}]}], config)
+
+
+def test_soundness_docs_rule_relation_in_an_included_file(tmp_path):
+    (tmp_path / "part.md").write_text("| a | b |\n| --- | --- |\n| x | alpha = 4/5 |\n", encoding="utf-8")
+    page = 'words\n\n--8<-- "part.md"\n\n```text\n--8<-- "code.py"\n```\n'
+    (tmp_path / "code.py").write_text("x = 1  # code may say anything\n", encoding="utf-8")
+    with pytest.raises(RenderError, match=r"^part.md:3: the words in the prose type a relation sign, '='"):
+        check_snippets(page, tmp_path)

@@ -18,7 +18,7 @@ SRC = Path(__file__).resolve().parents[1] / "src"
 #: Bottom to top. A module may import only from layers below its own.
 LAYERS: list[set[str]] = [
     {"litproof._version", "litproof._files", "litproof._browser"},
-    {"litproof.algebra"},
+    {"litproof.algebra", "litproof.texclass"},
     {
         "litproof.printing",
         "litproof.decide.indices",
@@ -32,7 +32,7 @@ LAYERS: list[set[str]] = [
     {"litproof.decide.exact", "litproof.decide.sampling"},
     {"litproof.decide.walked"},
     {"litproof.decide.confirm"},
-    {"litproof.checker"},
+    {"litproof.checker", "litproof.verdict_words"},
     {"litproof.verify"},
     {"litproof.settings", "litproof.render", "litproof.mathjax", "litproof.pages"},
     {"litproof.errata", "litproof.ledger"},

@@ -1,11 +1,7 @@
 # Every word the claim blocks print. A translated edition supplies its own file
 # (for example docs/strings/ru.yml) and names it in its mkdocs.yml.
-proved: PROVED
-refuted: REFUTED
-unknown: UNKNOWN
-error: ERROR
-definition: DEFINITION
-as_printed: as printed
+# The badges' verdict words (PROVED, REFUTED, ...) are not here: the engine owns them
+# (litproof.verdict_words), and a verdict key in this file fails the build.
 provided: "Provided"
 where: "where"
 for_every: "for every value of"

@@ -58,14 +58,19 @@ from .render import (
     PageContext,
     RenderError,
     anchor,
+    check_prose,
+    check_words,
     format_fence,
     prepare_page,
+    prose_of,
     render_page,
     scan_blocks,
     scan_fences,
     unrendered,
 )
 from .settings import Settings
+from .texclass import TexClasses, default_classes
+from .verdict_words import VerdictWordsError, check_strings, check_table
 from .verify import failures, write_report
 
 if TYPE_CHECKING:
@@ -126,18 +131,39 @@ class LitproofConfig(Config):
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
+    language = opt.Type(str, default="en")
+    """The language of the badges' verdict words, a key of ``litproof.verdict_words.WORDS`` (e.g. ``ru``)."""
 
-def load_strings(path: str) -> dict[str, str]:
-    """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
+
+def load_strings(path: str, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
+    """Load the reader-facing strings; check that none is missing, each uses exactly its fields and keeps the docs rule.
+
+    The verdict words are checked too (:mod:`litproof.verdict_words`): the table
+    the engine owns, and that the file defines none of them.
+    """
     text = Path(path).read_text(encoding="utf-8")
     data = yaml.safe_load(text) or {}
-    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
-    if missing:
-        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
+    try:  # errors name the file as the repository does
+        path = Path(path).resolve().relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        pass
     lines = {
         m.group(1): text.count("\n", 0, m.start()) + 1
         for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)
     }
+    try:
+        check_table()
+        check_strings(data, path, lines, language)
+    except (VerdictWordsError, KeyError) as exc:
+        raise PluginError(f"litproof: {exc}") from exc
+    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
+    if missing:
+        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
+    for key, value in data.items():
+        try:
+            check_words(str(value), path, lines.get(key, 0), f"of the string {key!r}", classes)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
     for key, value in data.items():
         try:
             used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
@@ -154,6 +180,40 @@ def load_strings(path: str) -> dict[str, str]:
             detail = "; ".join(x for x in parts if x)
             raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
     return {k: str(v) for k, v in data.items()}
+
+
+def _titles(nav: Any) -> list[str]:
+    """Every title of a nav, at any depth."""
+    if isinstance(nav, list):
+        return [t for entry in nav for t in _titles(entry)]
+    if isinstance(nav, dict):
+        return [t for title, below in nav.items() for t in [str(title), *_titles(below)]]
+    return []
+
+
+def check_nav_titles(nav: Any, config_file: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to the nav's titles, naming the line of mkdocs.yml that holds a broken one."""
+    text = config_file.read_text(encoding="utf-8") if config_file.exists() else ""
+    for title in _titles(nav or []):
+        spot = max(text.find(f"{title}:"), text.find(f'"{title}"'), text.find(f"'{title}'"))
+        try:
+            check_words(
+                title, config_file.name, text.count("\n", 0, spot) + 1 if spot >= 0 else 0, "of a nav title", classes
+            )
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
+
+
+#: a line that includes another file (pymdownx.snippets): ``--8<-- "docs/vectors/table.md"``
+SNIPPET = re.compile(r'^[ \t]*-+8<-+[ \t]+"([^"]+)"[ \t]*$', re.MULTILINE)
+
+
+def check_snippets(markdown: str, root: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to every file a page's prose includes (not its code blocks), naming that file and line."""
+    for name in SNIPPET.findall(prose_of(markdown)):
+        path = root / name
+        if path.is_file():
+            check_prose(path.read_text(encoding="utf-8"), name, classes=classes)
 
 
 def import_library(package: str) -> Library:
@@ -181,7 +241,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.settings.put_root_on_path()
         if not self.config.strings:
             raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
-        self.strings = load_strings(self.config.strings)
+        self.classes = default_classes(
+            self.root / self.config.node_modules, self.root / self.config.cache_dir / "texclass.json"
+        )
+        self.strings = load_strings(self.config.strings, self.config.language, self.classes)
+        check_nav_titles(config.nav, Path(config.config_file_path), self.classes)
         try:
             self.library = import_library(self.config.package)
         except (ImportError, ValueError) as exc:
@@ -249,9 +313,13 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             figure_url,
             source_url=self.source_url,
             used_by=self.used_by,
+            classes=self.classes,
+            language=self.config.language,
+            generated=page.file.generated_by is not None,
         )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
+            check_snippets(markdown, self.root, self.classes)
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -318,6 +386,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if bad:
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
+        self.classes.save()
 
     def on_shutdown(self) -> None:
         """MkDocs ``shutdown`` event: stop the MathJax process."""

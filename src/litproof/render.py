@@ -31,7 +31,9 @@ reader-facing words come from the ``strings`` mapping, never from here.
 from __future__ import annotations
 
 import html
+import itertools
 import re
+import unicodedata
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -41,6 +43,8 @@ from sympy import Basic
 from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
 from .printing import RELATIONS, paper_latex, relation_latex
+from .texclass import TexClassError, TexClasses, default_classes
+from .verdict_words import key_of, word
 
 __all__ = [
     "BLOCK",
@@ -50,6 +54,7 @@ __all__ = [
     "PageContext",
     "RenderError",
     "check_prose",
+    "check_words",
     "format_fence",
     "prepare_page",
     "render_block",
@@ -69,13 +74,20 @@ LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 INLINE = re.compile(r"(?<![\\$])\$(?![\s$])((?:\\.|[^\\$])+?)(?<!\s)\$|\\\((.+?)\\\)", re.DOTALL)
 #: Display math typed by hand.
 DISPLAY = re.compile(r"\$\$|\\\[|\\begin\{")
-#: A relation in TeX: what inline math may not state.
-RELATION = re.compile(
-    r"=|<|>|&[lg]t;|[≤≥≠≈≡∈∉⊂⊆⊃⊇∼≃≅∝→↦⇒⇔]"
-    r"|\\(?:le|ge|leq|geq|lt|gt|ne|neq|not|leqq|geqq|leqslant|geqslant|ll|gg|sim|simeq|approx|equiv|cong|in|notin|ni"
-    r"|subset|subseteq|supset|supseteq|propto|to|mapsto|implies|iff|Rightarrow|Leftarrow|Leftrightarrow|coloneqq|doteq"
-    r"|prec|succ|preceq|succeq|perp|parallel)(?![A-Za-z])"
+#: Markup in which a relation sign is syntax, not words: an HTML tag (the words of its alt, title and
+#: aria-label stay), a link's destination, an attribute list or format field, a setext underline, a quote marker.
+_TAG = re.compile(r"<[A-Za-z/!?][^<>]*>")
+_READ_ATTR = re.compile(r"""\b(?:alt|title|aria-label)\s*=\s*(?:"([^"]*)"|'([^']*)')""")
+_MARKUP = re.compile(
+    r"\]\(\s*<?[^\s)>]*>?"  # [text](destination "title"): the title stays
+    r"|^[ \t]*\[[^\]\n]+\]:[ \t]*\S+"  # [label]: destination
+    r"|\{:?[ \t]*[#.:\w][^{}\n]*\}"  # { #id .class key=value }, {field}
+    r"|^[ \t]*(?:=+|-+)[ \t]*$"  # a setext heading's underline
+    r"|^(?:[ \t]*>)+"  # blockquote markers
+    r"|^[ \t]*-+8<-+[ \t].*$",  # a snippet to include (pymdownx.snippets); its own text is checked as a page
+    re.MULTILINE,
 )
+_ENTITY = re.compile(r"&(?:#[0-9]+|#[xX][0-9a-fA-F]+|[A-Za-z][A-Za-z0-9]*);")
 #: A paper number in link text: (3), (16a), (a.10).
 NUMBER = re.compile(r"\((?:[a-z]\.)?\d+[a-z]?\)")
 _OPEN = re.compile(r"^(?P<prefix>(?:[ \t]*>)*[ \t]*)(?P<fence>`{3,}|~{3,})[ \t]*(?P<info>[^\n]*?)[ \t]*$")
@@ -104,13 +116,8 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "ledger_more": frozenset({"n"}),
 }
 
+#: The reader-facing strings a page needs (the verdict words are not among them: litproof.verdict_words owns those).
 STRING_KEYS = (
-    "proved",
-    "refuted",
-    "unknown",
-    "error",
-    "definition",
-    "as_printed",
     "provided",
     "where",
     "for_every",
@@ -182,6 +189,12 @@ class PageContext:
     source_url: str | None = None
     used_by: dict[str, list[str]] = field(default_factory=dict)
     """For each id, the items that use it directly (:func:`litproof.ledger.used_by`)."""
+    classes: TexClasses | None = None
+    """Who decides which atoms are relations (MathJax, :mod:`litproof.texclass`); None: the repository's."""
+    language: str = "en"
+    """The language of the verdict words (:data:`litproof.verdict_words.WORDS`)."""
+    generated: bool = False
+    """A page the engine wrote (the ledger, the graphs): its math is checked, its words are the content's."""
 
     def s(self, key: str) -> str:
         """Return the reader-facing string ``key``."""
@@ -321,27 +334,119 @@ def _line_at(text: str, offset: int, first_line: int = 1) -> int:
     return first_line + text.count("\n", 0, offset)
 
 
-def _check_math(page: str, text: str, first_line: int, where: str) -> None:
-    """Refuse display math typed by hand, and inline math that states a relation."""
+def _decoded(text: str) -> str:
+    """Return ``text`` as a reader sees it: HTML entities decoded, compatibility forms (full-width ``＝``) folded."""
+    return unicodedata.normalize("NFKC", html.unescape(text))
+
+
+def _words_only(text: str, fragments: list[tuple[int, int]]) -> str:
+    """Return ``text`` with its math fragments and its markup blanked, offsets kept."""
+    chars = list(text)
+
+    def blank(a: int, b: int) -> None:
+        chars[a:b] = [c if c == "\n" else " " for c in chars[a:b]]
+
+    for a, b in fragments:
+        blank(a, b)
+    for m in _TAG.finditer(text):
+        keep = [(r.start(g), r.end(g)) for r in _READ_ATTR.finditer(m.group(0)) for g in (1, 2) if r.group(g)]
+        last = m.start()
+        for a, b in sorted(keep):
+            blank(last, m.start() + a)
+            last = m.start() + b
+        blank(last, m.end())
+    for m in _MARKUP.finditer("".join(chars)):
+        blank(m.start(), m.end())
+    return "".join(chars)
+
+
+def _is_sign(c: str) -> bool:
+    """Return True for a character that words hold only as a sign: a symbol or a mark, by Unicode's category."""
+    return unicodedata.category(c)[0] in "SM"
+
+
+def _relations_in_words(words: str, classes: TexClasses) -> list[tuple[int, str, str]]:
+    """Return ``(offset, as typed, as read)`` for each relation sign in ``words`` (an entity reads as what it means)."""
+    pieces = []
+    for m in re.finditer(rf"{_ENTITY.pattern}|[^\s]", words):
+        read = _decoded(m.group(0))
+        if read != m.group(0) or _is_sign(read[:1]):
+            pieces.append((m.start(), m.group(0), read))
+    relations = classes.relation_chars("".join(read for _, _, read in pieces))
+    return [(at, typed, c) for at, typed, read in pieces for c in read if c in relations and _is_sign(c)]
+
+
+def _named(c: str) -> str:
+    return f"U+{ord(c):04X} {unicodedata.name(c, 'no name')}"
+
+
+def _check_math(
+    page: str, text: str, first_line: int, where: str, classes: TexClasses | None = None, words: bool = True
+) -> None:
+    """Refuse display math typed by hand, and inline math or words that state a relation.
+
+    A relation is what TeX's class REL says, as MathJax decides it (:mod:`litproof.texclass`):
+    in inline math, any atom of that class; in the words, any symbol that is one, HTML
+    entities decoded first; between two formulas, any such sign, punctuation too (``$a$ : $b$``).
+    """
+    classes = classes or default_classes()
     m = DISPLAY.search(text)
     if m:
         line = _line_at(text, m.start(), first_line)
         what = f"display math typed by hand ({m.group(0)!r}) {where}"
         raise RenderError(page, line, f"{what}; show a checked claim in a claim block")
-    for m in INLINE.finditer(text):
-        group = 1 if m.group(1) is not None else 2
-        relation = RELATION.search(m.group(group))
-        if relation:
-            line = _line_at(text, m.start(group) + relation.start(), first_line)
-            what = f"inline math states a relation ({relation.group(0)!r} in {m.group(0)!r}) {where}"
-            raise RenderError(
-                page, line, f"{what}; inline math only names symbols: state it as a checked claim and link to it"
-            )
+    found = list(INLINE.finditer(text))
+    spans = [(m.start(), m.end()) for m in found]
+    tex = [m.group(1) if m.group(1) is not None else m.group(2) for m in found]
+    problems: list[tuple[int, str]] = []
+    try:
+        relations = classes.relations(_decoded(t) for t in tex)
+    except TexClassError as exc:
+        m = found[[_decoded(t) for t in tex].index(exc.tex)]
+        raise RenderError(page, _line_at(text, m.start(), first_line), f"{exc} {where}") from None
+    for m, body, rels in zip(found, tex, relations, strict=True):
+        rels = [(typed, c) for typed, c in rels if typed or _is_sign(c)]
+        if rels:
+            typed, c = rels[0]
+            shown = typed or c
+            at = body.find(shown) if body.find(shown) >= 0 else 0
+            what = f"inline math states a relation ({shown!r}, TeX class REL, in {m.group(0)!r}) {where}"
+            advice = "inline math only names symbols: state it as a checked claim and link to it"
+            problems.append((m.start(1 if m.group(1) is not None else 2) + at, f"{what}; {advice}"))
+    plain = _words_only(text, spans)
+    for at, typed, c in _relations_in_words(plain, classes) if words else []:
+        read = f" (read as {c!r})" if typed != c else ""
+        what = f"the words {where} type a relation sign, {typed!r}{read}, {_named(c)}, TeX class REL"
+        problems.append((at, f"{what}; say it in words, or state it as a checked claim and link to it"))
+    for (_, a), (b, _) in itertools.pairwise(spans if words else []):
+        if not any(ch.isalnum() for ch in _decoded(plain[a:b])):
+            signs = sorted(classes.relation_chars("".join(_decoded(text[a:b]).split())))
+            if signs:
+                what = f"a relation ({''.join(signs)!r}) is typed between two formulas {where}, {text[a:b]!r}"
+                problems.append((a, f"{what}; say it in words, or state it as a checked claim and link to it"))
+    if problems:
+        at, message = min(problems)
+        raise RenderError(page, _line_at(text, at, first_line), message)
 
 
-def check_prose(markdown: str, page: str, fences: list[Fence] | None = None) -> None:
-    """Apply the docs rule: the prose of a page types no display math, and its inline math only names symbols."""
-    _check_math(page, prose_of(markdown, fences), 1, "in the prose")
+def check_prose(
+    markdown: str,
+    page: str,
+    fences: list[Fence] | None = None,
+    classes: TexClasses | None = None,
+    words: bool = True,
+) -> None:
+    """Apply the docs rule: the prose of a page types no display math, and its inline math only names symbols.
+
+    With ``words`` (the default), its words type no relation sign either, and none
+    stands between two formulas.
+    """
+    _check_math(page, prose_of(markdown, fences), 1, "in the prose", classes, words)
+
+
+def check_words(text: str, source: str, line: int, where: str, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to words kept outside a page (a string of the strings file, a nav title)."""
+    _check_math(source, prose_of(text, []), line, where, classes)
 
 
 # -- pieces of a block -------------------------------------------------------------
@@ -366,21 +471,18 @@ def _inline_markdown(text: str) -> str:
 
 def _words(ctx: PageContext, text: str, line: int, where: str) -> str:
     """Return the words of a block row (a meaning, a caption), checked by the docs rule, then escaped."""
-    _check_math(ctx.page, text, line, where)
-    unicode_relation = re.search(r"[≤≥≠≈≡∈∉⊂⊆⊃⊇∼≃≅∝]", text)
-    if unicode_relation:
-        what = f"the words {where} state a relation ({unicode_relation.group(0)!r})"
-        raise RenderError(ctx.page, line, f"{what}; state it as a checked claim")
+    _check_math(ctx.page, text, line, where, ctx.classes)
     return _inline_markdown(text)
 
 
 def _badge(ctx: PageContext, item: Item, result: Result) -> str:
+    """Return an item's badge: its verdict's word from the engine's table, never from the strings file."""
     if isinstance(item, Definition):
-        return f'<span class="lp-badge lp-badge-defined">{ctx.s("definition")}</span>'
-    word = ctx.s(result.verdict.value.lower())
+        return f'<span class="lp-badge lp-badge-defined">{word(ctx.language, "definition")}</span>'
+    text = word(ctx.language, key_of(result.verdict))
     if item.as_printed and result.verdict == Verdict.REFUTED:
-        word = f"{word} · {ctx.s('as_printed')}"
-    return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{word}</span>'
+        text = f"{text} · {word(ctx.language, 'as_printed')}"
+    return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{text}</span>'
 
 
 _MARKS = {
@@ -400,7 +502,7 @@ def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
     if result is None:
         return ""
     verdict = result.verdict.value.lower()
-    title = html.escape(ctx.s("step_mark").format(n=n, verdict=ctx.s(verdict)), quote=True)
+    title = html.escape(ctx.s("step_mark").format(n=n, verdict=word(ctx.language, key_of(result.verdict))), quote=True)
     svg = (
         '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">'
         f"{_MARKS.get(verdict, _QUERY)}</svg>"
@@ -954,7 +1056,7 @@ _render_block = render_block
 def prepare_page(markdown: str, ctx: PageContext, fences: list[Fence] | None = None) -> str:
     """Apply the docs rule and rewrite claim links; the blocks stay fences for Markdown to hand over."""
     fences = scan_fences(markdown) if fences is None else fences
-    check_prose(markdown, ctx.page, fences)
+    check_prose(markdown, ctx.page, fences, ctx.classes, words=not ctx.generated)
     inside = {n for f in fences for n in range(f.start, f.end + 1)}
     lines = markdown.split("\n")
     for n, text in enumerate(lines, start=1):
