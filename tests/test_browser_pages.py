@@ -62,22 +62,37 @@ ALL_TEXT = """
 }
 """
 
-#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent)
+#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent); a step
+#: mark's verdict is the end of its title; the ledger's chips name a verdict's category
 BADGE_WORDS = """
-() => [...document.querySelectorAll('.lp-badge')].map(b => ({
-  cls: [...b.classList].filter(c => c.startsWith('lp-badge-')).join(' '),
-  text: b.textContent.replace(/\\s+/g, ' ').trim(),
-  id: (b.closest('[id]') || {}).id || '',
-}))
+() => {
+  const bare = (s) => (s || '').replace(/\\s+/g, ' ').trim();
+  const seen = (el, prefix, text) => ({
+    cls: [...el.classList].filter(c => c.startsWith(prefix) && c !== 'lp-ledger-cat')[0] || '',
+    text: bare(text),
+    id: (el.closest('[id]') || {}).id || '',
+  });
+  const all = (selector) => [...document.querySelectorAll(selector)];
+  return [
+    ...all('.lp-badge').map(b => seen(b, 'lp-badge-', b.textContent)),
+    ...all('a.lp-mark').map(m => seen(m, 'lp-mark-', (m.getAttribute('title') || '').replace(/^.*: /, ''))),
+    ...all('.lp-cat-proved, .lp-cat-printed').map(c => seen(c, 'lp-cat-', c.textContent)),
+  ];
+}
 """
-#: what a badge of each verdict class must say: written here, not read from the engine's table, so that a
-#: table or strings file edited to swap two words fails on the page
+#: what a badge (step mark, ledger chip) of each verdict class must say: written here, not read from the engine's
+#: table, so that a table or strings file edited to swap two words fails on the page
 BADGE_SAYS = {
     "lp-badge-proved": {"PROVED"},
     "lp-badge-refuted": {"REFUTED", "REFUTED · as printed"},
     "lp-badge-unknown": {"UNKNOWN"},
     "lp-badge-error": {"ERROR"},
     "lp-badge-defined": {"DEFINITION"},
+    "lp-mark-proved": {"PROVED"},
+    "lp-mark-refuted": {"REFUTED"},
+    "lp-mark-unknown": {"UNKNOWN"},
+    "lp-cat-proved": {"PROVED"},
+    "lp-cat-printed": {"REFUTED as printed"},
 }
 
 PROBE = """
@@ -361,7 +376,15 @@ def test_every_badge_says_its_own_verdict(probes):
             seen.add(b["cls"])
             if b["text"] not in BADGE_SAYS.get(b["cls"], set()):
                 wrong.setdefault(rel or "index", []).append(f"{b['id']}: {b['cls']} says {b['text']!r}")
-    assert {"lp-badge-proved", "lp-badge-refuted", "lp-badge-defined"} <= seen, f"badge classes found: {seen}"
+    found = {
+        "lp-badge-proved",
+        "lp-badge-refuted",
+        "lp-badge-defined",
+        "lp-mark-proved",
+        "lp-cat-proved",
+        "lp-cat-printed",
+    }
+    assert found <= seen, f"badge classes found: {seen}"
     assert not wrong, f"badges whose word is not their verdict's: { {k: v[:4] for k, v in wrong.items()} }"
 
 
