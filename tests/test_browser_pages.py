@@ -371,8 +371,9 @@ def test_every_badge_has_enough_contrast(probes):
 
 def test_every_badge_says_its_own_verdict(probes):
     wrong, seen = {}, set()
-    for (rel, _, _), p in probes.items():
-        for b in p["badgeWords"]:
+    pages = {rel: p["badgeWords"] for (rel, _, _), p in probes.items()}  # read once a page, the same in every look
+    for rel, badges in pages.items():
+        for b in badges:
             seen.add(b["cls"])
             if b["text"] not in BADGE_SAYS.get(b["cls"], set()):
                 wrong.setdefault(rel or "index", []).append(f"{b['id']}: {b['cls']} says {b['text']!r}")

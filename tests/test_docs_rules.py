@@ -9,6 +9,7 @@ tests below plant relations that no list of ours names, in every place Markdown 
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -19,7 +20,7 @@ from sympy import symbols
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.mkdocs_plugin import check_nav_titles, check_snippets, load_strings
 from litproof.render import PageContext, RenderError, check_prose, render_page
-from litproof.texclass import default_classes
+from litproof.texclass import TexClasses, default_classes
 from litproof.verify import Verifier
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
@@ -290,3 +291,19 @@ def test_soundness_docs_rule_relation_in_an_included_file(tmp_path):
     (tmp_path / "code.py").write_text("x = 1  # code may say anything\n", encoding="utf-8")
     with pytest.raises(RenderError, match=r"^part.md:3: the words in the prose type a relation sign, '='"):
         check_snippets(page, tmp_path)
+
+
+def test_mathjax_is_asked_once_per_fragment_and_version(tmp_path):
+    cache = tmp_path / "texclass.json"
+    first = TexClasses(default_classes().node_modules, cache)
+    assert first.relations(["a \\asymp b", "\\mathbf{K}"]) == [[("\\asymp", "≍")], []]
+    assert first.relation_chars("a≤b") == {"≤"}
+    first.close()
+    again = TexClasses(default_classes().node_modules, cache)
+    assert again.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and again.relation_chars("≤") == {"≤"}
+    assert again.started == 0, "a cached fragment started MathJax"
+    data = json.loads(cache.read_text(encoding="utf-8"))
+    cache.write_text(json.dumps(data | {"engine": "another MathJax"}), encoding="utf-8")
+    other = TexClasses(default_classes().node_modules, cache)
+    assert other.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and other.started == 1
+    other.close()

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
 
 
 def write_atomically(path: Path, text: str) -> None:
@@ -23,3 +25,17 @@ def write_atomically(path: Path, text: str) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def read_cache(path: Path | None, engine: str) -> dict[str, Any]:
+    """Return the JSON cache at ``path`` if it was written by ``engine`` (a digest of what made it), else ``{}``.
+
+    A missing, unreadable or half-written file, or one another engine wrote, reads as empty.
+    """
+    if path is None or not path.exists():
+        return {}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) and data.get("engine") == engine else {}

@@ -35,7 +35,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import IO
 
-from ._files import write_atomically
+from ._files import read_cache, write_atomically
 
 __all__ = ["MathError", "MathRenderer", "drop_speech_text", "find_math", "glyph_defs", "replace_math", "share_groups"]
 
@@ -92,17 +92,11 @@ class MathRenderer:
         ).hexdigest()
 
     def _load(self) -> None:
-        if self.cache is None or not self.cache.exists():
-            return
-        try:
-            data = json.loads(self.cache.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return
-        if data.get("engine") == self._engine():
-            self._stored = data.get("formulas", {})
-            self._drawn = data.get("graphs", {})
-            self.glyphs.update(data.get("glyphs", {}))
-            self.css = data.get("css", "")
+        data = read_cache(self.cache, self._engine())
+        self._stored = data.get("formulas", {})
+        self._drawn = data.get("graphs", {})
+        self.glyphs.update(data.get("glyphs", {}))
+        self.css = data.get("css", "")
 
     def save(self) -> None:
         """Write the formulas and graphs rendered or reused by this renderer (and no others) to the cache."""

@@ -34,7 +34,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import IO, Any
 
-from ._files import write_atomically
+from ._files import read_cache, write_atomically
 
 __all__ = ["TexClassError", "TexClasses", "default_classes"]
 
@@ -71,15 +71,9 @@ class TexClasses:
         return hashlib.sha256(json.dumps([SCRIPT.read_text(encoding="utf-8"), version]).encode()).hexdigest()
 
     def _load(self) -> None:
-        if self.cache is None or not self.cache.exists():
-            return
-        try:
-            data = json.loads(self.cache.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return
-        if data.get("engine") == self._engine():
-            self._fragments = data.get("fragments", {})
-            self._chars = data.get("chars", {})
+        data = read_cache(self.cache, self._engine())
+        self._fragments = data.get("fragments", {})
+        self._chars = data.get("chars", {})
 
     def save(self) -> None:
         """Write what MathJax said to the cache, if it said anything new."""
