@@ -8,7 +8,8 @@
 #   status   checked | corrected | departure | prose
 #   why      for prose-only rows, why there is nothing to check; otherwise a note
 #
-# Rendered by the ```sentences``` block of docs/reading.md; tests/test_errata.py checks it.
+# Rendered by the ```sentences``` block of docs/reading.md; tests/test_errata.py checks it. Loading the
+# content holds every label to it: the eq rows are the paper's numbers, a closed list (see litproof.numbering).
 
 # -- Equations for the pinhole camera ---------------------------------------------------
 
@@ -88,9 +89,10 @@
   status: departure
 - at: "§1, under (2)"
   section: pinhole
-  says: "The pixel width and height are assumed to differ."
-  ids: [dep-pixel-sizes-may-differ]
-  status: departure
+  says: "The pixel sizes along the two axes are taken to differ, which is why the aspect ratio enters (2)."
+  ids: [def-alpha, eq-2-v]
+  status: checked
+  why: "This is the paper's reason for the aspect ratio, not a slip. Every claim that involves the two sizes holds for any positive ones, equal ones included."
 - at: "§1, eq. (3)"
   section: pinhole
   eq: "(3)"
@@ -145,12 +147,12 @@
   status: departure
 - at: "§1, under (8)"
   section: pinhole
-  says: "A homogeneous image vector can be read as the set of points of that ray; the notes keep the form (7) so as not to lose constant factors."
+  says: "A homogeneous image vector can be read as the set of the points on that ray (or as one of them); the paper goes on with the form (7), to show which constant stands where and to keep the 'inessential' constant factors."
   status: prose
   why: "An interpretation and a choice of form; (8) is what is checked."
 - at: "§1, last paragraph"
   section: pinhole
-  says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no lens distortion."
+  says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no 'spherical' distortion of the lens, of the 'barrel' kind."
   ids: [principal-point]
   status: checked
   why: "The principal point can be checked; the other two assumptions are about the hardware, which the model leaves out."
@@ -165,7 +167,7 @@
   status: checked
 - at: "§2, eqs. (9)–(12)"
   section: fundamental
-  says: "The scene point is written with a bar, the paper's mark of a homogeneous vector."
+  says: "The scene point is written with a bar from (9) on, where (1)–(6) wrote it without one."
   ids: [dep-scene-point-bar]
   status: departure
 - at: "§2, eq. (10)"
@@ -217,7 +219,7 @@
   why: "True when the two columns are not parallel; the witness shows the condition is needed."
 - at: "§2, after (14)"
   section: fundamental
-  says: "It is done twice: a slow way with divisions, and a compact one without, since every division raises the question of a zero denominator."
+  says: "It is done twice: first in a way that shows a less prepared reader where each step comes from and why, then more compactly, by solving the vector equation without divisions, each of which raises the question of a zero denominator."
   status: prose
   why: "A plan of what follows."
 
@@ -498,6 +500,11 @@
   ids: [a4-swap-rows, a4-swap-cols, a4-repeat, a9-1]
   status: checked
   why: "The properties are checked, and (a.9) checks the product with c = 1; that the properties force a constant multiple is argued in words."
+- at: "App. A §4, under (a.4)"
+  section: appendix-a
+  says: "A swap of two indices, in either symbol, is a swap of two rows of the determinant."
+  ids: [dep-a4-rows-only, a4-swap-rows, a4-swap-cols]
+  status: departure
 - at: "App. A §4, eq. (a.5)"
   section: appendix-a
   eq: "(a.5)"

@@ -20,6 +20,7 @@ import hashlib
 import importlib
 import inspect
 import logging
+import posixpath
 import re
 import shutil
 import string
@@ -48,6 +49,7 @@ from .pages import (
     break_names_at_underscores,
     claim_entries,
     figure_alt_in_words,
+    name_search_dialog,
     unique_code_ids,
     unique_heading_ids,
 )
@@ -300,6 +302,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             id: ("" if src == page.file.src_uri else get_relative_url(self.page_urls[src], here))
             for id, src in self.shown.items()
         }
+        folder = posixpath.dirname(page.file.src_uri) or "."
+        sources = {
+            id: ("" if src == page.file.src_uri else posixpath.relpath(src, folder)) for id, src in self.shown.items()
+        }
         figure_url: dict[str, str] = {}
         for _, id, _ in scan_blocks(markdown):
             if isinstance(self.library.items.get(id), Figure):
@@ -313,6 +319,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             figure_url,
             source_url=self.source_url,
             used_by=self.used_by,
+            sources=sources,
             classes=self.classes,
             language=self.config.language,
             generated=page.file.generated_by is not None,
@@ -364,9 +371,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
     def on_post_page(self, output: str, page: Page, config: MkDocsConfig) -> str:
         """MkDocs ``post_page`` event: drop each formula's hidden words, which the search index has read.
 
-        The formula keeps its ``aria-label``.
+        The formula keeps its ``aria-label``. The theme's search dialog is given a name.
         """
-        return drop_speech_text(output)
+        return name_search_dialog(drop_speech_text(output))
 
     @event_priority(-50)  # after the theme's search plugin has written its index
     def on_post_build(self, config: MkDocsConfig) -> None:

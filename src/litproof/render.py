@@ -103,6 +103,7 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "step_mark": frozenset({"n", "verdict"}),
     "for_permutations": frozenset({"indices", "n"}),
     "jacobian_at": frozenset({"theta", "point", "blocks"}),
+    "declared_as": frozenset({"assumption"}),
     # the ledger, the graphs and the PDF edition (filter_shown is filled in by the ledger's script)
     "ledger_intro": frozenset({"graph", "seconds"}),
     "ledger_counts": frozenset({"definition", "figure", "printed", "proved", "total", "witness"}),
@@ -134,6 +135,9 @@ STRING_KEYS = (
     "falsifier_once",
     "hypotheses_used",
     "no_hypotheses",
+    "declared",
+    "declared_as",
+    "sizes",
     "source",
     "rerun",
     "counterexample",
@@ -189,6 +193,9 @@ class PageContext:
     source_url: str | None = None
     used_by: dict[str, list[str]] = field(default_factory=dict)
     """For each id, the items that use it directly (:func:`litproof.ledger.used_by`)."""
+    sources: dict[str, str] = field(default_factory=dict)
+    """For each id shown on another page, that page's Markdown file relative to this one (``pinhole.md``):
+    the target of a claim link in the prose, which MkDocs then resolves and checks, anchor included."""
     classes: TexClasses | None = None
     """Who decides which atoms are relations (MathJax, :mod:`litproof.texclass`); None: the repository's."""
     language: str = "en"
@@ -675,7 +682,48 @@ def _used_hypotheses(ctx: PageContext, item: Item) -> str:
         parts.append(f"{ctx.s('hypotheses_used')} " + ", ".join(_math(_relation(h)) for h in own))
     if carried:
         parts.append(f"{ctx.s('carried')} " + ", ".join(_math(_relation(h)) for h in carried))
+    parts += _declared(ctx, item)
     return "<p>" + ("; ".join(parts) if parts else ctx.s("no_hypotheses")) + "</p>"
+
+
+#: How a declared assumption reads as a condition: a relation to 0, or membership of a number set.
+_SIGNS = {
+    ("positive", True): ">",
+    ("negative", True): "<",
+    ("nonnegative", True): ">=",
+    ("nonpositive", True): "<=",
+    ("nonzero", True): "!=",
+    ("zero", True): "=",
+    ("positive", False): "<=",
+    ("negative", False): ">=",
+    ("zero", False): "!=",
+    ("nonzero", False): "=",
+}
+
+
+def _declared(ctx: PageContext, item: Item) -> list[str]:
+    """Return what the check may use without a hypothesis: the symbols' declared assumptions, the matrices' sizes."""
+    from sympy import Contains, Integer, S
+
+    scalars, matrices = ctx.library.declared(item)
+    sets = {"integer": S.Integers, "rational": S.Rationals, "natural": S.Naturals}
+    conditions = []
+    for leaf, key, value in scalars:
+        if (key, value) in _SIGNS:
+            conditions.append(_math(relation_latex(leaf, _SIGNS[key, value], Integer(0))))
+        elif value and key in sets:
+            conditions.append(_math(paper_latex(Contains(leaf, sets[key], evaluate=False))))
+        else:
+            words = ctx.s("declared_as").format(assumption=key if value else f"not {key}")
+            conditions.append(f"{_math(paper_latex(leaf))} {words}")
+    parts = [f"{ctx.s('declared')} " + ", ".join(conditions)] if conditions else []
+    shapes: dict[tuple[int, int], list[str]] = {}
+    for leaf in matrices:
+        shapes.setdefault((int(leaf.shape[0]), int(leaf.shape[1])), []).append(paper_latex(leaf))
+    if shapes:
+        sizes = (_math(rf"{', '.join(names)} \in \mathbb{{R}}^{{{n} \times {m}}}") for (n, m), names in shapes.items())
+        parts.append(f"{ctx.s('sizes')} " + ", ".join(sizes))
+    return parts
 
 
 def _proof(ctx: PageContext, item: Item, result: Result) -> str:
@@ -1099,7 +1147,8 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
                 what = f"link text {words!r} shows {number}, but {owner_id} is {labelled}"
                 raise RenderError(ctx.page, line, f"{what}; write [](claim:{id}) to print its label")
         words = words or _label(owner)
-        base = ctx.anchors.get(id) if id in ctx.anchors else ctx.anchors.get(owner.id, "")
+        links = ctx.sources or ctx.anchors
+        base = links.get(id) if id in links else links.get(owner.id, "")
         return f"[{words}]({base}#{anchor(id)})"
 
     return LINK.sub(swap, text)
