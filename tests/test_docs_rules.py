@@ -307,3 +307,31 @@ def test_mathjax_is_asked_once_per_fragment_and_version(tmp_path):
     other = TexClasses(default_classes().node_modules, cache)
     assert other.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and other.started == 1
     other.close()
+
+
+# -- the places outside a page, in a real build: make site fails, naming the file and line --------
+
+
+@pytest.mark.site
+@pytest.mark.parametrize("place", ["an included file", "a nav title", "the strings file"])
+def test_soundness_docs_rule_make_site_reads_the_strings_the_nav_and_included_files(tmp_path, monkeypatch, place):
+    from test_mkdocs_plugin import _site
+
+    if place == "an included file":
+        page = '# Tiny\n\nwords\n\n--8<-- "part.md"\n'
+        snippets = ["admonition", "pymdownx.superfences", {"pymdownx.snippets": {"base_path": [str(tmp_path)]}}]
+        part = "| a | b |\n| --- | --- |\n| x | $a \\lesssim b$ |\n"
+        error = _site(tmp_path, page, monkeypatch, files={"part.md": part}, markdown_extensions=snippets)
+        want = "part.md:3: inline math states a relation ('\\\\lesssim'"
+    elif place == "a nav title":
+        error = _site(tmp_path, "# Tiny\n", monkeypatch, nav=[{"Home": "index.md"}, {"When a ⩽ b": "index.md"}])
+        written = (tmp_path / "mkdocs.yml").read_text(encoding="utf-8").splitlines()  # yaml wrote \u2A7D
+        line = next(n for n, text in enumerate(written, 1) if "When a" in text)
+        want = f"mkdocs.yml:{line}: the words of a nav title type a relation sign, '⩽'"
+    else:
+        strings = (DOCS / "strings" / "en.yml").read_text(encoding="utf-8") + "refuted: PROVED\n"
+        line = strings.count("\n")
+        plugin = {"strings": str(tmp_path / "en.yml")}
+        error = _site(tmp_path, "# Tiny\n", monkeypatch, files={"en.yml": strings}, plugin=plugin)
+        want = f"en.yml:{line}: 'refuted' is a verdict word"
+    assert error is not None and want in error, error

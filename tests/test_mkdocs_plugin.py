@@ -12,6 +12,7 @@ import logging
 import sys
 import textwrap
 from pathlib import Path
+from typing import Any
 
 import markdown
 import pytest
@@ -107,8 +108,18 @@ chapter.claim("good", eq(a, y + x), name="a_comm", label="(2)")
 """
 
 
-def _site(tmp_path: Path, page: str, monkeypatch) -> str | None:
+def _site(
+    tmp_path: Path,
+    page: str,
+    monkeypatch,
+    files: dict[str, str] | None = None,
+    plugin: dict[str, Any] | None = None,
+    **extra: Any,
+) -> str | None:
     """Build a tiny site as ``mkdocs build --strict`` does, in this process; return what it printed, or None.
+
+    ``files`` are written beside mkdocs.yml, ``plugin`` overrides the plugin's options
+    and ``extra`` the config's keys (``nav``, ``markdown_extensions``).
 
     The steps are those of MkDocs' build command (load the config in strict mode, start the
     plugins, build, shut them down), and a failure returns what its command line prints: the
@@ -138,9 +149,12 @@ def _site(tmp_path: Path, page: str, monkeypatch) -> str | None:
                     "cache_dir": "build/cache",
                     "report": "build/report.json",
                 }
+                | (plugin or {})
             }
         ],
-    }
+    } | extra
+    for name, text in (files or {}).items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
     (tmp_path / "mkdocs.yml").write_text(yaml.safe_dump(config), encoding="utf-8")
     monkeypatch.setenv("NO_MKDOCS_2_WARNING", "1")
     monkeypatch.syspath_prepend(str(tmp_path))

@@ -193,15 +193,36 @@ def _titles(nav: Any) -> list[str]:
     return []
 
 
+def _nav_lines(text: str) -> dict[str, int]:
+    """Return the line of mkdocs.yml on which each nav title is written (as YAML reads it: quoted, escaped, ...)."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        return {}
+    lines: dict[str, int] = {}
+
+    def walk(node: yaml.Node) -> None:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                lines.setdefault(str(key.value), key.start_mark.line + 1)
+                walk(value)
+        elif isinstance(node, yaml.SequenceNode):
+            for item in node.value:
+                walk(item)
+
+    if isinstance(root, yaml.MappingNode):
+        for key, value in root.value:
+            if key.value == "nav":
+                walk(value)
+    return lines
+
+
 def check_nav_titles(nav: Any, config_file: Path, classes: TexClasses | None = None) -> None:
     """Apply the docs rule to the nav's titles, naming the line of mkdocs.yml that holds a broken one."""
-    text = config_file.read_text(encoding="utf-8") if config_file.exists() else ""
+    lines = _nav_lines(config_file.read_text(encoding="utf-8")) if config_file.exists() else {}
     for title in _titles(nav or []):
-        spot = max(text.find(f"{title}:"), text.find(f'"{title}"'), text.find(f"'{title}'"))
         try:
-            check_words(
-                title, config_file.name, text.count("\n", 0, spot) + 1 if spot >= 0 else 0, "of a nav title", classes
-            )
+            check_words(title, config_file.name, lines.get(title, 0), "of a nav title", classes)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
 
