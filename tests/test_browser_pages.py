@@ -24,7 +24,7 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 import pytest
-from test_browser import RAW_TEX, SHOTS, site_pages
+from test_browser import RAW_TEX, ROOT, SHOTS, site_pages
 
 WIDTHS = (390, 1280)
 SCHEMES = ("light", "dark")
@@ -35,6 +35,25 @@ SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
 #: the order the page is looked at in: one scheme at both widths, then the other at both, so that the
 #: palette switches once a page (each switch restyles the whole page, about a second on the longest ones)
 LOOKS = ((SCHEMES[0], max(WIDTHS)), (SCHEMES[0], min(WIDTHS)), (SCHEMES[1], min(WIDTHS)), (SCHEMES[1], max(WIDTHS)))
+#: axe-core, from the npm lock: the accessibility rules every page must pass, in each look
+AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
+#: the impacts that fail the pass (axe's scale: minor, moderate, serious, critical)
+AXE_FAILS = ("serious", "critical")
+REACHABLE = "w => document.documentElement.getAttribute('data-lp-reachable') === String(w)"
+AXE_RUN = """
+async (fails) => {
+  const result = await axe.run(document, {resultTypes: ['violations']});
+  return result.violations.filter(v => fails.includes(v.impact)).map(v => ({
+    rule: v.id, impact: v.impact, help: v.help,
+    nodes: v.nodes.slice(0, 3).map(n => {
+      const why = (n.failureSummary || '').split('\\n')[1] || '';
+      return n.target.join(' ') + ': ' + why.trim();
+    }),
+    count: v.nodes.length,
+  }));
+}
+"""
+
 MAX_PAGE_BYTES = 500 * 1024
 #: JPEG cannot hold an image taller than this; a taller page is saved as PNG
 JPEG_MAX = 65_000
@@ -215,6 +234,7 @@ def probes(built_site, server, _one_tab, shot_pages):
     every request the page made is in the log.
     """
     SHOTS.mkdir(parents=True, exist_ok=True)
+    axe_source = AXE.read_text(encoding="utf-8")
     seen = {}
     # one tab goes from page to page, as a reader's does: a new tab for each page cost a third of the
     # pass's CPU (a renderer started, and the theme's scripts compiled, afresh each time); it is the
@@ -235,10 +255,13 @@ def probes(built_site, server, _one_tab, shot_pages):
             # page before it ended in: that scheme's two looks come first, and the palette switches once
             loaded = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
             looks = sorted(LOOKS, key=lambda look: PALETTE[look[0]] != loaded)
+            page.add_script_tag(content=axe_source)  # inline: the page requests nothing for it
             for scheme, width in looks:
                 page.set_viewport_size({"width": width, "height": 900})
                 _palette(page, scheme)
                 page.evaluate(SETTLE)
+                # the site's script marks the boxes that scroll at this width (and makes them focusable)
+                page.wait_for_function(REACHABLE, arg=width)
                 p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
                 p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
                 if (scheme, width) == looks[0]:  # what the page holds, the same in every look
@@ -246,6 +269,7 @@ def probes(built_site, server, _one_tab, shot_pages):
                     badge_words = page.evaluate(BADGE_WORDS)
                 p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
                 p["badgeWords"] = badge_words
+                p["axe"] = page.evaluate(AXE_RUN, list(AXE_FAILS))
                 seen[rel, width, scheme] = p
                 if (scheme, width) in SHOTS_OF and rel in shot_pages:
                     tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
@@ -350,6 +374,17 @@ def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, tab
     # the role and name the ARIA rules give it, looked up inside its claim block: looked up over the
     # whole page, a name was computed for every element of the page
     assert page.locator("#eq-7").get_by_role("img", name=label, exact=True).count() >= 1
+
+
+def test_axe_finds_nothing_serious_on_any_page(probes):
+    found = {}
+    for (rel, width, scheme), p in probes.items():
+        for v in p["axe"]:
+            found.setdefault(f"{_name(rel)} ({scheme}, {width} px)", []).append(
+                f"{v['rule']} ({v['impact']}, {v['count']}x: {v['help']}): " + "; ".join(v["nodes"])
+            )
+    report = "\n".join(f"{page}:\n  " + "\n  ".join(lines) for page, lines in sorted(found.items()))
+    assert not found, f"axe-core {AXE_FAILS} findings:\n{report}"
 
 
 def test_no_id_repeats_on_a_page(probes):

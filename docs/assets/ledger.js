@@ -80,6 +80,8 @@
         }
       }
     });
+    // the width the marks were last set for: a test waits for it after resizing the page
+    document.documentElement.setAttribute("data-lp-reachable", String(window.innerWidth));
   }
 
   function start() {
@@ -90,8 +92,8 @@
     document.addEventListener("toggle", reachable, true); // a drawer that opens may hold a wide formula
     var pending = 0;
     window.addEventListener("resize", function () {
-      clearTimeout(pending);
-      pending = setTimeout(reachable, 150);
+      cancelAnimationFrame(pending);
+      pending = requestAnimationFrame(reachable); // once a frame, however many resize events it had
     });
   }
 
