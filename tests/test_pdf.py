@@ -9,14 +9,19 @@ vector path of every formula in Python.
 from __future__ import annotations
 
 import concurrent.futures
+import html
+import html.parser
 import json
+import math
 import re
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pypdfium2
+import pytest
 import yaml
 
-from litproof.pdf import build_pdf, load_chapters
+from litproof.pdf import PdfResult, build_pdf, load_chapters
 from litproof.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,18 +33,30 @@ def _page_texts(path: Path) -> list[str]:
     return [re.sub(r"\s+", " ", page.get_textpage().get_text_bounded()) for page in pypdfium2.PdfDocument(str(path))]
 
 
-def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(built_site, tmp_path, browser):
+@dataclass
+class Printed:
+    """The book as the PDF tests read it: one print for the module (a print costs about fifteen core-seconds)."""
+
+    result: PdfResult
+    source: Path
+    """The HTML document Chromium printed (build_pdf's ``work_dir/notes.html``)."""
+    strings: dict[str, str]
+
+
+@pytest.fixture(scope="module")
+def printed(built_site, tmp_path_factory, browser) -> Printed:
+    """Print the book once for the module, as make pdf does, in the run's Chromium (tests/conftest.py)."""
+    work = tmp_path_factory.mktemp("pdf")
     strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
     remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
     result = build_pdf(
-        ROOT / "mkdocs.yml",
-        built_site,
-        tmp_path / "notes.pdf",
-        strings,
-        work_dir=tmp_path,
-        remember=remember,
-        browser=browser,  # the run's Chromium (tests/conftest.py); the stale-map test starts one, as make pdf does
+        ROOT / "mkdocs.yml", built_site, work / "notes.pdf", strings, work_dir=work, remember=remember, browser=browser
     )
+    return Printed(result, work / "notes.html", strings)
+
+
+def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(printed, built_site):
+    result, strings = printed.result, printed.strings
     pages = _page_texts(result.path)
     text = " ".join(pages)
     chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
@@ -103,3 +120,259 @@ def test_a_stale_remembered_page_map_is_printed_over_until_its_numbers_stand_sti
         config, site, tmp_path / "again.pdf", strings, work_dir=tmp_path, remember=remember, browser=browser
     )
     assert again.passes == 1 and again.chapter_pages == stale.chapter_pages
+
+
+_Matrix = tuple[float, float, float, float, float, float]
+_IDENTITY: _Matrix = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+_STEP = re.compile(r"([a-zA-Z]+)\s*\(([^)]*)\)")
+
+
+@dataclass
+class _Node:
+    tag: str
+    attrs: dict[str, str]
+    children: list[_Node] = field(default_factory=list)
+    text: str = ""
+
+
+@dataclass
+class _Formula:
+    where: str
+    name: str
+    roots: list[_Node]
+
+
+class _Svg(html.parser.HTMLParser):
+    """Every formula of a document (its SVG trees) and every SVG element with an id (the first of each id)."""
+
+    def __init__(self, scope: str) -> None:
+        super().__init__(convert_charrefs=True)
+        self.scope = scope  # "article": the web page's content; "section": the book's chapters
+        self.where = ""
+        self.ids: dict[str, _Node] = {}
+        self.formulas: list[_Formula] = []
+        self.open: list[_Node] = []
+        self.formula: _Formula | None = None
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        a = {k: v or "" for k, v in attrs}
+        if tag == "article" and self.scope == "article":
+            self.where = "article"
+        elif tag == "section" and self.scope == "section" and a.get("id", "").startswith("ch-"):
+            self.where = a["id"]
+        elif tag == "mjx-container" and self.where:
+            self.formula = _Formula(self.where, a.get("aria-label", ""), [])
+            self.formulas.append(self.formula)
+        if tag != "svg" and not self.open:
+            return
+        node = _Node(tag, a)
+        if self.open:
+            self.open[-1].children.append(node)
+        elif self.formula is not None:
+            self.formula.roots.append(node)
+        self.ids.setdefault(a.get("id", ""), node)
+        self.open.append(node)
+
+    def handle_endtag(self, tag: str) -> None:
+        if self.open and self.open[-1].tag == tag:
+            self.open.pop()
+        elif tag == "mjx-container":
+            self.formula = None
+        elif tag == "article" and self.scope == "article":
+            self.where = ""
+
+    def handle_data(self, data: str) -> None:
+        if self.open:
+            self.open[-1].text += data
+
+
+def _mul(m: _Matrix, n: _Matrix) -> _Matrix:
+    a, b, c, d, e, f = m
+    p, q, r, s, t, u = n
+    return (a * p + c * q, b * p + d * q, a * r + c * s, b * r + d * s, a * t + c * u + e, b * t + d * u + f)
+
+
+def _transform(text: str) -> _Matrix:
+    """The affine matrix of an SVG transform attribute (translate, scale, matrix, rotate)."""
+    m = _IDENTITY
+    for op, args in _STEP.findall(text):
+        v = [float(x) for x in re.split(r"[\s,]+", args.strip()) if x]
+        if op == "translate":
+            step = (1.0, 0.0, 0.0, 1.0, v[0], v[1] if len(v) > 1 else 0.0)
+        elif op == "scale":
+            step = (v[0], 0.0, 0.0, v[1] if len(v) > 1 else v[0], 0.0, 0.0)
+        elif op == "matrix":
+            step = (v[0], v[1], v[2], v[3], v[4], v[5])
+        elif op == "rotate":
+            c, s = math.cos(math.radians(v[0])), math.sin(math.radians(v[0]))
+            cx, cy = (v[1], v[2]) if len(v) == 3 else (0.0, 0.0)
+            step = _mul(_mul((1, 0, 0, 1, cx, cy), (c, s, -s, c, 0, 0)), (1, 0, 0, 1, -cx, -cy))
+        else:
+            raise ValueError(f"transform {op}({args}) is not read by this test")
+        m = _mul(m, step)
+    return m
+
+
+def _round(m: _Matrix) -> tuple[float, ...]:
+    return tuple(round(x, 3) + 0.0 for x in m)
+
+
+_SKIP = {"id", "transform", "href", "xlink:href"}
+
+
+def _drawn(f: _Formula, ids: dict[str, _Node]) -> list[tuple]:
+    """Return what a formula draws: each leaf (path, rect, text, ...) with its own attributes, its chain of
+    viewports and composed transforms, and the paint it inherits; a <use> followed to what it names."""
+    out: list[tuple] = []
+
+    def walk(node: _Node, chain: tuple, m: _Matrix, paint: tuple, trail: tuple[str, ...]) -> None:
+        own = tuple(sorted((k, v) for k, v in node.attrs.items() if k not in _SKIP and not k.startswith("data-")))
+        if node.tag == "svg":
+            chain, m = (*chain, _round(m), own), _IDENTITY
+        m = _mul(m, _transform(node.attrs.get("transform", "")))
+        if node.tag == "use":
+            ref = node.attrs.get("href") or node.attrs.get("xlink:href") or ""
+            m = _mul(m, (1, 0, 0, 1, float(node.attrs.get("x", 0)), float(node.attrs.get("y", 0))))
+            target = ids.get(ref[1:]) if ref.startswith("#") else None
+            if target is None or ref in trail:
+                out.append(("unresolved <use>", ref, chain))
+                return
+            walk(target, chain, m, (*paint, own), (*trail, ref))
+        elif node.tag in ("g", "svg", "defs", "symbol"):
+            for child in node.children:
+                walk(child, chain, m, (*paint, own) if node.tag == "g" else paint, trail)
+        else:
+            out.append((node.tag, own, node.text, (*chain, _round(m)), paint))
+
+    for root in f.roots:
+        walk(root, (), _IDENTITY, (), ())
+    return out
+
+
+def _formulas(document: str, scope: str) -> tuple[list[_Formula], dict[str, _Node]]:
+    reader = _Svg(scope)
+    reader.feed(document)
+    reader.close()
+    return reader.formulas, reader.ids
+
+
+def _leaf(leaf: tuple) -> str:
+    """A drawn leaf in a few words: its element, the start of its outline, where it lands."""
+    tag, own, *rest = leaf
+    attrs = ", ".join(f"{k}={v[:40]!r}" for k, v in own) if isinstance(own, tuple) else str(own)
+    return f"<{tag} {attrs}> at {rest[-2][-1] if len(rest) >= 2 else rest}"
+
+
+def _difference(web: list[tuple], book: list[tuple]) -> str:
+    """Say where two drawings part: the first leaf that differs, or which one draws more."""
+    for n, (w, b) in enumerate(zip(web, book, strict=False)):
+        if w != b:
+            return f"leaf {n + 1} of {len(web)}: the web page draws {_leaf(w)}; the book {_leaf(b)}"
+    return f"the web page draws {len(web)} leaves, the book {len(book)}"
+
+
+def test_every_formula_of_the_book_draws_what_its_web_page_draws(printed, built_site):
+    """Follow every <use> of every formula, in the document Chromium printed and on the web page, to the
+    paths it draws (each with its viewports and composed transforms): they must be the same.
+
+    Each page numbers its shared glyph groups from ms-1; a book that keeps one definition of each id
+    draws the others' groups (907 of 1,308 formulas before the fix).
+    """
+    chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
+    book, book_ids = _formulas(printed.source.read_text(encoding="utf-8"), "section")
+    differ: list[str] = []
+    total = 0
+    for chapter in chapters:
+        web, web_ids = _formulas((built_site / chapter.url / "index.html").read_text(encoding="utf-8"), "article")
+        ours = [f for f in book if f.where == f"ch-{chapter.slug}"]
+        assert len(ours) == len(web), f"{chapter.title}: the book holds {len(ours)} formulas, the web page {len(web)}"
+        for n, (w, b) in enumerate(zip(web, ours, strict=True)):
+            total += 1
+            if w.name != b.name:
+                differ.append(f"{chapter.title}, formula {n + 1}: named {b.name!r}, on the web page {w.name!r}")
+                continue
+            seen, drawn = _drawn(w, web_ids), _drawn(b, book_ids)
+            if seen != drawn:
+                differ.append(f"{chapter.title}, formula {n + 1} ({w.name!r}): {_difference(seen, drawn)}")
+    assert total > 1000, f"only {total} formulas found in the book"
+    if differ:
+        chapters_hit = sorted({d.split(", formula")[0] for d in differ})
+        pytest.fail(
+            f"{len(differ)} of {total} formulas of the book ({printed.source}) differ from their web page, in "
+            + "; ".join(f"{c} ({sum(d.startswith(c + ',') for d in differ)})" for c in chapters_hit)
+            + ":\n"
+            + "\n".join(differ[:6]),
+            pytrace=False,
+        )
+
+
+def test_pdf_names_its_title_subject_and_language_and_its_bookmarks_keep_their_spaces(printed, built_site):
+    from pypdf import PdfReader
+
+    config = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8").split("\ntheme:")[0])
+    reader = PdfReader(str(printed.result.path))
+    info = reader.metadata or {}
+    assert info.get("/Title") == config["site_name"], info
+    assert info.get("/Subject") == config["site_description"], info
+    assert reader.trailer["/Root"].get("/Lang") == "en", "the catalog names no /Lang"
+    chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
+    headings = {config["site_name"]} | {
+        re.sub(r"\s+", " ", re.sub(r"<[^>]+>", "", h)).replace("¶", "").strip()
+        for c in chapters
+        for h in re.findall(r"<h[1-6][^>]*>(.*?)</h[1-6]>", c.html, re.DOTALL)
+    }
+
+    def titles(items: list) -> list[str]:
+        return [t for item in items for t in (titles(item) if isinstance(item, list) else [item.title])]
+
+    bookmarks = titles(reader.outline)
+    assert bookmarks[0] == config["site_name"], bookmarks[:2]
+    squeezed = {re.sub(r"\s+", "", h): h for h in headings}
+    lost = [b for b in bookmarks if b not in headings and re.sub(r"\s+", "", b) in squeezed]
+    assert not lost, f"bookmarks that lost a space of their heading: {lost}"
+    assert len(bookmarks) > 60
+
+
+def _chars(page: pypdfium2.PdfPage) -> tuple[str, pypdfium2.PdfTextPage]:
+    """Return a page's text, one character for each of PDFium's characters (so an index is a char box)."""
+    text = page.get_textpage()
+    chars = "".join(chr(pypdfium2.raw.FPDFText_GetUnicode(text, i)) for i in range(text.count_chars()))
+    return chars, text
+
+
+def _middle(text: pypdfium2.PdfTextPage, start: int, end: int) -> float:
+    """The height on the page (in points, from the bottom) of the middle of the characters start..end."""
+    boxes = [text.get_charbox(i) for i in range(start, end)]
+    return (min(b[1] for b in boxes) + max(b[3] for b in boxes)) / 2
+
+
+def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(printed, built_site):
+    """Search finds a formula by its words: the name a screen reader says on the web page is in the PDF's text,
+    on the page of the formula and level with its equation number (both twins are laid across its middle)."""
+    chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
+    tagged = []  # (chapter, number, name) of each numbered formula, as its web page names it
+    for chapter in chapters:
+        page = (built_site / chapter.url / "index.html").read_text(encoding="utf-8")
+        for name, label in re.findall(
+            r'<mjx-container [^>]*?aria-label="([^"]*)"[^>]*display="true"[^>]*>'
+            r'(?:(?!</mjx-container>).)*?data-eqn="([^"]*)"',
+            page,
+            re.DOTALL,
+        ):
+            number = html.unescape(label).replace("_", " ")  # MathJax's id for the label: its spaces made _
+            tagged.append((chapter.title, number if number.startswith("(") else f"({number})", html.unescape(name)))
+    assert len(tagged) >= 80, tagged
+    pages = [_chars(p) for p in pypdfium2.PdfDocument(str(printed.result.path))]
+    missing = []
+    for title, number, name in tagged:
+        pattern = re.compile(r"\s+".join(re.escape(w) for w in name.split()))
+        near = False
+        for chars, text in pages:
+            for m in pattern.finditer(chars):
+                level = _middle(text, m.start(), m.end())
+                tags = [t.start() for t in re.finditer(re.escape(number), chars)]
+                if any(abs(_middle(text, t, t + len(number)) - level) < 3 for t in tags):
+                    near = True
+        if not near:
+            missing.append(f"{title}, formula {number}: {name!r}")
+    assert not missing, "the PDF's text holds no name level with the formula's number for:\n" + "\n".join(missing)

@@ -17,7 +17,18 @@ back and must stand still).
 
 Chromium prints the paper's equation numbers inside the formulas' SVG, as
 vectors. So that they can also be searched and copied, each one gets an
-invisible text twin laid over it (as a scanned book's text layer is).
+invisible text twin laid over it (as a scanned book's text layer is), and so
+does each formula: its accessible name (the words a screen reader says, the
+web page's ``aria-label``), in small transparent type across its middle, so
+that a reader's search for "fundamental" or "bold F" lands on the formulas too.
+
+The pages number the definitions their formulas draw from (glyphs, groups of
+glyphs) each from one, so one id names different drawings on different pages;
+:func:`book_html` gives each chapter's definitions their own names in the book
+and points its ``<use>`` elements at them, sharing only a definition that is
+the same drawing as the one the book already holds under that id. After the
+last print, pypdf writes the document's title, subject and language, and puts
+back the spaces Chromium drops from a bookmark whose heading wrapped.
 """
 
 from __future__ import annotations
@@ -43,12 +54,20 @@ __all__ = ["Chapter", "PdfResult", "book_html", "build_pdf", "load_chapters"]
 
 _ARTICLE = re.compile(r'<article class="md-content__inner md-typeset">(.*?)</article>', re.DOTALL)
 _HEADERLINK = re.compile(r'<a class="headerlink"[^>]*>.*?</a>', re.DOTALL)
-_ID = re.compile(r'\bid="((?!MJX-)[^"]+)"')  # MathJax's glyph ids name the glyph: the same on every page
+_ID = re.compile(r'\bid="([^"]+)"')
+_DEFS = re.compile(r'<svg class="lp-glyphs"[^>]*><defs>(.*?)</defs></svg>', re.DOTALL)
+_DEF = re.compile(r'<path id="([^"]+)"[^>]*>(?:</path>)?|<g id="([^"]+)">(?:(?!<g[ >]).)*?</g>', re.DOTALL)
+_REF = re.compile(r'(<use\b[^>]*?\bhref="#|url\(#)([^")]+)')  # what a drawing uses (links are _HREF's)
 _HREF = re.compile(r'<a ([^>]*?)href="([^"]*)"([^>]*)>(.*?)</a>', re.DOTALL)
 _SRC = re.compile(r'(<img [^>]*?src=")([^"]+)(")')
 _H1 = re.compile(r"<h1[^>]*>(.*?)</h1>", re.DOTALL)
 _H2 = re.compile(r'<h2 id="([^"]+)"[^>]*>(.*?)</h2>', re.DOTALL)
-_TAG = re.compile(r'(<mjx-container [^>]*display="true"[^>]*>)(<svg .*?data-latex="[^"]*?\\tag\{([^}]*)\})')
+# a display formula and the paper's number it carries (MathJax's label group, <g data-eqn="24">)
+_TAG = re.compile(
+    r'(<mjx-container [^>]*display="true"[^>]*>)((?:(?!</mjx-container>).)*?data-eqn="([^"]*)")', re.DOTALL
+)
+_NAMED = re.compile(r'<mjx-container [^>]*?aria-label="([^"]*)"[^>]*>')
+_HEADING = re.compile(r"<h[1-6][^>]*>(.*?)</h[1-6]>", re.DOTALL)
 _STYLES = re.compile(r'<link rel="stylesheet" href="([^"]+)"')
 
 
@@ -128,14 +147,8 @@ def book_html(
     """Return the whole book as one HTML document; ``pages`` gives the page of each id, once known."""
     pages = pages if pages is not None else {}
     urls = {c.url: c for c in chapters}
-    seen: set[str] = set()
-    rename: dict[tuple[str, str], str] = {}
-    for c in chapters:
-        for id in _ID.findall(c.html):
-            new = id if id not in seen else f"{c.slug}--{id}"
-            rename[(c.url, id)] = new
-            seen.add(new)
-    body = [_chapter_section(c, site_dir, urls, rename, pages, strings) for c in chapters]
+    rename, shared = _renames(chapters)
+    body = [_chapter_section(c, site_dir, urls, rename, shared, pages, strings) for c in chapters]
     toc = "".join(_toc_entry(c, rename, pages) for c in chapters)
     styles = "".join(f'<link rel="stylesheet" href="{html.escape(s)}">' for s in _styles(site_dir, chapters[0].url))
     return (
@@ -149,26 +162,105 @@ def book_html(
     )
 
 
+def _renames(chapters: list[Chapter]) -> tuple[dict[tuple[str, str], str], set[tuple[str, str]]]:
+    """Return the book's name for each id of each chapter (its own, unless an earlier chapter holds it), and the copies.
+
+    Each page numbers its formulas' shared definitions (MathJax's glyphs ``mj-*``, the groups
+    of glyphs ``ms-N`` that :func:`litproof.mathjax.share_groups` makes) on its own, so the same
+    id names another drawing on another page. A definition keeps its name only where it is
+    the same drawing as the one the book already holds under it: the same markup, once the
+    ids it uses are the book's names too: such a copy is returned, and :func:`_chapter_section`
+    drops it. Any other id that an earlier chapter holds is renamed ``<chapter>--<id>``.
+    """
+    held: dict[str, str] = {}  # the book's ids so far: a definition's markup (in the book's names), else ""
+    rename: dict[tuple[str, str], str] = {}
+    copies: set[tuple[str, str]] = set()
+    for c in chapters:
+        names = _Names(c, _definitions(c.html), held)
+        for id in _ID.findall(c.html):
+            rename[(c.url, id)] = names.of(id)
+        copies.update((c.url, id) for id in names.copies)
+    return rename, copies
+
+
+@dataclass
+class _Names:
+    """The book's names for one chapter's ids, given the ids the book already ``held`` (which it adds to)."""
+
+    chapter: Chapter
+    defs: Mapping[str, str]
+    held: dict[str, str]
+    own: dict[str, str] = field(default_factory=dict)
+    copies: set[str] = field(default_factory=set)
+
+    def of(self, id: str, trail: tuple[str, ...] = ()) -> str:
+        """Return the book's name for ``id``, deciding it (and the names of the ids its definition uses) once."""
+        if id in self.own:
+            return self.own[id]
+        markup = self.defs.get(id)
+        if markup is not None and id not in trail:
+            markup = _REF.sub(lambda m: m.group(1) + self.of(m.group(2), (*trail, id)), markup)
+            if self.held.get(id) == markup:  # the very drawing the book already holds: share it
+                self.own[id] = id
+                self.copies.add(id)
+                return id
+        new, n = id, 1
+        while new in self.held:
+            n += 1
+            new = f"{self.chapter.slug}--{id}" + (f"-{n}" if n > 2 else "")
+        self.held[new] = _ID.sub(f'id="{new}"', markup, count=1) if markup is not None else ""
+        self.own[id] = new
+        return new
+
+
+def _definitions(page: str) -> dict[str, str]:
+    """Return the page's shared definitions (its hidden glyph ``<svg>``) by id; {} when some cannot be read."""
+    m = _DEFS.search(page)
+    if not m:
+        return {}
+    items = {(d.group(1) or d.group(2)): d.group(0) for d in _DEF.finditer(m.group(1))}
+    return items if not _DEF.sub("", m.group(1)) else {}  # markup we cannot read: share nothing
+
+
 def _chapter_section(
     c: Chapter,
     site_dir: Path,
     urls: Mapping[str, Chapter],
     rename: Mapping[tuple[str, str], str],
+    shared: set[tuple[str, str]],
     pages: Mapping[str, int],
     strings: Mapping[str, str],
 ) -> str:
     """Return one chapter of the book: its ids renamed, its drawers open, its images and links pointing home."""
     base = (site_dir / c.url).as_uri() + "/"
     text = _HEADERLINK.sub("", c.html)
+    defs = _DEFS.search(text)
+    if defs:  # a definition the book already holds (the same drawing under the same id) is drawn from there
+        kept = _DEF.sub(lambda m: "" if (c.url, m.group(1) or m.group(2)) in shared else m.group(0), defs.group(1))
+        text = text[: defs.start(1)] + kept + text[defs.end(1) :]
     text = _ID.sub(lambda m: f'id="{rename[(c.url, m.group(1))]}"', text)
+    text = _REF.sub(lambda m: m.group(1) + rename.get((c.url, m.group(2)), m.group(2)), text)
     text = text.replace("<details ", "<details open ")
     text = _SRC.sub(lambda m: m.group(1) + urljoin(base, m.group(2)) + m.group(3), text)
     text = _HREF.sub(lambda m: _link(m, c, urls, rename, pages, strings), text)
     text = _TAG.sub(
-        lambda m: f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">({m.group(3)})</span>{m.group(2)}',
+        lambda m: (
+            f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">{_tag_words(m.group(3))}</span>{m.group(2)}'
+        ),
         text,
     )
+    text = _NAMED.sub(lambda m: f'{m.group(0)}<span class="lp-print-name" aria-hidden="true">{m.group(1)}</span>', text)
     return f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>'
+
+
+def _tag_words(number: str) -> str:
+    r"""Return the words a formula's number prints: ``(6a)`` for ``\tag{6a}``, a ``\tag*`` label as it is.
+
+    MathJax keeps the number in the label's id, its spaces made ``_``; a starred label such as
+    "(6), as printed" brings its own brackets.
+    """
+    words = html.unescape(number).replace("_", " ")
+    return html.escape(words if words.startswith("(") else f"({words})")
 
 
 def _toc_entry(c: Chapter, rename: Mapping[tuple[str, str], str], pages: Mapping[str, int]) -> str:
@@ -236,9 +328,13 @@ body {
 .md-typeset a { color: #283593; text-decoration: none; }
 .lp-pageref { color: #666; font-size: .85em; white-space: nowrap; }
 .lp-pn { display: inline-block; min-width: 3ch; font-variant-numeric: tabular-nums; text-align: right; }
-mjx-container[jax="SVG"][display="true"] { position: relative; }
+mjx-container[jax="SVG"] { position: relative; }
 .lp-print-tag {
   position: absolute; right: 0; top: 50%; transform: translateY(-50%); color: transparent; font-size: .9em;
+}
+.lp-print-name {
+  position: absolute; left: 0; right: 0; top: 50%; transform: translateY(-50%); color: transparent;
+  font-size: 2.5px; line-height: 1; text-align: center; white-space: normal; font-weight: normal;
 }
 details.lp-proof > summary::before, details.lp-proof > summary::after { display: none; }
 .md-typeset details { break-inside: auto; }
@@ -278,6 +374,45 @@ def _destinations(path: Path) -> tuple[dict[str, int], int]:
         if number is not None:  # a destination without a page
             out[name.lstrip("/")] = number + 1
     return out, len(reader.pages)
+
+
+def _language(config: Mapping[str, Any]) -> str:
+    """Return the language the site is written in (Material's ``theme.language``; English when unset)."""
+    theme = config.get("theme")
+    language = theme.get("language") if theme is not None else None
+    return str(language or "en")
+
+
+def _describe(path: Path, title: str, subject: str, language: str, headings: list[str]) -> None:
+    """Write the PDF's title, subject and language, and give each bookmark its heading's words back.
+
+    Chromium names a bookmark after its heading's lines joined without a space ("a verified
+    reading" wrapped after "a" became "averified reading"); a bookmark that differs from a
+    heading only in white space takes the heading's words. The changes are appended to the
+    file as an incremental update, so the printed pages are not written again.
+    """
+    import io
+
+    from pypdf import PdfWriter
+    from pypdf.generic import DictionaryObject, NameObject, TextStringObject
+
+    writer = PdfWriter(io.BytesIO(path.read_bytes()), incremental=True)
+    writer.add_metadata({"/Title": title, "/Subject": subject})
+    writer._root_object[NameObject("/Lang")] = TextStringObject(language)
+    words = {re.sub(r"\s+", "", h): h for h in headings}
+    outlines = writer._root_object.get("/Outlines")
+    stack = [outlines.get_object()["/First"]] if outlines is not None and "/First" in outlines.get_object() else []
+    while stack:
+        item = stack.pop().get_object()
+        assert isinstance(item, DictionaryObject)
+        title_now = str(item.get("/Title", ""))
+        better = words.get(re.sub(r"\s+", "", title_now))
+        if better is not None and better != title_now:
+            item[NameObject("/Title")] = TextStringObject(better)
+        stack += [item[k] for k in ("/First", "/Next") if k in item]
+    buffer = io.BytesIO()
+    writer.write(buffer)
+    path.write_bytes(buffer.getvalue())
 
 
 def _remembered(path: Path | None) -> dict[str, int]:
@@ -370,6 +505,11 @@ def build_pdf(
             if found == pages and (passes > 1 or remembered):
                 break
             pages = found
+    if passes:
+        headings = [config["site_name"]] + [
+            _text(_HEADERLINK.sub("", h)) for c in chapters for h in _HEADING.findall(c.html)
+        ]
+        _describe(out, config["site_name"], config.get("site_description") or "", _language(config), headings)
     if remember is not None:
         write_atomically(remember, json.dumps(dict(pages), sort_keys=True))  # {} if no pass ran
     return PdfResult(
