@@ -11,12 +11,14 @@ from __future__ import annotations
 import concurrent.futures
 import html
 import html.parser
+import io
 import json
 import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pypdfium2
 import pytest
 import yaml
@@ -53,6 +55,13 @@ def printed(built_site, tmp_path_factory, browser) -> Printed:
         ROOT / "mkdocs.yml", built_site, work / "notes.pdf", strings, work_dir=work, remember=remember, browser=browser
     )
     return Printed(result, work / "notes.html", strings)
+
+
+@pytest.fixture(scope="module")
+def pdf_pages(printed) -> tuple[pypdfium2.PdfDocument, list[tuple[str, pypdfium2.PdfTextPage]]]:
+    """The printed book, and each page's text one character per PDFium character (read once for the module)."""
+    document = pypdfium2.PdfDocument(str(printed.result.path))
+    return document, [_chars(page) for page in document]
 
 
 def test_pdf_holds_every_chapter_number_and_open_proof_with_a_table_of_contents(printed, built_site):
@@ -346,7 +355,7 @@ def _middle(text: pypdfium2.PdfTextPage, start: int, end: int) -> float:
     return (min(b[1] for b in boxes) + max(b[3] for b in boxes)) / 2
 
 
-def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(printed, built_site):
+def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pdf_pages, built_site):
     """Search finds a formula by its words: the name a screen reader says on the web page is in the PDF's text,
     on the page of the formula and level with its equation number (both twins are laid across its middle)."""
     chapters, _ = load_chapters(ROOT / "mkdocs.yml", built_site)
@@ -362,7 +371,7 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pri
             number = html.unescape(label).replace("_", " ")  # MathJax's id for the label: its spaces made _
             tagged.append((chapter.title, number if number.startswith("(") else f"({number})", html.unescape(name)))
     assert len(tagged) >= 80, tagged
-    pages = [_chars(p) for p in pypdfium2.PdfDocument(str(printed.result.path))]
+    _, pages = pdf_pages
     missing = []
     for title, number, name in tagged:
         pattern = re.compile(r"\s+".join(re.escape(w) for w in name.split()))
@@ -376,3 +385,108 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pri
         if not near:
             missing.append(f"{title}, formula {number}: {name!r}")
     assert not missing, "the PDF's text holds no name level with the formula's number for:\n" + "\n".join(missing)
+
+
+#: The chapters whose printed formulas are compared, as images, with their web pages (chapter 2 on
+#: drew other chapters' glyph groups), and how many claim statements of each.
+LOOKED_AT, PER_CHAPTER = ("fundamental/", "second-method/", "appendix-a/"), 4
+
+
+def _ink(gray: np.ndarray, what: str) -> np.ndarray:
+    """Crop a grey image (1 is white) to its ink: the pixels darker than mid-grey."""
+    ys, xs = np.nonzero(gray < 0.5)
+    assert len(ys), f"{what}: no ink"
+    return gray[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1]
+
+
+def _reach(ink: np.ndarray, start: int, gap: int, step: int) -> int:
+    """From ``start``, walk along ``ink`` (one flag per row or column) until ``gap`` blank ones in a row."""
+    at = start
+    while 0 <= at + step < len(ink) and ink[min(at, at + step * gap) : max(at, at + step * gap) + 1].any():
+        at += step
+    return at
+
+
+def _printed_formula(page: pypdfium2.PdfPage, text: pypdfium2.PdfTextPage, start: int, end: int) -> np.ndarray:
+    """Render, at 288 dpi, the formula whose name twin is the characters start..end: the ink around the twin's
+    middle, up to 4 pt of white above and below and 20 pt to each side."""
+    scale = 4.0
+    boxes = [text.get_charbox(i) for i in range(start, end)]
+    height = page.get_height()
+    x = int((min(b[0] for b in boxes) + max(b[2] for b in boxes)) / 2 * scale)
+    y = int((height - (min(b[1] for b in boxes) + max(b[3] for b in boxes)) / 2) * scale)
+    gray = np.asarray(page.render(scale=scale).to_pil().convert("L"), dtype=float) / 255
+    rows = (gray[:, max(0, x - 1000) : x + 1000] < 0.5).any(axis=1)
+    top, bottom = _reach(rows, y, int(4 * scale), -1), _reach(rows, y, int(4 * scale), 1)
+    cols = (gray[top : bottom + 1] < 0.5).any(axis=0)
+    left, right = _reach(cols, x, int(20 * scale), -1), _reach(cols, x, int(20 * scale), 1)
+    return gray[top : bottom + 1, left : right + 1]
+
+
+def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.ndarray]:
+    """Return how the printed formula's aspect ratio compares with the web's (1 is the same), and the normalised
+    cross-correlation of the two (1 is the same picture) once the print is scaled to the web's size and both are
+    blurred by a pixel; and both side by side, to look at."""
+    from PIL import Image, ImageFilter
+
+    def picture(a: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+        image = Image.fromarray((a * 255).astype("uint8")).resize(size, Image.Resampling.LANCZOS)
+        return 1 - np.asarray(image.filter(ImageFilter.GaussianBlur(1)), dtype=float) / 255
+
+    aspect = (printed.shape[1] / printed.shape[0]) / (web.shape[1] / web.shape[0])
+    a, b = picture(printed, (web.shape[1], web.shape[0])), picture(web, (web.shape[1], web.shape[0]))
+    ncc = float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
+    return aspect, ncc, np.hstack([1 - a, np.ones((web.shape[0], 12)), 1 - b])
+
+
+def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, built_site, server, browser, tmp_path):
+    """The pages of chapters 2, 4 and the appendix rendered by PDFium: each sampled claim statement, found by
+    the name laid over it, is scaled to its screenshot on the web page and compared pixel by pixel.
+
+    A formula drawn with another chapter's glyph groups has another shape (the old book printed eq-16,
+    p . (u x n) = 0, as p . g_f = 0): its aspect ratio or its correlation falls far below the bounds.
+    """
+    from PIL import Image
+
+    document, pages = pdf_pages
+    context = browser.new_context(device_scale_factor=2, color_scheme="light", viewport={"width": 1280, "height": 900})
+    tab = context.new_page()
+    looked, unlike = [], []
+    try:
+        for url in LOOKED_AT:
+            source = (built_site / url / "index.html").read_text(encoding="utf-8")
+            names = [
+                html.unescape(n)
+                for n, rest in re.findall(
+                    r'</span></div><div class="lp-math"><mjx-container [^>]*?aria-label="([^"]*)"[^>]*display="true"'
+                    r"[^>]*>((?:(?!</mjx-container>).)*)</mjx-container>",
+                    source,
+                    re.DOTALL,
+                )
+                if "data-eqn" not in rest  # no number: the number sits apart from the formula, at the margin
+            ]
+            tab.goto(server + url, wait_until="load")
+            sample = 0
+            for name in names:
+                pattern = re.compile(r"\s+".join(re.escape(w) for w in name.split()))
+                found = [(n, m) for n, (chars, _) in enumerate(pages) for m in pattern.finditer(chars)]
+                if len(found) != 1 or sample == PER_CHAPTER:
+                    continue  # a name two formulas share, or enough of this chapter
+                sample += 1
+                n, m = found[0]
+                print_ = _ink(_printed_formula(document[n], pages[n][1], m.start(), m.end()), f"{url} {name!r}")
+                shot = tab.locator(f'mjx-container[aria-label="{html.escape(name, quote=True)}"]').first.screenshot()
+                web = _ink(np.asarray(Image.open(io.BytesIO(shot)).convert("L"), dtype=float) / 255, name)
+                aspect, ncc, both = _likeness(print_, web)
+                looked.append(f"{url} p. {n + 1}")
+                if not (0.95 < aspect < 1.05 and ncc > 0.9):
+                    picture = tmp_path / f"{url.strip('/')}-{sample}.png"
+                    Image.fromarray((both.clip(0, 1) * 255).astype("uint8")).save(picture)
+                    unlike.append(
+                        f"{url} formula {name!r}, PDF page {n + 1}: aspect {aspect:.2f} of the web's, "
+                        f"correlation {ncc:.2f} (print and web side by side: {picture})"
+                    )
+    finally:
+        context.close()
+    assert len(looked) == PER_CHAPTER * len(LOOKED_AT), looked
+    assert not unlike, "printed formulas that do not look like their web page:\n" + "\n".join(unlike)
