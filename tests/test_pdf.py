@@ -388,8 +388,9 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pdf
 
 
 #: The chapters whose printed formulas are compared, as images, with their web pages (chapter 2 on
-#: drew other chapters' glyph groups), and how many claim statements of each.
-LOOKED_AT, PER_CHAPTER = ("fundamental/", "second-method/", "appendix-a/"), 4
+#: drew other chapters' glyph groups), and how many claim statements of each. The appendix, the
+#: heaviest page (a load takes 3-5 s on a busy machine), is left to the drawing test.
+LOOKED_AT, PER_CHAPTER = ("fundamental/", "first-method/", "second-method/"), 4
 
 
 def _ink(gray: np.ndarray, what: str) -> np.ndarray:
@@ -409,13 +410,17 @@ def _reach(ink: np.ndarray, start: int, gap: int, step: int) -> int:
 
 def _printed_formula(page: pypdfium2.PdfPage, text: pypdfium2.PdfTextPage, start: int, end: int) -> np.ndarray:
     """Render, at 288 dpi, the formula whose name twin is the characters start..end: the ink around the twin's
-    middle, up to 4 pt of white above and below and 20 pt to each side."""
-    scale = 4.0
+    middle, up to 4 pt of white above and below and 20 pt to each side (only a band of the page 300 pt high,
+    centred on the twin, is rendered)."""
+    scale, reach = 4.0, 150.0
     boxes = [text.get_charbox(i) for i in range(start, end)]
     height = page.get_height()
+    middle = (min(b[1] for b in boxes) + max(b[3] for b in boxes)) / 2
+    below, above = max(0.0, middle - reach), max(0.0, height - middle - reach)  # what the band leaves out
     x = int((min(b[0] for b in boxes) + max(b[2] for b in boxes)) / 2 * scale)
-    y = int((height - (min(b[1] for b in boxes) + max(b[3] for b in boxes)) / 2) * scale)
-    gray = np.asarray(page.render(scale=scale).to_pil().convert("L"), dtype=float) / 255
+    y = int((height - middle - above) * scale)
+    band = page.render(scale=scale, grayscale=True, crop=(0, below, 0, above)).to_pil().convert("L")
+    gray = np.asarray(band, dtype=float) / 255
     rows = (gray[:, max(0, x - 1000) : x + 1000] < 0.5).any(axis=1)
     top, bottom = _reach(rows, y, int(4 * scale), -1), _reach(rows, y, int(4 * scale), 1)
     cols = (gray[top : bottom + 1] < 0.5).any(axis=0)
@@ -440,7 +445,7 @@ def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.nd
 
 
 def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, built_site, server, browser, tmp_path):
-    """The pages of chapters 2, 4 and the appendix rendered by PDFium: each sampled claim statement, found by
+    """The pages of chapters 2, 3 and 4 rendered by PDFium: each sampled claim statement, found by
     the name laid over it, is scaled to its screenshot on the web page and compared pixel by pixel.
 
     A formula drawn with another chapter's glyph groups has another shape (the old book printed eq-16,

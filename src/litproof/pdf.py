@@ -388,31 +388,76 @@ def _describe(path: Path, title: str, subject: str, language: str, headings: lis
 
     Chromium names a bookmark after its heading's lines joined without a space ("a verified
     reading" wrapped after "a" became "averified reading"); a bookmark that differs from a
-    heading only in white space takes the heading's words. The changes are appended to the
-    file as an incremental update, so the printed pages are not written again.
+    heading only in white space takes the heading's words. The changed objects (the document
+    information, the catalog, those bookmarks) are appended to the file as an incremental
+    update, so nothing else is read or written again (pypdf's own incremental writer reads and
+    hashes every object of the book first: 3.5 s against 0.15).
     """
     import io
 
-    from pypdf import PdfWriter
-    from pypdf.generic import DictionaryObject, NameObject, TextStringObject
+    from pypdf import PdfReader
+    from pypdf.generic import DictionaryObject, IndirectObject, NameObject, NumberObject, TextStringObject
 
-    writer = PdfWriter(io.BytesIO(path.read_bytes()), incremental=True)
-    writer.add_metadata({"/Title": title, "/Subject": subject})
-    writer._root_object[NameObject("/Lang")] = TextStringObject(language)
+    data = path.read_bytes()
+    reader = PdfReader(io.BytesIO(data))
+    changed: dict[IndirectObject, DictionaryObject] = {}
+    size = int(str(reader.trailer["/Size"]))
+
+    def edit(ref: Any) -> DictionaryObject:
+        obj = ref.get_object()
+        assert isinstance(ref, IndirectObject) and isinstance(obj, DictionaryObject), ref
+        changed[ref] = obj
+        return obj
+
+    root = edit(reader.trailer.raw_get("/Root"))
+    root[NameObject("/Lang")] = TextStringObject(language)
+    info_ref = reader.trailer.raw_get("/Info") if "/Info" in reader.trailer else None
+    info = edit(info_ref) if info_ref is not None else DictionaryObject()
+    if info_ref is None:  # Chromium writes one; a file without gets a new object
+        info_ref, size = IndirectObject(size, 0, reader), size + 1
+        changed[info_ref] = info
+    info.update({NameObject("/Title"): TextStringObject(title), NameObject("/Subject"): TextStringObject(subject)})
     words = {re.sub(r"\s+", "", h): h for h in headings}
-    outlines = writer._root_object.get("/Outlines")
-    stack = [outlines.get_object()["/First"]] if outlines is not None and "/First" in outlines.get_object() else []
+    outlines = root.get("/Outlines")
+    stack = (
+        [outlines.get_object().raw_get("/First")] if outlines is not None and "/First" in outlines.get_object() else []
+    )
     while stack:
-        item = stack.pop().get_object()
+        ref = stack.pop()
+        item = ref.get_object()
         assert isinstance(item, DictionaryObject)
-        title_now = str(item.get("/Title", ""))
-        better = words.get(re.sub(r"\s+", "", title_now))
-        if better is not None and better != title_now:
-            item[NameObject("/Title")] = TextStringObject(better)
-        stack += [item[k] for k in ("/First", "/Next") if k in item]
-    buffer = io.BytesIO()
-    writer.write(buffer)
-    path.write_bytes(buffer.getvalue())
+        now = str(item.get("/Title", ""))
+        better = words.get(re.sub(r"\s+", "", now))
+        if better is not None and better != now:
+            edit(ref)[NameObject("/Title")] = TextStringObject(better)
+        stack += [item.raw_get(k) for k in ("/First", "/Next") if k in item]
+    out = io.BytesIO()
+    out.write(data if data.endswith(b"\n") else data + b"\n")
+    offsets = {}
+    for ref, obj in sorted(changed.items(), key=lambda kv: kv[0].idnum):
+        offsets[ref.idnum] = (out.tell(), ref.generation)
+        out.write(f"{ref.idnum} {ref.generation} obj\n".encode())
+        obj.write_to_stream(out)
+        out.write(b"\nendobj\n")
+    xref = out.tell()
+    out.write(b"xref\n0 1\n0000000000 65535 f \n")  # the head of the free list, as in the first section
+    for number, (offset, generation) in offsets.items():
+        out.write(f"{number} 1\n{offset:010d} {generation:05d} n \n".encode())
+    previous = re.findall(rb"startxref\s+(\d+)", data[-1024:])[-1].decode()
+    trailer = DictionaryObject(
+        {
+            NameObject("/Size"): NumberObject(size),
+            NameObject("/Root"): reader.trailer.raw_get("/Root"),
+            NameObject("/Info"): info_ref,
+            NameObject("/Prev"): NumberObject(int(previous)),
+        }
+    )
+    if "/ID" in reader.trailer:
+        trailer[NameObject("/ID")] = reader.trailer.raw_get("/ID")
+    out.write(b"trailer\n")
+    trailer.write_to_stream(out)
+    out.write(f"\nstartxref\n{xref}\n%%EOF\n".encode())
+    path.write_bytes(out.getvalue())
 
 
 def _remembered(path: Path | None) -> dict[str, int]:
