@@ -449,7 +449,9 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
     the name laid over it, is scaled to its screenshot on the web page and compared pixel by pixel.
 
     A formula drawn with another chapter's glyph groups has another shape (the old book printed eq-16,
-    p . (u x n) = 0, as p . g_f = 0): its aspect ratio or its correlation falls far below the bounds.
+    p . (u x n) = 0, as p . g_f = 0): its aspect ratio or its correlation falls far below the bounds
+    (0.30-0.81). The right book measures 0.98-1.00; one whose glyphs a PDF viewer thickens by a device
+    pixel (a hairline stroke around each outline) 0.95-0.99, and fails too.
     """
     from PIL import Image
 
@@ -484,7 +486,7 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
                 web = _ink(np.asarray(Image.open(io.BytesIO(shot)).convert("L"), dtype=float) / 255, name)
                 aspect, ncc, both = _likeness(print_, web)
                 looked.append(f"{url} p. {n + 1}")
-                if not (0.95 < aspect < 1.05 and ncc > 0.9):
+                if not (0.95 < aspect < 1.05 and ncc > 0.97):
                     picture = tmp_path / f"{url.strip('/')}-{sample}.png"
                     Image.fromarray((both.clip(0, 1) * 255).astype("uint8")).save(picture)
                     unlike.append(

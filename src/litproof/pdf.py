@@ -329,6 +329,9 @@ body {
 .lp-pageref { color: #666; font-size: .85em; white-space: nowrap; }
 .lp-pn { display: inline-block; min-width: 3ch; font-variant-numeric: tabular-nums; text-align: right; }
 mjx-container[jax="SVG"] { position: relative; }
+/* the site strokes glyphs 3 units of 1000 wide (mathjax.css); a PDF viewer draws a stroke that thin a device
+   pixel wide at every zoom, which made every formula bold on screen: print the outlines alone */
+mjx-container[jax="SVG"] use { stroke: none; }
 .lp-print-tag {
   position: absolute; right: 0; top: 50%; transform: translateY(-50%); color: transparent; font-size: .9em;
 }
