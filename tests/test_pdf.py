@@ -4,6 +4,12 @@ The book is read back with another library than the one :func:`build_pdf` reads 
 page numbers with (pypdf): PDFium (through ``pypdfium2``) takes about a second to
 extract the text of the 200-odd pages, pypdf about twenty, as it parses every
 vector path of every formula in Python.
+
+The book is printed once for the module. Its formulas are checked three ways: the
+document Chromium printed is followed, <use> by <use>, down to the outlines each formula
+draws, and compared with its web page; a sample of printed formulas, rendered by PDFium,
+is compared pixel by pixel with a screenshot of the same formula in the browser; and the
+PDF's text must hold each numbered formula's accessible name, level with its number.
 """
 
 from __future__ import annotations
@@ -179,7 +185,8 @@ class _Svg(html.parser.HTMLParser):
             self.open[-1].children.append(node)
         elif self.formula is not None:
             self.formula.roots.append(node)
-        self.ids.setdefault(a.get("id", ""), node)
+        if "id" in a:
+            self.ids.setdefault(a["id"], node)
         self.open.append(node)
 
     def handle_endtag(self, tag: str) -> None:
@@ -349,6 +356,11 @@ def _chars(page: pypdfium2.PdfPage) -> tuple[str, pypdfium2.PdfTextPage]:
     return chars, text
 
 
+def _spoken(name: str) -> re.Pattern[str]:
+    """A formula's name as the PDF's text holds it: its words, with a line break or a space between any two."""
+    return re.compile(r"\s+".join(re.escape(w) for w in name.split()))
+
+
 def _middle(text: pypdfium2.PdfTextPage, start: int, end: int) -> float:
     """The height on the page (in points, from the bottom) of the middle of the characters start..end."""
     boxes = [text.get_charbox(i) for i in range(start, end)]
@@ -374,7 +386,7 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pdf
     _, pages = pdf_pages
     missing = []
     for title, number, name in tagged:
-        pattern = re.compile(r"\s+".join(re.escape(w) for w in name.split()))
+        pattern = _spoken(name)
         near = False
         for chars, text in pages:
             for m in pattern.finditer(chars):
@@ -475,7 +487,7 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
             tab.goto(server + url, wait_until="load")
             sample = 0
             for name in names:
-                pattern = re.compile(r"\s+".join(re.escape(w) for w in name.split()))
+                pattern = _spoken(name)
                 found = [(n, m) for n, (chars, _) in enumerate(pages) for m in pattern.finditer(chars)]
                 if len(found) != 1 or sample == PER_CHAPTER:
                     continue  # a name two formulas share, or enough of this chapter
