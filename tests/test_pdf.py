@@ -509,3 +509,28 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
         context.close()
     assert len(looked) == PER_CHAPTER * len(LOOKED_AT), looked
     assert not unlike, "printed formulas that do not look like their web page:\n" + "\n".join(unlike)
+
+
+def test_the_update_after_the_print_mends_a_squeezed_bookmark_and_adds_what_a_file_lacks(tmp_path):
+    """Without a print: a PDF with no document information and a bookmark that lost its spaces gets both,
+    appended as an update that pypdf (strict) and PDFium read; the pages before it are left byte for byte."""
+    from pypdf import PdfReader, PdfWriter
+
+    from litproof.pdf import _describe
+
+    writer = PdfWriter()
+    writer.add_blank_page(200, 200)
+    writer.add_outline_item(title="Onthe fundamental matrix", page_number=0)
+    writer.add_outline_item(title="Contents", page_number=0)
+    writer.metadata = None
+    path = tmp_path / "tiny.pdf"
+    writer.write(path)
+    before = path.read_bytes()
+    _describe(path, "Tiny", "A test", "de", ["On the fundamental matrix", "Cont ents?"])
+    after = path.read_bytes()
+    assert after.startswith(before) and after.rstrip().endswith(b"%%EOF")
+    reader = PdfReader(path, strict=True)
+    assert reader.metadata == {"/Title": "Tiny", "/Subject": "A test"}, reader.metadata
+    assert reader.trailer["/Root"]["/Lang"] == "de"
+    assert [o.title for o in reader.outline] == ["On the fundamental matrix", "Contents"]
+    assert pypdfium2.PdfDocument(str(path)).get_metadata_dict()["Subject"] == "A test"

@@ -394,46 +394,57 @@ def _describe(path: Path, title: str, subject: str, language: str, headings: lis
     heading only in white space takes the heading's words. The changed objects (the document
     information, the catalog, those bookmarks) are appended to the file as an incremental
     update, so nothing else is read or written again (pypdf's own incremental writer reads and
-    hashes every object of the book first: 3.5 s against 0.15).
+    hashes every object of the book first: 3.5 s against 0.4).
     """
     import io
 
     from pypdf import PdfReader
-    from pypdf.generic import DictionaryObject, IndirectObject, NameObject, NumberObject, TextStringObject
+    from pypdf.generic import DictionaryObject, IndirectObject, NameObject, TextStringObject
 
     data = path.read_bytes()
     reader = PdfReader(io.BytesIO(data))
     changed: dict[IndirectObject, DictionaryObject] = {}
-    size = int(str(reader.trailer["/Size"]))
 
     def edit(ref: Any) -> DictionaryObject:
         obj = ref.get_object()
-        assert isinstance(ref, IndirectObject) and isinstance(obj, DictionaryObject), ref
+        if not (isinstance(ref, IndirectObject) and isinstance(obj, DictionaryObject)):
+            raise ValueError(f"{path}: {ref!r} is not an indirect dictionary, and cannot be updated in place")
         changed[ref] = obj
         return obj
 
     root = edit(reader.trailer.raw_get("/Root"))
     root[NameObject("/Lang")] = TextStringObject(language)
-    info_ref = reader.trailer.raw_get("/Info") if "/Info" in reader.trailer else None
-    info = edit(info_ref) if info_ref is not None else DictionaryObject()
-    if info_ref is None:  # Chromium writes one; a file without gets a new object
-        info_ref, size = IndirectObject(size, 0, reader), size + 1
-        changed[info_ref] = info
+    if "/Info" in reader.trailer:
+        info = edit(reader.trailer.raw_get("/Info"))
+    else:  # Chromium writes one; a file without gets a new object
+        fresh = IndirectObject(int(str(reader.trailer["/Size"])), 0, reader)
+        reader.trailer[NameObject("/Info")] = fresh
+        info = changed[fresh] = DictionaryObject()
     info.update({NameObject("/Title"): TextStringObject(title), NameObject("/Subject"): TextStringObject(subject)})
     words = {re.sub(r"\s+", "", h): h for h in headings}
     outlines = root.get("/Outlines")
-    stack = (
-        [outlines.get_object().raw_get("/First")] if outlines is not None and "/First" in outlines.get_object() else []
-    )
+    stack = [outlines.get_object().raw_get("/First")] if outlines and "/First" in outlines.get_object() else []
     while stack:
         ref = stack.pop()
         item = ref.get_object()
-        assert isinstance(item, DictionaryObject)
         now = str(item.get("/Title", ""))
         better = words.get(re.sub(r"\s+", "", now))
         if better is not None and better != now:
             edit(ref)[NameObject("/Title")] = TextStringObject(better)
         stack += [item.raw_get(k) for k in ("/First", "/Next") if k in item]
+    path.write_bytes(_updated(data, reader.trailer, changed))
+
+
+def _updated(data: bytes, trailer: Any, changed: Mapping[Any, Any]) -> bytes:
+    """Return the PDF ``data`` with the ``changed`` objects appended as an incremental update (PDF 1.7, 7.5.6).
+
+    ``trailer`` is the file's trailer (with an /Info added, if it had none): the new one
+    keeps its /Root, /Info and /ID, and points back at the last cross-reference section.
+    """
+    import io
+
+    from pypdf.generic import DictionaryObject, NameObject, NumberObject
+
     out = io.BytesIO()
     out.write(data if data.endswith(b"\n") else data + b"\n")
     offsets = {}
@@ -446,21 +457,16 @@ def _describe(path: Path, title: str, subject: str, language: str, headings: lis
     out.write(b"xref\n0 1\n0000000000 65535 f \n")  # the head of the free list, as in the first section
     for number, (offset, generation) in offsets.items():
         out.write(f"{number} 1\n{offset:010d} {generation:05d} n \n".encode())
-    previous = re.findall(rb"startxref\s+(\d+)", data[-1024:])[-1].decode()
-    trailer = DictionaryObject(
-        {
-            NameObject("/Size"): NumberObject(size),
-            NameObject("/Root"): reader.trailer.raw_get("/Root"),
-            NameObject("/Info"): info_ref,
-            NameObject("/Prev"): NumberObject(int(previous)),
-        }
-    )
-    if "/ID" in reader.trailer:
-        trailer[NameObject("/ID")] = reader.trailer.raw_get("/ID")
+    previous = int(re.findall(rb"startxref\s+(\d+)", data[-1024:])[-1])
+    size = max([int(str(trailer["/Size"]))] + [n + 1 for n in offsets])
+    new = DictionaryObject({NameObject("/Size"): NumberObject(size), NameObject("/Prev"): NumberObject(previous)})
+    for key in ("/Root", "/Info", "/ID"):
+        if key in trailer:
+            new[NameObject(key)] = trailer.raw_get(key)
     out.write(b"trailer\n")
-    trailer.write_to_stream(out)
+    new.write_to_stream(out)
     out.write(f"\nstartxref\n{xref}\n%%EOF\n".encode())
-    path.write_bytes(out.getvalue())
+    return out.getvalue()
 
 
 def _remembered(path: Path | None) -> dict[str, int]:
