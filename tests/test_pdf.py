@@ -352,7 +352,10 @@ def test_pdf_names_its_title_subject_and_language_and_its_bookmarks_keep_their_s
 def _chars(page: pypdfium2.PdfPage) -> tuple[str, pypdfium2.PdfTextPage]:
     """Return a page's text, one character for each of PDFium's characters (so an index is a char box)."""
     text = page.get_textpage()
-    chars = "".join(chr(pypdfium2.raw.FPDFText_GetUnicode(text, i)) for i in range(text.count_chars()))
+    count = text.count_chars()
+    chars = text.get_text_range()  # one call; it may leave a character out or add one (then: one by one)
+    if len(chars) != count:
+        chars = "".join(chr(pypdfium2.raw.FPDFText_GetUnicode(text, i)) for i in range(count))
     return chars, text
 
 
@@ -484,7 +487,7 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
                 )
                 if "data-eqn" not in rest  # no number: the number sits apart from the formula, at the margin
             ]
-            tab.goto(server + url, wait_until="load")
+            tab.goto(server + url, wait_until="domcontentloaded")  # the math is SVG already: no script is needed
             sample = 0
             for name in names:
                 pattern = _spoken(name)
