@@ -74,13 +74,16 @@ def test_the_default_words_hold_no_paper_prose():
 
 def test_a_project_file_overrides_defaults_and_a_mistyped_key_is_located(tmp_path):
     own = tmp_path / "en.yml"
-    own.write_text("# ours\nproved: SHOWN\n", encoding="utf-8")
+    own.write_text("# ours\nproof: Why\n", encoding="utf-8")
     words = load_strings(own)
-    assert words["proved"] == "SHOWN" and words["refuted"] == "REFUTED"
-    own.write_text("# ours\nproved: SHOWN\nrefutd: FALSE\n", encoding="utf-8")
+    assert words["proof"] == "Why" and words["where"] == "where"
+    own.write_text("# ours\nproof: Why\nprovded: if\n", encoding="utf-8")
     with pytest.raises(
-        StringsError, match=rf"{re.escape(str(own))}:3: no string 'refutd' to override; did you mean 'refuted'"
+        StringsError, match=rf"{re.escape(str(own))}:3: no string 'provded' to override; did you mean 'provided'"
     ):
+        load_strings(own)
+    own.write_text("# ours\nproof: Why\nproved: SHOWN\n", encoding="utf-8")
+    with pytest.raises(StringsError, match=rf"{re.escape(str(own))}:3: 'proved' is a verdict word"):
         load_strings(own)
     with pytest.raises(StringsError, match=r"no default strings for the language 'xx'; litproof ships en"):
         load_strings(language="xx")

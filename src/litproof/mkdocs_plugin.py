@@ -30,6 +30,7 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import yaml
 from mkdocs.config import config_options as opt
 from mkdocs.config.base import Config
 from mkdocs.config.config_options import ExtraScriptValue
@@ -58,14 +59,18 @@ from .render import (
     PageContext,
     RenderError,
     anchor,
+    check_prose,
+    check_words,
     format_fence,
     prepare_page,
+    prose_of,
     render_page,
     scan_blocks,
     scan_fences,
     unrendered,
 )
 from .settings import Settings
+from .texclass import TexClasses, default_classes
 from .verify import failures, write_report
 from .words import StringsError
 from .words import load_strings as load_words
@@ -116,7 +121,8 @@ class LitproofConfig(Config):
     """A YAML file of the paper's own words, each overriding a packaged default of the same key."""
 
     language = opt.Type(str, default="en")
-    """The language of the packaged default words (``litproof/strings/<language>.yml``), e.g. ``ru``."""
+    """The language of the packaged default words (``litproof/strings/<language>.yml``) and of the badges'
+    verdict words (a key of ``litproof.verdict_words.WORDS``), e.g. ``ru``."""
 
     node_modules = opt.Type(str, default="node_modules")
     """Where ``npm ci`` installed MathJax, relative to mkdocs.yml."""
@@ -134,10 +140,14 @@ class LitproofConfig(Config):
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
 
-def load_strings(path: str | None, language: str = "en") -> dict[str, str]:
-    """Load the packaged words of ``language`` with the project's file ``path`` over them (see :mod:`.words`)."""
+def load_strings(path: str | None, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
+    """Load the packaged words of ``language`` with the project's file ``path`` over them (see :mod:`.words`).
+
+    Every string is checked: its fields, the docs rule, and the verdict words, which
+    the engine owns (:mod:`litproof.verdict_words`) and no strings file may define.
+    """
     try:
-        return load_words(path, language)
+        return load_words(path, language, classes)
     except StringsError as exc:
         raise PluginError(str(exc)) from None
 
@@ -158,6 +168,61 @@ def asset_files(config: MkDocsConfig) -> list[File]:
     """Return the packaged stylesheets and scripts as generated files of the site."""
     folder = resources.files("litproof") / "assets"
     return [File.generated(config, a, content=(folder / posixpath.basename(a)).read_bytes()) for a in ASSETS]
+
+
+def _titles(nav: Any) -> list[str]:
+    """Every title of a nav, at any depth."""
+    if isinstance(nav, list):
+        return [t for entry in nav for t in _titles(entry)]
+    if isinstance(nav, dict):
+        return [t for title, below in nav.items() for t in [str(title), *_titles(below)]]
+    return []
+
+
+def _nav_lines(text: str) -> dict[str, int]:
+    """Return the line of mkdocs.yml on which each nav title is written (as YAML reads it: quoted, escaped, ...)."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        return {}
+    lines: dict[str, int] = {}
+
+    def walk(node: yaml.Node) -> None:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                lines.setdefault(str(key.value), key.start_mark.line + 1)
+                walk(value)
+        elif isinstance(node, yaml.SequenceNode):
+            for item in node.value:
+                walk(item)
+
+    if isinstance(root, yaml.MappingNode):
+        for key, value in root.value:
+            if key.value == "nav":
+                walk(value)
+    return lines
+
+
+def check_nav_titles(nav: Any, config_file: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to the nav's titles, naming the line of mkdocs.yml that holds a broken one."""
+    lines = _nav_lines(config_file.read_text(encoding="utf-8")) if config_file.exists() else {}
+    for title in _titles(nav or []):
+        try:
+            check_words(title, config_file.name, lines.get(title, 0), "of a nav title", classes)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
+
+
+#: a line that includes another file (pymdownx.snippets): ``--8<-- "docs/vectors/table.md"``
+SNIPPET = re.compile(r'^[ \t]*-+8<-+[ \t]+"([^"]+)"[ \t]*$', re.MULTILINE)
+
+
+def check_snippets(markdown: str, root: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to every file a page's prose includes (not its code blocks), naming that file and line."""
+    for name in SNIPPET.findall(prose_of(markdown)):
+        path = root / name
+        if path.is_file():
+            check_prose(path.read_text(encoding="utf-8"), name, classes=classes)
 
 
 def import_library(package: str) -> Library:
@@ -183,7 +248,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             fresh=fresh,
         )
         self.settings.put_root_on_path()
-        self.strings = load_strings(self.config.strings, self.config.language)
+        self.classes = default_classes(
+            self.root / self.config.node_modules, self.root / self.config.cache_dir / "texclass.json"
+        )
+        self.strings = load_strings(self.config.strings, self.config.language, self.classes)
+        check_nav_titles(config.nav, Path(config.config_file_path), self.classes)
         try:
             self.library = import_library(self.config.package)
         except (ImportError, ValueError) as exc:
@@ -259,9 +328,13 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             source_url=self.source_url,
             used_by=self.used_by,
             sources=sources,
+            classes=self.classes,
+            language=self.config.language,
+            generated=page.file.generated_by is not None,
         )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
+            check_snippets(markdown, self.root, self.classes)
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -328,6 +401,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if bad:
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
+        self.classes.save()
 
     def on_shutdown(self) -> None:
         """MkDocs ``shutdown`` event: stop the MathJax process."""

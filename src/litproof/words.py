@@ -5,13 +5,16 @@ a translation adds ``ru.yml`` beside it), each with every key the blocks, the
 ledger, the graphs, the errata and the PDF print, and no paper's prose. A
 project's own file (the plugin's ``strings`` option) overrides some of them
 with its paper's words; a key the defaults lack is an error, so a typo cannot
-pass silently. Every string must use exactly the fields it is formatted with.
+pass silently. Every string must use exactly the fields it is formatted with,
+and keep the docs rule. The badges' verdict words are in neither file: the
+engine owns them (:mod:`litproof.verdict_words`), and a file that defines one,
+or holds one as a badge prints it, is refused with its line.
 
 Examples
 --------
 >>> words = load_strings()
->>> words["proved"]
-'PROVED'
+>>> words["proof"]
+'Proof'
 >>> "en" in languages()
 True
 """
@@ -28,7 +31,9 @@ import yaml
 
 from .errata import STRING_KEYS as ERRATA_KEYS
 from .generated import GENERATED_KEYS
-from .render import STRING_FIELDS, STRING_KEYS
+from .render import STRING_FIELDS, STRING_KEYS, RenderError, check_words
+from .texclass import TexClasses
+from .verdict_words import VerdictWordsError, check_strings, check_table
 
 __all__ = ["REQUIRED", "StringsError", "defaults_file", "languages", "load_strings"]
 
@@ -59,8 +64,8 @@ def defaults_file(language: str = "en") -> Path:
     return path
 
 
-def _read(path: Path) -> tuple[dict[str, str], dict[str, int]]:
-    """Read one strings file: its values and the line of each key; check every string's fields."""
+def _read(path: Path, language: str, classes: TexClasses | None) -> tuple[dict[str, str], dict[str, int]]:
+    """Read one strings file: its values and the line of each key; check its verdict words, fields and docs rule."""
     text = path.read_text(encoding="utf-8")
     try:
         data = yaml.safe_load(text) or {}
@@ -69,8 +74,16 @@ def _read(path: Path) -> tuple[dict[str, str], dict[str, int]]:
     if not isinstance(data, dict):
         raise StringsError(f"{path}:1: a strings file maps keys to words; this one holds {type(data).__name__}")
     lines = {m.group(1): text.count("\n", 0, m.start()) + 1 for m in _KEY.finditer(text)}
+    try:
+        check_strings(data, str(path), lines, language)
+    except (VerdictWordsError, KeyError) as exc:
+        raise StringsError(f"litproof: {exc}") from None
     for key, value in data.items():
         where = f"{path}:{lines.get(key, 0)}"
+        try:
+            check_words(str(value), str(path), lines.get(key, 0), f"of the string {key!r}", classes)
+        except RenderError as exc:
+            raise StringsError(f"litproof: {exc}") from None
         try:
             used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
         except ValueError as exc:
@@ -86,16 +99,22 @@ def _read(path: Path) -> tuple[dict[str, str], dict[str, int]]:
     return {str(k): str(v) for k, v in data.items()}, lines
 
 
-def load_strings(path: str | Path | None = None, language: str = "en") -> dict[str, str]:
+def load_strings(
+    path: str | Path | None = None, language: str = "en", classes: TexClasses | None = None
+) -> dict[str, str]:
     """Return the packaged defaults of ``language`` with the project's file ``path`` (if any) over them."""
+    try:
+        check_table()
+    except VerdictWordsError as exc:
+        raise StringsError(f"litproof: {exc}") from None
     base = defaults_file(language)
-    words, _ = _read(base)
+    words, _ = _read(base, language, classes)
     missing = [k for k in REQUIRED if k not in words]
     if missing:
         raise StringsError(f"litproof: {base}:1: the {language} defaults lack the strings {', '.join(missing)}")
     if path is None:
         return words
-    own, lines = _read(Path(path))
+    own, lines = _read(Path(path), language, classes)
     for key in own:
         if key not in words:
             near = difflib.get_close_matches(key, list(words), n=1)

@@ -3,12 +3,8 @@
 # named after it (en.yml, and a translation beside it, such as ru.yml, with the same
 # keys and the same {fields}); a project's own `strings` file overrides any of these
 # keys with its paper's words and may add no other.
-proved: PROVED
-refuted: REFUTED
-unknown: UNKNOWN
-error: ERROR
-definition: DEFINITION
-as_printed: as printed
+# The badges' verdict words (PROVED, REFUTED, ...) are not here: the engine owns them
+# (litproof.verdict_words), and a verdict key in this file or a project's fails the build.
 provided: "Provided"
 where: "where"
 for_every: "for every value of"
