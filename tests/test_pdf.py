@@ -447,7 +447,7 @@ def _printed_formula(page: pypdfium2.PdfPage, text: pypdfium2.PdfTextPage, start
 def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.ndarray]:
     """Return how the printed formula's aspect ratio compares with the web's (1 is the same), and the normalised
     cross-correlation of the two (1 is the same picture) once the print is scaled to the web's size and both are
-    blurred by a pixel; and both side by side, to look at."""
+    blurred by a pixel, at the best alignment within two pixels; and both side by side, to look at."""
     from PIL import Image, ImageFilter
 
     def picture(a: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -456,7 +456,16 @@ def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.nd
 
     aspect = (printed.shape[1] / printed.shape[0]) / (web.shape[1] / web.shape[0])
     a, b = picture(printed, (web.shape[1], web.shape[0])), picture(web, (web.shape[1], web.shape[0]))
-    ncc = float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
+    # the two crops may start a pixel apart (where the ink crosses mid-grey depends on where the formula sits
+    # between device pixels): compare at the best of the shifts of up to two pixels each way
+    m = 2
+    padded = np.pad(a, m)
+    ncc = max(
+        float((s * b).sum() / np.sqrt((s * s).sum() * (b * b).sum()))
+        for dy in range(2 * m + 1)
+        for dx in range(2 * m + 1)
+        for s in [padded[dy : dy + b.shape[0], dx : dx + b.shape[1]]]
+    )
     return aspect, ncc, np.hstack([1 - a, np.ones((web.shape[0], 12)), 1 - b])
 
 
