@@ -24,7 +24,7 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 import pytest
-from test_browser import RAW_TEX, SHOTS, site_pages
+from test_browser import RAW_TEX, ROOT, SHOTS, site_pages
 
 WIDTHS = (390, 1280)
 SCHEMES = ("light", "dark")
@@ -35,6 +35,25 @@ SHOTS_OF = {("light", 1280), ("dark", 1280), ("light", 390)}
 #: the order the page is looked at in: one scheme at both widths, then the other at both, so that the
 #: palette switches once a page (each switch restyles the whole page, about a second on the longest ones)
 LOOKS = ((SCHEMES[0], max(WIDTHS)), (SCHEMES[0], min(WIDTHS)), (SCHEMES[1], min(WIDTHS)), (SCHEMES[1], max(WIDTHS)))
+#: axe-core, from the npm lock: the accessibility rules every page must pass, in each look
+AXE = ROOT / "node_modules" / "axe-core" / "axe.min.js"
+#: the impacts that fail the pass (axe's scale: minor, moderate, serious, critical)
+AXE_FAILS = ("serious", "critical")
+REACHABLE = "w => document.documentElement.getAttribute('data-lp-reachable') === String(w)"
+AXE_RUN = """
+async (fails) => {
+  const result = await axe.run(document, {resultTypes: ['violations']});
+  return result.violations.filter(v => fails.includes(v.impact)).map(v => ({
+    rule: v.id, impact: v.impact, help: v.help,
+    nodes: v.nodes.slice(0, 3).map(n => {
+      const why = (n.failureSummary || '').split('\\n')[1] || '';
+      return n.target.join(' ') + ': ' + why.trim();
+    }),
+    count: v.nodes.length,
+  }));
+}
+"""
+
 MAX_PAGE_BYTES = 500 * 1024
 #: JPEG cannot hold an image taller than this; a taller page is saved as PNG
 JPEG_MAX = 65_000
@@ -61,6 +80,39 @@ ALL_TEXT = """
   return out.join(' ');
 }
 """
+
+#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent); a step
+#: mark's verdict is the end of its title; the ledger's chips name a verdict's category
+BADGE_WORDS = """
+() => {
+  const bare = (s) => (s || '').replace(/\\s+/g, ' ').trim();
+  const seen = (el, prefix, text) => ({
+    cls: [...el.classList].filter(c => c.startsWith(prefix) && c !== 'lp-ledger-cat')[0] || '',
+    text: bare(text),
+    id: (el.closest('[id]') || {}).id || '',
+  });
+  const all = (selector) => [...document.querySelectorAll(selector)];
+  return [
+    ...all('.lp-badge').map(b => seen(b, 'lp-badge-', b.textContent)),
+    ...all('a.lp-mark').map(m => seen(m, 'lp-mark-', (m.getAttribute('title') || '').replace(/^.*: /, ''))),
+    ...all('.lp-cat-proved, .lp-cat-printed').map(c => seen(c, 'lp-cat-', c.textContent)),
+  ];
+}
+"""
+#: what a badge (step mark, ledger chip) of each verdict class must say: written here, not read from the engine's
+#: table, so that a table or strings file edited to swap two words fails on the page
+BADGE_SAYS = {
+    "lp-badge-proved": {"PROVED"},
+    "lp-badge-refuted": {"REFUTED", "REFUTED · as printed"},
+    "lp-badge-unknown": {"UNKNOWN"},
+    "lp-badge-error": {"ERROR"},
+    "lp-badge-defined": {"DEFINITION"},
+    "lp-mark-proved": {"PROVED"},
+    "lp-mark-refuted": {"REFUTED"},
+    "lp-mark-unknown": {"UNKNOWN"},
+    "lp-cat-proved": {"PROVED"},
+    "lp-cat-printed": {"REFUTED as printed"},
+}
 
 PROBE = """
 ({badges, chain, quiet}) => {
@@ -182,6 +234,7 @@ def probes(built_site, server, _one_tab, shot_pages):
     every request the page made is in the log.
     """
     SHOTS.mkdir(parents=True, exist_ok=True)
+    axe_source = AXE.read_text(encoding="utf-8")
     seen = {}
     # one tab goes from page to page, as a reader's does: a new tab for each page cost a third of the
     # pass's CPU (a renderer started, and the theme's scripts compiled, afresh each time); it is the
@@ -202,15 +255,21 @@ def probes(built_site, server, _one_tab, shot_pages):
             # page before it ended in: that scheme's two looks come first, and the palette switches once
             loaded = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
             looks = sorted(LOOKS, key=lambda look: PALETTE[look[0]] != loaded)
+            page.add_script_tag(content=axe_source)  # inline: the page requests nothing for it
             for scheme, width in looks:
                 page.set_viewport_size({"width": width, "height": 900})
                 _palette(page, scheme)
                 page.evaluate(SETTLE)
+                # the site's script marks the boxes that scroll at this width (and makes them focusable)
+                page.wait_for_function(REACHABLE, arg=width)
                 p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
                 p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
                 if (scheme, width) == looks[0]:  # what the page holds, the same in every look
                     errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
+                    badge_words = page.evaluate(BADGE_WORDS)
                 p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
+                p["badgeWords"] = badge_words
+                p["axe"] = page.evaluate(AXE_RUN, list(AXE_FAILS))
                 seen[rel, width, scheme] = p
                 if (scheme, width) in SHOTS_OF and rel in shot_pages:
                     tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
@@ -297,8 +356,9 @@ def test_no_page_is_wider_than_the_viewport(probes):
 
 
 def test_every_formula_has_an_accessible_name(probes):
-    # every chapter shows formulas; the home page, the references, the ledger and the graphs need none
-    prose = {"", "references/", "claims/"}
+    # every chapter shows formulas; the home page, the references, the ledger, the graphs and the page on
+    # using litproof for another paper need none
+    prose = {"", "references/", "claims/", "another-paper/"}
     assert all(
         p["formulas"] > 0 for (rel, _, _), p in probes.items() if rel not in prose and not rel.startswith("graphs/")
     )
@@ -317,6 +377,17 @@ def test_the_accessibility_tree_names_a_formula_in_words(built_site, server, tab
     assert page.locator("#eq-7").get_by_role("img", name=label, exact=True).count() >= 1
 
 
+def test_axe_finds_nothing_serious_on_any_page(probes):
+    found = {}
+    for (rel, width, scheme), p in probes.items():
+        for v in p["axe"]:
+            found.setdefault(f"{_name(rel)} ({scheme}, {width} px)", []).append(
+                f"{v['rule']} ({v['impact']}, {v['count']}x: {v['help']}): " + "; ".join(v["nodes"])
+            )
+    report = "\n".join(f"{page}:\n  " + "\n  ".join(lines) for page, lines in sorted(found.items()))
+    assert not found, f"axe-core {AXE_FAILS} findings:\n{report}"
+
+
 def test_no_id_repeats_on_a_page(probes):
     repeated = {k: v for k, v in _each(probes, "duplicateIds").items() if v}
     assert not repeated, f"ids used twice on one page: {repeated}"
@@ -332,6 +403,26 @@ def test_every_badge_has_enough_contrast(probes):
         "no badge found; is BADGES still the badges' class?"
     )
     assert not low, f"badges below {MIN_CONTRAST}:1: {low}"
+
+
+def test_every_badge_says_its_own_verdict(probes):
+    wrong, seen = {}, set()
+    pages = {rel: p["badgeWords"] for (rel, _, _), p in probes.items()}  # read once a page, the same in every look
+    for rel, badges in pages.items():
+        for b in badges:
+            seen.add(b["cls"])
+            if b["text"] not in BADGE_SAYS.get(b["cls"], set()):
+                wrong.setdefault(rel or "index", []).append(f"{b['id']}: {b['cls']} says {b['text']!r}")
+    found = {
+        "lp-badge-proved",
+        "lp-badge-refuted",
+        "lp-badge-defined",
+        "lp-mark-proved",
+        "lp-cat-proved",
+        "lp-cat-printed",
+    }
+    assert found <= seen, f"badge classes found: {seen}"
+    assert not wrong, f"badges whose word is not their verdict's: { {k: v[:4] for k, v in wrong.items()} }"
 
 
 def test_no_chain_row_is_drawn_below_display_size(probes):

@@ -71,8 +71,11 @@ def test_items_take_keywords_only_and_have_no_defaulted_required_fields():
         Claim("a", "n", "c")  # type: ignore[misc]
     with pytest.raises(TypeError, match="statement"):
         Claim(id="a", name="n", chapter="c", source=None)  # type: ignore[call-arg, arg-type]
-    with pytest.raises(TypeError, match="unexpected keyword"):
-        Chapter("c").claim("a", eq(x, x), name="n", labl="(1)")  # type: ignore[call-arg]
+    # a keyword the item does not have is refused, located, with the nearest field (chapter._register)
+    with pytest.raises(
+        LibraryError, match=r"test_contract\.py:\d+: claim 'a' has no field 'labl'; did you mean label\?"
+    ):
+        Chapter("c").claim("a", eq(x, x), name="n", labl="(1)")
 
 
 def test_a_claim_carries_its_meaning_and_the_failure_repeats_it():

@@ -146,11 +146,7 @@ def test_a_content_error_is_located_at_its_own_line(tmp_path, monkeypatch, capsy
 def test_an_unknown_id_on_the_command_line_and_on_a_page_gets_did_you_mean(tmp_path, monkeypatch, capsys):
     status, err = newcomer(tmp_path, monkeypatch, capsys, project(), "--only", "goood")
     assert status == 2 and err == ["litproof: no item 'goood'; did you mean good?"]
-    files = {**project(), "docs/index.md": "# Demo\n\nText.\n\n```claim\ngod\n```\n", "docs/strings/en.yml": "{{}}\n"}
-    from litproof.render import STRING_KEYS
-
-    files["docs/strings/en.yml"] = "".join(f"{k}: '{k}'\n" for k in STRING_KEYS)
-    files["mkdocs.yml"] = MKDOCS.replace("      cache_dir", "      strings: docs/strings/en.yml\n      cache_dir")
+    files = {**project(), "docs/index.md": "# Demo\n\nText.\n\n```claim\ngod\n```\n"}  # the packaged words
     status, err = newcomer(tmp_path, monkeypatch, capsys, files, verb="pages")
     assert status == 1 and err == ["litproof: docs/index.md:6: unknown id 'god'; did you mean good?"], err
 

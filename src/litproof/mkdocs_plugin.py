@@ -23,16 +23,17 @@ import logging
 import posixpath
 import re
 import shutil
-import string
 import sys
 import time
 from collections.abc import Callable
+from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import yaml
 from mkdocs.config import config_options as opt
 from mkdocs.config.base import Config
+from mkdocs.config.config_options import ExtraScriptValue
 from mkdocs.exceptions import PluginError
 from mkdocs.plugins import BasePlugin, event_priority
 from mkdocs.structure.files import File
@@ -40,7 +41,7 @@ from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
 from .errata import renderers
-from .generated import GENERATED_KEYS, add_nav, generated_files
+from .generated import add_nav, generated_files
 from .ledger import used_by
 from .library import Library
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
@@ -56,20 +57,24 @@ from .pages import (
 )
 from .render import (
     KINDS,
-    STRING_FIELDS,
-    STRING_KEYS,
     PageContext,
     RenderError,
     anchor,
+    check_prose,
+    check_words,
     format_fence,
     prepare_page,
+    prose_of,
     render_page,
     scan_blocks,
     scan_fences,
     unrendered,
 )
 from .settings import Settings
+from .texclass import TexClasses, default_classes
 from .verify import failures, write_report
+from .words import StringsError
+from .words import load_strings as load_words
 
 if TYPE_CHECKING:
     from mkdocs.config.defaults import MkDocsConfig
@@ -80,8 +85,10 @@ __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
 
-#: the stylesheet MathJax's SVG output expects, written by MathJax itself (listed in extra_css)
+#: the stylesheet MathJax's SVG output expects, written by MathJax itself (the plugin lists it in extra_css)
 MATHJAX_CSS = "assets/mathjax-svg.css"
+#: the packaged stylesheets and scripts (``litproof/assets/``), each at its URL in the site; the plugin adds them
+ASSETS = ("assets/litproof/litproof.css", "assets/litproof/errata.css", "assets/litproof/ledger.js")
 
 
 class FenceError(SuperFencesException, PluginError):
@@ -111,8 +118,12 @@ class LitproofConfig(Config):
     package = opt.Type(str, default="derivations")
     """The content package whose modules define the chapters."""
 
-    strings = opt.File(exists=True)
-    """A YAML file with every reader-facing word the blocks use (badges, headings)."""
+    strings = opt.Optional(opt.File(exists=True))
+    """A YAML file of the paper's own words, each overriding a packaged default of the same key."""
+
+    language = opt.Type(str, default="en")
+    """The language of the packaged default words (``litproof/strings/<language>.yml``) and of the badges'
+    verdict words (a key of ``litproof.verdict_words.WORDS``), e.g. ``ru``."""
 
     node_modules = opt.Type(str, default="node_modules")
     """Where ``npm ci`` installed MathJax, relative to mkdocs.yml."""
@@ -136,33 +147,89 @@ class LitproofConfig(Config):
     """The time limit per claim, in seconds; read by :class:`~litproof.settings.Settings`."""
 
 
-def load_strings(path: str) -> dict[str, str]:
-    """Load the reader-facing strings; check that none is missing and each uses exactly its fields."""
-    text = Path(path).read_text(encoding="utf-8")
-    data = yaml.safe_load(text) or {}
-    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
-    if missing:
-        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
-    lines = {
-        m.group(1): text.count("\n", 0, m.start()) + 1
-        for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)
-    }
-    for key, value in data.items():
+def load_strings(path: str | None, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
+    """Load the packaged words of ``language`` with the project's file ``path`` over them (see :mod:`.words`).
+
+    Every string is checked: its fields, the docs rule, and the verdict words, which
+    the engine owns (:mod:`litproof.verdict_words`) and no strings file may define.
+    """
+    try:
+        return load_words(path, language, classes)
+    except StringsError as exc:
+        raise PluginError(str(exc)) from None
+
+
+def add_assets(config: MkDocsConfig) -> None:
+    """List the packaged stylesheets and scripts first in ``extra_css`` and ``extra_javascript``.
+
+    The project's own come after, so that its rules win; one it lists itself is not listed twice.
+    """
+    css = [MATHJAX_CSS, *(a for a in ASSETS if a.endswith(".css"))]
+    config.extra_css[:0] = [a for a in css if a not in config.extra_css]
+    listed = {str(s) for s in config.extra_javascript}
+    scripts: list[Any] = [ExtraScriptValue(a) for a in ASSETS if a.endswith(".js") and a not in listed]
+    config.extra_javascript[:0] = scripts
+
+
+def asset_files(config: MkDocsConfig) -> list[File]:
+    """Return the packaged stylesheets and scripts as generated files of the site."""
+    folder = resources.files("litproof") / "assets"
+    return [File.generated(config, a, content=(folder / posixpath.basename(a)).read_bytes()) for a in ASSETS]
+
+
+def _titles(nav: Any) -> list[str]:
+    """Every title of a nav, at any depth."""
+    if isinstance(nav, list):
+        return [t for entry in nav for t in _titles(entry)]
+    if isinstance(nav, dict):
+        return [t for title, below in nav.items() for t in [str(title), *_titles(below)]]
+    return []
+
+
+def _nav_lines(text: str) -> dict[str, int]:
+    """Return the line of mkdocs.yml on which each nav title is written (as YAML reads it: quoted, escaped, ...)."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        return {}
+    lines: dict[str, int] = {}
+
+    def walk(node: yaml.Node) -> None:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                lines.setdefault(str(key.value), key.start_mark.line + 1)
+                walk(value)
+        elif isinstance(node, yaml.SequenceNode):
+            for item in node.value:
+                walk(item)
+
+    if isinstance(root, yaml.MappingNode):
+        for key, value in root.value:
+            if key.value == "nav":
+                walk(value)
+    return lines
+
+
+def check_nav_titles(nav: Any, config_file: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to the nav's titles, naming the line of mkdocs.yml that holds a broken one."""
+    lines = _nav_lines(config_file.read_text(encoding="utf-8")) if config_file.exists() else {}
+    for title in _titles(nav or []):
         try:
-            used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
-        except ValueError as exc:
-            where = f"{path}:{lines.get(key, 0)}"
-            raise PluginError(f"litproof: {where}: the string {key!r} is not a valid format string: {exc}") from exc
-        wanted = STRING_FIELDS.get(key, frozenset())
-        if used != wanted:
-            unknown, lost = ", ".join(sorted(used - wanted)), ", ".join(sorted(wanted - used))
-            parts = (
-                f"no field {{{unknown}}} is passed to it" if unknown else "",
-                f"it must show {{{lost}}}" if lost else "",
-            )
-            detail = "; ".join(x for x in parts if x)
-            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
-    return {k: str(v) for k, v in data.items()}
+            check_words(title, config_file.name, lines.get(title, 0), "of a nav title", classes)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
+
+
+#: a line that includes another file (pymdownx.snippets): ``--8<-- "docs/vectors/table.md"``
+SNIPPET = re.compile(r'^[ \t]*-+8<-+[ \t]+"([^"]+)"[ \t]*$', re.MULTILINE)
+
+
+def check_snippets(markdown: str, root: Path, classes: TexClasses | None = None) -> None:
+    """Apply the docs rule to every file a page's prose includes (not its code blocks), naming that file and line."""
+    for name in SNIPPET.findall(prose_of(markdown)):
+        path = root / name
+        if path.is_file():
+            check_prose(path.read_text(encoding="utf-8"), name, classes=classes)
 
 
 def import_library(package: str) -> Library:
@@ -187,9 +254,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         except LibraryError as exc:  # a bad setting: one located line
             raise PluginError(f"litproof: {exc}") from None
         self.settings.put_root_on_path()
-        if not self.config.strings:
-            raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
-        self.strings = load_strings(self.config.strings)
+        self.classes = default_classes(
+            self.root / self.config.node_modules, self.root / self.config.cache_dir / "texclass.json"
+        )
+        self.strings = load_strings(self.config.strings, self.config.language, self.classes)
+        check_nav_titles(config.nav, Path(config.config_file_path), self.classes)
         try:
             self.library = import_library(self.config.package)
         except (ImportError, ValueError) as exc:
@@ -209,6 +278,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         repo = (config.repo_url or "").rstrip("/")
         self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
         add_nav(config, self.strings)
+        add_assets(config)
         return config
 
     def on_files(self, files: Files, config: MkDocsConfig) -> Files:
@@ -227,6 +297,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
+        for file in asset_files(config):
+            files.append(file)
         report = write_report(
             self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown
         )
@@ -263,9 +335,13 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             used_by=self.used_by,
             sources=sources,
             hooks=renderers(),
+            classes=self.classes,
+            language=self.config.language,
+            generated=page.file.generated_by is not None,
         )
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
+            check_snippets(markdown, self.root, self.classes)
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -332,6 +408,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if bad:
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
+        self.classes.save()
 
     def on_shutdown(self) -> None:
         """MkDocs ``shutdown`` event: stop the MathJax process."""

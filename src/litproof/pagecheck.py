@@ -20,8 +20,6 @@ import posixpath
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from .errata import renderers
 from .library import Library
 from .model import Derivation, Figure
@@ -60,7 +58,9 @@ def _url(page: str) -> str:
     return "" if stem == "index" else (stem.removesuffix("/index") + "/")
 
 
-def check_pages(library: Library, strings: dict[str, Any], docs: Path, exclude: str = "") -> list[str]:
+def check_pages(
+    library: Library, strings: dict[str, Any], docs: Path, exclude: str = "", language: str = "en"
+) -> list[str]:
     """Return every problem the pages below ``docs`` have, each one located line (``docs/page.md:12: ...``)."""
     missing = [k for k in STRING_KEYS if k not in strings]
     if missing:
@@ -91,6 +91,7 @@ def check_pages(library: Library, strings: dict[str, Any], docs: Path, exclude: 
             figure_url=figures,
             sources={id: "" if src == page else posixpath.relpath(src, folder) for id, src in shown.items()},
             hooks=renderers(),
+            language=language,
         )
         try:
             render_page(text, ctx)
@@ -99,12 +100,3 @@ def check_pages(library: Library, strings: dict[str, Any], docs: Path, exclude: 
         except (KeyError, ValueError, TypeError) as exc:  # a block the renderer could not read: still located
             problems.append(f"{docs.name}/{page}:0: {type(exc).__name__}: {exc}")
     return problems
-
-
-def load_strings(path: Path) -> dict[str, Any]:
-    """Return the reader-facing strings of ``path`` (a YAML mapping), or {} when it cannot be read."""
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
-        return {}
-    return data if isinstance(data, dict) else {}
