@@ -146,3 +146,17 @@ def test_report_schema_describes_every_key_the_report_writes(book):
                 assert isinstance(
                     value, tuple(t for a in allowed for t in (types[a] if isinstance(types[a], tuple) else (types[a],)))
                 ), (entry["id"], key, value)
+
+
+def test_the_ledger_reads_blocks_with_the_renderers_reader_at_any_depth():
+    # one reader of claim blocks (render.scan_fences): a block inside an admonition, or fenced with tildes, gives
+    # its meanings to the ledger as it gives its items to the page; a timing block's words are no meanings
+    from litproof.ledger import _block_meanings
+
+    pages = {
+        "a.md": "!!! note\n\n    ```vocabulary\n    var-x | the first meaning\n    ```\n",
+        "b.md": "~~~table\neq-{1..2} | a family\n~~~\n\n```timing\neq-3 | not a meaning\n```\n",
+    }
+    out: dict[str, str] = {}
+    _block_meanings(pages, out)
+    assert out == {"var-x": "the first meaning", "eq-1": "a family", "eq-2": "a family"}

@@ -36,7 +36,7 @@ from typing import Any
 
 from .library import Library
 from .model import Derivation
-from .render import BLOCK, anchor, expand_ids
+from .render import KINDS, anchor, expand_ids, scan_fences
 
 __all__ = [
     "CATEGORIES",
@@ -192,10 +192,12 @@ def _module_source(path: str) -> str:
 def _block_meanings(pages: Mapping[str, str], out: dict[str, str]) -> None:
     """Add to ``out`` the words after ``|`` on the block lines of the pages (a timing block's are no meaning)."""
     for text in pages.values():
-        for m in BLOCK.finditer(text):
-            for raw in m.group(2).splitlines():
+        for fence in scan_fences(text):  # the renderer's own reader: any depth, backticks or tildes
+            if fence.kind not in KINDS or fence.kind == "timing":
+                continue
+            for raw in fence.body.splitlines():
                 ids, sep, words = raw.partition("|")
-                if sep and words.strip() and m.group(1) != "timing":
+                if sep and words.strip():
                     for id in expand_ids(ids.strip()):
                         out.setdefault(id, words.strip())
 

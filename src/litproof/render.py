@@ -48,7 +48,6 @@ from .texclass import TexClassError, TexClasses, default_classes
 from .verdict_words import key_of, word
 
 __all__ = [
-    "BLOCK",
     "KINDS",
     "LINK",
     "Fence",
@@ -66,9 +65,6 @@ __all__ = [
 
 #: The kinds of block a page may show; each is a fence whose info string is the kind.
 KINDS = ("claim", "vocabulary", "figure", "table", "timing", "errata", "sentences")
-BLOCK = re.compile(
-    r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL
-)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 #: Inline math as pymdownx.arithmatex finds it: ``$...$`` (no space inside the dollars) or ``\(...\)``.
