@@ -42,12 +42,13 @@ def free_port() -> int:
 
 
 def copy_project(to: Path) -> None:
-    """Copy what a build reads: the config, the pages, the content, the reference code; share node_modules."""
+    """Copy what a build reads: the config, the pages, the content, the reference code; share node_modules, src."""
     ignore = shutil.ignore_patterns("__pycache__")
     shutil.copy2(ROOT / "mkdocs.yml", to / "mkdocs.yml")
     for folder in ("docs", "derivations", "reference"):
         shutil.copytree(ROOT / folder, to / folder, ignore=ignore)
     (to / "node_modules").symlink_to(ROOT / "node_modules")
+    (to / "src").symlink_to(ROOT / "src")  # read, never edited: the pages include files of init's template
     if (ROOT / "build" / "cache").is_dir():  # warm: only what the edits change is checked afresh
         shutil.copytree(ROOT / "build" / "cache", to / "build" / "cache", ignore=shutil.ignore_patterns("pdf"))
 
