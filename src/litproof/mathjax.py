@@ -46,6 +46,12 @@ _GROUP = re.compile(r'<g transform="([^"]*)">((?:<use [^>]*/>)+)</g>')
 _NESTED = re.compile(r'<svg width="([\d.]+)" height="([\d.]+)"')
 _SPEECH = re.compile(r'<span class="lp-speech" hidden>[^<]*</span>')
 _EQN = re.compile(r'\sid="mjx-eqn:([^"]*)"')
+#: A display formula wider than this, in ex, its number included, is set so that it can break (:func:`_flowing`):
+#: a phone's column, and half the column of a wide page (the errata's pairs), hold about 39 ex (of 8.4 px, Roboto's).
+FLOW_EX = 36.0
+_MIN_WIDTH = re.compile(r'<mjx-container [^>]*?style="min-width: ([\d.]+)ex;')
+_SVG_WIDTH = re.compile(r'<svg [^>]*?width="([\d.]+)ex"')
+_TEX_TAG = re.compile(r"\s*\\tag(\*?)\{((?:[^{}]|\{[^{}]*\})*)\}\s*$")
 
 
 class MathError(Exception):
@@ -300,18 +306,84 @@ def _number_ids(page_html: str) -> str:
     return _EQN.sub(swap, page_html)
 
 
+def _display_width(svg: str) -> float:
+    """Return the width of a rendered display formula in ex: a numbered one's least width, number included."""
+    m = _MIN_WIDTH.search(svg) or _SVG_WIDTH.search(svg)
+    return float(m.group(1)) if m else 0.0
+
+
+def _flow_tex(tex: str) -> tuple[str, str]:
+    r"""Return a display formula's TeX set as pieces that can break, and the words of its number (or ``""``).
+
+    MathJax breaks inline math at its top-level relations and operators, one
+    SVG per piece; ``\displaystyle`` keeps the display's sizes. Inline math
+    has no ``\tag``: the number is printed apart.
+
+    >>> _flow_tex(r"a = b \tag{6a}")
+    ('\\displaystyle a = b', '(6a)')
+    >>> _flow_tex(r"a = b \tag*{(6), as printed}")
+    ('\\displaystyle a = b', '(6), as printed')
+    """
+    m = _TEX_TAG.search(tex)
+    if m is None:
+        return rf"\displaystyle {tex.strip()}", ""
+    number = m.group(2) if m.group(1) else f"({m.group(2)})"
+    return rf"\displaystyle {tex[: m.start()].strip()}", number
+
+
+def _number_tex(number: str) -> str:
+    """Return the TeX of an equation number printed apart from its formula, in the math font as a tag is."""
+    return rf"\text{{{number}}}"
+
+
+def _flowing(formulas: list[tuple[str, bool]], svgs: list[str], render: Callable[..., list[str]]) -> dict[int, str]:
+    """Return, for each display formula wider than :data:`FLOW_EX`, the HTML that replaces its box.
+
+    It is the formula set as pieces (:func:`_flow_tex`), which the browser keeps on
+    one line where it fits and breaks at a top-level relation or operator where
+    it does not, and its number in a box of its own beside it (the style sheet puts
+    the box under the formula when both do not fit on one line). The number's box
+    carries the id MathJax gave the tag, so a link to the number still finds it.
+    """
+    wide = [n for n, (_, display) in enumerate(formulas) if display and _display_width(svgs[n]) > FLOW_EX]
+    if not wide:
+        return {}
+    split = {n: _flow_tex(formulas[n][0]) for n in wide}
+    extra = list(dict.fromkeys(f for n in wide for f in [(split[n][0], False), (_number_tex(split[n][1]), False)]))
+    drawn = dict(zip(extra, render(extra), strict=True))
+    out = {}
+    for n in wide:
+        flow, number = split[n]
+        row = f'<div class="lp-math lp-flow">{drawn[flow, False]}</div>'
+        if number:
+            eqn = _EQN.search(svgs[n])
+            target = f' id="mjx-eqn:{eqn.group(1)}"' if eqn else ""
+            shown = drawn[_number_tex(number), False]
+            row += f'<div class="lp-eqno"{target}><span class="lp-math">{shown}</span></div>'
+        out[n] = f'<div class="lp-flow-row">{row}</div>'
+    return out
+
+
 def replace_math(
     page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]], glyphs: Mapping[str, str] | None = None
 ) -> str:
-    """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines)."""
+    """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines).
+
+    A display formula too wide for a phone is set so that it can break (:func:`_flowing`).
+    """
     formulas = find_math(page_html)
     if not formulas:
         return page_html
-    svgs = iter(render(formulas))
+    rendered = render(formulas)
+    flowing = _flowing(formulas, rendered, render)
+    svgs = iter(enumerate(rendered))
 
     def swap(m: re.Match[str]) -> str:
         tag, extra = m.group(1), m.group(2)
-        return f'<{tag} class="lp-math{extra}">{next(svgs)}</{tag}>'
+        n, svg = next(svgs)
+        if n in flowing:
+            return flowing[n]
+        return f'<{tag} class="lp-math{extra}">{svg}</{tag}>'
 
     out = _number_ids(_MATH.sub(swap, page_html))
     if glyphs is None:

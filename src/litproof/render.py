@@ -492,30 +492,15 @@ def _badge(ctx: PageContext, item: Item, result: Result) -> str:
     return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{text}</span>'
 
 
-_MARKS = {
-    "proved": (
-        '<path d="M3 8.5 6.5 12 13 4.5" fill="none" stroke="currentColor" stroke-width="2.2" '
-        'stroke-linecap="round" stroke-linejoin="round"/>'
-    ),
-    "refuted": (
-        '<path d="M4 4 12 12M12 4 4 12" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round"/>'
-    ),
-}
-_QUERY = '<circle cx="8" cy="8" r="5.5" fill="none" stroke="currentColor" stroke-width="2"/>'
-
-
 def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
     """Return a small mark for one step: its verdict in its title, and a link to the step."""
     if result is None:
         return ""
     verdict = result.verdict.value.lower()
     title = html.escape(ctx.s("step_mark").format(n=n, verdict=word(ctx.language, key_of(result.verdict))), quote=True)
-    svg = (
-        '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">'
-        f"{_MARKS.get(verdict, _QUERY)}</svg>"
-    )
+    # the sign (a check, a cross, a ring) is drawn by the style sheet, as the block's verdict mark is
     link = f'class="lp-mark lp-mark-{verdict}" href="#{anchor(step_id)}"'
-    return f'<a {link} title="{title}" aria-label="{title}">{svg}</a>'
+    return f'<a {link} title="{title}" aria-label="{title}"></a>'
 
 
 def _tag(item: Item) -> str:
@@ -727,7 +712,7 @@ def _declared(ctx: PageContext, item: Item) -> list[str]:
 
 
 def _proof(ctx: PageContext, item: Item, result: Result) -> str:
-    rows = []
+    rows = [_ident(item)]
     if isinstance(item, Derivation):
         steps = []
         for n, claim in enumerate(item.step_claims(), start=1):
@@ -820,14 +805,26 @@ def _errata(ctx: PageContext, item: Item) -> str:
 
 
 def _head(ctx: PageContext, item: Item, result: Result) -> str:
-    return (
-        f'<div class="lp-head"><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a> '
-        f'<code class="lp-name">{html.escape(item.name)}</code> {_badge(ctx, item, result)}</div>'
-    )
+    """Return the block's quiet verdict mark: a small sign in the margin that is the block's permalink.
+
+    The sign itself is drawn by the style sheet (``lp-verdict-<kind>``). The
+    verdict's word is the badge inside it, hidden from sight but read by
+    assistive technology; the id and the code name are the link's title, shown
+    on hover, and the first line of the proof drawer (:func:`_ident`).
+    """
+    kind = "definition" if isinstance(item, Definition) else result.verdict.value.lower()
+    title = html.escape(f"{item.id} · {item.name}", quote=True)
+    link = f'class="lp-verdict lp-verdict-{kind}" href="#{anchor(item.id)}" title="{title}"'
+    return f"<a {link}>{_badge(ctx, item, result)}</a>"
+
+
+def _ident(item: Item) -> str:
+    """Return the line that names a block in its drawer: its id, as a permalink (the code name is in the listing)."""
+    return f'<p class="lp-ident"><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a></p>'
 
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
-    body = _math(_relation(item.statement) + _tag(item), display=True)
+    body = _math(_relation(item.statement) + _tag(item), display=True) + _head(ctx, item, result)
     return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
@@ -886,7 +883,12 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         f"{''.join(cells)}</div>{label}</div>"
     )
     return (
-        chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+        chain
+        + _head(ctx, item, result)
+        + _conditions(ctx, item)
+        + _counterexample(ctx, result)
+        + _errata(ctx, item)
+        + _proof(ctx, item, result)
     )
 
 
@@ -897,7 +899,7 @@ def _number(label: str) -> str:
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
     body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
-    return body + _conditions(ctx, item) + _errata(ctx, item)
+    return body + _head(ctx, item, result) + _conditions(ctx, item) + _errata(ctx, item)
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
@@ -913,7 +915,7 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
     inner += _used_by(ctx, item)
     status = "printed" if item.as_printed else result.verdict.value.lower()
     attrs = f'class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0"'
-    return f"<div {attrs}>{_head(ctx, item, result)}{inner}</div>"
+    return f"<div {attrs}>{inner}</div>"
 
 
 def _used_by(ctx: PageContext, item: Item) -> str:
