@@ -63,6 +63,15 @@ BADGES = ".lp-badge, .lp-step-badge, [class*='lp-badge'], [class*='lp-mark'], [c
 #: the rows of a derivation chain: its formulas outside the quiet parts (justifications, conditions, drawer)
 CHAIN_MATH = ".lp-derivation .lp-math"
 MATH_ERRORS = "mjx-merror, [data-mjx-error], .MathJax_Error"
+#: the display formulas: MathJax's displays, the long ones set as pieces (litproof.mathjax._flowing), chain
+#: lines and the numbers beside them
+DISPLAYS = (
+    'mjx-container[display="true"], .lp-flow > mjx-container, .lp-chain mjx-container, .lp-eqno mjx-container, '
+    ".lp-chain-label mjx-container"
+)
+#: how many display formulas may still scroll in their own box on a phone, over every page (each focusable,
+#: with a shadow at the edge that hides more): those with a piece no break can split (a matrix, a long bracket)
+MAX_SCROLLING = 15
 QUIET = ".lp-step-why, .lp-why, .lp-conditions, .lp-proof, .lp-refutation, .lp-errata, .lp-head, .lp-label"
 
 #: end the theme's transitions (the search box widens over 250 ms once the page is widened): the page
@@ -115,7 +124,7 @@ BADGE_SAYS = {
 }
 
 PROBE = """
-({badges, chain, quiet}) => {
+({badges, chain, quiet, displays}) => {
   const doc = document.documentElement;
   const out = {};
   out.scrollWidth = Math.max(doc.scrollWidth, document.body.scrollWidth);
@@ -200,6 +209,28 @@ PROBE = """
       }
     }
   }
+  // display formulas wider than their box: the box is the nearest one that scrolls or clips, else the page
+  out.cut = [];
+  const clipper = (el) => {
+    for (let p = el; p && p !== document.body; p = p.parentElement) {
+      if (['auto', 'scroll', 'hidden', 'clip'].includes(getComputedStyle(p).overflowX)) return p;
+    }
+    return null;
+  };
+  for (const c of document.querySelectorAll(displays)) {
+    const pieces = [...c.children].filter(x => x.tagName.toLowerCase() === 'svg').map(x => x.getBoundingClientRect())
+      .filter(r => r.width > 0);
+    if (!pieces.length) continue;  // in a closed drawer
+    const left = Math.min(...pieces.map(r => r.left)), right = Math.max(...pieces.map(r => r.right));
+    const box = clipper(c);
+    const b = box ? box.getBoundingClientRect() : {left: 0};
+    const from = box ? b.left + box.clientLeft : 0, to = box ? from + box.clientWidth : doc.clientWidth;
+    if (right > to + 1 || left < from - 1) {
+      out.cut.push({id: (c.closest('[id]') || {}).id || '', by: Math.round(Math.max(right - to, from - left)),
+                    scrolls: !!box && ['auto', 'scroll'].includes(getComputedStyle(box).overflowX),
+                    focusable: !!box && box.tabIndex >= 0, cue: !!box && box.hasAttribute('data-lp-scrolls')});
+    }
+  }
   const nav = performance.getEntriesByType('navigation')[0];
   out.loadMs = nav ? nav.loadEventEnd : null;
   const t0 = performance.now();
@@ -262,7 +293,7 @@ def probes(built_site, server, _one_tab, shot_pages):
                 page.evaluate(SETTLE)
                 # the site's script marks the boxes that scroll at this width (and makes them focusable)
                 page.wait_for_function(REACHABLE, arg=width)
-                p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET})
+                p = page.evaluate(PROBE, {"badges": BADGES, "chain": CHAIN_MATH, "quiet": QUIET, "displays": DISPLAYS})
                 p["scheme"] = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
                 if (scheme, width) == looks[0]:  # what the page holds, the same in every look
                     errors, text = page.locator(MATH_ERRORS).count(), page.evaluate(ALL_TEXT)
@@ -422,6 +453,29 @@ def test_every_badge_says_its_own_verdict(probes):
     }
     assert found <= seen, f"badge classes found: {seen}"
     assert not wrong, f"badges whose word is not their verdict's: { {k: v[:4] for k, v in wrong.items()} }"
+
+
+def test_no_display_formula_is_wider_than_its_box_on_a_wide_screen(probes):
+    cut = {k: v for k, v in _each(probes, "cut").items() if v and f" {max(WIDTHS)}px" in k}
+    report = {k: [f"{c['id']} by {c['by']} px" for c in v] for k, v in cut.items()}
+    assert not cut, f"display formulas wider than their box at {max(WIDTHS)} px: {report}"
+
+
+def test_few_formulas_scroll_on_a_phone_and_each_shows_it_and_can_be_reached(probes):
+    for scheme in SCHEMES:
+        scrolling = {
+            rel or "index": p["cut"] for (rel, width, s), p in probes.items() if width == min(WIDTHS) and s == scheme
+        }
+        every = [(rel, c) for rel, cut in scrolling.items() for c in cut]
+        named = ", ".join(f"{rel}#{c['id']} (+{c['by']} px)" for rel, c in every)
+        assert len(every) <= MAX_SCROLLING, (
+            f"{len(every)} display formulas wider than their box at {min(WIDTHS)} px, {scheme} (at most "
+            f"{MAX_SCROLLING}): {named}"
+        )
+        lost = [
+            f"{rel}#{c['id']}: {what}" for rel, c in every for what in ("scrolls", "focusable", "cue") if not c[what]
+        ]
+        assert not lost, f"formulas wider than their box that do not scroll, cannot be focused or show no cue: {lost}"
 
 
 def test_no_chain_row_is_drawn_below_display_size(probes):

@@ -377,12 +377,20 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pdf
     tagged = []  # (chapter, number, name) of each numbered formula, as its web page names it
     for chapter in chapters:
         page = (built_site / chapter.url / "index.html").read_text(encoding="utf-8")
-        for name, label in re.findall(
+        shown = re.findall(
             r'<mjx-container [^>]*?aria-label="([^"]*)"[^>]*display="true"[^>]*>'
             r'(?:(?!</mjx-container>).)*?data-eqn="([^"]*)"',
             page,
             re.DOTALL,
-        ):
+        )
+        # a long formula set as pieces, its number in the box beside it (litproof.mathjax._flowing)
+        shown += re.findall(
+            r'<div class="lp-math lp-flow"><mjx-container [^>]*?aria-label="([^"]*)"[^>]*>'
+            r'(?:(?!</mjx-container>).)*</mjx-container></div><div class="lp-eqno"[^>]*? data-eqn="([^"]*)"',
+            page,
+            re.DOTALL,
+        )
+        for name, label in shown:
             number = html.unescape(label).replace("_", " ")  # MathJax's id for the label: its spaces made _
             tagged.append((chapter.title, number if number.startswith("(") else f"({number})", html.unescape(name)))
     assert len(tagged) >= 80, tagged
@@ -480,7 +488,8 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
             names = [
                 html.unescape(n)
                 for n, rest in re.findall(
-                    r'</span></div><div class="lp-math"><mjx-container [^>]*?aria-label="([^"]*)"[^>]*display="true"'
+                    r'<div class="lp-item lp-claim[^>]*><div class="lp-math"><mjx-container [^>]*?aria-label="([^"]*)"'
+                    r'[^>]*display="true"'
                     r"[^>]*>((?:(?!</mjx-container>).)*)</mjx-container>",
                     source,
                     re.DOTALL,

@@ -2,6 +2,7 @@
 // Without this script every row shows, in the report's order.
 // A graph too wide for its frame opens scrolled to its first box, not to blank margin.
 // Before printing, every proof drawer opens (and closes again afterwards).
+// A chain whose lines do not fit beside their reasons puts each reason under its line.
 // A formula, table or graph wider than its box scrolls: it is then made reachable by the keyboard
 // (tabindex 0) and marked (data-lp-scrolls, which draws a shadow at the edge that hides more).
 (function () {
@@ -64,7 +65,23 @@
     return (x === "auto" || x === "scroll") && box.scrollWidth > box.clientWidth + 1;
   }
 
+  // A chain whose lines do not fit beside their reasons puts each reason under its line, as the renderer
+  // does when the TeX alone shows that they cannot fit (lp-notes-under): measured with the reasons beside.
+  function chains() {
+    Array.prototype.forEach.call(document.querySelectorAll(".lp-chain"), function (chain) {
+      if (chain.classList.contains("lp-notes-under") && !chain.hasAttribute("data-lp-under")) return;
+      chain.classList.remove("lp-notes-under");
+      chain.removeAttribute("data-lp-under");
+      var cut = [chain].concat(Array.prototype.slice.call(chain.querySelectorAll("div.lp-math")));
+      if (cut.some(function (box) { return box.scrollWidth > box.clientWidth + 1; })) {
+        chain.classList.add("lp-notes-under");
+        chain.setAttribute("data-lp-under", "");
+      }
+    });
+  }
+
   function reachable() {
+    chains();
     Array.prototype.forEach.call(document.querySelectorAll(BOXES), function (box) {
       if (scrolls(box)) {
         box.setAttribute("data-lp-scrolls", "");

@@ -66,6 +66,12 @@ _H2 = re.compile(r'<h2 id="([^"]+)"[^>]*>(.*?)</h2>', re.DOTALL)
 _TAG = re.compile(
     r'(<mjx-container [^>]*display="true"[^>]*>)((?:(?!</mjx-container>).)*?data-eqn="([^"]*)")', re.DOTALL
 )
+# a long display formula set as pieces, with its number in a box beside it (litproof.mathjax._flowing)
+_FLOW_TAG = re.compile(
+    r'(<div class="lp-math lp-flow"><mjx-container [^>]*>)((?:(?!</mjx-container>).)*</mjx-container></div>'
+    r'<div class="lp-eqno"[^>]*? data-eqn="([^"]*)")',
+    re.DOTALL,
+)
 _NAMED = re.compile(r'<mjx-container [^>]*?aria-label="([^"]*)"[^>]*>')
 _HEADING = re.compile(r"<h[1-6][^>]*>(.*?)</h[1-6]>", re.DOTALL)
 _STYLES = re.compile(r'<link rel="stylesheet" href="([^"]+)"')
@@ -243,12 +249,13 @@ def _chapter_section(
     text = text.replace("<details ", "<details open ")
     text = _SRC.sub(lambda m: m.group(1) + urljoin(base, m.group(2)) + m.group(3), text)
     text = _HREF.sub(lambda m: _link(m, c, urls, rename, pages, strings), text)
-    text = _TAG.sub(
-        lambda m: (
-            f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">{_tag_words(m.group(3))}</span>{m.group(2)}'
-        ),
-        text,
-    )
+    for tagged in (_TAG, _FLOW_TAG):
+        text = tagged.sub(
+            lambda m: (
+                f'{m.group(1)}<span class="lp-print-tag" aria-hidden="true">{_tag_words(m.group(3))}</span>{m.group(2)}'
+            ),
+            text,
+        )
     text = _NAMED.sub(lambda m: f'{m.group(0)}<span class="lp-print-name" aria-hidden="true">{m.group(1)}</span>', text)
     return f'<section class="lp-print-chapter" id="ch-{c.slug}">{text}</section>'
 
