@@ -58,7 +58,7 @@
   }
 
   var BOXES = 'mjx-container[display="true"], div.lp-math, .lp-chain, .lp-lhs, .lp-rhs, .lp-table-wrap, ' +
-    ".lp-table-statement, .lp-graph, .md-typeset__scrollwrap";
+    ".lp-table-statement, .lp-graph, .md-typeset__scrollwrap, table.lp-vocabulary, table.lp-timing";
 
   function scrolls(box) {
     var x = getComputedStyle(box).overflowX;
