@@ -46,6 +46,7 @@ nav:
   - "Errata": errata.md
   - "The paper, sentence by sentence": reading.md
   - References: references.md
+  - "Using litproof for another paper": another-paper.md
 markdown_extensions:
   - admonition
   - attr_list
@@ -68,18 +69,14 @@ plugins:
   - search
   - litproof:
       package: derivations
+      # the words litproof prints are its packaged English defaults; this file holds the paper's own
+      language: en
       strings: docs/strings/en.yml
       node_modules: node_modules
       cache_dir: build/cache
       report: build/report.json
-extra_css:
-  - assets/mathjax-svg.css
-  - assets/litproof.css
-  - assets/errata.css
 # `mkdocs serve` rebuilds when the chapters' mathematics changes, not only the Markdown.
 watch:
   - derivations
-extra_javascript:
-  - assets/ledger.js
 validation:
   anchors: warn
