@@ -112,3 +112,31 @@ def test_the_cache_serves_a_second_renderer_without_node(renderer):
     out = replace_math('<span class="arithmatex">\\(\\alpha_1\\)</span>', second.render_many, second.glyphs)
     assert '<path id="mj-I-1D6FC"' in out
     second.close()
+
+
+#: a numbered display formula far wider than a phone's column: a sum of twelve products
+WIDE = " + ".join(f"a_{{{n}}} b_{{{n}}}" for n in range(1, 13)) + r" = c \tag{16a}"
+
+
+def test_a_display_wider_than_a_phone_is_set_as_pieces_with_its_number_apart(renderer):
+    page = f'<div class="arithmatex">\\[{WIDE}\\]</div><div class="arithmatex">\\[x = y \\tag{{2}}\\]</div>'
+    out = replace_math(page, renderer.render_many, renderer.glyphs)
+    # the wide one: one SVG per piece between top-level operators, breaks between them, no display attribute
+    row = re.search(r'<div class="lp-flow-row">(.*?)</div></div>', out, re.DOTALL)
+    assert row is not None, out[:500]
+    flow = re.search(
+        r'<div class="lp-math lp-flow">(<mjx-container .*?</mjx-container>)</div>', row.group(1), re.DOTALL
+    )
+    assert flow is not None and 'display="true"' not in flow.group(1)
+    assert flow.group(1).count("<mjx-break") >= 12 and flow.group(1).count("<svg") >= 13
+    assert "aria-label=" in flow.group(1) and "tag" not in flow.group(1)
+    # its number: a box of its own, beside it, that keeps the id MathJax gave the tag (eqn-16a once numbered)
+    assert '<div class="lp-eqno" id="eqn-16a" data-eqn="16a">' in row.group(1)
+    # the narrow one stays MathJax's display, its number a tag
+    assert out.count('display="true"') == 1 and 'id="eqn-2"' in out and out.count("lp-flow-row") == 1
+
+
+def test_a_display_that_fits_a_phone_is_left_whole(renderer):
+    narrow = " + ".join(f"a_{{{n}}}" for n in range(1, 7))
+    out = replace_math(f'<div class="arithmatex">\\[{narrow}\\]</div>', renderer.render_many)
+    assert "lp-flow" not in out and 'display="true"' in out

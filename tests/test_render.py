@@ -53,6 +53,35 @@ def test_claim_block_renders_formula_badge_anchor_and_proof(ctx):
     assert 'class="lp-item' in html
 
 
+def test_a_block_opens_with_its_statement_and_its_verdict_is_a_quiet_mark_that_links_to_it(ctx):
+    import re
+
+    out, _ = render_page("```claim\ngood\n```\n\n```claim\nprinted\n```\n\n```claim\ndef-a\n```\n", ctx)
+    for id, kind, word in (
+        ("good", "proved", "PROVED"),
+        ("printed", "refuted", "REFUTED · as printed"),
+        ("def-a", "definition", "DEFINITION"),
+    ):
+        block = re.search(
+            rf'<div class="lp-item [^"]*" id="{id}" markdown="0">(.*?)</div>(?=<div class="lp-item|</div>)',
+            out,
+            re.DOTALL,
+        )
+        assert block is not None, id
+        inner = block.group(1)
+        # the statement first, then the mark: a permalink whose title names the id and the code name, and
+        # whose only text is the verdict's word (hidden from sight by the style sheet, read by a screen reader)
+        assert inner.startswith('<div class="arithmatex">'), inner[:80]
+        mark = re.search(r'<a class="lp-verdict lp-verdict-(\w+)" href="#([^"]+)" title="([^"]+)">(.*?)</a>', inner)
+        assert mark is not None and mark.group(1) == kind and mark.group(2) == id, inner[:300]
+        assert mark.group(3).startswith(f"{id} · ")
+        assert re.sub(r"<[^>]+>", "", mark.group(4)) == word
+        assert "lp-head" not in inner and '<code class="lp-name">' not in inner.split("<details")[0]
+    # the drawer's first line names the block by its id, as a permalink
+    drawer = '<summary>Proof</summary><p class="lp-ident"><a class="lp-anchor" href="#good">good</a></p>'
+    assert drawer in out
+
+
 def test_refuted_as_printed_shows_counterexample_and_correction(ctx):
     out, _ = render_page("```claim\nprinted\n```\n", ctx)
     assert "lp-badge-refuted" in out and "lp-refutation" in out and 'class="lp-point"' in out
