@@ -323,7 +323,12 @@ def _flow_tex(tex: str) -> tuple[str, str]:
     ('\\displaystyle a = b', '(6a)')
     >>> _flow_tex(r"a = b \tag*{(6), as printed}")
     ('\\displaystyle a = b', '(6), as printed')
+    >>> _flow_tex(r"{} = b + c")
+    ('\\displaystyle = b + c', '')
     """
+    # a chain's line starts "{} = ...", the empty group giving the relation its space as in align; set as
+    # pieces, it would be a piece of its own, alone on a line of its own when the next does not fit
+    tex = re.sub(r"^\s*\{\}\s*", "", tex)
     m = _TEX_TAG.search(tex)
     if m is None:
         return rf"\displaystyle {tex.strip()}", ""
