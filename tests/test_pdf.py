@@ -414,7 +414,9 @@ def test_every_numbered_formula_has_its_accessible_name_as_text_laid_over_it(pdf
 #: The chapters whose printed formulas are compared, as images, with their web pages (chapter 2 on
 #: drew other chapters' glyph groups), and how many claim statements of each. The appendix, the
 #: heaviest page (a load takes 3-5 s on a busy machine), is left to the drawing test.
-LOOKED_AT, PER_CHAPTER = ("fundamental/", "first-method/", "second-method/"), 4
+#: A chapter with fewer whole displays than that gives what it has and a later one makes up the rest
+#: (the richest comes last); each gives at least one less.
+LOOKED_AT, PER_CHAPTER = ("first-method/", "second-method/", "fundamental/"), 4
 
 
 def _ink(gray: np.ndarray, what: str) -> np.ndarray:
@@ -478,7 +480,7 @@ def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.nd
 
 
 def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, built_site, server, browser, tmp_path):
-    """The pages of chapters 2, 3 and 4 rendered by PDFium: each sampled claim statement, found by
+    """The pages of chapters 2, 3 and 4 rendered by PDFium: each sampled statement, found by
     the name laid over it, is scaled to its screenshot on the web page and compared pixel by pixel.
 
     A formula drawn with another chapter's glyph groups has another shape (the old book printed eq-16,
@@ -495,23 +497,26 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
     try:
         for url in LOOKED_AT:
             source = (built_site / url / "index.html").read_text(encoding="utf-8")
+            # the statements of claims and definitions that are MathJax's whole displays, with no number (the
+            # number sits apart from the formula, at the margin). A long one set as pieces (litproof.mathjax.
+            # _flowing) is left to the drawing test: the browser places each piece at its own fraction of a
+            # pixel, in print and on screen apart, and the pieces of the same drawing measured 0.95 here
             names = [
                 html.unescape(n)
                 for n, rest in re.findall(
-                    r'<div class="lp-item lp-claim[^>]*><div class="lp-math"><mjx-container [^>]*?aria-label="([^"]*)"'
-                    r'[^>]*display="true"'
-                    r"[^>]*>((?:(?!</mjx-container>).)*)</mjx-container>",
+                    r'<div class="lp-item lp-(?:claim|definition)[^>]*><div class="lp-math"><mjx-container [^>]*?'
+                    r'aria-label="([^"]*)"[^>]*display="true"[^>]*>((?:(?!</mjx-container>).)*)</mjx-container>',
                     source,
                     re.DOTALL,
                 )
-                if "data-eqn" not in rest  # no number: the number sits apart from the formula, at the margin
+                if "data-eqn" not in rest
             ]
             tab.goto(server + url, wait_until="domcontentloaded")  # the math is SVG already: no script is needed
-            sample = 0
+            sample, share = 0, PER_CHAPTER * (LOOKED_AT.index(url) + 1) - len(looked)
             for name in names:
                 pattern = _spoken(name)
                 found = [(n, m) for n, (chars, _) in enumerate(pages) for m in pattern.finditer(chars)]
-                if len(found) != 1 or sample == PER_CHAPTER:
+                if len(found) != 1 or sample == share:
                     continue  # a name two formulas share, or enough of this chapter
                 sample += 1
                 n, m = found[0]
@@ -530,6 +535,7 @@ def test_printed_formulas_look_like_the_same_formulas_in_the_browser(pdf_pages, 
     finally:
         context.close()
     assert len(looked) == PER_CHAPTER * len(LOOKED_AT), looked
+    assert all(sum(x.startswith(url) for x in looked) >= PER_CHAPTER - 1 for url in LOOKED_AT), looked
     assert not unlike, "printed formulas that do not look like their web page:\n" + "\n".join(unlike)
 
 
