@@ -15,7 +15,15 @@ Each formula also carries its words: MathJax's speech rule engine speaks it
 formula instead of a gap. Glyph outlines are shared: an SVG ``<use>``\ s a glyph
 by id, and :func:`replace_math` puts each glyph the page uses once at its top.
 Rendered formulas are kept in an optional JSON cache keyed by the script, the
-MathJax version and the speech locale, because speech costs far more than SVG.
+MathJax version, the speech locale and the speech words, because speech costs far more than SVG.
+
+The speech reads the notation of these notes, not the guesses of the speech
+rule engine: the script's speech rules (see ``mathjax_svg.cjs``) read a
+subscript as a list of indices, a superscript T as "transpose", [a]_x as the
+cross-product matrix of a, and so on, with the words given as ``words`` (the
+strings file's ``speech_*`` keys, without the prefix). A numbered formula's
+name ends with its number: the renderer writes it on the math element as
+``data-lp-number`` and :func:`replace_math` adds ``number_words`` of it.
 
 :meth:`MathRenderer.render_dot` lays out a Graphviz graph in the same process.
 Its drawings go in the same cache, by their DOT text (and the cache's key then
@@ -37,10 +45,19 @@ from typing import IO
 
 from ._files import read_cache, write_atomically
 
-__all__ = ["MathError", "MathRenderer", "drop_speech_text", "find_math", "glyph_defs", "replace_math", "share_groups"]
+__all__ = [
+    "MathError",
+    "MathRenderer",
+    "drop_speech_text",
+    "find_math",
+    "glyph_defs",
+    "replace_math",
+    "share_groups",
+    "speech_words",
+]
 
 SCRIPT = Path(__file__).with_name("mathjax_svg.cjs")
-_MATH = re.compile(r'<(span|div) class="arithmatex([^"]*)">(.*?)</\1>', re.DOTALL)
+_MATH = re.compile(r'<(span|div) class="arithmatex([^"]*)"(?: data-lp-number="([^"]*)")?>(.*?)</\1>', re.DOTALL)
 _USE = re.compile(r'href="#(mj-[^"]+)"')
 _GROUP = re.compile(r'<g transform="([^"]*)">((?:<use [^>]*/>)+)</g>')
 _NESTED = re.compile(r'<svg width="([\d.]+)" height="([\d.]+)"')
@@ -61,11 +78,17 @@ class MathRenderer:
     """A long-lived MathJax process that renders TeX to SVG with spoken words."""
 
     def __init__(
-        self, node_modules: Path, node: str | None = None, cache: Path | None = None, locale: str = "en"
+        self,
+        node_modules: Path,
+        node: str | None = None,
+        cache: Path | None = None,
+        locale: str = "en",
+        words: Mapping[str, str] | None = None,
     ) -> None:
         self.node_modules = Path(node_modules)
         self.node = node or shutil.which("node") or "node"
         self.locale = locale
+        self.words = dict(sorted((words or {}).items()))
         self.process: subprocess.Popen[str] | None = None
         self.memo: dict[tuple[str, bool], str] = {}
         self.glyphs: dict[str, str] = {}
@@ -88,7 +111,7 @@ class MathRenderer:
                 json.loads(package.read_text(encoding="utf-8")).get("version", "") if package.exists() else ""
             )
         return hashlib.sha256(
-            json.dumps([SCRIPT.read_text(encoding="utf-8"), *versions, self.locale]).encode()
+            json.dumps([SCRIPT.read_text(encoding="utf-8"), *versions, self.locale, self.words]).encode()
         ).hexdigest()
 
     def _load(self) -> None:
@@ -124,7 +147,7 @@ class MathRenderer:
             if not (self.node_modules / "mathjax").is_dir():
                 raise FileNotFoundError(f"MathJax is not installed under {self.node_modules}; run `npm ci`")
             self.process = subprocess.Popen(
-                [self.node, str(SCRIPT), str(self.node_modules), self.locale],
+                [self.node, str(SCRIPT), str(self.node_modules), self.locale, json.dumps(self.words)],
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 text=True,
@@ -205,6 +228,13 @@ class MathRenderer:
         self.save()
 
 
+def speech_words(strings: Mapping[str, str]) -> dict[str, str]:
+    """Return the speech rules' words from the strings: ``speech_transpose`` gives ``transpose`` (not the number)."""
+    return {
+        k.removeprefix("speech_"): v for k, v in strings.items() if k.startswith("speech_") and k != "speech_number"
+    }
+
+
 def _pipes(process: subprocess.Popen[str]) -> tuple[IO[str], IO[str]]:
     """Return the stdin and stdout of the MathJax process (it is always started with both piped)."""
     if process.stdin is None or process.stdout is None:
@@ -214,6 +244,7 @@ def _pipes(process: subprocess.Popen[str]) -> tuple[IO[str], IO[str]]:
 
 def _finish(svg: str, speech: str, tex: str) -> str:
     """Name the formula for assistive technology and the search index: its words, else its TeX."""
+    speech = " ".join(speech.split())
     words = html.escape(speech or tex, quote=True)
     svg = svg.replace(' role="img"', "")  # the container is the image; its SVGs are its presentation
     # A nested <svg> (a stretched delimiter) sizes itself in its parent's units; pin its height, which
@@ -238,7 +269,16 @@ def _strip(tex: str) -> tuple[str, bool]:
 
 def find_math(page_html: str) -> list[tuple[str, bool]]:
     """Return every ``(tex, display)`` in a page's arithmatex spans, in order."""
-    return [_strip(html.unescape(m.group(3))) for m in _MATH.finditer(page_html)]
+    return [_strip(html.unescape(m.group(4))) for m in _MATH.finditer(page_html)]
+
+
+def _numbered(svg: str, words: str) -> str:
+    """End a rendered formula's name (its ``aria-label`` and its hidden words) with ``words``, its number."""
+    if not words:
+        return svg
+    said = html.escape(words, quote=True)
+    svg = re.sub(r'(<mjx-container role="img" aria-label="[^"]*)"', lambda m: f'{m.group(1)}, {said}"', svg, count=1)
+    return svg.replace("</span></mjx-container>", f", {html.escape(words)}</span></mjx-container>", 1)
 
 
 def share_groups(page_html: str, rounds: int = 8, min_length: int = 48) -> tuple[str, str]:
@@ -301,17 +341,27 @@ def _number_ids(page_html: str) -> str:
 
 
 def replace_math(
-    page_html: str, render: Callable[[list[tuple[str, bool]]], list[str]], glyphs: Mapping[str, str] | None = None
+    page_html: str,
+    render: Callable[[list[tuple[str, bool]]], list[str]],
+    glyphs: Mapping[str, str] | None = None,
+    number_words: Callable[[str], str] | None = None,
 ) -> str:
-    """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines)."""
+    """Return the page with every arithmatex span replaced by rendered SVG (and, given ``glyphs``, their outlines).
+
+    A span with ``data-lp-number`` (an equation number the renderer wrote there) has a name
+    that ends with ``number_words`` of that number.
+    """
     formulas = find_math(page_html)
     if not formulas:
         return page_html
     svgs = iter(render(formulas))
 
     def swap(m: re.Match[str]) -> str:
-        tag, extra = m.group(1), m.group(2)
-        return f'<{tag} class="lp-math{extra}">{next(svgs)}</{tag}>'
+        tag, extra, number = m.group(1), m.group(2), m.group(3)
+        svg = next(svgs)
+        if number and number_words is not None:
+            svg = _numbered(svg, number_words(html.unescape(number)))
+        return f'<{tag} class="lp-math{extra}">{svg}</{tag}>'
 
     out = _number_ids(_MATH.sub(swap, page_html))
     if glyphs is None:

@@ -43,7 +43,7 @@ from .errata import render_block as _errata_blocks  # noqa: F401 - importing it 
 from .generated import GENERATED_KEYS, add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
-from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
+from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math, speech_words
 from .pages import (
     add_search_entries,
     break_names_at_underscores,
@@ -281,6 +281,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.root / self.config.node_modules,
             cache=self.root / self.config.cache_dir / "math.json",
             locale=self.config.speech_locale,
+            words=speech_words(self.strings),
         )
         self.search_entries: list[dict[str, str]] = []
         self.figures: dict[str, Path] = {}
@@ -361,6 +362,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         except RenderError as exc:
             raise FenceError(f"litproof: {exc}") from exc
 
+    def _number_words(self, number: str) -> str:
+        """Say an equation number at the end of a formula's name: ``equation 2c, as printed``."""
+        return self.strings["speech_number"].format(number=number)
+
     def on_page_content(self, html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
         """MkDocs ``page_content`` event: refuse blocks Markdown did not render; formulas become SVG."""
         lost = unrendered(self._fences, html)
@@ -375,7 +380,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if present is not None:
             present |= set(re.findall(r'\bid="([^"]+)"', html))
         try:
-            html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
+            html = replace_math(html, self.renderer.render_many, self.renderer.glyphs, self._number_words)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
         html = unique_code_ids(break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc))))

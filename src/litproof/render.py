@@ -115,6 +115,7 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "graph_chapter_intro": frozenset({"chapter", "ledger", "whole"}),
     "page_ref": frozenset({"page"}),
     "ledger_more": frozenset({"n"}),
+    "speech_number": frozenset({"number"}),
 }
 
 #: The reader-facing strings a page needs (the verdict words are not among them: litproof.verdict_words owns those).
@@ -163,6 +164,16 @@ STRING_KEYS = (
     "at",
     "rank_or_size",
     "used_by",
+    # how formulas are read aloud (litproof.mathjax): the speech rules' words, and the number a name ends with
+    "speech_number",
+    "speech_transpose",
+    "speech_transpose_of",
+    "speech_inverse",
+    "speech_inverse_transpose",
+    "speech_cross_matrix",
+    "speech_by",
+    "speech_columns",
+    "speech_times",
 )
 
 
@@ -459,10 +470,12 @@ def check_words(text: str, source: str, line: int, where: str, classes: TexClass
 # -- pieces of a block -------------------------------------------------------------
 
 
-def _math(tex: str, display: bool = False) -> str:
+def _math(tex: str, display: bool = False, number: str | None = None) -> str:
+    """Return a math span for the renderer; a ``number`` (``19``, ``2c, as printed``) ends its spoken name."""
     body = rf"\[{tex}\]" if display else rf"\({tex}\)"
     tag = "div" if display else "span"
-    return f'<{tag} class="arithmatex">{html.escape(body, quote=False)}</{tag}>'
+    said = f' data-lp-number="{html.escape(number, quote=True)}"' if number else ""
+    return f'<{tag} class="arithmatex"{said}>{html.escape(body, quote=False)}</{tag}>'
 
 
 def _inline_markdown(text: str) -> str:
@@ -827,7 +840,7 @@ def _head(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
-    body = _math(_relation(item.statement) + _tag(item), display=True)
+    body = _math(_relation(item.statement) + _tag(item), display=True, number=_said(item))
     return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
@@ -869,7 +882,10 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         if step.rule:
             why.append(html.escape(step.rule))
         lhs_cell = _math(left, display=True) if left else ""
-        rhs_cell = _math(f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True)
+        last = n == len(item.steps) - 1  # the chain's number ends the name of its last line
+        rhs_cell = _math(
+            f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True, number=_said(item) if last else None
+        )
         mark = _mark(ctx, claim.id, n + 1, ctx.results.get(claim.id))
         cells.append(
             f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div>'
@@ -880,7 +896,10 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
     # the id becomes the page-unique link target eqn-<number>, as for the numbers MathJax sets (mathjax._number_ids)
     label = ""
     if item.label:
-        label = f'<div class="lp-chain-label" id="mjx-eqn:{number}">{_math(_number(item.label))}</div>'
+        # the number is shown here and spoken at the end of the last line's name, so it is hidden from speech here
+        label = (
+            f'<div class="lp-chain-label" id="mjx-eqn:{number}" aria-hidden="true">{_math(_number(item.label))}</div>'
+        )
     chain = (
         f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">'
         f"{''.join(cells)}</div>{label}</div>"
@@ -890,13 +909,20 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
     )
 
 
+def _said(item: Item) -> str | None:
+    """Return the number a formula's spoken name ends with: the label without its parentheses, ``2c, as printed``."""
+    return (item.label or "").strip("()").replace("), as printed", ", as printed") or None
+
+
 def _number(label: str) -> str:
     """Print a paper number in the math font, as MathJax prints a tag."""
     return r"\text{" + label + "}"
 
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
-    body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
+    body = _math(
+        f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True, number=_said(item)
+    )
     return body + _conditions(ctx, item) + _errata(ctx, item)
 
 
