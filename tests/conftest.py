@@ -138,11 +138,16 @@ def tab(_one_tab):
 def mathjax(tmp_path_factory):
     """Return one MathJax renderer (a node process, about a second to start) for the run's math and graph tests.
 
-    It keeps a disk cache in the run's temporary folder, which the cache test reads back.
+    It keeps a disk cache in the run's temporary folder, which the cache test reads back, and reads
+    formulas aloud with the English strings' speech words, as the site does.
     """
-    from litproof.mathjax import MathRenderer
+    import yaml
 
-    renderer = MathRenderer(ROOT / "node_modules", cache=tmp_path_factory.mktemp("mathjax") / "math.json")
+    from litproof.mathjax import MathRenderer, speech_words
+
+    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    cache = tmp_path_factory.mktemp("mathjax") / "math.json"
+    renderer = MathRenderer(ROOT / "node_modules", cache=cache, words=speech_words(strings))
     yield renderer
     renderer.close()
 

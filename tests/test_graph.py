@@ -116,7 +116,7 @@ def test_a_drawn_graph_is_served_from_the_cache_and_a_changed_one_is_drawn_afres
     svg = renderer.render_dot(dot)
     renderer.render_many([("x", False)])  # a build that rendered no formula leaves the cache as it was
     renderer.save()  # what close() writes, without stopping the shared process
-    second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=renderer.cache)
+    second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=renderer.cache, words=renderer.words)
     assert second.render_dot(dot) == svg and second.started == 0  # no node process: the cache drew it
     with pytest.raises(OSError):  # another graph needs Graphviz, here a node that does not exist
         second.render_dot('digraph { "a" -> "c" }')

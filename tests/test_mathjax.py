@@ -107,8 +107,103 @@ def test_the_cache_serves_a_second_renderer_without_node(renderer):
     [svg] = first.render_many([(r"\alpha_1", False)])
     first.save()  # what close() writes, without stopping the shared process
     assert json.dumps([r"\alpha_1", False]) in json.loads(cache.read_text())["formulas"]
-    second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=cache)
+    second = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", cache=cache, words=first.words)
+    # the words formulas are read with are part of the cache's key, as the script and the locale are
+    other = MathRenderer(ROOT / "node_modules", node="/nonexistent/node", words={**first.words, "by": "times"})
+    assert other._engine() != second._engine() == first._engine()
     assert second.render_many([(r"\alpha_1", False)]) == [svg] and second.started == 0
     out = replace_math('<span class="arithmatex">\\(\\alpha_1\\)</span>', second.render_many, second.glyphs)
     assert '<path id="mj-I-1D6FC"' in out
     second.close()
+
+
+# -- the spoken names of the paper's formulas -----------------------------------------------------
+
+#: Twenty formulas of the paper, by their number, and the words their accessible name must be, as
+#: a student would say them: an index list of letters as one index ("lambda sub f p", "H sub 1 2"),
+#: a superscript that is a label not as a power, "transpose" and "inverse", "dot" and "cross" for
+#: the two products, [a]_x as "the cross product matrix of a", and the equation number last. A chain
+#: (9), (17) is named by its last line, which ends with the chain's number.
+SPOKEN = {
+    "(1b)": "g sub f colon equals the fraction with numerator l sub f and denominator N u tilde sub f and super e",
+    "(2a)": "lambda sub f p v sub f p equals alpha g sub f times open paren bold j sub f dot open paren bold s sub p"
+    " minus bold t sub f close paren close paren",
+    "(2c)": "alpha colon equals u tilde sub f and super e over v tilde sub f and super e",
+    "(2c), as printed": "alpha hat colon equals v tilde sub f and super e over u tilde sub f and super e",
+    "(3a)": "bold R sub f colon equals the transpose of the matrix with columns bold i sub f comma bold j sub f"
+    " comma bold k sub f",
+    "(4)": "bold u bar sub f p colon equals the transpose of the 1 by 3 row matrix u sub f p v sub f p 1",
+    "(6g)": "bold Q sub f is a member of r-three by three",
+    "(7)": "lambda sub f p bold u bar sub f p equals bold M sub f bold S sub p",
+    "(9)": "equals bold Q sub f bold s sub p plus bold q bar sub f",
+    "(13)": "bold H sub 1 2 colon equals bold Q sub 2 bold Q sub 1 inverse",
+    "(14)": "lambda sub 1 p bold n bar sub 2 p plus lambda sub 2 p bold u bar sub 2 p equals bold p sub 2 1",
+    "(16)": "bold p bar dot open paren bold u bar cross bold n bar close paren equals 0",
+    "(17)": "equals negative open paren bold u bar sub 2 p cross bold Q sub 2 bold Q sub 1 inverse bold u bar sub 1 p"
+    " close paren",
+    "(19)": "negative bold p sub 2 1 dot open paren bold u bar sub 2 p cross bold H sub 1 2 bold u bar sub 1 p"
+    " close paren equals 0",
+    "(21)": "bold u bar sub 2 p transpose bold F bold u bar sub 1 p equals 0",
+    "(23)": "bold F colon equals the cross product matrix of bold p sub 2 1 times bold H sub 1 2",
+    "(a.2a)": "the determinant of the matrix with columns bold a bar comma bold b bar comma bold c bar equals"
+    " the sum over i j k of e sub i j k a sub i b sub j c sub k",
+    "(a.8)": "the sum over i j k of e sub i j k e sub i j k equals 6",
+    "(a.15)": "the cross product matrix of bold a bar equals open paren the sum over j of e sub i j k a sub j"
+    " close paren sub i k",
+    "(a.15c)": "the determinant of the cross product matrix of bold a bar equals 0",
+}
+
+
+@pytest.fixture(scope="module")
+def paper_page():
+    """A page context over the paper's library, each item with the verdict it must have.
+
+    The verdicts are stand-ins: this test hears the statements, and never shows a block.
+    """
+    import yaml
+
+    from litproof import Library
+    from litproof.render import PageContext
+    from litproof.verdict import Result, expected_verdict
+
+    library = Library.from_package("derivations")
+    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    results = {}
+    for item in library:
+        results[item.id] = Result(item.id, expected_verdict(item))
+        for claim in item.step_claims() if hasattr(item, "step_claims") else ():
+            results[claim.id] = Result(claim.id, expected_verdict(claim))
+    return PageContext(library, results, strings, "paper.md"), strings
+
+
+def _names(html: str) -> list[str]:
+    """Return the accessible name of every display formula of rendered HTML, in order."""
+    import html as html_module
+
+    found = re.findall(r'<div class="lp-math[^"]*"><mjx-container role="img" aria-label="([^"]*)"', html)
+    return [html_module.unescape(name) for name in found]
+
+
+def test_the_paper_is_read_as_a_student_reads_it(renderer, paper_page):
+    from litproof.render import render_block
+
+    ctx, strings = paper_page
+    by_label = {item.label: item for item in ctx.library if item.label}
+
+    def number(n: str) -> str:
+        return strings["speech_number"].format(number=n)
+
+    heard, wanted = {}, {}
+    for label, words in SPOKEN.items():
+        said = number(label.strip("()").replace("), as printed", ", as printed"))
+        wanted[label] = f"{words}, {said}"
+        block = replace_math(render_block(ctx, "claim", by_label[label].id, 1), renderer.render_many, None, number)
+        numbered = [name for name in _names(block) if name.endswith(said)]
+        assert len(numbered) == 1, f"{label}: one formula of its block ends with its number, not {numbered}"
+        heard[label] = numbered[0]
+    wrong = [
+        f"{label}: heard {heard[label]!r}\n    wanted {wanted[label]!r}"
+        for label in SPOKEN
+        if heard[label] != wanted[label]
+    ]
+    assert not wrong, "\n".join(wrong)

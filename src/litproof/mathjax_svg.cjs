@@ -58,7 +58,7 @@ const slim = (svg) => {
 //     (an accent, bold) or has a subscript too, is a label: written as a script after an empty
 //     base, which SRE reads "sub f and super e", not "to the e-th power" (k^k stays a power), and
 //     so is a word (t^cv);
-//  3. [a]_x is words.cross_matrix followed by a (in parentheses unless it is one symbol);
+//  3. [a]_x is words.cross_matrix followed by a (in parentheses unless it is one symbol, p_21 too);
 //  4. x between two numbers is a size: words.by ("3 by 3");
 //  5. ( a | b | c ) is words.columns, the columns separated by commas;
 //  6. after anything but a bare letter (the only thing these notes apply as a function, N(i_1, ...))
@@ -153,7 +153,8 @@ const speechRules = (words) => ({data}) => {
     const parts = base && isRow(base) ? kids(base) : [];
     if (text(sub) !== '\u00D7' || parts.length < 3 || text(parts[0]) !== '[' || text(parts[parts.length - 1]) !== ']') return;
     const inner = parts.slice(1, -1);
-    const arg = inner.length === 1 && symbol(inner[0]) ? inner : [mo('('), ...inner, mo(')')];
+    const one = inner.length === 1 && (symbol(inner[0]) || (is(core(inner[0]), 'msub') && symbol(kids(core(inner[0]))[0])));
+    const arg = one ? inner : [mo('('), ...inner, mo(')')];
     const now = row([mtext(words.cross_matrix), ...arg]);
     crossMatrices.add(now);
     replace(n, now);
