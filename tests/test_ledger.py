@@ -146,3 +146,26 @@ def test_report_schema_describes_every_key_the_report_writes(book):
                 assert isinstance(
                     value, tuple(t for a in allowed for t in (types[a] if isinstance(types[a], tuple) else (types[a],)))
                 ), (entry["id"], key, value)
+
+
+def test_used_by_names_each_user_once_and_a_printed_statement_as_an_aside(tmp_path):
+    from litproof.verify import Verifier
+
+    ch = Chapter("u")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")
+    ch.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+    ch.claim("printed", eq(a, 2 * x), name="a_wrong", as_printed=True, corrects="good", label="(2), as printed")
+    lib = Library([ch])
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    users = {"def-a": ["good", "printed"]}
+    ctx = PageContext(
+        lib, results, STRINGS, "u.md", anchors=dict.fromkeys(users["def-a"] + ["def-a"], ""), used_by=users
+    )
+    out, _ = render_page("```claim\ndef-a\n```\n", ctx)
+    line = re.search(r'<p class="lp-used-by">(.*?)</p>', out).group(1)
+    # one entry, "(2) (as printed)", where the old line read "(2), (2), as printed"
+    assert line == f'{STRINGS["used_by"]} <a href="#good">(2)</a> (<a href="#printed">as printed</a>)', line
+    # shown without the statement it corrects, a printed statement keeps its number, with no comma after it
+    alone = PageContext(lib, results, STRINGS, "u.md", anchors={"printed": "", "def-a": ""}, used_by=users)
+    out, _ = render_page("```claim\ndef-a\n```\n", alone)
+    assert f'{STRINGS["used_by"]} <a href="#printed">(2) as printed</a></p>' in out

@@ -943,13 +943,46 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
 
 
 def _used_by(ctx: PageContext, item: Item) -> str:
-    """Return the reverse dependencies under a claim block, as blueprints show them: the shown items using it."""
+    """Return the reverse dependencies under a claim block, as blueprints show them: the shown items using it.
+
+    Each user is named once. A statement kept as printed is named by its number and the label's
+    own words after it, with no comma ("(2a) as printed"), so that it never reads as a second
+    entry; beside the statement it corrects, it is that entry's aside: "(6g) (as printed)".
+    """
     users = [ctx.library[u] for u in ctx.used_by.get(item.id, []) if u in ctx.anchors and u in ctx.library.items]
+    users = list(dict.fromkeys(users))
     labels = [u.label for u in users]
     # a paper number names a user only when no other user shares it: eq-21 and eq-21-shape are both (21)
-    words = [u.label if u.label and labels.count(u.label) == 1 else u.id for u in users]
-    links = ", ".join(f'<a href="{ctx.href(u.id)}">{html.escape(w)}</a>' for u, w in zip(users, words, strict=True))
-    return f'<p class="lp-used-by">{ctx.s("used_by")} {links}</p>' if users else ""
+    words = {u.id: u.label if u.label and labels.count(u.label) == 1 else u.id for u in users}
+    shown = {u.id for u in users}
+    asides: dict[str, list[Item]] = {}
+    for u in users:
+        if u.as_printed and u.corrects in shown:
+            asides.setdefault(u.corrects, []).append(u)
+    aside_ids = {a.id for group in asides.values() for a in group}
+
+    def link(u: Item, text: str) -> str:
+        return f'<a href="{ctx.href(u.id)}">{html.escape(text)}</a>'
+
+    entries = []
+    for u in users:
+        if u.id in aside_ids:
+            continue
+        entry = link(u, _unbroken(words[u.id]))
+        for printed in asides.get(u.id, []):
+            entry += f" ({link(printed, _printed_words(printed))})"
+        entries.append(entry)
+    return f'<p class="lp-used-by">{ctx.s("used_by")} {", ".join(entries)}</p>' if users else ""
+
+
+def _printed_words(item: Item) -> str:
+    """Return the words of an as-printed label after its number: ``as printed`` of ``(6g), as printed``."""
+    return re.sub(r"^\([^()]*\),?\s*", "", item.label or "") or item.id
+
+
+def _unbroken(label: str) -> str:
+    """Return a label with no comma of its own, for a list of labels: ``(2a) as printed``."""
+    return re.sub(r"^(\([^()]*\)),\s*", r"\1 ", label)
 
 
 def _vocabulary_html(ctx: PageContext, rows: list[tuple[Definition, str, int]]) -> str:
