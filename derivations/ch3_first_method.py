@@ -99,7 +99,7 @@ c.derivation(
             rule="collect the three positive and the three negative terms",
         ),
         Step(levi_civita_sum, rule="the six terms are the nonzero terms of the sum"),
-        Step(Determinant(pnu), rule="the full expansion of a 3 x 3 determinant"),
+        Step(Determinant(pnu), rule="the full expansion of a 3 × 3 determinant"),
         Step(Dot(p, Cross(n, u)), rule="a determinant of columns is their triple product"),
         Step(Triple(p, n, u), rule="notation for the triple product"),
     ],

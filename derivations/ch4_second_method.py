@@ -128,7 +128,7 @@ c.derivation(
     -Dot(p21, Cross(u2, Hu1)),
     [
         Step(-four, rule="write the cross product and the matrix-vector product in components"),
-        Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over i and k"),
+        Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over $i$ and $k$"),
         Step(Sum(m(U2[j], Fc[j, l], U1[l]), (j, 1, 3), (l, 1, 3)), by=("eq-22",)),
     ],
     name="constraint_in_components_eq_bilinear_form",

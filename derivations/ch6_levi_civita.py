@@ -331,7 +331,7 @@ c.derivation(
                     evaluate=False,
                 ),
             ),
-            rule="expand along the first row, then sum over i each of the three terms",
+            rule="expand along the first row, then sum over $i$ each of the three terms",
         ),
         Step(c_lc * pair, rule="collect the terms"),
     ],
@@ -355,10 +355,10 @@ c.derivation(
     [
         Step(
             times(c_lc, Add(times(Sum(KroneckerDelta(j, j, evaluate=False), (j, 1, 3)), delta(k_, gamma)), -Sum(dd(j, gamma, k_, j), (j, 1, 3)), evaluate=False)),
-            rule="sum each term over j",
+            rule="sum each term over $j$",
         ),
         Step(times(c_lc, Add(times(3, delta(k_, gamma)), -delta(k_, gamma), evaluate=False)), rule="the sum of the deltas on the diagonal is 3"),
-        Step(times(2, c_lc, delta(k_, gamma)), rule="3 - 1 = 2"),
+        Step(times(2, c_lc, delta(k_, gamma)), rule="three of them less one is two"),
     ],
     name="contract_second_pair_eq_two_c_delta",
     label="(a.6)",
@@ -406,7 +406,7 @@ c.derivation(
         Step(by_deltas, by=("a9-2",)),
         Step(Sum(Add(times(A_[j], B_[i], C_[j]), -times(A_[j], B_[j], C_[i]), evaluate=False), (j, 1, 3)), rule="each delta picks one term of its sum"),
         Step(Add(times(B_[i], Dot(va, vc)), -times(C_[i], Dot(va, vb)), evaluate=False), rule="the definition of the scalar product"),
-        Step(components(bac_cab)[i], rule="the i-th component of the vector b (a . c) - c (a . b)"),
+        Step(components(bac_cab)[i], rule="the two terms are the $i$-th component of one vector"),
     ],
     name="double_cross_component_eq_b_ac_minus_c_ab",
     label="(a.10)",
@@ -456,7 +456,7 @@ def component_lines(M, free: tuple, summed, table: str) -> list[str]:
             if value == 1:
                 id = f"{table}-{r}{s}"
                 term = times(e(*(x.xreplace(at) for x in (i, j, k_))), A_[v])
-                steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v], rule="the symbol is +1 at this position")]
+                steps = [Step(term, rule="only one term of the sum is nonzero"), Step(A_[v], rule="the symbol is $+1$ at this position")]
                 c.derivation(id, components(M)[r, s], steps, name=f"{table.replace('-', '_')}_{r}{s}_eq_a_{v}")
                 ids.append(id)
     return ids

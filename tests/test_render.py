@@ -214,3 +214,17 @@ def test_values_print_as_maths_never_as_python():
     assert _group_entries(Library([ch]), {names[0]: "1", names[1]: "2", names[2]: "3"}) == [
         (r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")
     ]
+
+
+def test_a_reason_prints_its_symbols_as_maths_and_states_no_relation(tmp_path):
+    ch = Chapter("r")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def")
+    ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="swap $x$ and $y$")], name="a_chain")
+    ch.derivation("bad-chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="3 - 1 = 2")], name="a_bad_chain")
+    lib = Library([ch])
+    ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+    out, _ = render_page("```claim\nchain\n```\n", ctx)
+    why = out.split('<div class="lp-why">')[2]
+    assert why.startswith('swap <span class="arithmatex">\\(x\\)</span> and <span class="arithmatex">\\(y\\)</span>')
+    with pytest.raises(RenderError, match=r"reason of step 2 of bad-chain \(tests/test_render.py:\d+\).*'='"):
+        render_page("```claim\nbad-chain\n```\n", ctx)

@@ -879,8 +879,9 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         why = []
         if step.by:
             why.append(f"{ctx.s('by')} {_links(ctx, step.by)}")
-        if step.rule:
-            why.append(html.escape(step.rule))
+        if step.rule:  # words, with $...$ for a symbol, under the docs rule, as a vocabulary row's meaning
+            where = f"in the reason of step {n + 1} of {item.id} ({_where(step, item)})"
+            why.append(_words(ctx, step.rule, 0, where))
         lhs_cell = _math(left, display=True) if left else ""
         last = n == len(item.steps) - 1  # the chain's number ends the name of its last line
         rhs_cell = _math(
@@ -912,6 +913,12 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
 def _said(item: Item) -> str | None:
     """Return the number a formula's spoken name ends with: the label without its parentheses, ``2c, as printed``."""
     return (item.label or "").strip("()").replace("), as printed", ", as printed") or None
+
+
+def _where(step: Any, item: Item) -> str:
+    """Return ``file:line`` of a step (else of its derivation), for an error about its words."""
+    source = getattr(step, "source", None) or item.source
+    return f"{source.relative}:{source.line}"
 
 
 def _number(label: str) -> str:
