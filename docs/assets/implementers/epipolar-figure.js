@@ -49,9 +49,17 @@
     return [0, 1, 2].map(function (i) { return [0, 1, 2].map(function (j) { return F[j][i]; }); });
   }
 
-  function fmt(v) {
-    return (Math.abs(v) < 5e-7 ? 0 : v).toPrecision(6);
+  // The readout rounds to what a reader can use: a position and a line's offset to a tenth of a
+  // pixel, the unit normal (a, b) to four places (a tenth of a pixel across the image). Negative
+  // numbers take the minus sign, and a value that rounds to zero is 0, never -0. The line's own
+  // attributes keep every digit, for the browser test against the Python reference.
+  function fixed(v, places) {
+    var text = v.toFixed(places);
+    if (Number(text) === 0) text = (0).toFixed(places);
+    return text.replace(/^-/, "\u2212");
   }
+  function px(v) { return fixed(v, 1); }
+  function unit(v) { return fixed(v, 4); }
 
   function build(root, data) {
     var F = data.F, Ft = transpose(F);
@@ -93,7 +101,7 @@
         var me = images[n], other = images[1 - n], p = state[n];
         me.dot.setAttribute("cx", String(p[0]));
         me.dot.setAttribute("cy", String(p[1]));
-        me.dot.setAttribute("aria-valuetext", "(" + fmt(p[0]) + ", " + fmt(p[1]) + ")");
+        me.dot.setAttribute("aria-valuetext", "(" + px(p[0]) + ", " + px(p[1]) + ")");
         var l = line(n === 0 ? F : Ft, p[0], p[1]);  // points of image 1 give lines F x1 in image 2
         var s = l && clip(l, other.w, other.h);
         if (l) {
@@ -112,8 +120,8 @@
         } else {
           other.line.setAttribute("visibility", "hidden");
         }
-        var text = labels["readout" + (n + 1)].replace("{x}", fmt(p[0])).replace("{y}", fmt(p[1]));
-        words.push(l ? text.replace("{a}", fmt(l[0])).replace("{b}", fmt(l[1])).replace("{c}", fmt(l[2])) : labels.atEpipole);
+        var text = labels["readout" + (n + 1)].replace("{x}", px(p[0])).replace("{y}", px(p[1]));
+        words.push(l ? text.replace("{a}", unit(l[0])).replace("{b}", unit(l[1])).replace("{c}", px(l[2])) : labels.atEpipole);
       }
       live.textContent = words.join("\n");
     }
