@@ -139,7 +139,8 @@ const speechRules = (words) => ({data}) => {
     if (said === words.transpose && words.transpose_of && !symbol(base)) {
       replace(n, row([mtext(words.transpose_of), kept]));  // a group: SRE would say "times" before a word after it
     } else if (said) {
-      replace(n, row([kept, postfix(said)]));
+      // an INVISIBLE TIMES first: without it SRE reads F^T, G^T as the function F applied to the word
+      replace(n, row([kept, mo(INVISIBLE_TIMES), postfix(said)]));
     } else if (label(n, base, c)) {
       const script = is(n, 'msubsup') ? node('msubsup', [row([]), kids(n)[1], sup]) : node('msup', [row([]), sup]);
       replace(n, row([base, script]));
