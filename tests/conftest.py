@@ -141,11 +141,10 @@ def mathjax(tmp_path_factory):
     It keeps a disk cache in the run's temporary folder, which the cache test reads back, and reads
     formulas aloud with the English strings' speech words, as the site does.
     """
-    import yaml
-
     from litproof.mathjax import MathRenderer, speech_words
+    from litproof.words import load_strings
 
-    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
     cache = tmp_path_factory.mktemp("mathjax") / "math.json"
     renderer = MathRenderer(ROOT / "node_modules", cache=cache, words=speech_words(strings))
     yield renderer

@@ -24,7 +24,7 @@ from litproof.texclass import TexClasses, default_classes
 from litproof.verify import Verifier
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
-STRINGS = yaml.safe_load((DOCS / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(DOCS / "strings" / "en.yml")
 x, y = symbols("x y", real=True)
 
 
@@ -265,11 +265,11 @@ def test_markup_is_not_words(ctx):
 
 
 def test_soundness_docs_rule_relation_in_the_strings_file(tmp_path):
-    text = (DOCS / "strings" / "en.yml").read_text(encoding="utf-8")
+    text = (DOCS / "strings" / "en.yml").read_text(encoding="utf-8")  # this paper's words over the defaults
     for planted in ('"where $a \\\\to b$"', '"where a ≤ b"', '"where a &#61; b"'):
         broken = tmp_path / "en.yml"
-        broken.write_text(text.replace('where: "where"', f"where: {planted}"), encoding="utf-8")
-        line = next(n for n, t in enumerate(text.splitlines(), 1) if t.startswith("where:"))
+        broken.write_text(f"{text.rstrip()}\nwhere: {planted}\n", encoding="utf-8")
+        line = len(text.rstrip().splitlines()) + 1
         with pytest.raises(PluginError) as info:
             load_strings(str(broken))
         message = str(info.value)

@@ -160,14 +160,13 @@ def paper_page():
 
     The verdicts are stand-ins: this test hears the statements, and never shows a block.
     """
-    import yaml
-
     from litproof import Library
     from litproof.render import PageContext
     from litproof.verdict import Result, expected_verdict
+    from litproof.words import load_strings
 
     library = Library.from_package("derivations")
-    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
     results = {}
     for item in library:
         results[item.id] = Result(item.id, expected_verdict(item))

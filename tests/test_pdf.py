@@ -31,6 +31,7 @@ import yaml
 
 from litproof.pdf import PdfResult, build_pdf, load_chapters
 from litproof.settings import Settings
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
@@ -55,7 +56,7 @@ class Printed:
 def printed(built_site, tmp_path_factory, browser) -> Printed:
     """Print the book once for the module, as make pdf does, in the run's Chromium (tests/conftest.py)."""
     work = tmp_path_factory.mktemp("pdf")
-    strings = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
     remember = Settings.load(ROOT).pdf_pages  # as make pdf does: one print when no page has moved since the last
     result = build_pdf(
         ROOT / "mkdocs.yml", built_site, work / "notes.pdf", strings, work_dir=work, remember=remember, browser=browser
@@ -446,7 +447,7 @@ def _printed_formula(page: pypdfium2.PdfPage, text: pypdfium2.PdfTextPage, start
 def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.ndarray]:
     """Return how the printed formula's aspect ratio compares with the web's (1 is the same), and the normalised
     cross-correlation of the two (1 is the same picture) once the print is scaled to the web's size and both are
-    blurred by a pixel; and both side by side, to look at."""
+    blurred by a pixel, at the best alignment within two pixels; and both side by side, to look at."""
     from PIL import Image, ImageFilter
 
     def picture(a: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -455,7 +456,16 @@ def _likeness(printed: np.ndarray, web: np.ndarray) -> tuple[float, float, np.nd
 
     aspect = (printed.shape[1] / printed.shape[0]) / (web.shape[1] / web.shape[0])
     a, b = picture(printed, (web.shape[1], web.shape[0])), picture(web, (web.shape[1], web.shape[0]))
-    ncc = float((a * b).sum() / np.sqrt((a * a).sum() * (b * b).sum()))
+    # the two crops may start a pixel apart (where the ink crosses mid-grey depends on where the formula sits
+    # between device pixels): compare at the best of the shifts of up to two pixels each way
+    m = 2
+    padded = np.pad(a, m)
+    ncc = max(
+        float((s * b).sum() / np.sqrt((s * s).sum() * (b * b).sum()))
+        for dy in range(2 * m + 1)
+        for dx in range(2 * m + 1)
+        for s in [padded[dy : dy + b.shape[0], dx : dx + b.shape[1]]]
+    )
     return aspect, ncc, np.hstack([1 - a, np.ones((web.shape[0], 12)), 1 - b])
 
 

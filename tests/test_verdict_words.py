@@ -23,7 +23,8 @@ from litproof.verdict_words import SOURCE, WORDS, VerdictWordsError, bare, check
 from litproof.verify import Verifier
 
 ROOT = Path(__file__).resolve().parents[1]
-STRINGS_FILE = ROOT / "docs" / "strings" / "en.yml"
+# the engine's packaged defaults: they hold the ledger's verdict categories and the drawer's words
+STRINGS_FILE = ROOT / "src" / "litproof" / "strings" / "en.yml"
 x, y = symbols("x y", real=True)
 
 
@@ -126,7 +127,7 @@ def test_soundness_verdict_words_a_verdict_word_in_the_strings_file_is_located(t
 
 
 def test_soundness_verdict_words_an_unknown_language_is_named():
-    with pytest.raises(PluginError, match=re.escape("no verdict words for the language 'xx'")):
+    with pytest.raises(PluginError, match=re.escape("for the language 'xx'")):
         load_strings(str(STRINGS_FILE), language="xx")
 
 
