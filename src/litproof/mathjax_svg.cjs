@@ -36,7 +36,9 @@ const slim = (svg) => {
     .replace(/<g stroke="currentColor" fill="currentColor" stroke-width="0" /g, '<g ')
     .replace(/ transform="translate\(([-\d.]+),0\)/g, ' transform="translate($1)')
     .replace(/scale\(0\.(\d+)\)/g, 'scale(.$1)')
-    .replace(/ style="vertical-align: (-?)0?(\.\d+|\d+(?:\.\d+)?)ex;"/g, ' style="vertical-align:$1$2ex"');
+    .replace(/ style="vertical-align: (-?)0?(\.\d+|\d+(?:\.\d+)?)ex;"/g, ' style="vertical-align:$1$2ex"')
+    // overflow="scroll" is read only with display (MathJax's stylesheet): an inline formula drops it
+    .replace(/^(<mjx-container [^>]*?) overflow="scroll">/, '$1>');
   svg = unwrap(svg);
   for (let before = ''; before !== svg;) {
     before = svg;
