@@ -24,6 +24,9 @@ cross-product matrix of a, and so on, with the words given as ``words`` (the
 strings file's ``speech_*`` keys, without the prefix). A numbered formula's
 name ends with its number: the renderer writes it on the math element as
 ``data-lp-number`` and :func:`replace_math` adds ``number_words`` of it.
+A process first reads a canary formula with and without the rules; one in
+which they change nothing (seen under load: every formula of that process was
+read without them) is stopped and another started, three times at most.
 
 :meth:`MathRenderer.render_dot` lays out a Graphviz graph in the same process.
 Its drawings go in the same cache, by their DOT text (and the cache's key then
@@ -146,17 +149,23 @@ class MathRenderer:
                         pipe.close()
             if not (self.node_modules / "mathjax").is_dir():
                 raise FileNotFoundError(f"MathJax is not installed under {self.node_modules}; run `npm ci`")
-            self.process = subprocess.Popen(
-                [self.node, str(SCRIPT), str(self.node_modules), self.locale, json.dumps(self.words)],
-                stdin=subprocess.PIPE,
-                stdout=subprocess.PIPE,
-                text=True,
-                encoding="utf-8",
-            )
-            self.started += 1
-            ready = json.loads(_pipes(self.process)[1].readline() or "{}")
-            if not ready.get("ready"):
-                raise RuntimeError("the MathJax process did not start")
+            for _ in range(3):  # a process whose speech rules do not take effect is stopped, and another started
+                self.process = subprocess.Popen(
+                    [self.node, str(SCRIPT), str(self.node_modules), self.locale, json.dumps(self.words)],
+                    stdin=subprocess.PIPE,
+                    stdout=subprocess.PIPE,
+                    text=True,
+                    encoding="utf-8",
+                )
+                ready = json.loads(_pipes(self.process)[1].readline() or "{}")
+                if not ready.get("ready"):
+                    raise RuntimeError("the MathJax process did not start")
+                if ready.get("steered"):
+                    self.started += 1
+                    break
+                self._stop()
+            else:
+                raise RuntimeError("the speech rules did not take effect in three MathJax processes")
             self.css = ready.get("css", "")
         return self.process
 
@@ -215,6 +224,16 @@ class MathRenderer:
             self._drawn[key] = reply["svg"]
         self._drawn_used.add(key)
         return self._drawn[key]
+
+    def _stop(self) -> None:
+        """Stop the node process, if it runs, and close its pipes."""
+        if self.process is not None and self.process.poll() is None:
+            if self.process.stdin is not None:
+                self.process.stdin.close()
+            self.process.wait(timeout=10)
+        if self.process is not None and self.process.stdout is not None:
+            self.process.stdout.close()
+        self.process = None
 
     def close(self) -> None:
         """Stop the node process and write the cache."""

@@ -219,8 +219,9 @@ mathjax.init({
   let queue = Promise.resolve();
   // The formula in words, through the speech rules. The equation number (\\tag, \\tag*) is left out:
   // the renderer knows it and ends the name with it (litproof.mathjax).
-  const spoken = async (tex, display) => {
-    doc.options.enableEnrichment = doc.options.enableSpeech = speaking = true;
+  const spoken = async (tex, display, steer = true) => {
+    doc.options.enableEnrichment = doc.options.enableSpeech = true;
+    speaking = steer;
     try {
       const node = await MathJax.tex2svgPromise(tex.replace(/\\tag\*?\{[^{}]*\}/g, ''), {display});
       return respell((adaptor.getAttribute(node, 'data-semantic-speech-none') || '').replace(/\s+/g, ' ').trim(), locale);
@@ -278,7 +279,13 @@ mathjax.init({
   });
   // The speech engine runs in a worker thread, which would keep node alive: leave when the input ends.
   rl.on('close', () => queue.then(() => process.exit(0)));
-  process.stdout.write(JSON.stringify({ready: true, css: adaptor.textContent(MathJax.svgStylesheet())}) + '\n');
+  // A canary: a process in which the rules do not change what SRE says (seen once in a loaded build, every
+  // formula of the process read without them) reports it, and the caller starts another.
+  const canary = '\\lambda_{fp}';
+  queue = queue.then(async () => {
+    const steered = (await spoken(canary, true)) !== (await spoken(canary, true, false));
+    process.stdout.write(JSON.stringify({ready: true, steered, css: adaptor.textContent(MathJax.svgStylesheet())}) + '\n');
+  });
 }).catch((e) => {
   process.stderr.write('MathJax failed to start: ' + (e.stack || e) + '\n');
   process.exit(2);
