@@ -138,11 +138,15 @@ def tab(_one_tab):
 def mathjax(tmp_path_factory):
     """Return one MathJax renderer (a node process, about a second to start) for the run's math and graph tests.
 
-    It keeps a disk cache in the run's temporary folder, which the cache test reads back.
+    It keeps a disk cache in the run's temporary folder, which the cache test reads back, and reads
+    formulas aloud with the English strings' speech words, as the site does.
     """
-    from litproof.mathjax import MathRenderer
+    from litproof.mathjax import MathRenderer, speech_words
+    from litproof.words import load_strings
 
-    renderer = MathRenderer(ROOT / "node_modules", cache=tmp_path_factory.mktemp("mathjax") / "math.json")
+    strings = load_strings(ROOT / "docs" / "strings" / "en.yml")
+    cache = tmp_path_factory.mktemp("mathjax") / "math.json"
+    renderer = MathRenderer(ROOT / "node_modules", cache=cache, words=speech_words(strings))
     yield renderer
     renderer.close()
 

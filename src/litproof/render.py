@@ -112,6 +112,7 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "graph_chapter_intro": frozenset({"chapter", "ledger", "whole"}),
     "page_ref": frozenset({"page"}),
     "ledger_more": frozenset({"n"}),
+    "speech_number": frozenset({"number"}),
 }
 
 #: The reader-facing strings a page needs (the verdict words are not among them: litproof.verdict_words owns those).
@@ -160,6 +161,16 @@ STRING_KEYS = (
     "at",
     "rank_or_size",
     "used_by",
+    # how formulas are read aloud (litproof.mathjax): the speech rules' words, and the number a name ends with
+    "speech_number",
+    "speech_transpose",
+    "speech_transpose_of",
+    "speech_inverse",
+    "speech_inverse_transpose",
+    "speech_cross_matrix",
+    "speech_by",
+    "speech_columns",
+    "speech_times",
 )
 
 
@@ -459,10 +470,12 @@ def check_words(text: str, source: str, line: int, where: str, classes: TexClass
 # -- pieces of a block -------------------------------------------------------------
 
 
-def _math(tex: str, display: bool = False) -> str:
+def _math(tex: str, display: bool = False, number: str | None = None) -> str:
+    """Return a math span for the renderer; a ``number`` (``19``, ``2c, as printed``) ends its spoken name."""
     body = rf"\[{tex}\]" if display else rf"\({tex}\)"
     tag = "div" if display else "span"
-    return f'<{tag} class="arithmatex">{html.escape(body, quote=False)}</{tag}>'
+    said = f' data-lp-number="{html.escape(number, quote=True)}"' if number else ""
+    return f'<{tag} class="arithmatex"{said}>{html.escape(body, quote=False)}</{tag}>'
 
 
 def _inline_markdown(text: str) -> str:
@@ -815,7 +828,7 @@ def _ident(item: Item) -> str:
 
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
-    body = _math(_relation(item.statement) + _tag(item), display=True) + _head(ctx, item, result)
+    body = _math(_relation(item.statement) + _tag(item), display=True, number=_said(item)) + _head(ctx, item, result)
     return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
@@ -854,10 +867,14 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         why = []
         if step.by:
             why.append(f"{ctx.s('by')} {_links(ctx, step.by)}")
-        if step.rule:
-            why.append(html.escape(step.rule))
+        if step.rule:  # words, with $...$ for a symbol, under the docs rule, as a vocabulary row's meaning
+            where = f"in the reason of step {n + 1} of {item.id} ({_where(step, item)})"
+            why.append(_words(ctx, step.rule, 0, where))
         lhs_cell = _math(left, display=True) if left else ""
-        rhs_cell = _math(f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True)
+        last = n == len(item.steps) - 1  # the chain's number ends the name of its last line
+        rhs_cell = _math(
+            f"{{}} {RELATIONS[step.op]} {paper_latex(step.expr)}", display=True, number=_said(item) if last else None
+        )
         mark = _mark(ctx, claim.id, n + 1, ctx.results.get(claim.id))
         cells.append(
             f'<div class="lp-lhs">{lhs_cell}</div><div class="lp-rhs" id="{anchor(claim.id)}">{rhs_cell}</div>'
@@ -868,7 +885,10 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
     # the id becomes the page-unique link target eqn-<number>, as for the numbers MathJax sets (mathjax._number_ids)
     label = ""
     if item.label:
-        label = f'<div class="lp-chain-label" id="mjx-eqn:{number}">{_math(_number(item.label))}</div>'
+        # the number is shown here and spoken at the end of the last line's name, so it is hidden from speech here
+        label = (
+            f'<div class="lp-chain-label" id="mjx-eqn:{number}" aria-hidden="true">{_math(_number(item.label))}</div>'
+        )
     chain = (
         f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">'
         f"{''.join(cells)}</div>{label}</div>"
@@ -883,13 +903,26 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
     )
 
 
+def _said(item: Item) -> str | None:
+    """Return the number a formula's spoken name ends with: the label without its parentheses, ``2c, as printed``."""
+    return (item.label or "").strip("()").replace("), as printed", ", as printed") or None
+
+
+def _where(step: Any, item: Item) -> str:
+    """Return ``file:line`` of a step (else of its derivation), for an error about its words."""
+    source = getattr(step, "source", None) or item.source
+    return f"{source.relative}:{source.line}"
+
+
 def _number(label: str) -> str:
     """Print a paper number in the math font, as MathJax prints a tag."""
     return r"\text{" + label + "}"
 
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
-    body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
+    body = _math(
+        f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True, number=_said(item)
+    )
     return body + _head(ctx, item, result) + _conditions(ctx, item) + _errata(ctx, item)
 
 
@@ -910,13 +943,46 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
 
 
 def _used_by(ctx: PageContext, item: Item) -> str:
-    """Return the reverse dependencies under a claim block, as blueprints show them: the shown items using it."""
+    """Return the reverse dependencies under a claim block, as blueprints show them: the shown items using it.
+
+    Each user is named once. A statement kept as printed is named by its number and the label's
+    own words after it, with no comma ("(2a) as printed"), so that it never reads as a second
+    entry; beside the statement it corrects, it is that entry's aside: "(6g) (as printed)".
+    """
     users = [ctx.library[u] for u in ctx.used_by.get(item.id, []) if u in ctx.anchors and u in ctx.library.items]
+    users = list(dict.fromkeys(users))
     labels = [u.label for u in users]
     # a paper number names a user only when no other user shares it: eq-21 and eq-21-shape are both (21)
-    words = [u.label if u.label and labels.count(u.label) == 1 else u.id for u in users]
-    links = ", ".join(f'<a href="{ctx.href(u.id)}">{html.escape(w)}</a>' for u, w in zip(users, words, strict=True))
-    return f'<p class="lp-used-by">{ctx.s("used_by")} {links}</p>' if users else ""
+    words = {u.id: u.label if u.label and labels.count(u.label) == 1 else u.id for u in users}
+    shown = {u.id for u in users}
+    asides: dict[str, list[Item]] = {}
+    for u in users:
+        if u.as_printed and u.corrects in shown:
+            asides.setdefault(u.corrects, []).append(u)
+    aside_ids = {a.id for group in asides.values() for a in group}
+
+    def link(u: Item, text: str) -> str:
+        return f'<a href="{ctx.href(u.id)}">{html.escape(text)}</a>'
+
+    entries = []
+    for u in users:
+        if u.id in aside_ids:
+            continue
+        entry = link(u, _unbroken(words[u.id]))
+        for printed in asides.get(u.id, []):
+            entry += f" ({link(printed, _printed_words(printed))})"
+        entries.append(entry)
+    return f'<p class="lp-used-by">{ctx.s("used_by")} {", ".join(entries)}</p>' if users else ""
+
+
+def _printed_words(item: Item) -> str:
+    """Return the words of an as-printed label after its number: ``as printed`` of ``(6g), as printed``."""
+    return re.sub(r"^\([^()]*\),?\s*", "", item.label or "") or item.id
+
+
+def _unbroken(label: str) -> str:
+    """Return a label with no comma of its own, for a list of labels: ``(2a) as printed``."""
+    return re.sub(r"^(\([^()]*\)),\s*", r"\1 ", label)
 
 
 def _vocabulary_html(ctx: PageContext, rows: list[tuple[Definition, str, int]]) -> str:
