@@ -5,7 +5,11 @@
 provided: "Provided"
 where: "where"
 for_every: "for every value of"
-proof: "Proof"
+# the drawer under each claim: how the checker decided (the argument itself is the proof in words above it)
+proof: "How the checker decided"
+# the words that open a proof in words: of a statement that holds, and of one kept as printed, refuted
+words_proved: "Proof."
+words_refuted: "Why it fails."
 checked: "The checker proved it exactly, in {seconds} s."
 checked_by: "The checker proved it exactly, by {method}, in {seconds} s."
 checked_refuted: "The checker refuted it in {seconds} s, with the exact counterexample shown above."

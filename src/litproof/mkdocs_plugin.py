@@ -62,7 +62,9 @@ from .render import (
     anchor,
     check_prose,
     check_words,
+    check_words_beside,
     format_fence,
+    place_words,
     prepare_page,
     prose_of,
     render_page,
@@ -132,6 +134,9 @@ class LitproofConfig(Config):
 
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
+
+    proof_words = opt.Type(bool, default=True)
+    """Refuse a page that shows a derivation, or a claim with a paper number, without a proof in words beside it."""
 
     language = opt.Type(str, default="en")
     """The language of the badges' verdict words, a key of ``litproof.verdict_words.WORDS`` (e.g. ``ru``)."""
@@ -348,6 +353,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             check_snippets(markdown, self.root, self.classes)
+            if not ctx.generated:
+                check_words_beside(markdown, ctx.page, self.library, self._fences, self.config.proof_words)
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -370,6 +377,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                 f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; "
                 "Markdown read it as code (indent it as its container requires, or do not indent it)"
             )
+        try:  # each proof in words goes into its item's block, above the drawer
+            html = place_words(html, page.file.src_uri, self._lead)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
         # blocks are stashed HTML, unseen by MkDocs' anchor scan
         present = getattr(page, "present_anchor_ids", None)
         if present is not None:
@@ -422,6 +433,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.renderer.close()
 
     # -- helpers -------------------------------------------------------------
+
+    def _lead(self, id: str) -> str:
+        """Return the words that open the proof in words of ``id``: "Proof.", or "Why it fails." as printed."""
+        item = self.library.items.get(id)
+        return self.strings["words_refuted" if item is not None and item.as_printed else "words_proved"]
 
     def _draw(self, id: str) -> Path:
         """Draw figure ``id`` once per content change, into the cache."""

@@ -55,12 +55,16 @@ __all__ = [
     "RenderError",
     "check_prose",
     "check_words",
+    "check_words_beside",
     "format_fence",
+    "needs_words",
+    "place_words",
     "prepare_page",
     "render_block",
     "render_page",
     "scan_blocks",
     "scan_fences",
+    "scan_words",
 ]
 
 #: The kinds of block a page may show; each is a fence whose info string is the kind.
@@ -163,6 +167,8 @@ STRING_KEYS = (
     "at",
     "rank_or_size",
     "used_by",
+    "words_proved",
+    "words_refuted",
 )
 
 
@@ -752,7 +758,9 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
     # the drawer says how the claim was decided, where it is written and how to re-run it, in the same
     # words for every claim: kept out of the search index (the theme's search honours the attribute),
     # where it made a search for "checker" or "points" list every section of the notes
-    return f'<details class="lp-proof" data-search-exclude><summary>{ctx.s("proof")}</summary>{"".join(rows)}</details>'
+    summary = f"<summary>{ctx.s('proof')}</summary>"
+    drawer = f'<details class="lp-proof" data-search-exclude>{summary}{"".join(rows)}</details>'
+    return _slot(item.id) + drawer  # the proof in words goes above the drawer (place_words)
 
 
 # -- counterexamples ----------------------------------------------------------------
@@ -1152,3 +1160,196 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
         return f"[{words}]({base}#{anchor(id)})"
 
     return LINK.sub(swap, text)
+
+
+# -- proofs in words ----------------------------------------------------------------
+#
+# A page argues each statement in its own words, right after the block that shows it:
+#
+#     ```claim
+#     eq-7
+#     ```
+#
+#     <div class="lp-words" data-for="eq-7" markdown>
+#     Stack the three lines of [](claim:eq-2-u) ...
+#     </div>
+#
+# Markdown renders the words where they stand; :func:`place_words` then moves them into the
+# item's block, above the drawer that says how the checker decided. Words under a table
+# (``data-for`` names its rows, ``{lo..hi}`` allowed) stay below the table.
+
+#: The one way to open a proof in words: the class, then the ids it argues, then ``markdown``.
+WORDS_OPEN = re.compile(
+    r'^(?P<prefix>(?:[ \t]*>)*[ \t]*)<div class="lp-words" data-for="(?P<ids>[^"]*)" markdown>[ \t]*$'
+)
+_WORDS_ANY = re.compile(r"\blp-words\b")
+_WORDS_HTML = re.compile(r'<div class="lp-words" data-for="(?P<ids>[^"]*)">')
+_DIV_TAG = re.compile(r"<div\b|</div\s*>")
+#: the fewest letters a proof in words may have: a sentence, not a placeholder
+MIN_WORDS_LETTERS = 40
+
+
+def needs_words(item: Item) -> bool:
+    """Return True for an item a page must argue in words: every derivation, and every claim with a paper number."""
+    return isinstance(item, Derivation) or (isinstance(item, Claim) and bool(item.label))
+
+
+@dataclass
+class Words:
+    """One proof in words on a page: the ids it argues and its lines (opening, closing), from 1."""
+
+    ids: list[str]
+    line: int
+    end: int
+    text: str
+
+
+def scan_words(markdown: str, page: str, fences: list[Fence] | None = None) -> list[Words]:
+    """Return every proof in words of a page, refusing one that is malformed, unclosed or empty (page:line)."""
+    fences = scan_fences(markdown) if fences is None else fences
+    inside = {n for f in fences for n in range(f.start, f.end + 1)}
+    lines = markdown.split("\n")
+    out: list[Words] = []
+    n = 0
+    while n < len(lines):
+        text, number = lines[n], n + 1
+        n += 1
+        if number in inside or not _WORDS_ANY.search(text):
+            continue
+        m = WORDS_OPEN.match(text)
+        if m is None:
+            form = '<div class="lp-words" data-for="ID" markdown>'
+            what = f"a proof in words opens with {form} alone on its line"
+            raise RenderError(page, number, f"{what}, not {text.strip()!r}")
+        ids = [x for raw in m.group("ids").split() for x in expand_ids(raw)]
+        if not ids:
+            raise RenderError(page, number, "this proof in words names no item: data-for is empty")
+        body: list[str] = []
+        while n < len(lines) and _strip_prefix(lines[n], m.group("prefix")).strip() != "</div>":
+            if re.search(r"<div\b", lines[n]) or n + 1 in inside:
+                what = "a block" if n + 1 in inside else "a <div>"
+                raise RenderError(page, n + 1, f"{what} inside the proof in words of line {number}; close it first")
+            body.append(lines[n])
+            n += 1
+        if n == len(lines):
+            raise RenderError(page, number, "this proof in words is never closed: end it with </div> on its own line")
+        words = "\n".join(body)
+        if sum(c.isalpha() for c in words) < MIN_WORDS_LETTERS:
+            raise RenderError(page, number, f"the proof in words of {', '.join(ids)} is empty; say why it holds")
+        out.append(Words(ids, number, n + 1, words))
+        n += 1
+    return out
+
+
+def _shown_by(blocks: list[Fence]) -> dict[str, tuple[Fence, int]]:
+    """Return, for each id that a claim or table block shows, that block and the id's line."""
+    shown: dict[str, tuple[Fence, int]] = {}
+    for f in blocks:
+        for offset, raw in enumerate(f.body.splitlines()):
+            if raw.strip():
+                for id in expand_ids(raw.split("|", 1)[0].strip()):
+                    shown[id] = (f, f.line + offset)
+    return shown
+
+
+def _block_above(page: str, lines: list[str], blocks: list[Fence], found: list[Words], words: Words) -> Fence:
+    """Return the block that ``words`` follows, with only blank lines and other proofs in words between."""
+    before = [f for f in blocks if f.end < words.line]
+    block = before[-1] if before else None
+    others = {n for w in found for n in range(w.line, w.end + 1)}
+    between = range(block.end, words.line - 1) if block else range(0)
+    if block is None or any(lines[n].strip() and n + 1 not in others for n in between):
+        where = f"line {block.start}" if block else "no line above"
+        what = f"the proof in words of {', '.join(words.ids)} does not follow the block that shows it ({where})"
+        raise RenderError(page, words.line, f"{what}; put it right after that block")
+    return block
+
+
+def check_words_beside(
+    markdown: str, page: str, library: Library, fences: list[Fence] | None = None, required: bool = True
+) -> list[Words]:
+    """Refuse a page whose proofs in words do not sit beside their items, and, if ``required``, one that lacks any.
+
+    Each proof in words follows the block that shows its items, with only blank lines and
+    other proofs of the same block between; it argues one item of a claim block, or rows of a
+    table; no item is argued twice. With ``required``, every item that :func:`needs_words`
+    and that a claim or table block of the page shows has one. Every error names the page
+    and line, and the id.
+    """
+    fences = scan_fences(markdown) if fences is None else fences
+    found = scan_words(markdown, page, fences)
+    blocks = [f for f in fences if f.kind in ("claim", "table")]
+    lines = markdown.split("\n")
+    shown = _shown_by(blocks)
+    argued: dict[str, Words] = {}
+    for words in found:
+        block = _block_above(page, lines, blocks, found, words)
+        if block.kind == "claim" and len(words.ids) > 1:
+            raise RenderError(page, words.line, "a proof in words under a claim block argues one item; split it")
+        for id in words.ids:
+            item = library.items.get(id)
+            if id not in shown or shown[id][0] is not block:
+                raise RenderError(page, words.line, f"{id} is not shown by the block above (line {block.start})")
+            if item is None or not needs_words(item):
+                what = f"{id} is a {item.kind if item else 'unknown id'}"
+                raise RenderError(page, words.line, f"{what}; only claims and derivations are argued in words")
+            if id in argued:
+                twice = f"lines {argued[id].line} and {words.line}"
+                raise RenderError(page, words.line, f"{id} is argued in words twice ({twice})")
+            argued[id] = words
+    missing = [(id, f, line) for id, (f, line) in shown.items() if id not in argued]
+    for id, f, line in missing if required else []:
+        item = library.items.get(id)
+        if item is not None and needs_words(item):
+            what = f"{id}{' ' + item.label if item.label else ''} is shown with no proof in words"
+            form = f'<div class="lp-words" data-for="{id}" markdown>'
+            raise RenderError(page, line, f"{what}; after its block (line {f.end}) write {form}, why it holds, </div>")
+    return found
+
+
+def _div_end(text: str, start: int) -> int:
+    """Return the offset just after the ``</div>`` that closes the ``<div`` at ``start``."""
+    depth = 0
+    for m in _DIV_TAG.finditer(text, start):
+        depth += 1 if m.group(0).startswith("<div") else -1
+        if depth == 0:
+            return m.end()
+    return len(text)
+
+
+def place_words(page_html: str, page: str, lead: Callable[[str], str]) -> str:
+    """Move each proof in words into its item's block, above the drawer; words under a table stay.
+
+    ``lead(id)`` gives the words that open the proof (``Proof.``). A proof in words whose
+    item's block is not on the page is an error naming the page and the id.
+    """
+    moved: dict[str, str] = {}
+    out, last = [], 0
+    for m in _WORDS_HTML.finditer(page_html):
+        if m.start() < last:
+            continue
+        end = _div_end(page_html, m.start())
+        ids = [x for raw in m.group("ids").split() for x in expand_ids(raw)]
+        div = page_html[m.start() : end]
+        opener = f'<p><span class="lp-words-lead">{html.escape(lead(ids[0]))}</span> '
+        div = div.replace("<p>", opener, 1)
+        if len(ids) == 1 and _slot(ids[0]) in page_html:
+            moved[ids[0]] = div
+            out.append(page_html[last : m.start()])
+        else:
+            out.append(page_html[last : m.start()] + div)
+        last = end
+    out.append(page_html[last:])
+    placed = "".join(out)
+    for id, div in moved.items():
+        placed = placed.replace(_slot(id), div, 1)
+    for m in _WORDS_HTML.finditer(placed):
+        for id in (x for raw in m.group("ids").split() for x in expand_ids(raw)):
+            if _slot(id) not in page_html and f'id="{anchor(id)}"' not in page_html:
+                raise RenderError(page, 0, f"the proof in words of {id} has no block of {id} on the page")
+    return re.sub(r"<!--lp-words:[^>]*-->", "", placed)
+
+
+def _slot(id: str) -> str:
+    """Return the place in an item's block where its proof in words goes (above the drawer)."""
+    return f"<!--lp-words:{anchor(id)}-->"
