@@ -105,6 +105,7 @@ x, y = symbols("x y", real=True)
 chapter = Chapter("tiny")
 a = chapter.define("def-a", scalar("ta", "a"), x + y, name="a_def", label="(1)")
 chapter.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+chapter.claim("plain", eq(a - y, x), name="a_sub_y_eq_x")
 """
 
 
@@ -210,9 +211,38 @@ def test_soundness_docs_rule_make_site_fails_with_page_and_line(tmp_path, text, 
     assert error is not None and where in error
 
 
+#: the proof in words of the tiny chapter's numbered claim, beside its block (at the left margin, as md_in_html needs)
+WHY = "Addition of real numbers commutes, so both sides are the same sum."
+WORDS = f'\n<div class="lp-words" data-for="good" markdown>\n{WHY}\n</div>\n'
+MD_IN_HTML = ["admonition", "md_in_html", "pymdownx.superfences", {"pymdownx.arithmatex": {"generic": True}}]
+
+
 @pytest.mark.site
 def test_a_good_tiny_site_builds_and_shows_its_block_inside_an_admonition(tmp_path, monkeypatch):
-    error = _site(tmp_path, '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    good\n    ~~~\n', monkeypatch)
+    page = '# Tiny\n\n!!! note "Checked"\n\n    ~~~claim\n    plain\n    ~~~\n\n~~~claim\ngood\n~~~\n' + WORDS
+    error = _site(tmp_path, page, monkeypatch, markdown_extensions=MD_IN_HTML)
     assert error is None, error
     html = (tmp_path / "site" / "index.html").read_text(encoding="utf-8")
-    assert 'id="good"' in html and "lp-badge-proved" in html and "<mjx-container" in html
+    assert 'id="good"' in html and 'id="plain"' in html and "lp-badge-proved" in html and "<mjx-container" in html
+    note = html.index('class="admonition note"')
+    assert note < html.index('id="plain"') < html.index('id="good"'), "the unnumbered claim needs no words"
+    item = html[html.index('id="good"') : html.index("</details>", html.index('id="good"'))]
+    assert item.index('class="lp-words"') < item.index("<details"), "the words are in the block, above the drawer"
+    assert "Proof.</span> Addition of real numbers commutes" in item
+
+
+@pytest.mark.site
+@pytest.mark.parametrize(
+    ("words", "extensions", "where"),
+    [
+        ("", MD_IN_HTML, "index.md:4: good (2) is shown with no proof in words"),
+        (WORDS, None, "the proof in words of good was not read as Markdown; add md_in_html"),
+    ],
+    ids=["no-words", "no-md_in_html"],
+)
+def test_soundness_words_make_site_fails_without_the_words_or_their_markdown(
+    tmp_path, monkeypatch, words, extensions, where
+):
+    page = "# Tiny\n\n~~~claim\ngood\n~~~\n" + words
+    error = _site(tmp_path, page, monkeypatch, **({"markdown_extensions": extensions} if extensions else {}))
+    assert error is not None and where in error, error

@@ -353,8 +353,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             check_snippets(markdown, self.root, self.classes)
-            if not ctx.generated:
-                check_words_beside(markdown, ctx.page, self.library, self._fences, self.config.proof_words)
+            self._markdown = markdown
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -377,7 +376,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                 f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; "
                 "Markdown read it as code (indent it as its container requires, or do not indent it)"
             )
-        try:  # each proof in words goes into its item's block, above the drawer
+        try:  # once the blocks are rendered: each proof in words beside its item, then into its block
+            if page.file.generated_by is None:
+                check_words_beside(
+                    self._markdown, page.file.src_uri, self.library, self._fences, self.config.proof_words
+                )
             html = place_words(html, page.file.src_uri, self._lead)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc

@@ -760,7 +760,7 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
     # where it made a search for "checker" or "points" list every section of the notes
     summary = f"<summary>{ctx.s('proof')}</summary>"
     drawer = f'<details class="lp-proof" data-search-exclude>{summary}{"".join(rows)}</details>'
-    return _slot(item.id) + drawer  # the proof in words goes above the drawer (place_words)
+    return drawer
 
 
 # -- counterexamples ----------------------------------------------------------------
@@ -836,7 +836,15 @@ def _head(ctx: PageContext, item: Item, result: Result) -> str:
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
     body = _math(_relation(item.statement) + _tag(item), display=True)
-    return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+    words = _slot(item.id)  # the proof in words (place_words) follows the statement, before the details
+    return (
+        body
+        + _conditions(ctx, item)
+        + words
+        + _counterexample(ctx, result)
+        + _errata(ctx, item)
+        + _proof(ctx, item, result)
+    )
 
 
 def _width(tex: str) -> int:
@@ -893,8 +901,15 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         f'<div class="lp-chain-wrap"><div class="lp-chain{" lp-notes-under" if under else ""}">'
         f"{''.join(cells)}</div>{label}</div>"
     )
+    # the proof in words (place_words) follows the statement and its conditions, before the details
+    words = _slot(item.id)
     return (
-        chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+        chain
+        + _conditions(ctx, item)
+        + words
+        + _counterexample(ctx, result)
+        + _errata(ctx, item)
+        + _proof(ctx, item, result)
     )
 
 
@@ -1175,8 +1190,9 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
 #     </div>
 #
 # Markdown renders the words where they stand; :func:`place_words` then moves them into the
-# item's block, above the drawer that says how the checker decided. Words under a table
-# (``data-for`` names its rows, ``{lo..hi}`` allowed) stay below the table.
+# item's block, under the statement and its conditions, above the counterexample, the errata
+# links and the drawer that says how the checker decided. Words under a table (``data-for``
+# names its rows, ``{lo..hi}`` allowed) stay below the table.
 
 #: The one way to open a proof in words: the class, then the ids it argues, then ``markdown``.
 WORDS_OPEN = re.compile(
@@ -1221,6 +1237,9 @@ def scan_words(markdown: str, page: str, fences: list[Fence] | None = None) -> l
             form = '<div class="lp-words" data-for="ID" markdown>'
             what = f"a proof in words opens with {form} alone on its line"
             raise RenderError(page, number, f"{what}, not {text.strip()!r}")
+        if m.group("prefix"):
+            what = "a proof in words stands at the left margin, after a block at the left margin"
+            raise RenderError(page, number, f"{what}: Markdown reads an indented or quoted <div> as text")
         ids = [x for raw in m.group("ids").split() for x in expand_ids(raw)]
         if not ids:
             raise RenderError(page, number, "this proof in words names no item: data-for is empty")
@@ -1318,11 +1337,15 @@ def _div_end(text: str, start: int) -> int:
 
 
 def place_words(page_html: str, page: str, lead: Callable[[str], str]) -> str:
-    """Move each proof in words into its item's block, above the drawer; words under a table stay.
+    """Move each proof in words into its item's block, under the statement (above the drawer); words under a table stay.
 
     ``lead(id)`` gives the words that open the proof (``Proof.``). A proof in words whose
     item's block is not on the page is an error naming the page and the id.
     """
+    raw = re.search(r'<div class="lp-words" data-for="([^"]*)" markdown>', page_html)
+    if raw:  # Markdown left the div as raw HTML: its words were not read as Markdown
+        what = f"the proof in words of {raw.group(1)} was not read as Markdown"
+        raise RenderError(page, 0, f"{what}; add md_in_html to markdown_extensions in mkdocs.yml")
     moved: dict[str, str] = {}
     out, last = [], 0
     for m in _WORDS_HTML.finditer(page_html):
@@ -1351,5 +1374,5 @@ def place_words(page_html: str, page: str, lead: Callable[[str], str]) -> str:
 
 
 def _slot(id: str) -> str:
-    """Return the place in an item's block where its proof in words goes (above the drawer)."""
+    """Return the place in an item's block where its proof in words goes (under the statement, above the drawer)."""
     return f"<!--lp-words:{anchor(id)}-->"
