@@ -114,6 +114,38 @@ BADGE_SAYS = {
     "lp-cat-printed": {"REFUTED as printed"},
 }
 
+#: each proof in words the reader can see, by the id it argues: its letters, and whether it stands where it belongs
+#: (in its item's block, under the statement and before the drawer; under a table, right after the table's block)
+WORDS_PROBE = """
+() => {
+  const out = {};
+  for (const w of document.querySelectorAll('.lp-words[data-for]')) {
+    const letters = (w.textContent.match(/\\p{L}/gu) || []).length;
+    const seen = w.getClientRects().length > 0 && getComputedStyle(w).visibility !== 'hidden' && !w.closest('details');
+    const item = w.closest('.lp-item');
+    let placed = false, where = '';
+    if (item) {
+      const drawer = item.querySelector(':scope > details.lp-proof');
+      const statement = item.querySelector(':scope > .lp-math, :scope > .lp-chain-wrap');
+      placed = item.id === w.dataset.for && !!drawer && !!statement
+        && !!(statement.compareDocumentPosition(w) & Node.DOCUMENT_POSITION_FOLLOWING)
+        && !!(w.compareDocumentPosition(drawer) & Node.DOCUMENT_POSITION_FOLLOWING);
+      where = 'in the block of ' + item.id;
+    } else {
+      const block = w.previousElementSibling;
+      const table = block && block.classList.contains('lp-block');
+      const rows = table ? [...block.querySelectorAll('tr[id]')].map(r => r.id) : [];
+      placed = w.dataset.for.split(/\\s+/).every(id => rows.includes(id));
+      where = 'under a block with rows ' + rows.join(' ');
+    }
+    for (const id of w.dataset.for.split(/\\s+/)) out[id] = {letters: seen ? letters : 0, placed, where};
+  }
+  return out;
+}
+"""
+#: the fewest letters a proof in words has (litproof.render.MIN_WORDS_LETTERS), plus the lead word
+MIN_WORDS = 40
+
 PROBE = """
 ({badges, chain, quiet}) => {
   const doc = document.documentElement;
@@ -270,6 +302,7 @@ def probes(built_site, server, _one_tab, shot_pages):
                 p["mathErrors"], p["rawTex"] = errors, [t for t in RAW_TEX if t in text]
                 p["badgeWords"] = badge_words
                 p["axe"] = page.evaluate(AXE_RUN, list(AXE_FAILS))
+                p["words"] = page.evaluate(WORDS_PROBE)
                 seen[rel, width, scheme] = p
                 if (scheme, width) in SHOTS_OF and rel in shot_pages:
                     tall = page.evaluate("document.documentElement.scrollHeight") > JPEG_MAX
@@ -385,6 +418,30 @@ def test_axe_finds_nothing_serious_on_any_page(probes):
             )
     report = "\n".join(f"{page}:\n  " + "\n  ".join(lines) for page, lines in sorted(found.items()))
     assert not found, f"axe-core {AXE_FAILS} findings:\n{report}"
+
+
+def test_every_labelled_statement_has_its_proof_in_words(probes, built_site):
+    """Every derivation and every claim with a paper number, by report.json, is argued in words on its page, in
+    every look: the words are seen, in the item's block between the statement and the drawer (under a table, right
+    after it)."""
+    report = json.loads((built_site / "report.json").read_text(encoding="utf-8"))
+    wanted: dict[str, list[str]] = defaultdict(list)
+    for item in report["items"]:
+        if item["shown_on"] and (item["kind"] == "derivation" or (item["kind"] == "claim" and item["label"])):
+            page = item["shown_on"]
+            wanted["" if page == "index.md" else page.removesuffix(".md") + "/"].append(item["id"])
+    assert sum(map(len, wanted.values())) >= 86, dict(wanted)
+    missing = []
+    for (rel, width, scheme), p in probes.items():
+        for id in wanted.get(rel, []):
+            w = p["words"].get(id)
+            where = f"{rel or 'index'} at {width}px, {scheme}: {id}"
+            if w is None:
+                missing.append(f"{where} has no proof in words")
+            elif w["letters"] < MIN_WORDS or not w["placed"]:
+                missing.append(f"{where}: {w['letters']} letters seen, {w['where']}")
+    assert not missing, f"{len(missing)} labelled statements without their proof in words:\n" + "\n".join(missing)
+    assert {rel for rel, _, _ in probes} >= set(wanted), "every page with a labelled statement was looked at"
 
 
 def test_no_id_repeats_on_a_page(probes):

@@ -1253,7 +1253,8 @@ def scan_words(markdown: str, page: str, fences: list[Fence] | None = None) -> l
         if n == len(lines):
             raise RenderError(page, number, "this proof in words is never closed: end it with </div> on its own line")
         words = "\n".join(body)
-        if sum(c.isalpha() for c in words) < MIN_WORDS_LETTERS:
+        prose = re.sub(r"\]\([^)]*\)", "]", words)  # a link's destination is not words the reader sees
+        if sum(c.isalpha() for c in prose) < MIN_WORDS_LETTERS:
             raise RenderError(page, number, f"the proof in words of {', '.join(ids)} is empty; say why it holds")
         out.append(Words(ids, number, n + 1, words))
         n += 1
