@@ -84,6 +84,20 @@ def test_every_numbered_statement_and_derivation_of_the_paper_is_argued_on_some_
     assert wanted - argued == set(), f"shown but not argued in words: {sorted(wanted - argued)}"
 
 
+def test_the_words_link_an_unnumbered_result_by_words_not_by_its_id():
+    """``[](claim:id)`` prints the paper's number; for an item without one it would print the id, code in prose."""
+    found = []
+    for page in PAGES:
+        text = page.read_text(encoding="utf-8")
+        lines = text.split("\n")
+        for w in check_words_beside(text, page.name, LIBRARY, required=False):
+            for n in range(w.line, w.end):
+                for id in re.findall(r"\[\]\(claim:([^)\s]+)\)", lines[n - 1]):
+                    if not LIBRARY[id].label:
+                        found.append(f"{page.name}:{n}: [](claim:{id}) prints the id {id}; give the link words")
+    assert not found, "\n".join(found)
+
+
 def _plants():
     for page in PAGES:
         text = page.read_text(encoding="utf-8")
