@@ -281,8 +281,8 @@ def test_soundness_words_for_an_item_whose_block_is_not_on_the_page_fail(small):
         place_words(html, "p.md", lambda id: "Proof.")
 
 
-def test_the_rule_reads_the_markdown_not_a_fence():
-    """A words opener inside a fence (an example in the docs) is code, not a proof."""
-    text = "````markdown\n" + words("good") + "````\n"
+def test_the_rule_reads_the_markdown_not_a_fence_or_a_code_span():
+    """A words opener inside a fence or a code span (an example in the docs) is code, not a proof."""
+    text = "````markdown\n" + words("good") + "````\n\nA `div` of class `lp-words` whose `data-for` names it.\n"
     assert check_words_beside(text, "p.md", Library([]), required=True) == []
     assert re.search(r"lp-words", text)

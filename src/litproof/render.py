@@ -1230,7 +1230,7 @@ def scan_words(markdown: str, page: str, fences: list[Fence] | None = None) -> l
     while n < len(lines):
         text, number = lines[n], n + 1
         n += 1
-        if number in inside or not _WORDS_ANY.search(text):
+        if number in inside or not _WORDS_ANY.search(_CODE_SPAN.sub("", text)):  # code spans are not markup
             continue
         m = WORDS_OPEN.match(text)
         if m is None:
