@@ -18,12 +18,11 @@ from pathlib import Path
 
 import markdown
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Step, eq, scalar
 from litproof.items import Claim, Derivation
-from litproof.mkdocs_plugin import custom_fences
+from litproof.mkdocs_plugin import custom_fences, load_strings
 from litproof.render import (
     WORDS_OPEN,
     PageContext,
@@ -40,7 +39,7 @@ from litproof.verify import Verifier
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
-STRINGS = yaml.safe_load((DOCS / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(str(DOCS / "strings" / "en.yml"))
 LIBRARY = Library.from_package("derivations")
 PAGES = sorted(p for p in DOCS.glob("*.md"))
 x, y = symbols("x y", real=True)
