@@ -14,7 +14,7 @@ Examples
 --------
 >>> words = load_strings()
 >>> words["proof"]
-'Proof'
+'How the checker decided'
 >>> "en" in languages()
 True
 """
