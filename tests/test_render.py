@@ -78,7 +78,7 @@ def test_a_block_opens_with_its_statement_and_its_verdict_is_a_quiet_mark_that_l
         assert re.sub(r"<[^>]+>", "", mark.group(4)) == word
         assert "lp-head" not in inner and '<code class="lp-name">' not in inner.split("<details")[0]
     # the drawer's first line names the block by its id, as a permalink
-    drawer = '<summary>Proof</summary><p class="lp-ident"><a class="lp-anchor" href="#good">good</a></p>'
+    drawer = f'<summary>{STRINGS["proof"]}</summary><p class="lp-ident"><a class="lp-anchor" href="#good">good</a></p>'
     assert drawer in out
 
 

@@ -62,7 +62,9 @@ from .render import (
     anchor,
     check_prose,
     check_words,
+    check_words_beside,
     format_fence,
+    place_words,
     prepare_page,
     prose_of,
     render_page,
@@ -145,6 +147,9 @@ class LitproofConfig(Config):
 
     timeout = opt.Type((int, float), default=20.0)
     """The time limit per claim, in seconds; read by :class:`~litproof.settings.Settings`."""
+
+    proof_words = opt.Type(bool, default=True)
+    """Refuse a page that shows a derivation, or a claim with a paper number, without a proof in words beside it."""
 
 
 def load_strings(path: str | None, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
@@ -343,6 +348,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             check_snippets(markdown, self.root, self.classes)
+            self._markdown = markdown
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -369,6 +375,14 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                 f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; "
                 "Markdown read it as code (indent it as its container requires, or do not indent it)"
             )
+        try:  # once the blocks are rendered: each proof in words beside its item, then into its block
+            if page.file.generated_by is None:
+                check_words_beside(
+                    self._markdown, page.file.src_uri, self.library, self._fences, self.config.proof_words
+                )
+            html = place_words(html, page.file.src_uri, self._lead)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
         # blocks are stashed HTML, unseen by MkDocs' anchor scan
         present = getattr(page, "present_anchor_ids", None)
         if present is not None:
@@ -421,6 +435,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.renderer.close()
 
     # -- helpers -------------------------------------------------------------
+
+    def _lead(self, id: str) -> str:
+        """Return the words that open the proof in words of ``id``: "Proof.", or "Why it fails." as printed."""
+        item = self.library.items.get(id)
+        return self.strings["words_refuted" if item is not None and item.as_printed else "words_proved"]
 
     def _draw(self, id: str) -> Path:
         """Draw figure ``id`` once per content change, into the cache."""
