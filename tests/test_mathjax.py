@@ -234,3 +234,42 @@ def test_the_paper_is_read_as_a_student_reads_it(renderer, paper_page):
         if heard[label] != wanted[label]
     ]
     assert not wrong, "\n".join(wrong)
+
+
+def test_compact_uses_keeps_every_glyph_where_it_was(renderer, monkeypatch):
+    """Each drawn glyph's offset, composed from its <g> transforms and its <use>'s transform and x, y (as SVG
+    composes them), is the same on the page as MathJax wrote it and after :func:`compact_uses`."""
+    from litproof import mathjax
+
+    def offsets(svg: str) -> list[tuple[str, float, float]]:
+        out, stack = [], [(0.0, 0.0)]
+        for m in re.finditer(r"<(/?)(g|use)([^>]*?)(/?)>", svg):
+            close, tag, attrs, selfclose = m.groups()
+            if close:
+                stack.pop()
+                continue
+            dx, dy = stack[-1]
+            t = re.search(r'transform="translate\((-?[\d.]+)(?:[, ](-?[\d.]+))?\)', attrs)
+            if t:
+                dx, dy = dx + float(t.group(1)), dy + float(t.group(2) or 0)
+            if tag == "use":
+                x, y = re.search(r' x="(-?[\d.]+)"', attrs), re.search(r' y="(-?[\d.]+)"', attrs)
+                dx, dy = dx + float(x.group(1) if x else 0), dy + float(y.group(1) if y else 0)
+                out.append((re.search(r'href="([^"]+)"', attrs).group(1), round(dx, 6), round(dy, 6)))
+            elif not selfclose:
+                stack.append((dx, dy))
+        return out
+
+    page = "".join(
+        f'<div class="arithmatex">\\[{tex}\\]</div>'
+        for tex in (
+            r"\lambda_{fp} \bar{\mathbf{u}}_{fp} = \mathbf{M}_f \mathbf{S}_p",
+            r"\frac{a_1 b^2}{c_{12}} = x",
+            r"\vec{p}_{21} = \left(\begin{matrix} 0 \\ 1 \\ 0 \\ 1 \\ 0 \end{matrix}\right)",
+        )
+    )
+    out = replace_math(page, renderer.render_many, renderer.glyphs)
+    monkeypatch.setattr(mathjax, "compact_uses", lambda svg: svg)
+    as_written = replace_math(page, renderer.render_many, renderer.glyphs)
+    assert len(out) < len(as_written) and ' x="' in out and ' y="' in out
+    assert offsets(out) == offsets(as_written) and len(offsets(out)) > 10

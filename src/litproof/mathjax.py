@@ -460,4 +460,30 @@ def replace_math(
     if glyphs is None:
         return out
     out, groups = share_groups(out)
-    return glyph_defs(out, glyphs, groups) + out
+    return compact_uses(glyph_defs(out, glyphs, groups) + out)
+
+
+#: a ``<use>`` moved by a translation alone: ``<use href="#ms-3" transform="translate(778,-150)"/>``
+_USE_MOVED = re.compile(r'<use href="(#[^"]+)" transform="translate\((-?[\d.]+)(?:,(-?[\d.]+))?\)"/>')
+
+
+def compact_uses(svg: str) -> str:
+    """Write each ``<use>`` that a translation alone moves with ``x`` and ``y`` instead of a transform.
+
+    SVG applies a ``<use>``'s ``x`` and ``y`` as one more translation after its
+    transform, so with no other transform the two are the same drawing; the short
+    form saves about twenty bytes a use, a twentieth of a long page.
+
+    >>> compact_uses('<use href="#ms-3" transform="translate(778,-150)"/>')
+    '<use href="#ms-3" x="778" y="-150"/>'
+    >>> compact_uses('<use href="#mj-N-31" transform="translate(5)"/>')
+    '<use href="#mj-N-31" x="5"/>'
+    >>> compact_uses('<use href="#a" transform="translate(1,2) scale(.7)"/>')
+    '<use href="#a" transform="translate(1,2) scale(.7)"/>'
+    """
+
+    def short(m: re.Match[str]) -> str:
+        y = f' y="{m.group(3)}"' if m.group(3) is not None and float(m.group(3)) != 0 else ""
+        return f'<use href="{m.group(1)}" x="{m.group(2)}"{y}/>'
+
+    return _USE_MOVED.sub(short, svg)
