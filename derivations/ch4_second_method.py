@@ -20,7 +20,7 @@ Main statements
 * coincident-image, eq-17-fails-of-coincident   t_1 = t_2: (17) fails for every scene point
 * eq-18, eq-19             the constraint in the two-camera notation
 * eq-20                    its component form, derivation
-* eq-21, eq-21-shape, eq-21-as-printed   u_2^T F u_1 = 0; the printed product REFUTED (it needs a row)
+* eq-21, eq-21-shape       u_2^T F u_1 = 0, a 1 x 1 product; printed without the transpose (dep-eq-21-transpose)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
 * det-F-eq-zero            det F = 0
@@ -144,7 +144,20 @@ c.departure(
 )
 c.claim("eq-21", eq(MatMul(Transpose(u2), F, u1), ZeroMatrix(1, 1)), name="epipolar_constraint", label="(21)", where=SEEN, hypotheses=invertible)
 c.claim("eq-21-shape", eq(Shape(MatMul(Transpose(u2), F, u1)), Dims(1, 1)), name="epipolar_form_is_a_number")
-c.claim("eq-21-as-printed", eq(Shape(u2), Dims(1, 3)), name="image_is_a_row", label="(21), as printed", as_printed=True, corrects="eq-21")
+c.departure(
+    "dep-eq-21-transpose",
+    title="The missing transpose in (21)",
+    printed=(
+        r"(21) prints the product $\bar{\mathbf{u}}_{2p} \mathbf{F} \bar{\mathbf{u}}_{1p}$, set to zero: "
+        "the second image vector, a column, stands left of F with no transpose."
+    ),
+    used="The transpose of the second image on the left: a row, times F, times the first image, a 1 x 1 product.",
+    why=(
+        "The image vectors are columns (4); a column times a 3 x 3 matrix is not defined. The printed form is not a "
+        "false statement but no statement at all, so it is a departure, as is the same slip in (24)."
+    ),
+    uses=("eq-21", "eq-21-shape", "eq-20"),
+)
 c.claim("eq-22", eq(Fc[j, l], F_entry), name="fundamental_entry_eq_levi_civita_sum", label="(22)", ranges=[(j, 1, 3), (l, 1, 3)])
 c.claim(
     "eq-23-skew",

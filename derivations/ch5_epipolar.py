@@ -55,9 +55,12 @@ c.claim("eq-24-det", eq(Determinant(F), 0), name="det_fundamental_eq_zero_restat
 c.departure(
     "dep-eq-24-transpose",
     title="The missing transpose in (24)",
-    printed="(24) repeats (21) with the second image vector standing on the left of F, without a transpose.",
+    printed=(
+        r"(24) prints the product $\bar{\mathbf{u}}_{2p} \mathbf{F} \bar{\mathbf{u}}_{1p}$, set to zero: "
+        "the second image vector, a column, stands left of F with no transpose, as in (21)."
+    ),
     used="The transpose of the second image on the left, as in the notes' (21) and in the paper's own line equation below (24).",
-    why="The image vectors are columns (4); a column times a 3 x 3 matrix is not defined.",
+    why="The image vectors are columns (4); a column times a 3 x 3 matrix is not defined. As in (21), the printed form is no statement at all, so it is a departure.",
     uses=("eq-24", "eq-21"),
 )
 

@@ -318,9 +318,14 @@
   section: second-method
   eq: "(21)"
   says: "The main equation of epipolar geometry: the second image, F, the first image, product zero."
-  ids: [eq-21-as-printed, eq-21, eq-21-shape]
-  status: corrected
-  why: "Printed without a transpose; a column times a 3 × 3 matrix is not defined."
+  ids: [eq-21, eq-21-shape]
+  status: checked
+  why: "Checked with the transpose the product needs; see the next row."
+- at: "§4, eq. (21)"
+  section: second-method
+  says: "The second image stands on the left of F without a transpose."
+  ids: [dep-eq-21-transpose, eq-21]
+  status: departure
 - at: "§4, eq. (22)"
   section: second-method
   eq: "(22)"

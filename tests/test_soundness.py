@@ -876,11 +876,11 @@ BOOK_FAULTS = {
         "  ids: [eq-8]\n",
         r"reading\.yaml:\d+: the row for \(7\) names no item labelled \(7\): eq-8",
     ),
-    "eq-21 as printed corrects eq-22": (
+    "eq-16 as printed corrects eq-22": (
         "ch4_second_method.py",
-        'corrects="eq-21"',
+        'corrects="eq-16-triple"',
         'corrects="eq-22"',
-        r"ch4_second_method\.py:\d+: eq-21-as-printed is labelled \(21\), as printed but corrects eq-22",
+        r"ch4_second_method\.py:\d+: eq-16-as-printed is labelled \(16a\), as printed but corrects eq-22",
     ),
     "k! < k^k corrects tr adj": (
         "ch6_levi_civita.py",
