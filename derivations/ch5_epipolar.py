@@ -24,6 +24,7 @@ Main statements
 * adj-skew-mul, det-adj, trace-outer   the rank-two argument
 * rank-F-example, rank-F-coincident   rank F = 2 at a camera pair, 0 when the centres coincide
 * adj-F, trace-H-adj-F     the argument applied to F itself: tr(H adj F) = det H |p_21|^2
+* det-H, det-H-ne-zero     det H_12 = det Q_2 / det Q_1 != 0: invertible blocks give an invertible homography
 * coincident-centres-F-zero, coincident-centres-homography
 * hz-centre, hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
 * skew-mul-matrix, hz-essential, hz-essential-1   F = det(K_2) K_2^-T [t]x R K_1^-1
@@ -43,7 +44,7 @@ from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatM
 
 from litproof import Adj, Chapter, Dot, HStack, JacobianRank, Library, Rank, Skew, VStack, eq, free_components, matrix, ne, scalar, vector
 
-from .ch2_fundamental import Q1, Q2, SEEN, H, p, p21, q1, q2, s, t1, t2, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
 from .ch4_second_method import F
 
 chapter = Chapter("epipolar")
@@ -139,6 +140,9 @@ c.claim(
     name="trace_homography_mul_adj_fundamental_eq_det_mul_norm_sq",
     keep=[H, p21],
 )
+# Q_1, Q_2 invertible => det H_12 != 0, so the trace above is zero exactly when p_21 is
+c.claim("det-H", eq(Determinant(H), Determinant(Q2) / Determinant(Q1)), name="det_homography_eq_det_2_over_det_1", hypotheses=invertible)
+c.claim("det-H-ne-zero", ne(Determinant(H)), name="det_homography_ne_zero_of_invertible", hypotheses=invertible)
 c.claim("rank-F-example", eq(Rank(F), 2), name="rank_fundamental_eq_two_of_example", where=CAMERA_PAIR)
 c.claim("rank-F-coincident", eq(Rank(F), 0), name="rank_fundamental_eq_zero_of_coincident_example", where={**CAMERA_PAIR, t2: CAMERA_PAIR[t1]})
 

@@ -26,7 +26,9 @@ Main statements
 * a4-*, a5, a5-printed-middle, a6, a7, a8, a7-a8-c, a9-*   the contraction, the constant c = 1
 * a10, a10-vector, a10-as-printed            the double cross product; a sign slip in one printed line
 * a12-*, a13-*, a14, a15-*                   [a]_x from the symbol, against the printed matrices
-* a15-rank-two                               tr adj [a]_x != 0 for a != 0: rank 2; a15-rank-one-as-printed REFUTED
+* rank-one-adj-zero                          adj (b c^T) = 0: a matrix of rank at most 1 has no nonzero 2 x 2 minor
+* a15-rank-two                               the squared 2 x 2 minors of [a]_x sum to (a.a)^2: rank 2 for every a != 0
+* a15-rank-one-as-printed                    REFUTED: rank [a]_x = 1 for a nonzero a (the paper: for some a)
 * dep-*                                      departures from the printed wording (errata chapter)
 
 References
@@ -55,6 +57,7 @@ from sympy import (
     Symbol,
     Trace,
     Transpose,
+    ZeroMatrix,
     factorial,
     symbols,
 )
@@ -475,20 +478,22 @@ c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label=
 c.claim("a15-transpose", eq(Transpose(Skew(va)), -Skew(va)), name="skew_transpose_eq_neg")
 c.claim("a15-adj", eq(Adj(Skew(va)), va * Transpose(va)), name="adj_skew_eq_outer")
 c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_skew_eq_norm_squared")
-a_lone = scalar("a_lone", "a_1")
-lone = ImmutableMatrix([a_lone, 0, 0])
+# rank [a]x = 2 for every a != 0. The adjugate's entries are the 2 x 2 minors, up to sign, and a 3 x 3 matrix of
+# rank at most 1 is an outer product b c^T ([6]), whose minors all vanish: so some nonzero minor means rank >= 2.
+c.claim("rank-one-adj-zero", eq(Adj(MatMul(vb, Transpose(vc))), ZeroMatrix(3, 3)), name="adj_outer_eq_zero")
+minors_squared = Sum(components(Adj(Skew(va)))[i, j] ** 2, (i, 1, 3), (j, 1, 3))
+c.claim("a15-rank-two", eq(minors_squared, Dot(va, va) ** 2), name="sum_sq_minors_skew_eq_norm_sq_sq")
 c.claim(
     "a15-rank-one-as-printed",
-    eq(Rank(Skew(lone)), 1),
-    name="rank_skew_of_one_component_as_printed",
-    hypotheses=[ne(a_lone, 0)],
+    eq(Rank(Skew(va)), 1),
+    name="rank_skew_eq_one_as_printed",
+    hypotheses=[ne(Dot(va, va), 0)],
     as_printed=True,
-    corrects="a15-trace-adj",
+    corrects="a15-rank-two",
+    doc="The rank of the cross-product matrix drops to 1 for some nonzero vector",
 )
 c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
 c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
-# rank [a]x = 2 for every a != 0: a 3 x 3 matrix of rank at most 1 has a zero adjugate ([6]), and this one's does not vanish
-c.claim("a15-rank-two", ne(Trace(Adj(Skew(va))), 0), name="trace_adj_skew_ne_zero_of_ne_zero", hypotheses=[ne(Dot(va, va), 0)], label="(a.15d)")
 
 # -- departures from the printed wording -------------------------------------------------------
 

@@ -594,19 +594,21 @@
   section: appendix-a
   eq: "(a.15)"
   says: "$[\\bar{\\mathbf{a}}]_\\times$ by the symbol, three ways; its determinant is zero and its rank at most 2."
-  ids: [a15-j, a15-i, a15-k, a15-det, a15-rank-two]
+  ids: [a15-j, a15-i, a15-k, a15-det]
   status: checked
+  why: "Rank at most 2 is the zero determinant: a 3 × 3 matrix of rank 3 has a nonzero one."
 - at: "App. A §5, after (a.15)"
   section: appendix-a
   says: "The matrix is antisymmetric, changes sign when transposed, has zero determinant and rank 2."
-  ids: [a15-transpose, a15-det, a15-adj, a15-trace-adj, a15-rank-two]
+  ids: [a15-transpose, a15-det, rank-one-adj-zero, a15-adj, a15-rank-two]
   status: checked
+  why: "Rank 2 for every nonzero vector: the squared minors sum to the fourth power of its length, and a matrix of rank at most 1 has no nonzero minor. That such a matrix is a column times a row is a lemma of linear algebra, in words."
 - at: "App. A §5, after (a.15)"
   section: appendix-a
-  says: "For some components the rank may be 1, and it is 0 for the zero vector."
-  ids: [a15-rank-one-as-printed, a15-trace-adj, a15-rank-two, a15-rank-zero]
+  says: "For some values of the components the rank may be 1, and it is 0 for the zero vector."
+  ids: [a15-rank-one-as-printed, a15-rank-two, rank-one-adj-zero, a15-rank-zero]
   status: corrected
-  why: "Rank 0 for the zero vector is right; rank 1 never occurs."
+  why: "The sentence says some nonzero vector gives rank 1. The counterexample refutes it at one vector; the sum of the squared minors, PROVED for every vector, refutes it at all of them. Rank 0 for the zero vector is right."
 - at: "References"
   section: appendix-a
   says: "Eleven references; [1, 2] for the projection, [3, 4] for the fundamental matrix, [5] for the symbol, [6] for linear algebra."
