@@ -15,7 +15,7 @@ Main definitions
 * def-g, def-u, def-v-printed   the dimensionless quantities under (1), as printed
 * def-v, def-alpha   v in pixel heights and the aspect ratio the notes use (departures);
   def-alpha-printed  the printed aspect ratio
-* def-tau, def-cos-fov   tan and cos of the horizontal field of view theta_f
+* def-tau, def-tau-v, def-cos-fov   tan of the half fields of view theta_f, phi_f; cos theta_f
 * def-lambda (2), def-K (3), def-R (3), def-ubar (4), def-S (4),
   def-P, def-M, def-Q, def-q (6)
 
@@ -26,12 +26,14 @@ Main statements
 * rotation-det           det_rotation_eq_one : det R_f = 1
 * eq-1-u, eq-1-v         the projection (1), as printed, for pixels of any shape
 * eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d): (1) for v in pixel heights
-* range-u-*, range-v-*   u, v lie in [-1/2, 1/2] on the sensor
+* range-u-*, range-v-*   1/2 -+ u = g_f (tan(theta_f/2) -+ (i . d)/(k . d)): u in [-1/2, 1/2] exactly in the field of view
+* range-vhat-*, range-v-as-printed   the printed v lies in [-1/2, 1/2] exactly within the *horizontal* half-angle;
+                         REFUTED as printed for points in view on a sensor taller than wide
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
 * cos-fov-is-cosine      cos(2 atan tau) is the half-angle form of cos theta_f
 * g-positive             g_f > 0
 * g-half-sign, g-half-weight-pos   1/2 - g_f = -cos theta_f * (positive weight): g_f <= 1/2 iff theta_f >= pi/2
-* g-le-half-of-wide      g_f <= 1/2 when tan(theta_f/2) >= 1
+* g-of-fov               g_f = 1 / (2 tan(theta_f/2))
 * eq-2-u, eq-2-v, eq-2-v-as-printed   (2); the printed second line REFUTED (aspect ratio inverted)
 * aspect-ratio-reciprocal  the printed ratio is the reciprocal of the one used
 * KR-rows, KR-product    K_f R_f = (g i, alpha g j, k)^T, stated and derived
@@ -58,7 +60,7 @@ from pathlib import Path
 
 from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose, atan, cos
 
-from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, ge, gt, le, matrix, ne, scalar, vector
+from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, gt, le, matrix, ne, scalar, vector
 
 chapter = Chapter("pinhole")
 c = chapter
@@ -141,19 +143,34 @@ c.departure(
     uses=("def-v-printed", "def-v", "eq-1-v", "eq-1-v-general", "eq-2-v"),
 )
 
-c.claim("range-u-upper", le(u, Rational(1, 2)), name="u_le_half_of_on_sensor", hypotheses=[le(ut, ue * N / 2)], keep=[ut])
-c.claim("range-u-lower", ge(u, -Rational(1, 2)), name="u_ge_neg_half_of_on_sensor", hypotheses=[ge(ut, -ue * N / 2)], keep=[ut])
-c.claim("range-v-upper", le(v, Rational(1, 2)), name="v_le_half_of_on_sensor", hypotheses=[le(vt, ve * H / 2), le(H, N)], keep=[vt])
-c.claim("range-v-lower", ge(v, -Rational(1, 2)), name="v_ge_neg_half_of_on_sensor", hypotheses=[ge(vt, -ve * H / 2), le(H, N)], keep=[vt])
-c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", as_printed=True, corrects="g-half-sign")
 tau = c.define("def-tau", scalar("tau_f", r"\left(\tan\frac{\theta_f}{2}\right)"), ue * N / (2 * l), name="tan_half_fov_eq_half_width_over_focal")
+tau_v = c.define("def-tau-v", scalar("tau_v_f", r"\left(\tan\frac{\phi_f}{2}\right)"), ve * H / (2 * l), name="tan_half_vertical_fov_eq_half_height_over_focal")
+# the point's direction in the camera: horizontal and vertical tangents of its angle to the optical axis
+across, up = Dot(i, d) / depth, Dot(j, d) / depth
+c.claim("range-u-upper", eq(Rational(1, 2) - u, g * (tau - across)), name="half_sub_u_eq_g_mul_tan_margin")
+c.claim("range-u-lower", eq(u + Rational(1, 2), g * (tau + across)), name="u_add_half_eq_g_mul_tan_margin")
+c.claim("range-v-upper", eq(Rational(1, 2) - v, g * (tau - alpha * up)), name="half_sub_v_eq_g_mul_tan_margin")
+c.claim("range-v-lower", eq(v + Rational(1, 2), g * (tau + alpha * up)), name="v_add_half_eq_g_mul_tan_margin")
+c.claim("range-vhat-upper", eq(Rational(1, 2) - v_printed, g * (tau - up)), name="half_sub_v_printed_eq_g_mul_tan_margin")
+c.claim("range-vhat-lower", eq(v_printed + Rational(1, 2), g * (tau + up)), name="v_printed_add_half_eq_g_mul_tan_margin")
+c.claim(
+    "range-v-as-printed",
+    le(v_printed, Rational(1, 2)),
+    name="v_printed_le_half_of_in_view",
+    hypotheses=[le(vt, ve * H / 2)],
+    keep=[vt],
+    as_printed=True,
+    corrects="range-vhat-upper",
+    doc="The vertical coordinate, divided by the image width, lies in [-1/2, 1/2] for every point on the sensor",
+)
+c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", as_printed=True, corrects="g-half-sign", doc="The dimensionless focal length lies in [-1/2, 1/2]")
 cos_fov = c.define("def-cos-fov", scalar("cos_theta_f", r"\cos\theta_f"), (1 - tau**2) / (1 + tau**2), name="cos_fov_by_half_angle")
 c.claim("cos-fov-is-cosine", eq(cos(2 * atan(tau)), cos_fov), name="cos_two_atan_half_tan_eq_cos_fov")
 fov_weight = (1 + tau**2) / (2 * tau * (1 + tau))
 c.claim("g-half-sign", eq(Rational(1, 2) - g, -cos_fov * fov_weight), name="half_sub_g_eq_neg_cos_fov_mul_weight")
 c.claim("g-half-weight-pos", gt(fov_weight, 0), name="fov_weight_pos")
 c.claim("g-positive", gt(g, 0), name="g_pos")
-c.claim("g-le-half-of-wide", le(g, Rational(1, 2)), name="g_le_half_of_fov_ge_right_angle", hypotheses=[ge(tau, 1)])
+c.claim("g-of-fov", eq(g, 1 / (2 * tau)), name="g_eq_inv_two_tan_half_fov")
 
 # -- (2): the projection with the depth lambda --------------------------------
 

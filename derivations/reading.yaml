@@ -59,14 +59,20 @@
   status: checked
 - at: "§1, under (1)"
   section: pinhole
-  says: "The image coordinates lie in [−1/2, 1/2]."
-  ids: [range-u-upper, range-u-lower, range-v-upper, range-v-lower]
+  says: "The horizontal image coordinate lies in [−1/2, 1/2]."
+  ids: [def-tau, range-u-upper, range-u-lower, g-positive]
   status: checked
-  why: "True for points on a centred sensor; for the vertical coordinate the sensor must be no taller than it is wide, a condition the paper leaves unsaid."
+  why: "By (1) and the half-angle $\\tan(\\theta_f/2)$, it does exactly for the points inside the horizontal field of view, that is, for the points that land on the sensor."
+- at: "§1, under (1)"
+  section: pinhole
+  says: "The vertical image coordinate, divided by the image width like the horizontal one, lies in [−1/2, 1/2]."
+  ids: [range-v-as-printed, range-vhat-upper, range-vhat-lower, def-tau-v, range-v-upper, range-v-lower]
+  status: corrected
+  why: "It does exactly for the points whose vertical angle is inside the horizontal half-angle. A point in view lands on the sensor at most half the sensor's height from the centre, so the statement holds only when the sensor is no taller than it is wide; the paper leaves that unsaid. With v in pixel heights, as in these notes, the condition is that the image has no more rows than columns."
 - at: "§1, under (1)"
   section: pinhole
   says: "The dimensionless focal length $g_f$ lies in [−1/2, 1/2]."
-  ids: [range-g-as-printed, g-half-sign, g-half-weight-pos, cos-fov-is-cosine, g-le-half-of-wide]
+  ids: [range-g-as-printed, g-half-sign, g-half-weight-pos, cos-fov-is-cosine, g-of-fov]
   status: corrected
   why: "It holds exactly for lenses whose field of view is at least a right angle; a 50 mm lens on a 36 mm sensor has $g_f$ near 1.39."
 - at: "§1, eq. (2)"
