@@ -21,6 +21,7 @@ Main statements
 * fundamental-transpose-mul-epipole-eq-zero, fundamental-mul-epipole-eq-zero
 * epipole-2-eq-p21                e_2 = p_21: the epipole is the image of the other centre
 * epipolar-line-through-epipole   every line F u_1 passes through e_2
+* epipole-constrains-nothing      u_2^T F e_1 = 0 for every u_2: at the epipole there is no line
 * adj-skew-mul, det-adj, trace-outer   the rank-two argument
 * rank-F-example, rank-F-coincident   rank F = 2 at a camera pair, 0 when the centres coincide
 * adj-F, trace-H-adj-F     the argument applied to F itself: tr(H adj F) = det H |p_21|^2
@@ -125,6 +126,18 @@ c.claim("epipole-2-eq-p21", eq(e2, p21), name="epipole_2_eq_p21")
 c.claim("fundamental-transpose-mul-epipole-eq-zero", eq(MatMul(Transpose(F), e2), ZeroMatrix(3, 1)), name="fundamental_transpose_mul_epipole_eq_zero")
 c.claim("fundamental-mul-epipole-eq-zero", eq(MatMul(F, e1), ZeroMatrix(3, 1)), name="fundamental_mul_epipole_eq_zero")
 c.claim("epipolar-line-through-epipole", eq(Dot(e2, MatMul(F, u1)), 0), name="epipolar_line_through_epipole")
+c.claim("epipole-constrains-nothing", eq(MatMul(Transpose(u2), F, e1), ZeroMatrix(1, 1)), name="every_image_satisfies_constraint_of_epipole")
+c.departure(
+    "dep-epipolar-line-at-epipole",
+    title="No epipolar line at the epipole",
+    printed="The last paragraph: for a first image, the second image satisfies the equation of a line whose coefficients are F times the first image.",
+    used="A line for every first image except the epipole of the first camera, where F times the image is zero and the equation holds for every second image.",
+    why=(
+        "The camera's own epipole is a null vector of F, so the 'line' has all three coefficients zero: every point of the second "
+        "image satisfies it. The paper's sentence holds for every other first image."
+    ),
+    uses=("fundamental-mul-epipole-eq-zero", "epipole-constrains-nothing", "epipolar-line-contains-ray-image"),
+)
 
 # -- rank two ------------------------------------------------------------------------------
 

@@ -395,6 +395,11 @@
   says: "The point is introduced with the first image indexed 0 and then written with index p."
   ids: [dep-epipolar-line-index]
   status: departure
+- at: "§5, last paragraph"
+  section: epipolar
+  says: "F times the first image gives the coefficients of a line, for every first image."
+  ids: [dep-epipolar-line-at-epipole, fundamental-mul-epipole-eq-zero, epipole-constrains-nothing]
+  status: departure
 - at: "Conclusion"
   section: epipolar
   says: "The conclusion is one unfinished sentence."
