@@ -184,6 +184,7 @@ c.claim(
     label="(2a), as printed",
     as_printed=True,
     corrects="eq-2-v",
+    doc="The second line of (2), with the printed v and aspect ratio",
 )
 c.departure(
     "dep-aspect-ratio",
@@ -248,7 +249,15 @@ c.derivation(
 c.claim("shape-P", eq(Shape(P), Dims(3, 4)), name="pose_matrix_is_three_by_four", label="(6e)")
 c.claim("shape-M", eq(Shape(M), Dims(3, 4)), name="camera_matrix_is_three_by_four", label="(6f)")
 c.claim("shape-Q", eq(Shape(Q), Dims(3, 3)), name="left_block_is_three_by_three", label="(6g)")
-c.claim("shape-Q-as-printed", eq(Shape(Q), Dims(3, 4)), name="left_block_is_three_by_four", label="(6g), as printed", as_printed=True, corrects="shape-Q")
+c.claim(
+    "shape-Q-as-printed",
+    eq(Shape(Q), Dims(3, 4)),
+    name="left_block_is_three_by_four",
+    label="(6g), as printed",
+    as_printed=True,
+    corrects="shape-Q",
+    doc="The size of the block Q_f, on the line of M_f",
+)
 c.claim("shape-q", eq(Shape(q), Dims(3, 1)), name="last_column_is_a_three_vector", label="(6h)")
 c.claim("eq-7", eq(lam * ubar, MatMul(M, S)), name="lambda_ubar_eq_camera_matrix_mul_point", label="(7)")
 
@@ -287,6 +296,19 @@ c.departure(
     ),
     section="fundamental",
     uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2", "eq-12"),
+)
+
+c.departure(
+    "dep-barrel-wording",
+    title="'Spherical' distortion, of the 'barrel' kind",
+    printed="The last paragraph of the section: (7) assumes no 'spherical' distortion of the lens, with 'barrel' in parentheses.",
+    used="No radial distortion, of which barrel distortion is one kind: straight lines away from the centre of the image bow outwards.",
+    why=(
+        "Spherical aberration is another defect of a lens: it blurs the image rather than bending it. The paper's example, "
+        "barrel distortion, shows that radial distortion is meant; the pinhole page keeps the paper's words and says so."
+    ),
+    section="editorial",
+    uses=("principal-point",),
 )
 
 # -- (9): the split form ------------------------------------------------------

@@ -113,6 +113,7 @@ c.claim(
     name="levi_civita_sum_eq_det_with_repeated_p1",
     as_printed=True,
     corrects="first-method",
+    doc="The determinant of the first method, with p_1 in every row",
 )
 
 # -- when Cramer's rule on the first two equations is not available -------------------

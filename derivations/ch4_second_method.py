@@ -71,7 +71,15 @@ c.derivation(
     name="dot_normal_eq_neg_triple",
     label="(16a)",
 )
-c.claim("eq-16-as-printed", eq(Dot(p, normal), Triple(p, n, u)), name="dot_normal_eq_triple", label="(16a), as printed", as_printed=True, corrects="eq-16-triple")
+c.claim(
+    "eq-16-as-printed",
+    eq(Dot(p, normal), Triple(p, n, u)),
+    name="dot_normal_eq_triple",
+    label="(16a), as printed",
+    as_printed=True,
+    corrects="eq-16-triple",
+    doc="The order of the factors in the triple product of (16)",
+)
 c.claim("triple-eq-det", eq(Triple(p, n, u), Determinant(HStack(p, n, u))), name="triple_eq_det", label="(16b)")
 
 # -- (17): when the method fails -----------------------------------------------

@@ -179,6 +179,7 @@ c.claim(
     ranges=[(rank, 1, max(RANKS))],
     as_printed=True,
     corrects="lc-fewer",
+    doc="Fewer nonzero components than components, at every rank",
 )
 c.claim("lc-fewer-k1", eq(factorial(1, evaluate=False), Pow(1, 1, evaluate=False)), name="factorial_one_eq_one_pow_one")
 
@@ -425,6 +426,7 @@ c.claim(
     ranges=[(i, 1, 3)],
     as_printed=True,
     corrects="a10",
+    doc="The two terms of (a.10) after the deltas are applied",
 )
 c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10a)")
 
@@ -545,6 +547,7 @@ c.departure(
     printed="Under (a.4): swapping a pair of indices, in the first symbol or in the second, amounts to swapping rows of the determinant.",
     used="The first symbol's indices label the rows, the second's the columns: a swap in the second symbol swaps two columns.",
     why="Each delta takes its row from its first index and its column from its second. Either swap changes the sign, as the two checked claims show.",
+    section="editorial",
     uses=("a4-swap-rows", "a4-swap-cols"),
 )
 c.departure(

@@ -162,6 +162,11 @@
   ids: [principal-point]
   status: checked
   why: "The principal point can be checked; the other two assumptions are about the hardware, which the model leaves out."
+- at: "§1, last paragraph"
+  section: pinhole
+  says: "The distortion the model leaves out is called 'spherical', with 'barrel' as its example."
+  ids: [dep-barrel-wording]
+  status: departure
 
 # -- The fundamental matrix -----------------------------------------------------------------
 

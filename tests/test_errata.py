@@ -12,7 +12,9 @@ fails here, as does a reading row that names an id no page shows.
 
 from __future__ import annotations
 
+import html
 import json
+import os
 import re
 from collections import defaultdict
 from pathlib import Path
@@ -23,7 +25,16 @@ from sympy import symbols
 
 from litproof import Chapter, Library, Verdict, eq, scalar
 from litproof.checker import Result, expected_verdict
-from litproof.errata import ERRATA_KEY, entry_anchor, errata_items, load_reading, reading_problems, section_of
+from litproof.errata import (
+    ERRATA_KEY,
+    editorial_misquotes,
+    entry_anchor,
+    errata_items,
+    load_editorial,
+    load_reading,
+    reading_problems,
+    section_of,
+)
 from litproof.items import Claim, Definition, Departure, Derivation
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
 
@@ -301,3 +312,84 @@ def test_the_built_errata_page_shows_counterexamples_and_every_entry(built_site)
             assert ("lp-refutation" in entry) == (report[item.id]["counterexample"] is not None), item.id
     reading = (built_site / "reading" / "index.html").read_text(encoding="utf-8")
     assert reading.count('class="lp-reading-') >= len(READING)
+
+
+# -- titles in words, and the editorial slips --------------------------------------------------------
+
+EDITORIAL = ROOT / "derivations" / "editorial.yaml"
+
+
+def test_every_refuted_entry_has_a_title_in_words():
+    out = errata_html(LIBRARY, ERRATA_PAGE)
+    for item in errata_items(LIBRARY):
+        if not isinstance(item, Departure):
+            assert item.doc, f"{item.id} ({item.source}): kept as printed with no title in words (doc=...)"
+            start = out.index(f'id="{entry_anchor(item.id)}"')
+            title = re.search(r'class="lp-anchor"[^>]*>([^<]*)<', out[start:])
+            assert title and title.group(1) not in (item.id, item.label), item.id
+
+
+def test_an_as_printed_claim_without_a_title_is_caught():
+    x = symbols("x", real=True)
+    ch = Chapter("t")
+    ch.claim("good", eq(x + x, 2 * x), name="good")
+    ch.claim("bad", eq(x, 2 * x), name="bad", as_printed=True, corrects="good")
+    with pytest.raises(
+        RenderError, match=r"bad \(.*test_errata\.py:\d+\) is kept as printed but has no title in words"
+    ):
+        errata_html(Library([ch]), "```errata\nt | A chapter\n```\n")
+
+
+def test_the_editorial_slips_have_a_section_of_their_own_and_quote_russian():
+    rows = load_editorial(EDITORIAL)
+    assert len(rows) >= 20
+    latin = [row["at"] for row in rows if not re.search("[А-Яа-яЁё]", row["printed"])]
+    assert all(at.startswith("References") for at in latin), f"quoted as printed, in Russian: {latin}"
+    out = errata_html(LIBRARY, ERRATA_PAGE)
+    section = out[out.index('id="errata-section-editorial"') :]
+    assert section.count("<tr>") == len(rows) + 1  # the head and one row a slip
+    for row in rows:
+        assert html.escape(row["printed"]) in section, row["at"]
+        lines = row["line"] if isinstance(row["line"], list) else [row["line"]]
+        assert f"line{'s' if len(lines) > 1 else ''} {', '.join(map(str, lines))}</div>" in section, row["at"]
+    for id in ("dep-a4-rows-only", "dep-barrel-wording"):  # the wording slips are entries of this section
+        assert f'id="{entry_anchor(id)}"' in section
+
+
+def test_an_editorial_row_without_its_right_form_is_caught(tmp_path):
+    table = tmp_path / "slips.yaml"
+    table.write_text('- at: "Abstract"\n  line: 8\n  printed: "В данной работе."\n', encoding="utf-8")
+    with pytest.raises(ValueError, match=r"slips\.yaml: row 1 \(Abstract\): no 'correct'"):
+        load_editorial(table)
+    with pytest.raises(RenderError, match="cannot read the table of editorial slips"):
+        sections = "".join(f"{key} | {key}\n" for key in sorted({section_of(x) for x in errata_items(LIBRARY)}))
+        errata_html(LIBRARY, f"```errata\n{sections}editorial | Slips | {table}\n```\n")
+
+
+def test_the_editorial_quotes_stand_on_the_lines_they_name():
+    """With ``LITPROOF_PAPER`` naming the paper's plain text, every quoted piece is on its line."""
+    paper = os.environ.get("LITPROOF_PAPER")
+    if not paper:
+        pytest.skip("set LITPROOF_PAPER to the paper's plain text to check the quotes against it")
+    assert editorial_misquotes(load_editorial(EDITORIAL), Path(paper).read_text(encoding="utf-8")) == []
+
+
+def test_a_quote_on_the_wrong_line_is_caught():
+    paper = "Аннотация\nВ данной работе.\n### Заклучение\nДанная работа *является*\n"
+    rows = [
+        {"at": "Abstract", "line": 2, "printed": "В данной работе."},
+        {"at": "Conclusion", "line": [3, 4], "printed": "Заклучение … Данная работа является"},
+        {"at": "Moved", "line": 1, "printed": "В данной работе."},
+        {"at": "Retyped", "line": 3, "printed": "Заключение"},
+    ]
+    assert editorial_misquotes(rows, paper) == [
+        "row 3 (Moved): 'В данной работе.' is not on line 1 of the paper",
+        "row 4 (Retyped): 'Заключение' is not on line 3 of the paper",
+    ]
+
+
+def test_an_editorial_row_without_its_line_is_caught(tmp_path):
+    table = tmp_path / "slips.yaml"
+    table.write_text('- at: "Abstract"\n  line: [0]\n  printed: "В данной работе."\n  correct: "x"\n', encoding="utf-8")
+    with pytest.raises(ValueError, match=r"row 1 \(Abstract\): 'line' is a line number or a list of them"):
+        load_editorial(table)

@@ -6,10 +6,14 @@ Two block kinds are rendered here, so that neither page can drift from the
 items it reports on:
 
 * an ``errata`` block lists the paper's sections, one ``section-id | heading``
-  per line, and is replaced by one entry for every item kept as printed (the
-  printed statement, REFUTED with its counterexample, beside the PROVED
-  correction) and for every :class:`~litproof.items.Departure` (what is
-  printed, what the notes use instead, and why), grouped by section;
+  per line, and is replaced by one entry for every item kept as printed (its
+  title in words, the item's ``doc``; the printed statement, REFUTED with its
+  counterexample, beside the PROVED correction) and for every
+  :class:`~litproof.items.Departure` (what is printed, what the notes use
+  instead, and why), grouped by section. A line ``section-id | heading | table.yaml``
+  adds, after that section's entries, a table of the slips no item can carry
+  (a misspelling, a missing word), rows ``at, line, printed, correct`` (``note``
+  optional), ``line`` being where the words stand in the paper's plain text;
 * a ``sentences`` block names a YAML table on its first line (paper location,
   what it says, the ids that check it, a status), followed by the same
   ``section-id | heading`` lines, and is replaced by that table.
@@ -22,6 +26,7 @@ reader can go both ways. All reader-facing words come from the page's strings
 from __future__ import annotations
 
 import html
+import re
 from collections.abc import Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -40,8 +45,10 @@ __all__ = [
     "STATUSES",
     "STRING_KEYS",
     "back_links",
+    "editorial_misquotes",
     "entry_anchor",
     "errata_items",
+    "load_editorial",
     "load_reading",
     "reading_problems",
     "render_block",
@@ -63,6 +70,11 @@ STRING_KEYS = (
     "reading_ids",
     "reading_status",
     *(f"status_{s}" for s in STATUSES),
+    "editorial_at",
+    "editorial_line",
+    "editorial_lines",
+    "editorial_printed",
+    "editorial_correct",
 )
 
 
@@ -123,9 +135,11 @@ def _statement(item: Item) -> str:
 
 
 def _title(item: Item) -> str:
-    """Return what a link to ``item`` shows: a departure's title, else the paper's label, else the id."""
+    """Return what a link to ``item`` shows: a departure's title, an as-printed item's doc, else its label or id."""
     if isinstance(item, Departure) and item.title:
         return item.title
+    if item.as_printed and item.doc:
+        return item.doc
     return item.label or item.id
 
 
@@ -157,6 +171,13 @@ def _printed_entry(ctx: PageContext, item: Item, line: int) -> str:
     result = _checked(ctx, item, line)
     if not item.corrects or item.corrects not in ctx.library.items:
         raise RenderError(ctx.page, line, f"{item.id} is kept as printed but names no correction (corrects=...)")
+    if not item.doc:
+        raise RenderError(
+            ctx.page,
+            line,
+            f"{item.id} ({item.source.relative}:{item.source.line}) is kept as printed but has no title in words: "
+            "give it doc=...",
+        )
     fixed = ctx.library[item.corrects]
     fixed_result = _checked(ctx, fixed, line)
     printed = (
@@ -193,25 +214,123 @@ def _departure_entry(ctx: PageContext, item: Departure, line: int) -> str:
 def _entry_shell(item: Item, inner: str) -> str:
     title = html.escape(_title(item))
     kind = "departure" if isinstance(item, Departure) else "printed"
+    label = f'<span class="lp-errata-label">{html.escape(item.label)}</span> ' if item.label else ""
     return (
         f'<div class="lp-errata-entry lp-errata-{kind}" id="{entry_anchor(item.id)}" markdown="0">'
         f'<p class="lp-errata-title"><a class="lp-anchor" href="#{entry_anchor(item.id)}">{title}</a> '
-        f'<code class="lp-name">{html.escape(item.id)}</code></p>{inner}</div>'
+        f'{label}<code class="lp-name">{html.escape(item.id)}</code></p>{inner}</div>'
     )
 
 
-def _sections(ctx: PageContext, body: str, first_line: int, skip: int = 0) -> list[tuple[str, str, int]]:
+def _sections(ctx: PageContext, body: str, first_line: int, skip: int = 0) -> list[tuple[str, str, int, str]]:
+    """Return ``(key, heading, line, table)`` for each line ``key | heading`` or ``key | heading | table.yaml``."""
     from .render import RenderError
 
     out = []
     for offset, raw in enumerate(body.splitlines()):
         if offset < skip or not raw.strip():
             continue
-        key, bar, words = raw.partition("|")
+        key, bar, rest = raw.partition("|")
+        words, _, table = rest.partition("|")
         if not bar:
             raise RenderError(ctx.page, first_line + offset, "a section line reads `section-id | heading`")
-        out.append((key.strip(), words.strip(), first_line + offset))
+        out.append((key.strip(), words.strip(), first_line + offset, table.strip()))
     return out
+
+
+EDITORIAL_FIELDS = ("at", "line", "printed", "correct")
+EDITORIAL_COLUMNS = ("at", "printed", "correct")
+
+
+def load_editorial(path: str | Path) -> list[dict[str, Any]]:
+    """Load a table of editorial slips: a YAML list of rows ``at, line, printed, correct`` (``note`` optional).
+
+    ``line`` is the line of the paper's plain text where the printed words stand, or a list of lines when
+    the row quotes pieces (joined by "…") from several.
+    """
+    rows = yaml.safe_load(Path(path).read_text(encoding="utf-8")) or []
+    if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
+        raise ValueError(f"{path}: the table of editorial slips is a list of rows")
+    problems = [
+        f"row {n} ({row.get('at', '?')}): no {key!r}"
+        for n, row in enumerate(rows, start=1)
+        for key in EDITORIAL_FIELDS
+        if not row.get(key)
+    ]
+    for n, row in enumerate(rows, start=1):
+        if "line" in row and not _editorial_lines(row["line"]):
+            problems.append(f"row {n} ({row.get('at', '?')}): 'line' is a line number or a list of them")
+    if problems:
+        raise ValueError(f"{path}: " + "; ".join(problems))
+    return rows
+
+
+def _editorial_lines(value: Any) -> list[int]:
+    """Return the lines of an editorial row's ``line`` field (one number or a list), or ``[]`` if malformed."""
+    lines = value if isinstance(value, list) else [value]
+    if not lines or not all(isinstance(n, int) and not isinstance(n, bool) and n >= 1 for n in lines):
+        return []
+    return lines
+
+
+def _plain(text: str) -> str:
+    """Return ``text`` as read: no Markdown emphasis or math delimiters, and single spaces."""
+    return " ".join(text.replace("$", "").replace("*", "").split())
+
+
+def editorial_misquotes(rows: list[dict[str, Any]], paper: str) -> list[str]:
+    r"""Return one located message for each quoted piece of ``rows`` that is not on the line it names.
+
+    ``paper`` is the paper's plain text; a row's ``printed`` is split at "…" and each piece must stand
+    (up to Markdown emphasis, math delimiters and spacing) on one of the row's lines.
+
+    Examples
+    --------
+    >>> editorial_misquotes([{"at": "x", "line": 2, "printed": "два … три"}], "один\nдва *три*\n")
+    []
+    >>> editorial_misquotes([{"at": "x", "line": 1, "printed": "два"}], "один\nдва\n")
+    ["row 1 (x): 'два' is not on line 1 of the paper"]
+    """
+    text = paper.splitlines()
+    out = []
+    for n, row in enumerate(rows, start=1):
+        lines = _editorial_lines(row.get("line"))
+        for piece in (p.strip() for p in str(row.get("printed", "")).split("…")):
+            if piece and not any(0 < k <= len(text) and _plain(piece) in _plain(text[k - 1]) for k in lines):
+                where = ", ".join(map(str, lines)) or "?"
+                out.append(f"row {n} ({row.get('at', '?')}): {piece!r} is not on line {where} of the paper")
+    return out
+
+
+def _lang(text: str) -> str:
+    """Return the ``lang`` attribute of a quotation: Russian if it has a Cyrillic letter, else none (a Latin title)."""
+    return ' lang="ru"' if re.search("[А-Яа-яЁё]", text) else ""
+
+
+def _editorial_table(ctx: PageContext, path: str, line: int) -> str:
+    """Return the table of the slips in ``path`` (a misspelling, a missing word): as printed, and the right form."""
+    from .render import RenderError, _inline_markdown
+
+    try:
+        rows = load_editorial(path)
+    except (OSError, ValueError, yaml.YAMLError) as exc:
+        raise RenderError(ctx.page, line, f"cannot read the table of editorial slips {path!r}: {exc}") from None
+    head = "".join(f"<th>{_words(ctx, 'editorial_' + k)}</th>" for k in EDITORIAL_COLUMNS)
+    body = []
+    for row in rows:
+        note = f'<div class="lp-reading-why">{_inline_markdown(str(row["note"]))}</div>' if row.get("note") else ""
+        lines = _editorial_lines(row["line"])
+        key = "editorial_line" if len(lines) == 1 else "editorial_lines"
+        where = f'<div class="lp-editorial-line">{_words(ctx, key)} {", ".join(map(str, lines))}</div>'
+        body.append(
+            f"<tr><td>{_inline_markdown(str(row['at']))}{where}</td>"
+            f"<td{_lang(str(row['printed']))}>{html.escape(str(row['printed']))}</td>"
+            f"<td>{_inline_markdown(str(row['correct']))}{note}</td></tr>"
+        )
+    return (
+        '<div class="lp-table-wrap" markdown="0"><table class="lp-table lp-reading lp-editorial">'
+        f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>"
+    )
 
 
 def render_errata(ctx: PageContext, body: str, first_line: int) -> str:
@@ -219,7 +338,7 @@ def render_errata(ctx: PageContext, body: str, first_line: int) -> str:
     from .render import RenderError, _inline_markdown
 
     sections = _sections(ctx, body, first_line)
-    known = {key for key, _, _ in sections}
+    known = {key for key, _, _, _ in sections}
     items = errata_items(ctx.library)
     stray = [x.id for x in items if section_of(x) not in known]
     if stray:
@@ -227,12 +346,14 @@ def render_errata(ctx: PageContext, body: str, first_line: int) -> str:
             ctx.page, first_line, f"errata items in no listed section: {stray}; add their sections to the block"
         )
     out = []
-    for key, words, line in sections:
+    for key, words, line, table in sections:
         entries = [x for x in items if section_of(x) == key]
         html_entries = [
             _departure_entry(ctx, x, line) if isinstance(x, Departure) else _printed_entry(ctx, x, line)
             for x in entries
         ]
+        if table:
+            html_entries.append(_editorial_table(ctx, table, line))
         out.append(f'<h2 id="errata-section-{html.escape(key)}">{_inline_markdown(words)}</h2>' + "".join(html_entries))
     return "\n\n".join(out)
 
@@ -303,7 +424,7 @@ def render_sentences(ctx: PageContext, body: str, first_line: int) -> str:
     if problems:
         raise RenderError(ctx.page, first_line, "; ".join(problems))
     sections = _sections(ctx, body, first_line, skip=1)
-    stray = sorted({r["section"] for r in rows} - {k for k, _, _ in sections})
+    stray = sorted({r["section"] for r in rows} - {k for k, _, _, _ in sections})
     if stray:
         raise RenderError(ctx.page, first_line, f"reading rows in no listed section: {stray}")
     head = (
@@ -311,7 +432,7 @@ def render_sentences(ctx: PageContext, body: str, first_line: int) -> str:
         f"<th>{_words(ctx, 'reading_ids')}</th><th>{_words(ctx, 'reading_status')}</th></tr>"
     )
     out = []
-    for key, words, _ in sections:
+    for key, words, _, _ in sections:
         body_rows = []
         for row in (r for r in rows if r["section"] == key):
             ids = ", ".join(_link(ctx, i) for i in row.get("ids") or [])
