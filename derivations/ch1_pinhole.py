@@ -28,6 +28,7 @@ Main statements
 * eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d): (1) for v in pixel heights
 * range-u-*, range-v-*   1/2 -+ u = g_f (tan(theta_f/2) -+ (i . d)/(k . d)): u in [-1/2, 1/2] exactly in the field of view
 * range-vhat-*, range-v-as-printed   the printed v lies in [-1/2, 1/2] exactly within the *horizontal* half-angle;
+                         at the top edge its margin is (width - height)/(2 width) (range-vhat-top-edge);
                          REFUTED as printed for points in view on a sensor taller than wide
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
 * cos-fov-is-cosine      cos(2 atan tau) is the half-angle form of cos theta_f
@@ -153,6 +154,12 @@ c.claim("range-v-upper", eq(Rational(1, 2) - v, g * (tau - alpha * up)), name="h
 c.claim("range-v-lower", eq(v + Rational(1, 2), g * (tau + alpha * up)), name="v_add_half_eq_g_mul_tan_margin")
 c.claim("range-vhat-upper", eq(Rational(1, 2) - v_printed, g * (tau - up)), name="half_sub_v_printed_eq_g_mul_tan_margin")
 c.claim("range-vhat-lower", eq(v_printed + Rational(1, 2), g * (tau + up)), name="v_printed_add_half_eq_g_mul_tan_margin")
+# at the sensor's top edge the vertical tangent is tan(phi_f/2): the margin left to the printed v
+c.claim(
+    "range-vhat-top-edge",
+    eq(g * (tau - tau_v), (ue * N - ve * H) / (2 * ue * N)),
+    name="g_mul_sub_tan_half_fovs_eq_width_sub_height_over_twice_width",
+)
 c.claim(
     "range-v-as-printed",
     le(v_printed, Rational(1, 2)),

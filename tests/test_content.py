@@ -151,15 +151,23 @@ def _rebuilt(node, args):
     return node.func(*args, evaluate=False)
 
 
+#: Claims whose indexed entries form a symmetric matrix, so that exchanging two indices changes nothing; one
+#: index is changed to another instead, as for a Kronecker delta.
+SYMMETRIC = {
+    "a15-rank-two": "adj [a]_x = a a^T is symmetric: the sum of its squared entries is the same with i and j exchanged",
+}
+
+
 def _swapped(node, claim):
     """Swap one index of ``node``: exchange its first two different indices or, where that changes
-    nothing (a Kronecker delta is symmetric, a repeated index stays repeated), change one index to another.
+    nothing (a Kronecker delta is symmetric, as are the claims of ``SYMMETRIC``; a repeated index stays
+    repeated), change one index to another.
     """
     args = _index_args(node)
     if isinstance(node, InversionsBy):  # the entry asked about changes place with the last entry
         args[0], args[-1] = args[-1], args[0]
         return _rebuilt(node, args), ()
-    if len(args) >= 2 and args[0] != args[1] and not isinstance(node, KroneckerDelta):
+    if len(args) >= 2 and args[0] != args[1] and not isinstance(node, KroneckerDelta) and claim.id not in SYMMETRIC:
         args[0], args[1] = args[1], args[0]
         return _rebuilt(node, args), ()
     spot = 1 if len(args) >= 2 else 0
