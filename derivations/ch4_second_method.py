@@ -109,11 +109,13 @@ c.claim(
     where=SHARED_CENTRE,
     hypotheses=invertible,
 )
+#: ... and camera 2's own image of the point, by the camera equation (5), lambda u = Q (s - t), at that centre
+SHARED_CENTRE_IMAGE = {**SHARED_CENTRE, u2: MatMul(Q2, s - SHARED_CENTRE[t2]) / lam2}
 c.claim(
     "eq-17-fails-of-coincident",
     eq(Cross(u2, n2), ZeroMatrix(3, 1)),
     name="image_cross_n_eq_zero_of_coincident_centres",
-    where={u2: (lam1 / lam2) * MatMul(Q2, Inverse(Q1), u1)},
+    where=SHARED_CENTRE_IMAGE,
     hypotheses=[*invertible, ne(lam2)],
 )
 

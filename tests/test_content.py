@@ -9,11 +9,13 @@ paper's numbered equations.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
-from sympy import Add, ImmutableMatrix, Indexed, Integer, KroneckerDelta, LeviCivita, MatAdd, Symbol
+import yaml
+from sympy import Add, ImmutableMatrix, Indexed, Integer, KroneckerDelta, LeviCivita, MatAdd, Rational, Symbol, sympify
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
 from litproof import Library, Verdict
@@ -267,3 +269,81 @@ def test_every_rank_the_issue_names_is_checked():
     assert all(f"cyclic-rule-k{r}" in LIBRARY.items or f"cyclic-rule-fails-k{r}" in LIBRARY.items for r in range(1, 8))
     for family in ("a1-rows-n", "a1-cols-n", "a2-rows-n", "a2-cols-n"):
         assert all(f"{family}{n}" in LIBRARY.items for n in range(1, 7))
+
+
+# -- no check of the paper holds by construction ------------------------------------------------------
+
+READING = yaml.safe_load((ROOT / "derivations" / "reading.yaml").read_text(encoding="utf-8"))
+#: the ids the sentence table gives as checks of what the paper says
+LISTED = {i for row in READING if row["status"] in ("checked", "corrected") for i in row.get("ids") or ()}
+#: a label with one of the paper's numbers: (1), (16a), (a.15d); not "(6g), as printed"
+PAPER_NUMBER = re.compile(r"^\((a\.)?\d+[a-z]?\)$")
+
+
+def presented_as_checks(library: Library) -> list[Claim]:
+    """Return the claims labelled with a paper number or listed as a check in reading.yaml."""
+    return [
+        c
+        for c in library
+        if isinstance(c, Claim) and not c.as_printed and ((c.label and PAPER_NUMBER.match(c.label)) or c.id in LISTED)
+    ]
+
+
+def by_construction(library: Library, claim: Claim) -> str | None:
+    """Return why ``claim`` holds by construction, or None.
+
+    Two kinds are recognised. Its two sides are the same expression, or two numbers (``-1 != 1``): it is
+    decided before any definition is read. Or it is one of its hypotheses rearranged: the hypothesis does not
+    hold on its own, the statement does not hold without it, and yet each follows from the other (the
+    others kept), as ``u <= 1/2`` given ``u~ <= u~e N / 2`` with ``u = u~ / (u~e N)``.
+    """
+    rel = claim.statement
+    if rel.lhs == rel.rhs or (sympify(rel.lhs).is_Number and sympify(rel.rhs).is_Number):
+        return f"its sides are decided before any definition is read: {rel}"
+    for n, h in enumerate(claim.hypotheses):
+        others = tuple(x for k, x in enumerate(claim.hypotheses) if k != n)
+
+        def proved(statement, hypotheses):
+            probe = replace(claim, statement=statement, hypotheses=hypotheses)
+            return check(library, probe, timeout=20.0).verdict is Verdict.PROVED
+
+        if proved(h, (rel, *others)) and not proved(h, others) and not proved(rel, others):
+            return f"it is its hypothesis {h} rearranged: each follows from the other"
+    return None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("claim", presented_as_checks(LIBRARY), ids=lambda c: c.id)
+def test_no_check_of_the_paper_holds_by_construction(claim):
+    why = by_construction(LIBRARY, claim)
+    assert why is None, f"{claim.id} ({claim.source}) is labelled {claim.label!r} or listed as a check, but {why}"
+
+
+def test_a_claim_that_holds_by_construction_is_caught():
+    from sympy import symbols
+
+    from litproof import Chapter, eq, le, ne, scalar
+
+    x = symbols("x", real=True)
+    ch = Chapter("planted")
+    u = ch.define("def-x-half", scalar("y", "y"), x * Rational(1, 2), name="y_eq_half_x")
+    ch.claim("range", le(u, 1), name="y_le_one_of_x_le_two", hypotheses=[le(x, 2)], label="(1)")
+    ch.claim("closed", ne(Integer(-1), Integer(1)), name="neg_one_ne_one", label="(2)")
+    ch.claim("real", eq(2 * u, x), name="two_y_eq_x", label="(3)")
+    ch.claim("real-hyp", le(u, 1), name="y_le_one_of_x_le_one", hypotheses=[le(x, 1)], label="(4)")
+    planted = Library([ch])
+    assert "rearranged" in by_construction(planted, planted["range"])
+    assert "decided before any definition" in by_construction(planted, planted["closed"])
+    assert by_construction(planted, planted["real"]) is None
+    assert by_construction(planted, planted["real-hyp"]) is None  # x <= 1 does not follow from y <= 1
+
+
+def test_the_old_range_claim_is_caught():
+    """The range check this test replaced, 'u <= 1/2 given u~ <= u~e N / 2', is its hypothesis over u~e N."""
+    from litproof import le
+
+    u, ut, ue, n = (LIBRARY[k].symbol for k in ("def-u", "def-u-metric", "var-ue", "var-N"))
+    old = replace(
+        LIBRARY["range-u-upper"], statement=le(u, Rational(1, 2)), hypotheses=(le(ut, ue * n / 2),), keep=(ut,)
+    )
+    assert "rearranged" in by_construction(LIBRARY, old)
