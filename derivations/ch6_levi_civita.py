@@ -435,6 +435,27 @@ c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_
 M_j = IndexMatrix(Sum(times(e(i, j, k_), A_[j]), (j, 1, 3)), i, k_)  # (e_ijk a_j)_ik
 M_k = IndexMatrix(Sum(times(e(i, j, k_), A_[k_]), (k_, 1, 3)), i, j)  # (e_ijk a_k)_ij
 M_i = IndexMatrix(Sum(times(e(i, j, k_), A_[i]), (i, 1, 3)), j, k_)  # (e_ijk a_i)_jk
+
+# -- the summation convention, where the paper uses it ------------------------------------------
+#: Each formula the appendix writes with the convention, as printed (the line of the paper's plain text), and
+#: the explicit sum these notes check in its place. tests/test_summation_convention.py reads the printed
+#: term by the paper's rule (an index twice in a product is summed, once is free) and holds each sum to it:
+#: summed over exactly the repeated indices, free in exactly the others. The paper's own example comes first.
+CONVENTION = (
+    ("the paper's example", 236, r"a_{ijk} b_{ki}", None),
+    ("(a.2), second form", 266, r"e_{ijk} a_i b_j c_k", c.items["a2-3x3-cols"].statement.rhs),
+    ("2., the cross product", 272, r"[a \times b]_i = e_{ijk} a_j b_k", c.items["cross-components"].statement.rhs),
+    ("3., the triple product", 276, r"e_{ijk} a_i b_j c_k", c.items["triple-sum"].statement.rhs),
+    ("(a.5)", 292, r"e_{ijk}e_{i\beta\gamma}", c.items["a9-2"].statement.lhs),
+    ("(a.6)", 296, r"e_{ijk}e_{ij\gamma}", c.items["a9-3"].statement.lhs),
+    ("(a.7), (a.8)", 300, r"e_{ijk}e_{ijk}", c.items["a8"].statement.lhs),
+    ("(a.10), first line", 312, r"e_{ijk} a_j e_{k\beta\gamma} b_\beta c_\gamma", c.items["a10"].steps[1].expr),
+    ("(a.10), by the deltas", 312, r"(\delta_{i\beta}\delta_{j\gamma} - \delta_{i\gamma}\delta_{j\beta}) a_j b_\beta c_\gamma", c.items["a10"].steps[3].expr),
+    ("(a.10), the scalar products", 312, r"(a_j b_j c_i - a_j b_i c_j)", c.items["a10"].steps[4].expr),
+    ("(a.11), (a.12)", 324, r"(e_{ijk} a_j)_{ik}", M_j),
+    ("(a.13)", 330, r"(e_{ijk} a_k)_{ij}", M_k),
+    ("(a.13)", 330, r"(e_{ijk} a_i)_{jk}", M_i),
+)
 PRINTED_J = ImmutableMatrix([[0, -A_[3], A_[2]], [A_[3], 0, -A_[1]], [-A_[2], A_[1], 0]])  # the matrix printed under (a.12)
 PRINTED_KI = ImmutableMatrix([[0, A_[3], -A_[2]], [-A_[3], 0, A_[1]], [A_[2], -A_[1], 0]])  # the matrices printed under (a.13)
 

@@ -450,7 +450,7 @@
   section: appendix-a
   says: "The sum sign is left out: an index that appears twice in a product is summed."
   status: prose
-  why: "Notation. These pages keep every sum written out, so nothing relies on the convention."
+  why: "Notation, with nothing in it to prove; these pages keep every sum written out. Its twelve uses in the appendix are each held to the explicit sum the notes check in their place: summed over the repeated indices, free in the others (tests/test_summation_convention.py)."
 - at: "App. A §1, before (a.1)"
   section: appendix-a
   says: "The determinant is defined by minors or by the entries; one is the definition, the other a theorem. A fragment of reference 3 is quoted."
