@@ -16,6 +16,7 @@ Main definitions
 * def-v, def-alpha   v in pixel heights and the aspect ratio the notes use (departures);
   def-alpha-printed  the printed aspect ratio
 * def-tau, def-tau-v, def-cos-fov   tan of the half fields of view theta_f, phi_f; cos theta_f
+* def-u-grid  the horizontal image coordinate on a sheared pixel grid
 * def-lambda (2), def-K (3), def-R (3), def-ubar (4), def-S (4),
   def-P, def-M, def-Q, def-q (6)
 
@@ -44,6 +45,7 @@ Main statements
 * line-depth             the point at mu on the line has depth mu lambda: (8) covers a line, not a ray
 * dep-*                  departures from the print, shown in the errata chapter
 * principal-point        the optical axis images to the origin
+* grid-cells, grid-K-sheared, grid-K-rectangular   on a grid sheared by sigma, K gains -sigma g; (3) is sigma = 0
 
 Notation
 --------
@@ -341,6 +343,29 @@ c.claim(
     where={s: t + mu * k},
     hypotheses=[ne(mu)],
 )
+
+# -- the stated assumptions: the rectangular pixel grid ------------------------
+# A grid whose rows are sheared: one step along a row is (ue, 0) on the image plane, one step to the next row
+# is (sigma ve, ve); sigma is the cotangent of the angle between the grid's axes, 0 for a rectangular grid.
+
+shear = c.variable("var-shear", scalar("sigma_f", r"\sigma_f"), name="grid_shear")
+u_grid = c.define("def-u-grid", scalar("u_grid", r"u^{\sigma}_{fp}"), (ut - shear * vt) / (ue * N), name="u_on_sheared_grid")
+c.claim(
+    "grid-cells",
+    eq(
+        u_grid * N * ImmutableMatrix([ue, 0]) + v * N * ImmutableMatrix([shear * ve, ve]),
+        ImmutableMatrix([ut, vt]),
+    ),
+    name="grid_steps_reach_metric_point",
+)
+K_sheared = ImmutableMatrix([[g, -shear * g, 0], [0, alpha * g, 0], [0, 0, 1]])
+c.claim(
+    "grid-K-sheared",
+    eq(lam * ImmutableMatrix([u_grid, v, 1]), MatMul(K_sheared, R, d)),
+    name="lambda_grid_image_eq_sheared_calibration_mul_camera_point",
+    hypotheses=[in_front],
+)
+c.claim("grid-K-rectangular", eq(K_sheared, K), name="sheared_calibration_eq_calibration_of_rectangular", where={shear: Integer(0)})
 
 
 # -- Figure 1 -----------------------------------------------------------------

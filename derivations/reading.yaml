@@ -159,9 +159,9 @@
 - at: "§1, last paragraph"
   section: pinhole
   says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no 'spherical' distortion of the lens, of the 'barrel' kind."
-  ids: [principal-point]
+  ids: [principal-point, grid-cells, grid-K-sheared, grid-K-rectangular]
   status: checked
-  why: "The principal point can be checked; the other two assumptions are about the hardware, which the model leaves out."
+  why: "The principal point is checked, and so is the grid, by dropping it: on a sheared grid the calibration matrix gains the entry −σ g, and (3) is the case σ = 0. The distortion is a property of the lens that a pinhole model leaves out by definition: an assumption, not a statement, so nothing is checked."
 - at: "§1, last paragraph"
   section: pinhole
   says: "The distortion the model leaves out is called 'spherical', with 'barrel' as its example."
