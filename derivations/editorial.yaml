@@ -111,7 +111,7 @@
   line: 150
   printed: "Возвращаясь в (15) к обозначениям (14) и подставляя в (13) получим:"
   correct: "подставляя (13), получим: the names of (13) are put into the condition, not the condition into (13), as line 158 says («Подставляя в него обозначения из (13)»); a comma closes the participial phrase."
-  note: "The next sentence but one begins with the same return, «Возвращаясь от обозначений (15) к обозначениям (14)»: it is said twice."
+  note: "The sentence after (17) begins with the same return, «Возвращаясь от обозначений (15) к обозначениям (14)» (line 154): it is said twice."
 - at: "§5, after (24)"
   line: 200
   printed: "где фундаментальная задается выражениями (23)"
