@@ -150,6 +150,12 @@
   printed: "образованная из компонент вектора … антисимметричная, при транспонировании меняет знак"
   correct: "Матрица …, образованная из компонент вектора …, антисимметрична, при транспонировании меняет знак: a comma closes the participial phrase, and the short form «антисимметрична» goes with the verbs after it."
 
+- at: "§5, last paragraph"
+  line: 204
+  printed: "имеет координаты на первом изображении … , тогда,"
+  correct: "The first image is written as a row, (x₀, y₀, 1), where (4) makes every image vector a column, (u, v, 1)ᵀ; the next line's product F ū₁ₚ needs the column."
+  note: "Its index 0 is the p of the next line: a departure of its own (dep-epipolar-line-index, in the epipolar section above)."
+
 # -- punctuation ------------------------------------------------------------------------------------
 
 - at: "App. A §4, before (a.10)"
