@@ -20,7 +20,6 @@ from collections import defaultdict
 from pathlib import Path
 
 import pytest
-import yaml
 from sympy import symbols
 
 from litproof import Chapter, Library, Verdict, eq, scalar
@@ -37,11 +36,12 @@ from litproof.errata import (
 )
 from litproof.items import Claim, Definition, Departure, Derivation
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
+from litproof.words import load_strings
 
 ROOT = Path(__file__).resolve().parents[1]
 LIBRARY = Library.from_package("derivations")
 READING = load_reading(ROOT / "derivations" / "reading.yaml")
-STRINGS = yaml.safe_load((ROOT / "docs" / "strings" / "en.yml").read_text(encoding="utf-8"))
+STRINGS = load_strings(ROOT / "docs" / "strings" / "en.yml")
 NUMBERS = [f"({n})" for n in range(1, 25)] + [f"(a.{n})" for n in range(1, 16)]
 
 

@@ -23,16 +23,17 @@ import logging
 import posixpath
 import re
 import shutil
-import string
 import sys
 import time
 from collections.abc import Callable
+from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import yaml
 from mkdocs.config import config_options as opt
 from mkdocs.config.base import Config
+from mkdocs.config.config_options import ExtraScriptValue
 from mkdocs.exceptions import PluginError
 from mkdocs.plugins import BasePlugin, event_priority
 from mkdocs.structure.files import File
@@ -40,7 +41,7 @@ from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
 from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
-from .generated import GENERATED_KEYS, add_nav, generated_files
+from .generated import add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
@@ -55,8 +56,6 @@ from .pages import (
 )
 from .render import (
     KINDS,
-    STRING_FIELDS,
-    STRING_KEYS,
     PageContext,
     RenderError,
     anchor,
@@ -72,8 +71,9 @@ from .render import (
 )
 from .settings import Settings
 from .texclass import TexClasses, default_classes
-from .verdict_words import VerdictWordsError, check_strings, check_table
 from .verify import failures, write_report
+from .words import StringsError
+from .words import load_strings as load_words
 
 if TYPE_CHECKING:
     from mkdocs.config.defaults import MkDocsConfig
@@ -84,8 +84,10 @@ __all__ = ["LitproofConfig", "LitproofPlugin"]
 
 log = logging.getLogger("mkdocs.plugins.litproof")
 
-#: the stylesheet MathJax's SVG output expects, written by MathJax itself (listed in extra_css)
+#: the stylesheet MathJax's SVG output expects, written by MathJax itself (the plugin lists it in extra_css)
 MATHJAX_CSS = "assets/mathjax-svg.css"
+#: the packaged stylesheets and scripts (``litproof/assets/``), each at its URL in the site; the plugin adds them
+ASSETS = ("assets/litproof/litproof.css", "assets/litproof/errata.css", "assets/litproof/ledger.js")
 
 
 class FenceError(SuperFencesException, PluginError):
@@ -115,8 +117,12 @@ class LitproofConfig(Config):
     package = opt.Type(str, default="derivations")
     """The content package whose modules define the chapters."""
 
-    strings = opt.File(exists=True)
-    """A YAML file with every reader-facing word the blocks use (badges, headings)."""
+    strings = opt.Optional(opt.File(exists=True))
+    """A YAML file of the paper's own words, each overriding a packaged default of the same key."""
+
+    language = opt.Type(str, default="en")
+    """The language of the packaged default words (``litproof/strings/<language>.yml``) and of the badges'
+    verdict words (a key of ``litproof.verdict_words.WORDS``), e.g. ``ru``."""
 
     node_modules = opt.Type(str, default="node_modules")
     """Where ``npm ci`` installed MathJax, relative to mkdocs.yml."""
@@ -133,55 +139,35 @@ class LitproofConfig(Config):
     fresh = opt.Type(bool, default=False)
     """Ignore the proof cache (also set by the environment variable LITPROOF_FRESH=1)."""
 
-    language = opt.Type(str, default="en")
-    """The language of the badges' verdict words, a key of ``litproof.verdict_words.WORDS`` (e.g. ``ru``)."""
 
+def load_strings(path: str | None, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
+    """Load the packaged words of ``language`` with the project's file ``path`` over them (see :mod:`.words`).
 
-def load_strings(path: str, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
-    """Load the reader-facing strings; check that none is missing, each uses exactly its fields and keeps the docs rule.
-
-    The verdict words are checked too (:mod:`litproof.verdict_words`): the table
-    the engine owns, and that the file defines none of them.
+    Every string is checked: its fields, the docs rule, and the verdict words, which
+    the engine owns (:mod:`litproof.verdict_words`) and no strings file may define.
     """
-    text = Path(path).read_text(encoding="utf-8")
-    data = yaml.safe_load(text) or {}
-    try:  # errors name the file as the repository does
-        path = Path(path).resolve().relative_to(Path.cwd().resolve()).as_posix()
-    except ValueError:
-        pass
-    lines = {
-        m.group(1): text.count("\n", 0, m.start()) + 1
-        for m in re.finditer(r"^([A-Za-z_][\w-]*)\s*:", text, re.MULTILINE)
-    }
     try:
-        check_table()
-        check_strings(data, path, lines, language)
-    except (VerdictWordsError, KeyError) as exc:
-        raise PluginError(f"litproof: {exc}") from exc
-    missing = [k for k in STRING_KEYS + GENERATED_KEYS if k not in data]
-    if missing:
-        raise PluginError(f"litproof: {path} lacks the strings {', '.join(missing)}; add them")
-    for key, value in data.items():
-        try:
-            check_words(str(value), path, lines.get(key, 0), f"of the string {key!r}", classes)
-        except RenderError as exc:
-            raise PluginError(f"litproof: {exc}") from exc
-    for key, value in data.items():
-        try:
-            used = {name for _, name, _, _ in string.Formatter().parse(str(value)) if name is not None}
-        except ValueError as exc:
-            where = f"{path}:{lines.get(key, 0)}"
-            raise PluginError(f"litproof: {where}: the string {key!r} is not a valid format string: {exc}") from exc
-        wanted = STRING_FIELDS.get(key, frozenset())
-        if used != wanted:
-            unknown, lost = ", ".join(sorted(used - wanted)), ", ".join(sorted(wanted - used))
-            parts = (
-                f"no field {{{unknown}}} is passed to it" if unknown else "",
-                f"it must show {{{lost}}}" if lost else "",
-            )
-            detail = "; ".join(x for x in parts if x)
-            raise PluginError(f"litproof: {path}:{lines.get(key, 0)}: the string {key!r}: {detail}")
-    return {k: str(v) for k, v in data.items()}
+        return load_words(path, language, classes)
+    except StringsError as exc:
+        raise PluginError(str(exc)) from None
+
+
+def add_assets(config: MkDocsConfig) -> None:
+    """List the packaged stylesheets and scripts first in ``extra_css`` and ``extra_javascript``.
+
+    The project's own come after, so that its rules win; one it lists itself is not listed twice.
+    """
+    css = [MATHJAX_CSS, *(a for a in ASSETS if a.endswith(".css"))]
+    config.extra_css[:0] = [a for a in css if a not in config.extra_css]
+    listed = {str(s) for s in config.extra_javascript}
+    scripts: list[Any] = [ExtraScriptValue(a) for a in ASSETS if a.endswith(".js") and a not in listed]
+    config.extra_javascript[:0] = scripts
+
+
+def asset_files(config: MkDocsConfig) -> list[File]:
+    """Return the packaged stylesheets and scripts as generated files of the site."""
+    folder = resources.files("litproof") / "assets"
+    return [File.generated(config, a, content=(folder / posixpath.basename(a)).read_bytes()) for a in ASSETS]
 
 
 def _titles(nav: Any) -> list[str]:
@@ -262,8 +248,6 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             fresh=fresh,
         )
         self.settings.put_root_on_path()
-        if not self.config.strings:
-            raise PluginError("litproof: set the `strings` option to a YAML file of reader-facing words")
         self.classes = default_classes(
             self.root / self.config.node_modules, self.root / self.config.cache_dir / "texclass.json"
         )
@@ -288,6 +272,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         repo = (config.repo_url or "").rstrip("/")
         self.source_url = f"{repo}/blob/HEAD/{{path}}#L{{line}}" if repo else None
         add_nav(config, self.strings)
+        add_assets(config)
         return config
 
     def on_files(self, files: Files, config: MkDocsConfig) -> Files:
@@ -306,6 +291,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                         self.shown[step.id] = file.src_uri
         self.page_urls = {f.src_uri: f.url for f in files.documentation_pages()}
         files.append(File.generated(config, MATHJAX_CSS, content=self.renderer.stylesheet()))
+        for file in asset_files(config):
+            files.append(file)
         report = write_report(
             self.library, self.results, self.root / self.config.report, self.verify_seconds, shown=self.shown
         )
