@@ -507,7 +507,7 @@ c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_
 # rank at most 1 is an outer product b c^T ([6]), whose minors all vanish: so some nonzero minor means rank >= 2.
 c.claim("rank-one-adj-zero", eq(Adj(MatMul(vb, Transpose(vc))), ZeroMatrix(3, 3)), name="adj_outer_eq_zero")
 minors_squared = Sum(components(Adj(Skew(va)))[i, j] ** 2, (i, 1, 3), (j, 1, 3))
-c.claim("a15-rank-two", eq(minors_squared, Dot(va, va) ** 2), name="sum_sq_minors_skew_eq_norm_sq_sq")
+c.claim("a15-rank-two", eq(minors_squared, Dot(va, va) ** 2), name="sum_sq_minors_skew_eq_norm_sq_sq", label="(a.15d)")
 c.claim(
     "a15-rank-one-as-printed",
     eq(Rank(Skew(va)), 1),
