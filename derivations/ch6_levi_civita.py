@@ -18,7 +18,7 @@ Main statements
 * lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
 * lc-count-k*, lc-fewer, lc-fewer-k1, lc-fewer-as-printed   k! nonzero components of k^k; k! < k^k REFUTED as printed (k = 1)
-* cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3, fails above 3; rank 2 (our reading) kept as printed
+* cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3, fails above 3; at rank 2 (not in the paper) a witness
 * inv-example, inv-example-by, inv-example-sign, lc-sign-k*   inversions, and e = (-1)^N
 * lc-cyclic-shift, a3-swap                   e_ijk = e_kij; a swap of two indices changes the sign (a.3)
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
@@ -216,10 +216,10 @@ def first_failure(k: int) -> tuple[int, ...] | None:
 for k in RANKS:
     ix = indices(k)
     if k <= 3:
-        # rank 2: the paper states the rule for rank 3 and warns only above 3; that it holds at rank 2 is our reading of
-        # its silence, kept as printed under that reading and corrected by the rule where the paper states it
-        printed = {"as_printed": True, "corrects": "cyclic-rule-k3", "doc": "The cyclic rule at rank 2, read into the paper's silence"} if k == 2 else {}
-        c.claim(f"cyclic-rule-k{k}", eq(e(*ix), cyclic_rule(ix)), name=f"cyclic_rule_gives_levi_civita_{k}", permutations=ix, **printed)
+        # rank 2: the paper states the rule for rank 3 and warns only above 3; it prints nothing about rank 2. That the
+        # rule fails there is our own observation, a witness refuted on purpose, not a statement of the paper
+        witness = {"expect": "REFUTED", "doc": "The cyclic rule tried at rank 2, which the paper does not speak of"} if k == 2 else {}
+        c.claim(f"cyclic-rule-k{k}", eq(e(*ix), cyclic_rule(ix)), name=f"cyclic_rule_gives_levi_civita_{k}", permutations=ix, **witness)
     bad = first_failure(k) if k > 3 else None
     if bad is not None:  # above rank 3, where the paper warns: here is where the rule fails, found by computing
         c.claim(f"cyclic-rule-fails-k{k}", ne(e(*bad), cyclic_rule(bad)), name=f"cyclic_rule_fails_for_levi_civita_{k}")

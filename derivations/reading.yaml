@@ -443,9 +443,9 @@
 - at: "App. A, the cyclic rule"
   section: appendix-a
   says: "For rank 3: 1 for a cyclic shift of 1, 2, 3, −1 otherwise, 0 with a repeated index; the rule does not apply above rank 3."
-  ids: [cyclic-rule-k3, cyclic-rule-fails-k4, cyclic-rule-k2]
-  status: corrected
-  why: "As stated, for rank 3, it holds, and it fails above 3 as warned. The paper says nothing of rank 2; read as holding there because the warning starts above 3, it fails. That reading is an inference from the paper's silence, and the rank-2 statement is kept as printed under it."
+  ids: [cyclic-rule-k3, cyclic-rule-fails-k4]
+  status: checked
+  why: "As stated, for rank 3, it holds, and it fails above 3 as warned. The paper says nothing of rank 2; the notes show, as a witness of their own (cyclic-rule-k2), that the rule fails there too."
 - at: "App. A, summation convention"
   section: appendix-a
   says: "The sum sign is left out: an index that appears twice in a product is summed."

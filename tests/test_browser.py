@@ -52,9 +52,10 @@ def test_appendix_tables_show_each_rank_and_link_times_to_rows(built_site, serve
     page.goto(server + "appendix-a/", wait_until="load")
     row = page.locator("tr#lc-count-k7")
     assert row.locator("svg").count() >= 1 and row.locator(".lp-badge-proved").count() == 1
-    printed = page.locator("tr#cyclic-rule-k2")
-    assert "as printed" in printed.locator(".lp-badge-refuted").inner_text()
-    assert printed.locator(".lp-table-notes").inner_text().strip() != ""  # the counterexample, in the row
+    witness = page.locator("tr#cyclic-rule-k2")  # the rank-2 row: a witness, refuted on purpose, not the paper's
+    assert witness.locator(".lp-badge-refuted").count() == 1
+    assert "as printed" not in witness.locator(".lp-badge-refuted").inner_text()
+    assert witness.locator(".lp-table-notes").inner_text().strip() != ""  # the counterexample, in the row
     page.locator('table.lp-timing a[href="#lc-count-k7"]').click()
     assert page.evaluate("location.hash") == "#lc-count-k7"
     assert page.locator("tr#lc-count-k7").is_visible()
