@@ -28,7 +28,6 @@ Main statements
 * a12-*, a13-*, a14, a15-*                   [a]_x from the symbol, against the printed matrices
 * rank-one-adj-zero                          adj (b c^T) = 0: a matrix of rank at most 1 has no nonzero 2 x 2 minor
 * a15-rank-two                               the squared 2 x 2 minors of [a]_x sum to (a.a)^2: rank 2 for every a != 0
-* a15-rank-one-as-printed                    REFUTED: rank [a]_x = 1 for a nonzero a (the paper: for some a)
 * dep-*                                      departures from the printed wording (errata chapter)
 
 References
@@ -508,19 +507,32 @@ c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_
 c.claim("rank-one-adj-zero", eq(Adj(MatMul(vb, Transpose(vc))), ZeroMatrix(3, 3)), name="adj_outer_eq_zero")
 minors_squared = Sum(components(Adj(Skew(va)))[i, j] ** 2, (i, 1, 3), (j, 1, 3))
 c.claim("a15-rank-two", eq(minors_squared, Dot(va, va) ** 2), name="sum_sq_minors_skew_eq_norm_sq_sq", label="(a.15d)")
-c.claim(
-    "a15-rank-one-as-printed",
-    eq(Rank(Skew(va)), 1),
-    name="rank_skew_eq_one_as_printed",
-    hypotheses=[ne(Dot(va, va), 0)],
-    as_printed=True,
-    corrects="a15-rank-two",
-    doc="The rank of the cross-product matrix drops to 1 for some nonzero vector",
-)
+# The paper's "for certain values of the components the rank can be 1" is a claim that some nonzero a exists. The
+# checker decides statements for every value, so it cannot refute an existence claim; what rules it out is
+# a15-rank-two for every a, with rank-one-adj-zero. The sentence is recorded as the departure dep-a15-rank-one.
 c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
 c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
 
 # -- departures from the printed wording -------------------------------------------------------
+
+c.departure(
+    "dep-a15-rank-one",
+    title="Rank 1 for some nonzero vector",
+    printed=(
+        "After (a.15): for certain values of the components the rank can be 1, and 0 for the zero vector "
+        "(«при определенном значении компонент ранг может быть равным 1 и даже 0 – для нулевого вектора»)."
+    ),
+    used="The rank is 2 for every nonzero vector, and 0 only for the zero vector.",
+    why=(
+        "The printed sentence says that some nonzero vector gives rank 1, and no vector does. The squares of the nine "
+        "2 × 2 minors of the matrix add up to the fourth power of the vector's length, proved for every vector, so for a "
+        "nonzero vector some minor is not zero; a matrix of rank at most 1 has no nonzero minor, so the rank is at "
+        "least 2, and with the zero determinant exactly 2. The checker decides statements for all values and so "
+        "cannot refute a claim that some value exists: what refutes it is that proof for every vector, not one "
+        "counterexample, and the entry records the sentence rather than a refuted formula."
+    ),
+    uses=("a15-rank-two", "rank-one-adj-zero", "a15-rank-example", "a15-rank-zero"),
+)
 
 c.departure(
     "dep-lc-index-range",

@@ -622,9 +622,9 @@
 - at: "App. A §5, after (a.15)"
   section: appendix-a
   says: "For some values of the components the rank may be 1, and it is 0 for the zero vector."
-  ids: [a15-rank-one-as-printed, a15-rank-two, rank-one-adj-zero, a15-rank-zero]
-  status: corrected
-  why: "The sentence says some nonzero vector gives rank 1. The counterexample refutes it at one vector; the sum of the squared minors, PROVED for every vector, refutes it at all of them. Rank 0 for the zero vector is right."
+  ids: [dep-a15-rank-one, a15-rank-two, rank-one-adj-zero, a15-rank-zero]
+  status: departure
+  why: "The sentence says some nonzero vector gives rank 1: a claim that something exists, which the checker, deciding statements for every value, cannot refute as a formula. The sum of the squared minors, PROVED for every vector, rules out every nonzero vector, and the errata record the sentence. Rank 0 for the zero vector is right."
 - at: "References"
   section: appendix-a
   says: "Eleven references; [1, 2] for the projection, [3, 4] for the fundamental matrix, [5] for the symbol, [6] for linear algebra."
