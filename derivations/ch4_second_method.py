@@ -168,6 +168,17 @@ c.departure(
     ),
     uses=("eq-21", "eq-21-shape", "eq-20"),
 )
+c.departure(
+    "dep-p21-accents",
+    title="Three faces of one vector",
+    printed=(
+        r"The vector of (13) is printed bold, $\mathbf{p}_{21}$, in (13) and (14), with an arrow, $\vec{p}_{21}$, "
+        r"in (18) and (19), and bold with a bar, $\bar{\mathbf{p}}_{21}$, in the cross-product matrix of (23)."
+    ),
+    used="One symbol, bold without a bar, as (13) defines it, throughout.",
+    why="It is one vector, the image in the second camera of the first camera's centre, defined once in (13); a new accent would suggest a new quantity.",
+    uses=("def-p21", "eq-14", "eq-18", "eq-19", "def-F"),
+)
 c.claim("eq-22", eq(Fc[j, l], F_entry), name="fundamental_entry_eq_levi_civita_sum", label="(22)", ranges=[(j, 1, 3), (l, 1, 3)])
 c.claim(
     "eq-23-skew",
