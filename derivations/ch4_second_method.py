@@ -158,8 +158,8 @@ c.departure(
     "dep-eq-21-transpose",
     title="The missing transpose in (21)",
     printed=(
-        r"(21) prints the product $\bar{\mathbf{u}}_{2p} \mathbf{F} \bar{\mathbf{u}}_{1p}$, set to zero: "
-        "the second image vector, a column, stands left of F with no transpose."
+        r"(21) prints the product $\vec{u}_{2p} \mathbf{F} \vec{u}_{1p}$, set to zero, with arrows on the image "
+        "vectors: the second image vector, a column, stands left of F with no transpose."
     ),
     used="The transpose of the second image on the left: a row, times F, times the first image, a 1 x 1 product.",
     why=(
