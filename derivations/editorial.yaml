@@ -135,6 +135,11 @@
   correct: "The abbreviation ЕАС is used here and before (a.12) but never introduced; it stands for the unit antisymmetric symbol, which the appendix otherwise calls a tensor."
 - at: "App. A §4, under (a.4)"
   line: 290
+  printed: "Появление пары одинаковых линий ведет к обнулению конструкции"
+  correct: "пары одинаковых индексов ('a pair of equal indices'): «линий» (rows or columns) makes the sentence argue from what it then gives as the reason («так как в детерминанте появляются одинаковые строки или столбцы»); a repeated index is what makes two rows or two columns of the determinant equal."
+  note: "The appendix page reads it as a repeated index and links here."
+- at: "App. A §4, under (a.4)"
+  line: 290
   printed: "выполним свертку по например первой паре индексов"
   correct: "выполним свертку, например, по первой паре индексов ('contract, for example, over the first pair'): word order."
 - at: "App. A §5, before (a.14)"
