@@ -146,6 +146,10 @@
   line: 334
   printed: "В области применения – восстановление трехмерных сцен, Эпиполярная геометрия и фундаментальная матрица вводят следующие обозначения"
   correct: "The capital in «Эпиполярная» starts no sentence (it is §5's title, read as a second field), the aside after the dash is never closed, and «вводят» has no subject: 'in the fields where it is applied (the reconstruction of 3D scenes, epipolar geometry and the fundamental matrix) the following notation is used'."
+- at: "App. A §5, before (a.15)"
+  line: 338
+  printed: "откуда с учетом (a.13) в тензорной записи можно записать"
+  correct: "с учетом (a.12) и (a.13): the first line of (a.15), (e_ijk a_j), is the matrix under (a.12); only the other two lines, −(e_ijk a_i) and −(e_ijk a_k), come from (a.13)."
 - at: "App. A §5, after (a.15)"
   line: 342
   printed: "ранг равный двум (не превышающий, очевидно, что"
