@@ -62,6 +62,11 @@
   line: 322
   printed: "распишем ее по-компонентно"
   correct: "покомпонентно ('component by component'): one word, as the paper writes it in §3 and §4 and in the appendix's opening («покомпонентной записью»)."
+- at: "References, item 3"
+  line: 348
+  printed: "G. Csürka"
+  correct: "G. Csurka (Gabriella Csurka): the name has no umlaut."
+  note: "The references page keeps the name as printed and gives the usual one beside it."
 - at: "References, item 5"
   line: 351
   printed: "Ландау Л.Д. Лифшиц Е.М."
