@@ -297,14 +297,14 @@ c.departure(
 c.departure(
     "dep-scene-point-bar",
     title="A bar on the scene point",
-    printed="From (9) to (12) the scene point carries a bar, where (1)-(6) wrote it without one.",
+    printed="In (9), (10) and (11) the scene point carries a bar, where (1)-(6) wrote it without one.",
     used="One symbol for the scene point throughout, without a bar.",
     why=(
         "The paper's bars do not mark one kind of vector: the image vector of (4) is homogeneous, while the last column of (6) "
         "and the vector of (15) are ordinary three-vectors. A new mark on the same point reads as a new object, so the notes keep the symbol of (1)."
     ),
     section="fundamental",
-    uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2", "eq-12"),
+    uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2"),
 )
 
 c.departure(

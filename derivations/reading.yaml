@@ -176,9 +176,9 @@
   says: "Following [3, 4], (7) splits into the block times the point plus the last column."
   ids: [eq-9]
   status: checked
-- at: "§2, eqs. (9)–(12)"
+- at: "§2, eqs. (9)–(11)"
   section: fundamental
-  says: "The scene point is written with a bar from (9) on, where (1)–(6) wrote it without one."
+  says: "The scene point is written with a bar in (9)–(11), where (1)–(6) wrote it without one; (12) has eliminated it."
   ids: [dep-scene-point-bar]
   status: departure
 - at: "§2, eq. (10)"
