@@ -150,7 +150,7 @@
 - at: "App. A §5, before (a.14)"
   line: 334
   printed: "В области применения – восстановление трехмерных сцен, Эпиполярная геометрия и фундаментальная матрица вводят следующие обозначения"
-  correct: "The capital in «Эпиполярная» starts no sentence (it is §5's title, read as a second field), the aside after the dash is never closed, and «вводят» has no subject: 'in the fields where it is applied (the reconstruction of 3D scenes, epipolar geometry and the fundamental matrix) the following notation is used'."
+  correct: "The capital in «Эпиполярная» starts no sentence (it is §5's title, read as a second field), and the aside after the dash is never closed: «В области применения – восстановления трехмерных сцен, эпиполярной геометрии и фундаментальной матрицы – вводят следующие обозначения» ('in the fields where it is applied, the reconstruction of 3D scenes, epipolar geometry and the fundamental matrix, the following notation is used'). «вводят» without a subject is an ordinary indefinite-personal verb ('one introduces'), not a slip."
 - at: "App. A §5, before (a.15)"
   line: 338
   printed: "откуда с учетом (a.13) в тензорной записи можно записать"
