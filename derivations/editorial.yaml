@@ -162,7 +162,7 @@
 - at: "App. A §5, after (a.15)"
   line: 342
   printed: "образованная из компонент вектора … антисимметричная, при транспонировании меняет знак"
-  correct: "Матрица …, образованная из компонент вектора …, антисимметрична, при транспонировании меняет знак: a comma closes the participial phrase, and the short form «антисимметрична» goes with the verbs after it."
+  correct: "Матрица …, образованная из компонент вектора …, антисимметричная, при транспонировании меняет знак: a comma closes the participial phrase. The full form «антисимметричная» as a predicate is correct Russian (the short «антисимметрична» would only be more bookish)."
 
 - at: "§5, last paragraph"
   line: 204
