@@ -93,6 +93,30 @@ def test_category_refuses_a_verdict_that_is_not_as_expected():
     assert category({**entry, "expected": "REFUTED", "as_printed": True}) == "printed"
 
 
+def test_a_departure_has_its_own_colour_and_its_chapter(tmp_path):
+    """A departure is recorded (DEFINED, as expected): not 'not as expected', and it names its chapter's page."""
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def")
+    ch.claim("good", eq(a, y + x), name="a_comm")
+    ch.departure("dep-t", title="A slip", printed="the word ray", used="line", why="because", uses=("good",))
+    lib = Library([ch])
+    report = write_report(
+        lib, Verifier(lib, cache_dir=tmp_path).run(), tmp_path / "r.json", 0.1, shown={"good": "t.md"}
+    )
+    entry = next(e for e in report["items"] if e["id"] == "dep-t")
+    assert category(entry) == "departure"
+    page = ledger_markdown(report, _ledger(report))
+    row = re.search(r'<tr id="ledger-dep-t" data-chapter="([^"]*)" data-category="([a-z]+)".*?</tr>', page)
+    assert row.group(1) == "t.md" and row.group(2) == "departure"
+    assert f'lp-cat-departure">{STRINGS["cat_departure"]}<' in row.group(0)
+    assert 'href="../t/">The chapter</a>' in row.group(0).split('data-label="' + STRINGS["shown_on"] + '"')[1]
+    assert STRINGS["cat_other"] not in row.group(0)
+    # a departure that somehow failed its expectation is still 'not as expected'
+    assert category({**entry, "verdict": "ERROR"}) == "other"
+    css = (ROOT / "src" / "litproof" / "assets" / "litproof.css").read_text(encoding="utf-8")
+    assert css.count(".lp-cat-departure") == 2  # light and dark
+
+
 def test_claim_block_prints_used_by_links_only_to_shown_items(book):
     lib, results, report = book
     ctx = PageContext(

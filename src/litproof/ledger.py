@@ -50,7 +50,7 @@ __all__ = [
 ]
 
 #: Colours of status, in the order of the legend.
-CATEGORIES = ("proved", "printed", "witness", "definition", "figure", "other")
+CATEGORIES = ("proved", "printed", "witness", "definition", "departure", "figure", "other")
 
 LEDGER_KEYS = (
     "ledger_title",
@@ -69,6 +69,7 @@ LEDGER_KEYS = (
     "cat_proved",
     "cat_printed",
     "cat_witness",
+    "cat_departure",
     "cat_definition",
     "cat_figure",
     "cat_other",
@@ -97,13 +98,18 @@ def owner(id: str) -> str:
 
 
 def category(entry: Mapping[str, Any]) -> str:
-    """Return the status colour of a report entry: proved, printed, witness, definition, figure or other."""
+    """Return the status colour of a report entry: proved, printed, witness, departure, definition, figure or other.
+
+    A departure is recorded, not decided: its verdict is DEFINED, as expected, and it has a colour of its own.
+    """
     if entry["kind"] in {"variable", "definition"}:
         return "definition"
     if entry["kind"] == "figure":
         return "figure"
     if entry["verdict"] != entry["expected"]:
         return "other"
+    if entry["kind"] == "departure":
+        return "departure"
     if entry["verdict"] == "PROVED":
         return "proved"
     if entry["verdict"] == "REFUTED":
@@ -288,7 +294,8 @@ def ledger_rows(report: Mapping[str, Any], ledger: Ledger) -> list[str]:
         id, cat = e["id"], category(e)
         url = ledger.href(id)
         name = f'<a href="{html.escape(url)}">{html.escape(id)}</a>' if url else html.escape(id)
-        page = e.get("shown_on") or ""
+        # a departure is shown in the errata chapter, not on a page of its own: name the chapter it belongs to
+        page = e.get("shown_on") or (chapter_page.get(e["chapter"], "") if e["kind"] == "departure" else "")
         shown = (
             f'<a href="{html.escape(ledger.page_href[page])}">{html.escape(ledger.page_title.get(page, page))}</a>'
             if page in ledger.page_href

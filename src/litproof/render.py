@@ -106,7 +106,7 @@ STRING_FIELDS: dict[str, frozenset[str]] = {
     "declared_as": frozenset({"assumption"}),
     # the ledger, the graphs and the PDF edition (filter_shown is filled in by the ledger's script)
     "ledger_intro": frozenset({"graph", "seconds"}),
-    "ledger_counts": frozenset({"definition", "figure", "printed", "proved", "total", "witness"}),
+    "ledger_counts": frozenset({"definition", "departure", "figure", "printed", "proved", "total", "witness"}),
     "ledger_machine": frozenset({"report", "schema"}),
     "ledger_pdf": frozenset({"pdf"}),
     "filter_shown": frozenset({"shown", "total"}),
