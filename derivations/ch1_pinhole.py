@@ -27,10 +27,13 @@ Main statements
 * rotation-det           det_rotation_eq_one : det R_f = 1
 * eq-1-u, eq-1-v         the projection (1), as printed, for pixels of any shape
 * eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d): (1) for v in pixel heights
-* range-u-*, range-v-*   1/2 -+ u = g_f (tan(theta_f/2) -+ (i . d)/(k . d)): u in [-1/2, 1/2] exactly in the field of view
-* range-vhat-*, range-v-as-printed   the printed v lies in [-1/2, 1/2] exactly within the *horizontal* half-angle;
-                         at the top edge its margin is (width - height)/(2 width) (range-vhat-top-edge);
-                         REFUTED as printed for points in view on a sensor taller than wide
+* range-u-*              1/2 -+ u = g_f (tan(theta_f/2) -+ (i . d)/(k . d)): u in [-1/2, 1/2] exactly in the field of view
+* range-v-upper, range-v-lower   1/2 -+ v = g_f (tan(theta_f/2) -+ alpha (j . d)/(k . d)): v, in pixel heights, in
+                         [-1/2, 1/2] exactly where alpha times the vertical tangent is within tan(theta_f/2)
+* range-vhat-*           the printed v lies in [-1/2, 1/2] exactly within the *horizontal* half-angle;
+                         at the top edge its margin is (width - height)/(2 width) (range-vhat-top-edge)
+* range-v-as-printed     REFUTED: the printed v, over the image width, in [-1/2, 1/2] for every point on the sensor;
+                         false on a sensor taller than wide
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
 * cos-fov-is-cosine      cos(2 atan tau) is the half-angle form of cos theta_f
 * g-positive             g_f > 0
