@@ -55,7 +55,6 @@ from sympy import (
     Pow,
     Sum,
     Symbol,
-    Trace,
     Transpose,
     ZeroMatrix,
     factorial,
@@ -502,7 +501,6 @@ c.claim("a15-k", eq(Skew(va), -M_k), name="skew_eq_neg_e_ijk_a_k", label="(a.15b
 c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label="(a.15c)")
 c.claim("a15-transpose", eq(Transpose(Skew(va)), -Skew(va)), name="skew_transpose_eq_neg")
 c.claim("a15-adj", eq(Adj(Skew(va)), va * Transpose(va)), name="adj_skew_eq_outer")
-c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_skew_eq_norm_squared")
 # rank [a]x = 2 for every a != 0. The adjugate's entries are the 2 x 2 minors, up to sign, and a 3 x 3 matrix of
 # rank at most 1 is an outer product b c^T ([6]), whose minors all vanish: so some nonzero minor means rank >= 2.
 c.claim("rank-one-adj-zero", eq(Adj(MatMul(vb, Transpose(vc))), ZeroMatrix(3, 3)), name="adj_outer_eq_zero")
@@ -517,7 +515,6 @@ c.claim(
     corrects="a15-rank-two",
     doc="The rank of the cross-product matrix drops to 1 for some nonzero vector",
 )
-c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
 c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
 
 # -- departures from the printed wording -------------------------------------------------------

@@ -64,7 +64,7 @@ def test_every_claim_block_has_anchor_badge_and_proof(built_site):
     html = (built_site / "pinhole" / "index.html").read_text(encoding="utf-8")
     for id in ("eq-1-u", "eq-5", "eq-7", "range-g-as-printed", "shape-Q-as-printed"):
         assert f'id="{id}"' in html
-    assert html.count("lp-badge-refuted") == 3
+    assert html.count("lp-badge-refuted") == 4  # (2a), (6g), the range of g and the range of v, as printed
     assert html.count('<details class="lp-proof"') > 30
 
 
