@@ -882,11 +882,11 @@ BOOK_FAULTS = {
         'corrects="eq-22"',
         r"ch4_second_method\.py:\d+: eq-16-as-printed is labelled \(16a\), as printed but corrects eq-22",
     ),
-    "k! < k^k corrects tr adj": (
+    "k! < k^k corrects adj": (
         "ch6_levi_civita.py",
         'corrects="lc-fewer"',
-        'corrects="a15-trace-adj"',
-        r"ch6_levi_civita\.py:\d+: lc-fewer-as-printed corrects a15-trace-adj, but no row",
+        'corrects="a15-adj"',
+        r"ch6_levi_civita\.py:\d+: lc-fewer-as-printed corrects a15-adj, but no row",
     ),
 }
 
