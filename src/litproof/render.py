@@ -41,13 +41,13 @@ from typing import Any
 from sympy import Basic
 
 from .checker import Result, Verdict, expected_verdict
-from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+from .library import Library
+from .model import Claim, Definition, Derivation, Figure, Item, Relation
 from .printing import RELATIONS, paper_latex, relation_latex
 from .texclass import TexClassError, TexClasses, default_classes
 from .verdict_words import key_of, word
 
 __all__ = [
-    "BLOCK",
     "KINDS",
     "LINK",
     "Fence",
@@ -65,9 +65,6 @@ __all__ = [
 
 #: The kinds of block a page may show; each is a fence whose info string is the kind.
 KINDS = ("claim", "vocabulary", "figure", "table", "timing", "errata", "sentences")
-BLOCK = re.compile(
-    r"^```(claim|vocabulary|figure|table|timing|errata|sentences)[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOTALL
-)
 BRACES = re.compile(r"\{(\d+)\.\.(\d+)\}")
 LINK = re.compile(r"\[([^\]]*)\]\(claim:([^)\s]+)\)")
 #: Inline math as pymdownx.arithmatex finds it: ``$...$`` (no space inside the dollars) or ``\(...\)``.
@@ -196,6 +193,9 @@ class PageContext:
     sources: dict[str, str] = field(default_factory=dict)
     """For each id shown on another page, that page's Markdown file relative to this one (``pinhole.md``):
     the target of a claim link in the prose, which MkDocs then resolves and checks, anchor included."""
+    hooks: Mapping[str, Callable[..., str]] = field(default_factory=dict)
+    """Renderers that modules above this one hand in, so that this module never imports them:
+    ``"block:<kind>"`` and ``"back_links"`` (:func:`litproof.errata.renderers`). Nothing registers them globally."""
     classes: TexClasses | None = None
     """Who decides which atoms are relations (MathJax, :mod:`litproof.texclass`); None: the repository's."""
     language: str = "en"
@@ -492,30 +492,15 @@ def _badge(ctx: PageContext, item: Item, result: Result) -> str:
     return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{text}</span>'
 
 
-_MARKS = {
-    "proved": (
-        '<path d="M3 8.5 6.5 12 13 4.5" fill="none" stroke="currentColor" stroke-width="2.2" '
-        'stroke-linecap="round" stroke-linejoin="round"/>'
-    ),
-    "refuted": (
-        '<path d="M4 4 12 12M12 4 4 12" fill="none" stroke="currentColor" stroke-width="2.2" stroke-linecap="round"/>'
-    ),
-}
-_QUERY = '<circle cx="8" cy="8" r="5.5" fill="none" stroke="currentColor" stroke-width="2"/>'
-
-
 def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
     """Return a small mark for one step: its verdict in its title, and a link to the step."""
     if result is None:
         return ""
     verdict = result.verdict.value.lower()
     title = html.escape(ctx.s("step_mark").format(n=n, verdict=word(ctx.language, key_of(result.verdict))), quote=True)
-    svg = (
-        '<svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" focusable="false">'
-        f"{_MARKS.get(verdict, _QUERY)}</svg>"
-    )
+    # the sign (a check, a cross, a ring) is drawn by the style sheet, as the block's verdict mark is
     link = f'class="lp-mark lp-mark-{verdict}" href="#{anchor(step_id)}"'
-    return f'<a {link} title="{title}" aria-label="{title}">{svg}</a>'
+    return f'<a {link} title="{title}" aria-label="{title}"></a>'
 
 
 def _tag(item: Item) -> str:
@@ -727,7 +712,7 @@ def _declared(ctx: PageContext, item: Item) -> list[str]:
 
 
 def _proof(ctx: PageContext, item: Item, result: Result) -> str:
-    rows = []
+    rows = [_ident(item)]
     if isinstance(item, Derivation):
         steps = []
         for n, claim in enumerate(item.step_claims(), start=1):
@@ -759,23 +744,19 @@ def _proof(ctx: PageContext, item: Item, result: Result) -> str:
 
 
 def _point(ctx: PageContext, result: Result) -> list[tuple[str, str]]:
-    """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole."""
-    tex = getattr(result, "counterexample_latex", None)
-    if tex is not None:
-        return list(tex.items())
+    """Return the counterexample as ``(symbol LaTeX, value LaTeX)`` pairs, vectors and matrices whole.
+
+    The result carries values by symbol name (deciding never prints); the page's library says what each name is.
+    """
     return _group_entries(ctx.library, dict(result.counterexample or {}))
 
 
 def _sides(result: Result) -> tuple[str, str]:
-    lhs, rhs = getattr(result, "lhs_latex", None), getattr(result, "rhs_latex", None)
-    return (
-        lhs if lhs is not None else _value_tex(result.lhs_value or ""),
-        rhs if rhs is not None else _value_tex(result.rhs_value or ""),
-    )
+    return _value_tex(result.lhs_value or ""), _value_tex(result.rhs_value or "")
 
 
 def _counterexample(ctx: PageContext, result: Result) -> str:
-    if result.counterexample is None and getattr(result, "counterexample_latex", None) is None:
+    if result.counterexample is None:
         return ""
     point = _point(ctx, result)
     lhs, rhs = _sides(result)
@@ -802,13 +783,8 @@ def _symbol_tex(leaf: Basic) -> str:
     return rf"\mathtt{{{escaped}}}"
 
 
-#: Renderers that modules above this one contribute (the errata module registers its blocks and back links),
-#: so that this module never imports them: ``"block:<kind>"`` and ``"back_links"``.
-HOOKS: dict[str, Callable[..., str]] = {}
-
-
 def _errata(ctx: PageContext, item: Item) -> str:
-    back_links = HOOKS.get("back_links", lambda ctx, item: "")
+    back_links = ctx.hooks.get("back_links", lambda ctx, item: "")
 
     if item.as_printed and item.corrects:
         corrected_by = f'<p class="lp-errata">{ctx.s("corrected_by")} {_links(ctx, [item.corrects])}</p>'
@@ -820,14 +796,26 @@ def _errata(ctx: PageContext, item: Item) -> str:
 
 
 def _head(ctx: PageContext, item: Item, result: Result) -> str:
-    return (
-        f'<div class="lp-head"><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a> '
-        f'<code class="lp-name">{html.escape(item.name)}</code> {_badge(ctx, item, result)}</div>'
-    )
+    """Return the block's quiet verdict mark: a small sign in the margin that is the block's permalink.
+
+    The sign itself is drawn by the style sheet (``lp-verdict-<kind>``). The
+    verdict's word is the badge inside it, hidden from sight but read by
+    assistive technology; the id and the code name are the link's title, shown
+    on hover, and the first line of the proof drawer (:func:`_ident`).
+    """
+    kind = "definition" if isinstance(item, Definition) else result.verdict.value.lower()
+    title = html.escape(f"{item.id} · {item.name}", quote=True)
+    link = f'class="lp-verdict lp-verdict-{kind}" href="#{anchor(item.id)}" title="{title}"'
+    return f"<a {link}>{_badge(ctx, item, result)}</a>"
+
+
+def _ident(item: Item) -> str:
+    """Return the line that names a block in its drawer: its id, as a permalink (the code name is in the listing)."""
+    return f'<p class="lp-ident"><a class="lp-anchor" href="#{anchor(item.id)}">{html.escape(item.id)}</a></p>'
 
 
 def _claim_html(ctx: PageContext, item: Claim, result: Result) -> str:
-    body = _math(_relation(item.statement) + _tag(item), display=True)
+    body = _math(_relation(item.statement) + _tag(item), display=True) + _head(ctx, item, result)
     return body + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
 
 
@@ -886,7 +874,12 @@ def _derivation_html(ctx: PageContext, item: Derivation, result: Result) -> str:
         f"{''.join(cells)}</div>{label}</div>"
     )
     return (
-        chain + _conditions(ctx, item) + _counterexample(ctx, result) + _errata(ctx, item) + _proof(ctx, item, result)
+        chain
+        + _head(ctx, item, result)
+        + _conditions(ctx, item)
+        + _counterexample(ctx, result)
+        + _errata(ctx, item)
+        + _proof(ctx, item, result)
     )
 
 
@@ -897,7 +890,7 @@ def _number(label: str) -> str:
 
 def _definition_html(ctx: PageContext, item: Definition, result: Result) -> str:
     body = _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}{_tag(item)}", display=True)
-    return body + _conditions(ctx, item) + _errata(ctx, item)
+    return body + _head(ctx, item, result) + _conditions(ctx, item) + _errata(ctx, item)
 
 
 def _item_html(ctx: PageContext, item: Item, line: int) -> str:
@@ -913,7 +906,7 @@ def _item_html(ctx: PageContext, item: Item, line: int) -> str:
     inner += _used_by(ctx, item)
     status = "printed" if item.as_printed else result.verdict.value.lower()
     attrs = f'class="lp-item lp-{item.kind} lp-status-{status}" id="{anchor(item.id)}" markdown="0"'
-    return f"<div {attrs}>{_head(ctx, item, result)}{inner}</div>"
+    return f"<div {attrs}>{inner}</div>"
 
 
 def _used_by(ctx: PageContext, item: Item) -> str:
@@ -981,7 +974,7 @@ def _table_html(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
             steps = "".join(f" {RELATIONS[st.op]} {paper_latex(st.expr)}" for st in item.steps)
             statement = _math(paper_latex(item.start) + steps)
         notes = "; ".join(_index_conditions(ctx, item))
-        if result.counterexample is not None or getattr(result, "counterexample_latex", None) is not None:
+        if result.counterexample is not None:
             point = ", ".join(_math(f"{k} = {v}") for k, v in _point(ctx, result))
             lhs, rhs = _sides(result)
             sides = f"{ctx.s('lhs_at')} {_math(lhs)}, {ctx.s('rhs_at')} {_math(rhs)}"
@@ -1034,7 +1027,15 @@ def _lookup(ctx: PageContext, id: str, line: int) -> Item:
     try:
         return ctx.library[id]
     except KeyError:
-        raise RenderError(ctx.page, line, f"unknown id {id!r}") from None
+        raise RenderError(ctx.page, line, f"unknown id {id!r}{_did_you_mean(ctx, id)}") from None
+
+
+def _did_you_mean(ctx: PageContext, id: str) -> str:
+    """Return ``; did you mean a, b?`` with the ids of the library nearest ``id``, or nothing."""
+    import difflib
+
+    near = difflib.get_close_matches(id, [*ctx.library.items, *ctx.library.steps], n=3, cutoff=0.6)
+    return f"; did you mean {', '.join(near)}?" if near else ""
 
 
 def render_block(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
@@ -1079,10 +1080,10 @@ def _figure_block(ctx: PageContext, entries: list[tuple[str, str, int]]) -> str:
 
 
 def _block_html(ctx: PageContext, kind: str, body: str, first_line: int) -> str:
-    if f"block:{kind}" in HOOKS:
-        return HOOKS[f"block:{kind}"](ctx, kind, body, first_line)
+    if f"block:{kind}" in ctx.hooks:
+        return ctx.hooks[f"block:{kind}"](ctx, kind, body, first_line)
     if kind in ("errata", "sentences"):
-        raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata, which was not imported")
+        raise RenderError(ctx.page, first_line, f"the {kind} block needs litproof.errata's renderers in hooks=")
     if kind == "timing":
         return _timing_html(ctx, body, first_line)
     entries = _entries(body, first_line)
@@ -1136,7 +1137,7 @@ def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
         owner_id, _, step = id.partition("/step-")
         owner = ctx.library.items.get(owner_id)
         if owner is None or (not step and "/" in id):
-            raise RenderError(ctx.page, line, f"link to unknown id {id!r}")
+            raise RenderError(ctx.page, line, f"link to unknown id {id!r}{_did_you_mean(ctx, id)}")
         if step:
             count = len(owner.steps) if isinstance(owner, Derivation) else 0
             if not (step.isdigit() and 1 <= int(step) <= count):
