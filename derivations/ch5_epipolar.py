@@ -21,9 +21,11 @@ Main statements
 * fundamental-transpose-mul-epipole-eq-zero, fundamental-mul-epipole-eq-zero
 * epipole-2-eq-p21                e_2 = p_21: the epipole is the image of the other centre
 * epipolar-line-through-epipole   every line F u_1 passes through e_2
+* epipole-constrains-nothing      u_2^T F e_1 = 0 for every u_2: at the epipole there is no line
 * adj-skew-mul, det-adj, trace-outer   the rank-two argument
 * rank-F-example, rank-F-coincident   rank F = 2 at a camera pair, 0 when the centres coincide
 * adj-F, trace-H-adj-F     the argument applied to F itself: tr(H adj F) = det H |p_21|^2
+* det-H, det-H-ne-zero     det H_12 = det Q_2 / det Q_1 != 0: invertible blocks give an invertible homography
 * coincident-centres-F-zero, coincident-centres-homography
 * hz-centre, hz-epipole, hz-right-inverse, hz-right-inverse-form, hz-pinv, hz-F   F = [e']x P' P^+, scale 1
 * skew-mul-matrix, hz-essential, hz-essential-1   F = det(K_2) K_2^-T [t]x R K_1^-1
@@ -43,7 +45,7 @@ from sympy import Determinant, Identity, ImmutableMatrix, Integer, Inverse, MatM
 
 from litproof import Adj, Chapter, Dot, HStack, JacobianRank, Library, Rank, Skew, VStack, eq, free_components, matrix, ne, scalar, vector
 
-from .ch2_fundamental import Q1, Q2, SEEN, H, p, p21, q1, q2, s, t1, t2, u1, u2
+from .ch2_fundamental import Q1, Q2, SEEN, H, invertible, p, p21, q1, q2, s, t1, t2, u1, u2
 from .ch4_second_method import F
 
 chapter = Chapter("epipolar")
@@ -55,9 +57,12 @@ c.claim("eq-24-det", eq(Determinant(F), 0), name="det_fundamental_eq_zero_restat
 c.departure(
     "dep-eq-24-transpose",
     title="The missing transpose in (24)",
-    printed="(24) repeats (21) with the second image vector standing on the left of F, without a transpose.",
+    printed=(
+        r"(24) prints the product $\bar{\mathbf{u}}_{2p} \mathbf{F} \bar{\mathbf{u}}_{1p}$, set to zero: "
+        "the second image vector, a column, stands left of F with no transpose, as in (21)."
+    ),
     used="The transpose of the second image on the left, as in the notes' (21) and in the paper's own line equation below (24).",
-    why="The image vectors are columns (4); a column times a 3 x 3 matrix is not defined.",
+    why="The image vectors are columns (4); a column times a 3 x 3 matrix is not defined. As in (21), the printed form is no statement at all, so it is a departure.",
     uses=("eq-24", "eq-21"),
 )
 
@@ -121,6 +126,18 @@ c.claim("epipole-2-eq-p21", eq(e2, p21), name="epipole_2_eq_p21")
 c.claim("fundamental-transpose-mul-epipole-eq-zero", eq(MatMul(Transpose(F), e2), ZeroMatrix(3, 1)), name="fundamental_transpose_mul_epipole_eq_zero")
 c.claim("fundamental-mul-epipole-eq-zero", eq(MatMul(F, e1), ZeroMatrix(3, 1)), name="fundamental_mul_epipole_eq_zero")
 c.claim("epipolar-line-through-epipole", eq(Dot(e2, MatMul(F, u1)), 0), name="epipolar_line_through_epipole")
+c.claim("epipole-constrains-nothing", eq(MatMul(Transpose(u2), F, e1), ZeroMatrix(1, 1)), name="every_image_satisfies_constraint_of_epipole")
+c.departure(
+    "dep-epipolar-line-at-epipole",
+    title="No epipolar line at the epipole",
+    printed="The last paragraph: for a first image, the second image satisfies the equation of a line whose coefficients are F times the first image.",
+    used="A line for every first image except the epipole of the first camera, where F times the image is zero and the equation holds for every second image.",
+    why=(
+        "The camera's own epipole is a null vector of F, so the 'line' has all three coefficients zero: every point of the second "
+        "image satisfies it. The paper's sentence holds for every other first image."
+    ),
+    uses=("fundamental-mul-epipole-eq-zero", "epipole-constrains-nothing", "epipolar-line-contains-ray-image"),
+)
 
 # -- rank two ------------------------------------------------------------------------------
 
@@ -136,6 +153,9 @@ c.claim(
     name="trace_homography_mul_adj_fundamental_eq_det_mul_norm_sq",
     keep=[H, p21],
 )
+# Q_1, Q_2 invertible => det H_12 != 0, so the trace above is zero exactly when p_21 is
+c.claim("det-H", eq(Determinant(H), Determinant(Q2) / Determinant(Q1)), name="det_homography_eq_det_2_over_det_1", hypotheses=invertible)
+c.claim("det-H-ne-zero", ne(Determinant(H)), name="det_homography_ne_zero_of_invertible", hypotheses=invertible)
 c.claim("rank-F-example", eq(Rank(F), 2), name="rank_fundamental_eq_two_of_example", where=CAMERA_PAIR)
 c.claim("rank-F-coincident", eq(Rank(F), 0), name="rank_fundamental_eq_zero_of_coincident_example", where={**CAMERA_PAIR, t2: CAMERA_PAIR[t1]})
 

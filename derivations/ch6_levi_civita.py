@@ -18,7 +18,7 @@ Main statements
 * lc-unit-k*, lc-swap-k*, lc-repeat-k*     the defining properties, rank by rank
 * lc-values-2, lc-values-3                  the tables for ranks 2 and 3
 * lc-count-k*, lc-fewer, lc-fewer-k1, lc-fewer-as-printed   k! nonzero components of k^k; k! < k^k REFUTED as printed (k = 1)
-* cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3 only; rank 2 is the printed slip
+* cyclic-rule-k*, cyclic-rule-fails-k*       the rule holds at ranks 1 and 3, fails above 3; at rank 2 (not in the paper) a witness
 * inv-example, inv-example-by, inv-example-sign, lc-sign-k*   inversions, and e = (-1)^N
 * lc-cyclic-shift, a3-swap                   e_ijk = e_kij; a swap of two indices changes the sign (a.3)
 * a1-rows-n*, a1-cols-n*, a2-rows-n*, a2-cols-n*   the determinant (a.1)/(a.2), n = 1 ... 6
@@ -26,7 +26,8 @@ Main statements
 * a4-*, a5, a5-printed-middle, a6, a7, a8, a7-a8-c, a9-*   the contraction, the constant c = 1
 * a10, a10-vector, a10-as-printed            the double cross product; a sign slip in one printed line
 * a12-*, a13-*, a14, a15-*                   [a]_x from the symbol, against the printed matrices
-* a15-rank-two                               tr adj [a]_x != 0 for a != 0: rank 2; a15-rank-one-as-printed REFUTED
+* rank-one-adj-zero                          adj (b c^T) = 0: a matrix of rank at most 1 has no nonzero 2 x 2 minor
+* a15-rank-two                               the squared 2 x 2 minors of [a]_x sum to (a.a)^2: rank 2 for every a != 0
 * dep-*                                      departures from the printed wording (errata chapter)
 
 References
@@ -53,8 +54,8 @@ from sympy import (
     Pow,
     Sum,
     Symbol,
-    Trace,
     Transpose,
+    ZeroMatrix,
     factorial,
     symbols,
 )
@@ -176,6 +177,7 @@ c.claim(
     ranges=[(rank, 1, max(RANKS))],
     as_printed=True,
     corrects="lc-fewer",
+    doc="Fewer nonzero components than components, at every rank",
 )
 c.claim("lc-fewer-k1", eq(factorial(1, evaluate=False), Pow(1, 1, evaluate=False)), name="factorial_one_eq_one_pow_one")
 
@@ -211,11 +213,13 @@ def first_failure(k: int) -> tuple[int, ...] | None:
 
 for k in RANKS:
     ix = indices(k)
-    if k in (1, 3) or k == 2:  # rank 2: the text limits the rule's failure to ranks above 3
-        printed = {"as_printed": True, "corrects": "cyclic-rule-fails-k2"} if k == 2 else {}
-        c.claim(f"cyclic-rule-k{k}", eq(e(*ix), cyclic_rule(ix)), name=f"cyclic_rule_gives_levi_civita_{k}", permutations=ix, **printed)
-    bad = first_failure(k)
-    if bad is not None:  # the rule fails at this rank: here is where, found by computing
+    if k <= 3:
+        # rank 2: the paper states the rule for rank 3 and warns only above 3; it prints nothing about rank 2. That the
+        # rule fails there is our own observation, a witness refuted on purpose, not a statement of the paper
+        witness = {"expect": "REFUTED", "doc": "The cyclic rule tried at rank 2, which the paper does not speak of"} if k == 2 else {}
+        c.claim(f"cyclic-rule-k{k}", eq(e(*ix), cyclic_rule(ix)), name=f"cyclic_rule_gives_levi_civita_{k}", permutations=ix, **witness)
+    bad = first_failure(k) if k > 3 else None
+    if bad is not None:  # above rank 3, where the paper warns: here is where the rule fails, found by computing
         c.claim(f"cyclic-rule-fails-k{k}", ne(e(*bad), cyclic_rule(bad)), name=f"cyclic_rule_fails_for_levi_civita_{k}")
 
 # -- index letters --------------------------------------------------------------------
@@ -420,6 +424,7 @@ c.claim(
     ranges=[(i, 1, 3)],
     as_printed=True,
     corrects="a10",
+    doc="The two terms of (a.10) after the deltas are applied",
 )
 c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_eq_b_ac_minus_c_ab", label="(a.10a)")
 
@@ -428,6 +433,27 @@ c.claim("a10-vector", eq(Cross(va, Cross(vb, vc)), bac_cab), name="double_cross_
 M_j = IndexMatrix(Sum(times(e(i, j, k_), A_[j]), (j, 1, 3)), i, k_)  # (e_ijk a_j)_ik
 M_k = IndexMatrix(Sum(times(e(i, j, k_), A_[k_]), (k_, 1, 3)), i, j)  # (e_ijk a_k)_ij
 M_i = IndexMatrix(Sum(times(e(i, j, k_), A_[i]), (i, 1, 3)), j, k_)  # (e_ijk a_i)_jk
+
+# -- the summation convention, where the paper uses it ------------------------------------------
+#: Each formula the appendix writes with the convention, as printed (the line of the paper's plain text), and
+#: the explicit sum these notes check in its place. tests/test_summation_convention.py reads the printed
+#: term by the paper's rule (an index twice in a product is summed, once is free) and holds each sum to it:
+#: summed over exactly the repeated indices, free in exactly the others. The paper's own example comes first.
+CONVENTION = (
+    ("the paper's example", 236, r"a_{ijk} b_{ki}", None),
+    ("(a.2), second form", 266, r"e_{ijk} a_i b_j c_k", c.items["a2-3x3-cols"].statement.rhs),
+    ("2., the cross product", 272, r"[a \times b]_i = e_{ijk} a_j b_k", c.items["cross-components"].statement.rhs),
+    ("3., the triple product", 276, r"e_{ijk} a_i b_j c_k", c.items["triple-sum"].statement.rhs),
+    ("(a.5)", 292, r"e_{ijk}e_{i\beta\gamma}", c.items["a9-2"].statement.lhs),
+    ("(a.6)", 296, r"e_{ijk}e_{ij\gamma}", c.items["a9-3"].statement.lhs),
+    ("(a.7), (a.8)", 300, r"e_{ijk}e_{ijk}", c.items["a8"].statement.lhs),
+    ("(a.10), first line", 312, r"e_{ijk} a_j e_{k\beta\gamma} b_\beta c_\gamma", c.items["a10"].steps[1].expr),
+    ("(a.10), by the deltas", 312, r"(\delta_{i\beta}\delta_{j\gamma} - \delta_{i\gamma}\delta_{j\beta}) a_j b_\beta c_\gamma", c.items["a10"].steps[3].expr),
+    ("(a.10), the scalar products", 312, r"(a_j b_j c_i - a_j b_i c_j)", c.items["a10"].steps[4].expr),
+    ("(a.11), (a.12)", 324, r"(e_{ijk} a_j)_{ik}", M_j),
+    ("(a.13)", 330, r"(e_{ijk} a_k)_{ij}", M_k),
+    ("(a.13)", 330, r"(e_{ijk} a_i)_{jk}", M_i),
+)
 PRINTED_J = ImmutableMatrix([[0, -A_[3], A_[2]], [A_[3], 0, -A_[1]], [-A_[2], A_[1], 0]])  # the matrix printed under (a.12)
 PRINTED_KI = ImmutableMatrix([[0, A_[3], -A_[2]], [-A_[3], 0, A_[1]], [A_[2], -A_[1], 0]])  # the matrices printed under (a.13)
 
@@ -474,23 +500,36 @@ c.claim("a15-k", eq(Skew(va), -M_k), name="skew_eq_neg_e_ijk_a_k", label="(a.15b
 c.claim("a15-det", eq(Determinant(Skew(va)), 0), name="det_skew_eq_zero", label="(a.15c)")
 c.claim("a15-transpose", eq(Transpose(Skew(va)), -Skew(va)), name="skew_transpose_eq_neg")
 c.claim("a15-adj", eq(Adj(Skew(va)), va * Transpose(va)), name="adj_skew_eq_outer")
-c.claim("a15-trace-adj", eq(Trace(Adj(Skew(va))), Dot(va, va)), name="trace_adj_skew_eq_norm_squared")
-a_lone = scalar("a_lone", "a_1")
-lone = ImmutableMatrix([a_lone, 0, 0])
-c.claim(
-    "a15-rank-one-as-printed",
-    eq(Rank(Skew(lone)), 1),
-    name="rank_skew_of_one_component_as_printed",
-    hypotheses=[ne(a_lone, 0)],
-    as_printed=True,
-    corrects="a15-trace-adj",
-)
-c.claim("a15-rank-example", eq(Rank(Skew(ImmutableMatrix([1, 0, 0]))), 2), name="rank_skew_of_unit_vector_eq_two")
+# rank [a]x = 2 for every a != 0. The adjugate's entries are the 2 x 2 minors, up to sign, and a 3 x 3 matrix of
+# rank at most 1 is an outer product b c^T ([6]), whose minors all vanish: so some nonzero minor means rank >= 2.
+c.claim("rank-one-adj-zero", eq(Adj(MatMul(vb, Transpose(vc))), ZeroMatrix(3, 3)), name="adj_outer_eq_zero")
+minors_squared = Sum(components(Adj(Skew(va)))[i, j] ** 2, (i, 1, 3), (j, 1, 3))
+c.claim("a15-rank-two", eq(minors_squared, Dot(va, va) ** 2), name="sum_sq_minors_skew_eq_norm_sq_sq", label="(a.15d)")
+# The paper's "for certain values of the components the rank can be 1" is a claim that some nonzero a exists. The
+# checker decides statements for every value, so it cannot refute an existence claim; what rules it out is
+# a15-rank-two for every a, with rank-one-adj-zero. The sentence is recorded as the departure dep-a15-rank-one.
 c.claim("a15-rank-zero", eq(Rank(Skew(ImmutableMatrix([0, 0, 0]))), 0), name="rank_skew_of_zero_eq_zero")
-# rank [a]x = 2 for every a != 0: a 3 x 3 matrix of rank at most 1 has a zero adjugate ([6]), and this one's does not vanish
-c.claim("a15-rank-two", ne(Trace(Adj(Skew(va))), 0), name="trace_adj_skew_ne_zero_of_ne_zero", hypotheses=[ne(Dot(va, va), 0)], label="(a.15d)")
 
 # -- departures from the printed wording -------------------------------------------------------
+
+c.departure(
+    "dep-a15-rank-one",
+    title="Rank 1 for some nonzero vector",
+    printed=(
+        "After (a.15): for certain values of the components the rank can be 1, and 0 for the zero vector "
+        "(«при определенном значении компонент ранг может быть равным 1 и даже 0 – для нулевого вектора»)."
+    ),
+    used="The rank is 2 for every nonzero vector, and 0 only for the zero vector.",
+    why=(
+        "The printed sentence says that some nonzero vector gives rank 1, and no vector does. The squares of the nine "
+        "2 × 2 minors of the matrix add up to the fourth power of the vector's length, proved for every vector, so for a "
+        "nonzero vector some minor is not zero; a matrix of rank at most 1 has no nonzero minor, so the rank is at "
+        "least 2, and with the zero determinant exactly 2. The checker decides statements for all values and so "
+        "cannot refute a claim that some value exists: what refutes it is that proof for every vector, not one "
+        "counterexample, and the entry records the sentence rather than a refuted formula."
+    ),
+    uses=("a15-rank-two", "rank-one-adj-zero", "a15-rank-zero"),
+)
 
 c.departure(
     "dep-lc-index-range",
@@ -538,6 +577,7 @@ c.departure(
     printed="Under (a.4): swapping a pair of indices, in the first symbol or in the second, amounts to swapping rows of the determinant.",
     used="The first symbol's indices label the rows, the second's the columns: a swap in the second symbol swaps two columns.",
     why="Each delta takes its row from its first index and its column from its second. Either swap changes the sign, as the two checked claims show.",
+    section="editorial",
     uses=("a4-swap-rows", "a4-swap-cols"),
 )
 c.departure(

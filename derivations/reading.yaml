@@ -59,14 +59,20 @@
   status: checked
 - at: "§1, under (1)"
   section: pinhole
-  says: "The image coordinates lie in [−1/2, 1/2]."
-  ids: [range-u-upper, range-u-lower, range-v-upper, range-v-lower]
+  says: "The horizontal image coordinate lies in [−1/2, 1/2]."
+  ids: [def-tau, range-u-upper, range-u-lower, g-positive]
   status: checked
-  why: "True for points on a centred sensor; for the vertical coordinate the sensor must be no taller than it is wide, a condition the paper leaves unsaid."
+  why: "By (1) and the half-angle $\\tan(\\theta_f/2)$, it does exactly for the points inside the horizontal field of view, that is, for the points that land on the sensor."
+- at: "§1, under (1)"
+  section: pinhole
+  says: "The vertical image coordinate, divided by the image width like the horizontal one, lies in [−1/2, 1/2]."
+  ids: [range-v-as-printed, range-vhat-upper, range-vhat-lower, def-tau-v, range-v-upper, range-v-lower]
+  status: corrected
+  why: "It does exactly for the points whose vertical angle is inside the horizontal half-angle. A point in view lands on the sensor at most half the sensor's height from the centre, so the statement holds only when the sensor is no taller than it is wide; the paper leaves that unsaid. With v in pixel heights, as in these notes, the condition is that the image has no more rows than columns."
 - at: "§1, under (1)"
   section: pinhole
   says: "The dimensionless focal length $g_f$ lies in [−1/2, 1/2]."
-  ids: [range-g-as-printed, g-half-sign, g-half-weight-pos, cos-fov-is-cosine, g-le-half-of-wide]
+  ids: [range-g-as-printed, g-half-sign, g-half-weight-pos, cos-fov-is-cosine, g-of-fov]
   status: corrected
   why: "It holds exactly for lenses whose field of view is at least a right angle; a 50 mm lens on a 36 mm sensor has $g_f$ near 1.39."
 - at: "§1, eq. (2)"
@@ -153,9 +159,14 @@
 - at: "§1, last paragraph"
   section: pinhole
   says: "(7) assumes a rectangular pixel grid, an image origin where the optical axis meets the image plane, and no 'spherical' distortion of the lens, of the 'barrel' kind."
-  ids: [principal-point]
+  ids: [principal-point, grid-cells, grid-K-sheared, grid-K-rectangular]
   status: checked
-  why: "The principal point can be checked; the other two assumptions are about the hardware, which the model leaves out."
+  why: "The principal point is checked, and so is the grid, by dropping it: on a sheared grid the calibration matrix gains the entry −σ g, and (3) is the case σ = 0. The distortion is a property of the lens that a pinhole model leaves out by definition: an assumption, not a statement, so nothing is checked."
+- at: "§1, last paragraph"
+  section: pinhole
+  says: "The distortion the model leaves out is called 'spherical', with 'barrel' as its example."
+  ids: [dep-barrel-wording]
+  status: departure
 
 # -- The fundamental matrix -----------------------------------------------------------------
 
@@ -165,9 +176,9 @@
   says: "Following [3, 4], (7) splits into the block times the point plus the last column."
   ids: [eq-9]
   status: checked
-- at: "§2, eqs. (9)–(12)"
+- at: "§2, eqs. (9)–(11)"
   section: fundamental
-  says: "The scene point is written with a bar from (9) on, where (1)–(6) wrote it without one."
+  says: "The scene point is written with a bar in (9)–(11), where (1)–(6) wrote it without one; (12) has eliminated it."
   ids: [dep-scene-point-bar]
   status: departure
 - at: "§2, eq. (10)"
@@ -318,9 +329,14 @@
   section: second-method
   eq: "(21)"
   says: "The main equation of epipolar geometry: the second image, F, the first image, product zero."
-  ids: [eq-21-as-printed, eq-21, eq-21-shape]
-  status: corrected
-  why: "Printed without a transpose; a column times a 3 × 3 matrix is not defined."
+  ids: [eq-21, eq-21-shape]
+  status: checked
+  why: "Checked with the transpose the product needs; see the next row."
+- at: "§4, eq. (21)"
+  section: second-method
+  says: "The second image stands on the left of F without a transpose."
+  ids: [dep-eq-21-transpose, eq-21]
+  status: departure
 - at: "§4, eq. (22)"
   section: second-method
   eq: "(22)"
@@ -384,6 +400,11 @@
   says: "The point is introduced with the first image indexed 0 and then written with index p."
   ids: [dep-epipolar-line-index]
   status: departure
+- at: "§5, last paragraph"
+  section: epipolar
+  says: "F times the first image gives the coefficients of a line, for every first image."
+  ids: [dep-epipolar-line-at-epipole, fundamental-mul-epipole-eq-zero, epipole-constrains-nothing]
+  status: departure
 - at: "Conclusion"
   section: epipolar
   says: "The conclusion is one unfinished sentence."
@@ -422,14 +443,14 @@
 - at: "App. A, the cyclic rule"
   section: appendix-a
   says: "For rank 3: 1 for a cyclic shift of 1, 2, 3, −1 otherwise, 0 with a repeated index; the rule does not apply above rank 3."
-  ids: [cyclic-rule-k3, cyclic-rule-k2, cyclic-rule-fails-k2, cyclic-rule-fails-k4]
-  status: corrected
-  why: "Read as holding up to rank 3, it fails at rank 2 already; it holds at ranks 1 and 3."
+  ids: [cyclic-rule-k3, cyclic-rule-fails-k4]
+  status: checked
+  why: "As stated, for rank 3, it holds, and it fails above 3 as warned. The paper says nothing of rank 2; the notes show, as a witness of their own (cyclic-rule-k2), that the rule fails there too."
 - at: "App. A, summation convention"
   section: appendix-a
   says: "The sum sign is left out: an index that appears twice in a product is summed."
   status: prose
-  why: "Notation. These pages keep every sum written out, so nothing relies on the convention."
+  why: "Notation, with nothing in it to prove; these pages keep every sum written out. Its twelve uses in the appendix are each held to the explicit sum the notes check in their place: summed over the repeated indices, free in the others (tests/test_summation_convention.py)."
 - at: "App. A §1, before (a.1)"
   section: appendix-a
   says: "The determinant is defined by minors or by the entries; one is the definition, the other a theorem. A fragment of reference 3 is quoted."
@@ -589,19 +610,21 @@
   section: appendix-a
   eq: "(a.15)"
   says: "$[\\bar{\\mathbf{a}}]_\\times$ by the symbol, three ways; its determinant is zero and its rank at most 2."
-  ids: [a15-j, a15-i, a15-k, a15-det, a15-rank-two]
+  ids: [a15-j, a15-i, a15-k, a15-det]
   status: checked
+  why: "Rank at most 2 is the zero determinant: a 3 × 3 matrix of rank 3 has a nonzero one."
 - at: "App. A §5, after (a.15)"
   section: appendix-a
   says: "The matrix is antisymmetric, changes sign when transposed, has zero determinant and rank 2."
-  ids: [a15-transpose, a15-det, a15-adj, a15-trace-adj, a15-rank-two]
+  ids: [a15-transpose, a15-det, rank-one-adj-zero, a15-adj, a15-rank-two]
   status: checked
+  why: "Rank 2 for every nonzero vector: the squared minors sum to the fourth power of its length, and a matrix of rank at most 1 has no nonzero minor. That such a matrix is a column times a row is a lemma of linear algebra, in words."
 - at: "App. A §5, after (a.15)"
   section: appendix-a
-  says: "For some components the rank may be 1, and it is 0 for the zero vector."
-  ids: [a15-rank-one-as-printed, a15-trace-adj, a15-rank-two, a15-rank-zero]
-  status: corrected
-  why: "Rank 0 for the zero vector is right; rank 1 never occurs."
+  says: "For some values of the components the rank may be 1, and it is 0 for the zero vector."
+  ids: [dep-a15-rank-one, a15-rank-two, rank-one-adj-zero, a15-rank-zero]
+  status: departure
+  why: "The sentence says some nonzero vector gives rank 1: a claim that something exists, which the checker, deciding statements for every value, cannot refute as a formula. The sum of the squared minors, PROVED for every vector, rules out every nonzero vector, and the errata record the sentence. Rank 0 for the zero vector is right."
 - at: "References"
   section: appendix-a
   says: "Eleven references; [1, 2] for the projection, [3, 4] for the fundamental matrix, [5] for the symbol, [6] for linear algebra."
