@@ -78,7 +78,9 @@ def test_every_numbered_statement_and_derivation_of_the_paper_is_argued_on_some_
     assert wanted == {i.id for i in LIBRARY if isinstance(i, Derivation) or (isinstance(i, Claim) and i.label)}, (
         "needs_words is every derivation and every claim with a paper number"
     )
-    assert len(wanted) >= 86, len(wanted)
+    # 85 since (21) as printed became the departure dep-eq-21-transpose (issue 23, item 6); a floor, so that
+    # needs_words cannot quietly match fewer items
+    assert len(wanted) >= 85, len(wanted)
     assert wanted - shown == set(), f"numbered statements shown on no page: {sorted(wanted - shown)}"
     assert wanted - argued == set(), f"shown but not argued in words: {sorted(wanted - argued)}"
 
