@@ -107,6 +107,15 @@ def test_links_resolve_to_anchors_across_pages(ctx):
     assert "[the def](../other/#def-a)" in out
 
 
+def test_a_link_whose_text_runs_over_two_lines_resolves(ctx):
+    """Proof words wrap, so "[the\ndef](claim:def-a)" is one link; a line-by-line rewrite missed it."""
+    out, _ = render_page("some words and [the\ndef](claim:def-a), then\n[](claim:good).\n", ctx)
+    assert "claim:" not in out
+    assert "[the\ndef](../other/#def-a)" in out and "[(2)](#good)" in out
+    with pytest.raises(RenderError, match=r"page.md:4: link to unknown id 'nope'"):
+        render_page("a\nb [the\nwords](claim:good) c\nd [an\nunknown](claim:nope)\n", ctx)
+
+
 def test_derivation_renders_each_step_with_reason(ctx):
     out, _ = render_page("```claim\nchain\n```\n", ctx)
     assert out.count('class="lp-rhs" id="chain-step-') == 2 and "commute" in out and 'href="../other/#def-a"' in out

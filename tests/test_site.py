@@ -95,3 +95,62 @@ def test_a_clean_build_prints_nothing_but_its_own_lines(built_site_log):
         if re.match(r"\s*(INFO|WARNING|ERROR|DEBUG)\b", line) and not OWN_LINES.search(line)
     ]
     assert not said, "a clean mkdocs build printed more than its own lines:\n" + "\n".join(said)
+
+
+#: Schemes a built page may link to; any other (``claim:`` above all) is a litproof link left unresolved.
+WEB_SCHEMES = {"http", "https", "mailto", "data"}
+SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*):")
+
+
+class Links(HTMLParser):
+    """Collect every ``<a href>`` of a page with its text and the line it starts on."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.links: list[tuple[str, str, int]] = []
+        self._open: list[tuple[str, list[str], int]] = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "a":
+            self._open.append((dict(attrs).get("href") or "", [], self.getpos()[0]))
+
+    def handle_data(self, data):
+        for _, text, _ in self._open:
+            text.append(data)
+
+    def handle_endtag(self, tag):
+        if tag == "a" and self._open:
+            href, text, line = self._open.pop()
+            self.links.append((href, " ".join("".join(text).split()), line))
+
+
+def unresolved_links(site: Path) -> list[str]:
+    """Return one located line per link whose scheme a browser cannot follow: page:line, text, href."""
+    bad = []
+    for page in pages(site):
+        parser = Links()
+        parser.feed(page.read_text(encoding="utf-8"))
+        for href, text, line in parser.links:
+            m = SCHEME.match(href)
+            if m and m.group(1).lower() not in WEB_SCHEMES:
+                bad.append(f"{page.relative_to(site)}:{line}: link {text!r} points to {href!r}")
+    return bad
+
+
+def test_no_page_keeps_an_unresolved_claim_link(built_site):
+    """A ``[text](claim:ID)`` the build did not rewrite is a dead link (href="claim:..."): none may be left.
+
+    The words of a proof wrap their lines, so a link's text may run over two lines; the rewrite
+    once went line by line and left three such links on second-method/ unresolved.
+    """
+    bad = unresolved_links(built_site)
+    assert not bad, "unresolved links on the built site:\n" + "\n".join(bad)
+
+
+def test_an_unresolved_link_is_found_and_located(tmp_path):
+    """The scan itself: a planted href="claim:..." is reported with its page, line and text."""
+    (tmp_path / "p").mkdir()
+    (tmp_path / "p" / "index.html").write_text(
+        '<p>ok <a href="../x/#eq-1">(1)</a>\n<a href="claim:def-F">the\nfundamental matrix</a></p>', encoding="utf-8"
+    )
+    assert unresolved_links(tmp_path) == ["p/index.html:2: link 'the fundamental matrix' points to 'claim:def-F'"]

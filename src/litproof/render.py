@@ -1193,10 +1193,21 @@ def prepare_page(markdown: str, ctx: PageContext, fences: list[Fence] | None = N
     check_prose(markdown, ctx.page, fences, ctx.classes, words=not ctx.generated)
     inside = {n for f in fences for n in range(f.start, f.end + 1)}
     lines = markdown.split("\n")
-    for n, text in enumerate(lines, start=1):
-        if n not in inside and "claim:" in text:
-            lines[n - 1] = _rewrite_links(text, ctx, n)
-    return "\n".join(lines)
+    # A link's text may run over several lines ("[the definition of the\nfundamental matrix](claim:def-F)"),
+    # as Markdown allows, so the links are rewritten over each run of lines outside the fences, never
+    # line by line: a line-by-line pass left such a link as href="claim:..." on the built page.
+    n, out = 1, []
+    while n <= len(lines):
+        if n in inside:
+            out.append(lines[n - 1])
+            n += 1
+            continue
+        first = n
+        while n <= len(lines) and n not in inside:
+            n += 1
+        run = "\n".join(lines[first - 1 : n - 1])
+        out.append(_rewrite_links(run, ctx, first) if "claim:" in run else run)
+    return "\n".join(out)
 
 
 def render_page(markdown: str, ctx: PageContext) -> tuple[str, list[str]]:
@@ -1216,9 +1227,12 @@ def render_page(markdown: str, ctx: PageContext) -> tuple[str, list[str]]:
     return "\n".join(out), shown
 
 
-def _rewrite_links(text: str, ctx: PageContext, line: int) -> str:
+def _rewrite_links(text: str, ctx: PageContext, first: int) -> str:
+    """Rewrite the claim links of ``text``, whose first line is line ``first`` of the page."""
+
     def swap(m: re.Match[str]) -> str:
         words, id = m.group(1), m.group(2)
+        line = first + text.count("\n", 0, m.start())
         owner_id, _, step = id.partition("/step-")
         owner = ctx.library.items.get(owner_id)
         if owner is None or (not step and "/" in id):
