@@ -69,12 +69,12 @@ def test_a_block_opens_with_its_statement_and_its_verdict_is_a_quiet_mark_that_l
         )
         assert block is not None, id
         inner = block.group(1)
-        # the statement first, then the mark: a permalink whose title names the id and the code name, and
+        # the statement first, then the mark: a permalink whose title names the verdict, the id and the code name, and
         # whose only text is the verdict's word (hidden from sight by the style sheet, read by a screen reader)
         assert inner.startswith('<div class="arithmatex"'), inner[:80]
         mark = re.search(r'<a class="lp-verdict lp-verdict-(\w+)" href="#([^"]+)" title="([^"]+)">(.*?)</a>', inner)
         assert mark is not None and mark.group(1) == kind and mark.group(2) == id, inner[:300]
-        assert mark.group(3).startswith(f"{id} · ")
+        assert mark.group(3).startswith(f"{word} · {id} · ")  # the hover says the verdict too
         assert re.sub(r"<[^>]+>", "", mark.group(4)) == word
         assert "lp-head" not in inner and '<code class="lp-name">' not in inner.split("<details")[0]
     # the drawer's first line names the block by its id, as a permalink

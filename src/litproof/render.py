@@ -501,14 +501,20 @@ def _words(ctx: PageContext, text: str, line: int, where: str) -> str:
     return _inline_markdown(text)
 
 
-def _badge(ctx: PageContext, item: Item, result: Result) -> str:
-    """Return an item's badge: its verdict's word from the engine's table, never from the strings file."""
+def _verdict_text(ctx: PageContext, item: Item, result: Result) -> str:
+    """Return an item's verdict in words, from the engine's table, never from the strings file."""
     if isinstance(item, Definition):
-        return f'<span class="lp-badge lp-badge-defined">{word(ctx.language, "definition")}</span>'
+        return word(ctx.language, "definition")
     text = word(ctx.language, key_of(result.verdict))
     if item.as_printed and result.verdict == Verdict.REFUTED:
         text = f"{text} · {word(ctx.language, 'as_printed')}"
-    return f'<span class="lp-badge lp-badge-{result.verdict.value.lower()}">{text}</span>'
+    return text
+
+
+def _badge(ctx: PageContext, item: Item, result: Result) -> str:
+    """Return an item's badge: its verdict's word from the engine's table, never from the strings file."""
+    kind = "defined" if isinstance(item, Definition) else result.verdict.value.lower()
+    return f'<span class="lp-badge lp-badge-{kind}">{_verdict_text(ctx, item, result)}</span>'
 
 
 def _mark(ctx: PageContext, step_id: str, n: int, result: Result | None) -> str:
@@ -821,11 +827,12 @@ def _head(ctx: PageContext, item: Item, result: Result) -> str:
 
     The sign itself is drawn by the style sheet (``lp-verdict-<kind>``). The
     verdict's word is the badge inside it, hidden from sight but read by
-    assistive technology; the id and the code name are the link's title, shown
-    on hover, and the first line of the proof drawer (:func:`_ident`).
+    assistive technology; the verdict's word, the id and the code name are the
+    link's title, shown on hover ("PROVED · eq-16 · name"), and the id is the
+    first line of the proof drawer (:func:`_ident`).
     """
     kind = "definition" if isinstance(item, Definition) else result.verdict.value.lower()
-    title = html.escape(f"{item.id} · {item.name}", quote=True)
+    title = html.escape(f"{_verdict_text(ctx, item, result)} · {item.id} · {item.name}", quote=True)
     link = f'class="lp-verdict lp-verdict-{kind}" href="#{anchor(item.id)}" title="{title}"'
     return f"<a {link}>{_badge(ctx, item, result)}</a>"
 
