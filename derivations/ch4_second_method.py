@@ -23,6 +23,7 @@ Main statements
 * eq-21, eq-21-shape       u_2^T F u_1 = 0, a 1 x 1 product; printed without the transpose (dep-eq-21-transpose)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
+* constraint-by-vectors    -p_21 . (u_2 x H_12 u_1) = u_2 . (p_21 x H_12 u_1) = u_2 . [p_21]_x H_12 u_1 = u_2 . F u_1
 * det-F-eq-zero            det F = 0
 * dep-*                  departures from the print, shown in the errata chapter
 
@@ -127,6 +128,18 @@ c.claim("eq-19", eq(-Dot(p21, Cross(u2, Hu1)), 0), name="neg_p21_dot_image_cross
 # -- (20)-(23): components and the fundamental matrix ------------------------------
 
 F = c.define("def-F", matrix("F", r"\mathbf{F}", component="F"), MatMul(Skew(p21), H), name="fundamental_eq_skew_mul_homography", label="(23)")
+
+c.derivation(
+    "constraint-by-vectors",
+    -Dot(p21, Cross(u2, Hu1)),
+    [
+        Step(Dot(u2, Cross(p21, Hu1)), rule="a cyclic shift of the triple product, then a swap of the cross product's factors"),
+        Step(Dot(u2, MatMul(Skew(p21), Hu1)), rule="a cross product with a vector is its cross-product matrix applied"),
+        Step(Dot(u2, MatMul(F, u1)), by=("def-F",)),
+    ],
+    name="constraint_eq_image_dot_fundamental_image",
+    doc="The vector route from (19) to the fundamental matrix, with no components.",
+)
 
 i, j, k, l = symbols("i j k l", integer=True)
 P, U1, U2, Hc, Fc = components(p21), components(u1), components(u2), components(H), components(F)
