@@ -243,13 +243,7 @@ class MathRenderer:
 
     def close(self) -> None:
         """Stop the node process and write the cache."""
-        if self.process is not None and self.process.poll() is None:
-            if self.process.stdin is not None:
-                self.process.stdin.close()
-            self.process.wait(timeout=10)
-        if self.process is not None and self.process.stdout is not None:
-            self.process.stdout.close()
-        self.process = None
+        self._stop()
         self.save()
 
 
