@@ -135,7 +135,7 @@ WORDS_PROBE = """
     let placed = false, where = '';
     if (item) {
       const drawer = item.querySelector(':scope > details.lp-proof');
-      const statement = item.querySelector(':scope > .lp-math, :scope > .lp-chain-wrap');
+      const statement = item.querySelector(':scope > .lp-math, :scope > .lp-flow-row, :scope > .lp-chain-wrap');
       placed = item.id === w.dataset.for && !!drawer && !!statement
         && !!(statement.compareDocumentPosition(w) & Node.DOCUMENT_POSITION_FOLLOWING)
         && !!(w.compareDocumentPosition(drawer) & Node.DOCUMENT_POSITION_FOLLOWING);
@@ -462,7 +462,7 @@ def test_every_labelled_statement_has_its_proof_in_words(probes, built_site):
         if item["shown_on"] and (item["kind"] == "derivation" or (item["kind"] == "claim" and item["label"])):
             page = item["shown_on"]
             wanted["" if page == "index.md" else page.removesuffix(".md") + "/"].append(item["id"])
-    assert sum(map(len, wanted.values())) >= 86, dict(wanted)
+    assert sum(map(len, wanted.values())) >= 85, dict(wanted)  # 85 since (21) as printed became a departure
     missing = []
     for (rel, width, scheme), p in probes.items():
         for id in wanted.get(rel, []):
