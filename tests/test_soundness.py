@@ -1003,3 +1003,59 @@ def test_soundness_the_notes_print_the_assumptions_their_proofs_use():
     assert "No hypotheses were needed" not in drawer
     for tex in (r"l_f &gt; 0", r"N &gt; 0", r"\tilde{u}^{e}_f &gt; 0"):
         assert tex in drawer, (tex, drawer)
+
+
+# -- issue 19, hole 16: a derivation is PROVED only when every one of its steps is ---------------------
+
+STEP_VERDICTS = (Verdict.PROVED, Verdict.REFUTED, Verdict.UNKNOWN, Verdict.ERROR)
+
+
+def _combined(verdicts):
+    """The rule, written from the README, not from verdict.aggregate: ERROR wins, then PROVED
+    only if all steps are PROVED, then REFUTED if any step is, else UNKNOWN (no steps: UNKNOWN)."""
+    if Verdict.ERROR in verdicts:
+        return Verdict.ERROR
+    if verdicts and all(v is Verdict.PROVED for v in verdicts):
+        return Verdict.PROVED
+    if Verdict.REFUTED in verdicts:
+        return Verdict.REFUTED
+    return Verdict.UNKNOWN
+
+
+def test_soundness_a_derivation_is_proved_only_when_every_step_is():
+    import inspect
+    import itertools
+
+    from litproof.verdict import Result, aggregate
+
+    def build(ch):
+        a = ch.define("def-a", scalar("ag"), x + y, name="a_def")
+        ch.derivation("d", 2 * a, [Step(2 * x + 2 * y, by=("def-a",))], name="two_a")
+
+    item = lib_of(build)["d"]
+    where = f"{Path(inspect.getsourcefile(aggregate)).relative_to(ROOT)}:{inspect.getsourcelines(aggregate)[1]}"
+    wrong = []
+    for n in range(0, 4):
+        for mix in itertools.product(STEP_VERDICTS, repeat=n):
+            steps = [Result(id=f"d/step-{k}", verdict=v) for k, v in enumerate(mix, 1)]
+            got = aggregate(item, steps).verdict
+            if got is not _combined(list(mix)):
+                wrong.append(f"steps {[v.value for v in mix]}: {got.value}, expected {_combined(list(mix)).value}")
+    assert not wrong, f"{where} (aggregate) combines steps wrongly:\n  " + "\n  ".join(wrong)
+
+
+def test_soundness_a_derivation_with_one_failing_step_is_not_counted_proved(tmp_path):
+    def build(ch):
+        a = ch.define("def-a", scalar("ah"), x + y, name="a_def")
+        ch.derivation(
+            "d",
+            2 * a,
+            [Step(2 * x + 2 * y, by=("def-a",)), Step(2 * x + 3 * y, rule="a slip"), Step(2 * x + 3 * y, rule="same")],
+            name="two_a",
+        )
+
+    lib = lib_of(build)
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    steps = [results[f"d/step-{n}"].verdict for n in (1, 2, 3)]
+    assert steps == [Verdict.PROVED, Verdict.REFUTED, Verdict.PROVED]
+    assert results["d"].verdict is Verdict.REFUTED, f"derivation d ({lib['d'].source}) is {results['d'].verdict.value}"
