@@ -822,6 +822,18 @@ NUMBERING_FAULTS = {
         'as_printed=True, corrects="eq-1"',
         r"ch\.py:9: eq-2-printed corrects eq-1, but no row of .*reading\.yaml names both",
     ),
+    "a paper label on a claim refuted on purpose": (
+        "ch.py",
+        'name="square_of_difference", label="(1a)"',
+        'name="square_of_difference", label="(1a)", expect="REFUTED"',
+        r"ch\.py:7: eq-1-diff carries the paper's label \(1a\) but expect='REFUTED'",
+    ),
+    "a paper label on a claim expected unknown": (
+        "ch.py",
+        'label="(1)"',
+        'label="(1)", expect="UNKNOWN"',
+        r"ch\.py:6: eq-1 carries the paper's label \(1\) but expect='UNKNOWN'",
+    ),
     "a row whose eq is not a number": (
         "reading.yaml",
         'eq: "(2)"',
@@ -876,6 +888,12 @@ BOOK_FAULTS = {
         "  ids: [eq-8]\n",
         r"reading\.yaml:\d+: the row for \(7\) names no item labelled \(7\): eq-8",
     ),
+    "(1) refuted on purpose": (
+        "ch1_pinhole.py",
+        'name="u_eq_g_mul_ratio_of_projections", label="(1)"',
+        'name="u_eq_g_mul_ratio_of_projections", label="(1)", expect="REFUTED"',
+        r"ch1_pinhole\.py:\d+: eq-1-u carries the paper's label \(1\) but expect='REFUTED'",
+    ),
     "eq-21 as printed corrects eq-22": (
         "ch4_second_method.py",
         'corrects="eq-21"',
@@ -900,6 +918,49 @@ def test_soundness_a_numbering_fault_planted_in_the_notes_stops_make_verify(tmp_
     status, out, err = cli(tmp_path, package)
     assert status == 2, out + err
     assert re.search(rf"{package}/{message}", err), err
+
+
+STATUS_FAULTS = {
+    # fault: (file, old, new, the located message, or None where the table is right)
+    "a corrected row marked checked": (
+        "reading.yaml",
+        "  ids: [eq-2-printed, eq-2]\n  status: corrected",
+        "  ids: [eq-2-printed, eq-2]\n  status: checked",
+        r"reading\.yaml:7: the row at 'eq\. \(2\)' has status checked, but eq-2-printed, labelled \(2\), as printed, "
+        r"\(.*ch\.py:9\) is REFUTED",
+    ),
+    "a checked row names a refuted statement": (
+        "reading.yaml",
+        "ids: [eq-1, eq-1-diff]",
+        "ids: [eq-1, eq-1-diff, eq-2-printed]",
+        r"reading\.yaml:1: the row at 'eq\. \(1\)' has status checked, but eq-2-printed",
+    ),
+    "a witness refuted on purpose in a checked row": (
+        "ch.py",
+        'c.claim("eq-2",',
+        'c.claim("witness", eq(x + y, x), name="witness", expect="REFUTED")\nc.claim("eq-2",',
+        None,
+    ),
+}
+
+
+@pytest.mark.parametrize("fault", STATUS_FAULTS)
+def test_soundness_a_row_status_the_verdicts_contradict_fails_make_verify(tmp_path, cli, fault):
+    """A row marked checked names only what holds (a witness refuted on purpose aside): said after the run."""
+    files = {"ch.py": textwrap.dedent(NUMBERED), "reading.yaml": textwrap.dedent(TABLE).lstrip("\n")}
+    where, old, new, message = STATUS_FAULTS[fault]
+    if where == "ch.py":
+        files["reading.yaml"] = files["reading.yaml"].replace("[eq-1, eq-1-diff]", "[eq-1, eq-1-diff, witness]")
+    assert old in files[where]
+    files[where] = files[where].replace(old, new)
+    package = "status_" + re.sub(r"\W", "_", fault)
+    write_package(tmp_path, {f"{package}/__init__.py": "", **{f"{package}/{k}": v for k, v in files.items()}})
+    status, out, err = cli(tmp_path, package)
+    if message is None:
+        assert status == 0, out + err
+    else:
+        assert status == 1, out + err
+        assert re.search(rf"{package}/{message}", err), err
 
 
 # -- 12. the cache says what it rejected -------------------------------------------------------------

@@ -8,8 +8,9 @@ import sys
 import time
 from pathlib import Path
 
-from .items import LibraryError
+from .items import Library, LibraryError
 from .settings import Settings
+from .verdict import Result
 from .verify import failures, progress_bar, summary_table, write_report
 
 __all__ = ["main"]
@@ -125,10 +126,32 @@ def main(argv: list[str] | None = None) -> int:
     seconds = time.perf_counter() - start
     if not only:
         write_report(library, results, args.report, seconds)
+    return _finish(args, settings.package, library, results, only, seconds)
+
+
+def _finish(
+    args: argparse.Namespace,
+    package: str,
+    library: Library,
+    results: dict[str, Result],
+    only: list[str] | None,
+    seconds: float,
+) -> int:
+    """Print the summary and the reading table's contradicted rows; return the exit status."""
     print(summary_table(library, results, seconds))
     if not only:
         print(f"report: {args.report}")
-    return 1 if failures(library, results) else 0
+    rows = [] if only else _status_problems(package, library, results)
+    for line in rows:
+        print(f"litproof: {line}", file=sys.stderr)
+    return 1 if failures(library, results) or rows else 0
+
+
+def _status_problems(package: str, library: Library, results: dict[str, Result]) -> list[str]:
+    """Return the reading table's rows whose status this run's verdicts contradict (none without a table)."""
+    from .numbering import package_verdict_problems
+
+    return package_verdict_problems(package, library.items, {id: r.verdict.value for id, r in results.items()})
 
 
 if __name__ == "__main__":

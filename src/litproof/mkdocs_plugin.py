@@ -45,6 +45,7 @@ from .generated import add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
+from .numbering import package_verdict_problems
 from .pages import (
     add_search_entries,
     break_names_at_underscores,
@@ -261,6 +262,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
+        verdicts = {id: r.verdict.value for id, r in self.results.items()}
+        contradicted = package_verdict_problems(self.config.package, self.library.items, verdicts)
+        if contradicted:
+            raise PluginError("litproof: " + "\n".join(contradicted))
         self.renderer = getattr(self, "renderer", None) or MathRenderer(
             self.root / self.config.node_modules,
             cache=self.root / self.config.cache_dir / "math.json",

@@ -46,10 +46,13 @@ __all__ = [
     "READING_FILE",
     "Label",
     "label_problems",
+    "package_verdict_problems",
     "parse_label",
     "reading_problems",
     "reading_rows",
+    "reading_table",
     "suffix_gaps",
+    "verdict_problems",
 ]
 
 #: A label: a number in parentheses ending in a digit (``(7)``, ``(a.15)``), a letter or not, ", as printed" or not.
@@ -150,6 +153,14 @@ def label_problems(items: list[Any]) -> list[str]:
             f"{item.source}: {item.id}: the label {head}{found}) skips {head}{missing}): the letters after "
             f"{number} run a, b, c, ... without a gap; did you mean {head}{missing})?"
         )
+    for item in (i for i in items if i.label and i.expect not in (None, "DEFINED")):
+        if not (item.as_printed and item.expect == "REFUTED"):
+            out.append(
+                f"{item.source}: {item.id} carries the paper's label {item.label} but expect={item.expect!r}: a paper "
+                "label names a statement the notes check as it reads; keep a statement the paper prints wrong with "
+                "as_printed=True and a label ', as printed' beside its correction, and give a witness refuted on "
+                "purpose (expect=) no label"
+            )
     by_id = {i.id: i for i in items}
     for item in (i for i in items if i.id in parsed):
         label = parsed[item.id]
@@ -248,3 +259,63 @@ def reading_problems(items: dict[str, Any], rows: list[dict[str, Any]], table: s
                 "a correction is of the same sentence of the paper; name both in its row"
             )
     return out
+
+
+def reading_table(package: str) -> Path | None:
+    """Return the reading table beside the content package's ``__init__.py``, or None when it has none."""
+    import importlib
+
+    root = importlib.import_module(package)
+    table = Path(str(root.__file__)).parent / READING_FILE if getattr(root, "__file__", None) else None
+    return table if table is not None and table.is_file() else None
+
+
+def _is_witness(item: Any) -> bool:
+    """Say whether ``item`` is a claim refuted on purpose: no paper label, not as printed, ``expect="REFUTED"``."""
+    return not item.label and not item.as_printed and item.expect == "REFUTED"
+
+
+def verdict_problems(
+    items: dict[str, Any], rows: list[dict[str, Any]], verdicts: dict[str, str], table: str
+) -> list[str]:
+    """Return the reading table's rows whose status the computed verdicts contradict, each at its line.
+
+    A row with status ``checked`` says the paper's sentence holds as printed: every
+    item it names must be PROVED (or DEFINED); the one exception is a witness
+    refuted on purpose (:func:`_is_witness`), which shows a hypothesis is needed.
+    In any row, a labelled statement that is not kept as printed must be PROVED:
+    a paper number on a refuted claim says the paper is wrong with no correction.
+    ``verdicts`` maps ids to the verdict words of this run (ids it lacks are skipped).
+    """
+    out = []
+    for row in rows:
+        where, status = f"{table}:{row.get('__line__', 0)}", row.get("status")
+        for id in (str(i) for i in row.get("ids") or []):
+            item, verdict = items.get(id), verdicts.get(id)
+            if item is None or verdict is None or verdict in ("PROVED", "DEFINED"):
+                continue
+            labelled = f", labelled {item.label}," if item.label else ""
+            if status == "checked" and not _is_witness(item):
+                out.append(
+                    f"{where}: the row at {row.get('at', '?')!r} has status checked, but {id}{labelled} "
+                    f"({item.source}) is {verdict}: a checked row names only statements that hold (status "
+                    "corrected names the statement kept as printed and its correction)"
+                )
+            elif item.label and not item.as_printed:
+                out.append(
+                    f"{where}: {id}{labelled} ({item.source}) is {verdict}: a paper label on a statement that "
+                    "does not hold; keep it as printed (as_printed=True, label ', as printed') beside its correction"
+                )
+    return out
+
+
+def package_verdict_problems(package: str, items: dict[str, Any], verdicts: dict[str, str]) -> list[str]:
+    """Return :func:`verdict_problems` for the reading table of ``package`` (none when it has no table)."""
+    table = reading_table(package)
+    if table is None:
+        return []
+    try:
+        name = str(table.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        name = str(table)
+    return verdict_problems(items, reading_rows(table), verdicts, name)
