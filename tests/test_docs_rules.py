@@ -335,3 +335,26 @@ def test_soundness_docs_rule_make_site_reads_the_strings_the_nav_and_included_fi
         error = _site(tmp_path, "# Tiny\n", monkeypatch, files={"en.yml": strings}, plugin=plugin)
         want = f"en.yml:{line}: 'refuted' is a verdict word"
     assert error is not None and want in error, error
+
+
+# -- issue 19, hole 27: words set as text inside inline math (a relation said in words) ---------------
+
+
+@pytest.mark.parametrize(
+    "fragment",
+    [
+        "\\det \\mathbf{R}_f \\text{ equal to } 2",  # the hostile's
+        "\\det \\mathbf{R}_f \\mbox{ is } 2",
+        "\\det \\mathbf{R}_f \\textrm{ equals } 2",
+        "g_f \\hbox{ at most } 1/2",
+        "a \\textit{ exceeds } b",
+    ],
+)
+def test_soundness_docs_rule_words_set_as_text_in_inline_math(ctx, fragment):
+    located(ctx, f"# T\n\nthe matrix has ${fragment}$ here.\n", 3, "inline math sets words as text")
+
+
+def test_words_in_math_are_what_mathjax_sets_as_text():
+    words = default_classes().words(["a \\text{ equal to } b", "\\mathbf{K}_f", "\\text{ }", "a \\mbox{ is } b"])
+    said = [[" ".join(text.split()) for _, text in found] for found in words]  # MathJax sets the spaces as U+00A0
+    assert said == [["equal to"], [], [], ["is"]]

@@ -411,7 +411,17 @@ def _check_math(
     except TexClassError as exc:
         m = found[[_decoded(t) for t in tex].index(exc.tex)]
         raise RenderError(page, _line_at(text, m.start(), first_line), f"{exc} {where}") from None
-    for m, body, rels in zip(found, tex, relations, strict=True):
+    texts = classes.words(_decoded(t) for t in tex)
+    for m, body, rels, words_set in zip(found, tex, relations, texts, strict=True):
+        if words_set:
+            typed, said = words_set[0]
+            at = max(body.find(typed), 0) if typed else 0
+            what = f"inline math sets words as text ({typed or said!r}, in {m.group(0)!r}) {where}"
+            advice = (
+                "inline math only names symbols: write the words outside the formula, "
+                "and state a relation as a checked claim"
+            )
+            problems.append((m.start(1 if m.group(1) is not None else 2) + at, f"{what}; {advice}"))
         rels = [(typed, c) for typed, c in rels if typed or _is_sign(c)]
         if rels:
             typed, c = rels[0]

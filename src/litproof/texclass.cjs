@@ -1,13 +1,15 @@
 // Ask MathJax 4's TeX input which atoms of a formula are relations (TeX's class REL).
 // Usage: node texclass.cjs NODE_MODULES_DIR
 // Reads one JSON object per line and writes one per line back, in order:
-//   {"id": ..., "tex": "a \\le b"}  ->  {"id": ..., "rel": [["\\le", "≤"], ...]}  or  {"id": ..., "error": ...}
+//   {"id": ..., "tex": "a \\le b"}  ->  {"id": ..., "rel": [["\\le", "≤"], ...], "words": [...]}  or  {"id": ..., "error": ...}
 //   {"id": ..., "chars": "=:→a"}    ->  {"id": ..., "rel": "=:→"}
 // A formula's relations are its nodes whose texClass is REL, after MathJax's own parse: the
 // macro tables of every TeX package it loads and its operator dictionary decide, not a list
 // kept here. Each is reported as the TeX that made it (its data-latex) and its text. Text
 // inside the formula (\text, \unicode) is also read character by character: a character of
 // it is reported, as ["", c], when that character alone, as math, would be a relation.
+// "words" lists, as [tex, text], each text node (mtext, from \text, \mbox, \hbox, \textrm, ...) that
+// holds a letter: words set inside a formula, which the docs rule keeps out of inline math.
 // The first line written is {"ready": true, "version": ...}, MathJax's version.
 const path = require('path');
 const readline = require('readline');
@@ -48,7 +50,7 @@ mathjax.init({
     if (node.texClass === REL && !isAccent(node)) {
       out.push([node.attributes.get('data-latex') || '', node.isToken ? node.getText() : '']);
     } else if (node.kind === 'mtext') {
-      texts.push(node.getText());
+      texts.push([node.attributes.get('data-latex') || '', node.getText()]);
     }
     for (const child of node.childNodes || []) if (child && typeof child === 'object') walk(child, out, texts);
     return out;
@@ -56,10 +58,10 @@ mathjax.init({
   const relations = async (tex) => {
     const texts = [];
     const out = walk(await parse(tex), [], texts);
-    for (const text of texts) {
+    for (const [, text] of texts) {
       for (const c of text) if (await charIsRelation(c)) out.push(['', c]);
     }
-    return out;
+    return {rel: out, words: texts.filter(([, text]) => /\p{L}/u.test(text))};
   };
   const answer = async (request) => {
     try {
@@ -68,7 +70,7 @@ mathjax.init({
         for (const c of request.chars) if (await charIsRelation(c)) rel.push(c);
         return {id: request.id, rel: rel.join('')};
       }
-      return {id: request.id, rel: await relations(request.tex)};
+      return {id: request.id, ...(await relations(request.tex))};
     } catch (e) {
       return {id: request.id, error: String(e.message || e)};
     }

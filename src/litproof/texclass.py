@@ -122,15 +122,27 @@ class TexClasses:
         todo = [f for f in dict.fromkeys(fragments) if f not in self._fragments]
         if todo:
             for tex, reply in zip(todo, self._ask([{"tex": f} for f in todo]), strict=True):
-                self._fragments[tex] = {"error": reply["error"]} if "error" in reply else reply["rel"]
+                self._fragments[tex] = (
+                    {"error": reply["error"]} if "error" in reply else {"rel": reply["rel"], "words": reply["words"]}
+                )
             self.save()
         out = []
         for tex in fragments:
             known = self._fragments[tex]
-            if isinstance(known, dict):
+            if "error" in known:
                 raise TexClassError(tex, known["error"])
-            out.append([(a, b) for a, b in known])
+            out.append([(a, b) for a, b in known["rel"]])
         return out
+
+    def words(self, fragments: Iterable[str]) -> list[list[tuple[str, str]]]:
+        r"""Return, for each TeX fragment, the words it sets as text, as ``(tex, text)``: ``(r"\text{ is }", " is ")``.
+
+        A text node (``\text``, ``\mbox``, ``\textrm``, ...: MathJax's ``mtext``) is
+        reported when it holds a letter. Call :meth:`relations` on the same fragments first.
+        """
+        fragments = list(fragments)
+        self.relations(fragments)
+        return [[(a, b) for a, b in self._fragments[tex]["words"]] for tex in fragments]
 
     def relation_chars(self, text: str) -> set[str]:
         """Return the characters of ``text`` that MathJax sets as a relation when each stands alone as math."""
