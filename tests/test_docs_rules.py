@@ -358,3 +358,47 @@ def test_words_in_math_are_what_mathjax_sets_as_text():
     words = default_classes().words(["a \\text{ equal to } b", "\\mathbf{K}_f", "\\text{ }", "a \\mbox{ is } b"])
     said = [[" ".join(text.split()) for _, text in found] for found in words]  # MathJax sets the spaces as U+00A0
     assert said == [["equal to"], [], [], ["is"]]
+
+
+# -- issue 19, hole 29: an equation number typed in a heading or the prose ------------------------------
+
+NUMBERED_PAGE = (
+    "# T\n\n## Commuting: eq. {head}\n\nThe sum {prose} commutes.\n\n```claim\neq-1-u\n```\n\n## Next\n\nText.\n"
+)
+
+
+def test_typed_numbers_that_are_the_labels_pass(ctx):
+    render_page(NUMBERED_PAGE.format(head="(1)", prose="of (5)"), ctx)
+
+
+@pytest.mark.parametrize(
+    ("head", "prose", "line", "what"),
+    [
+        (
+            "(5)",
+            "of (1)",
+            3,
+            "the heading types the equation number (5), but its section (lines 3-10) shows eq-1-u (1)",
+        ),
+        ("(1)", "of (6)", 5, "the words type the equation number (6), which no item is labelled with"),
+    ],
+)
+def test_soundness_docs_rule_a_typed_equation_number_off_its_claim(ctx, head, prose, line, what):
+    located(ctx, NUMBERED_PAGE.format(head=head, prose=prose), line, what)
+
+
+def test_soundness_docs_rule_a_heading_number_of_the_next_section(ctx):
+    page = "# T\n\n## Commuting (5)\n\n```claim\neq-1-u\n```\n\n## Chain\n\n```claim\nchain\n```\n"
+    located(ctx, page, 3, "the heading types the equation number (5), but its section (lines 3-8) shows eq-1-u (1)")
+
+
+def test_every_chapter_types_only_numbers_its_claims_carry():
+    from litproof.render import check_typed_numbers
+    from litproof.settings import Settings
+
+    library = Settings.load(DOCS.parent).library()
+    for page in chapters():
+        try:
+            check_typed_numbers(page.read_text(encoding="utf-8"), page.name, library)
+        except RenderError as exc:
+            pytest.fail(str(exc))

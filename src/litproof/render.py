@@ -42,6 +42,7 @@ from sympy import Basic
 
 from .checker import Result, Verdict, expected_verdict
 from .items import Claim, Definition, Derivation, Figure, Item, Library, Relation
+from .numbering import parse_label
 from .printing import RELATIONS, paper_latex, relation_latex
 from .texclass import TexClassError, TexClasses, default_classes
 from .verdict_words import key_of, word
@@ -1111,10 +1112,68 @@ _render_block = render_block
 # -- pages ---------------------------------------------------------------------------
 
 
+_HEADING = re.compile(r"^[ \t]{0,3}(#{1,6})[ \t]+(.*)$")
+#: an equation number typed in the words: ``(7)``, ``(16a)``, ``(a.15)`` (at most three digits: ``(2004)`` is a year)
+TYPED_NUMBER = re.compile(r"(?<![\w(])\((?:[a-z]\.)?\d{1,3}[a-z]?\)")
+
+
+def _numbers_of(label: str | None) -> set[str]:
+    """Return the numbers a label answers to: ``(16a), as printed`` answers to ``(16a)`` and ``(16)``."""
+    parsed = parse_label(label) if label else None
+    if parsed is None:
+        return set()
+    return {parsed.number, parsed.number[:-1] + parsed.letter + ")"}
+
+
+def check_typed_numbers(markdown: str, page: str, library: Library, fences: list[Fence] | None = None) -> None:
+    """Hold the equation numbers typed in a page's words to the labels of the items they name.
+
+    A number typed in a heading, ``## Equal up to a factor: eq. (8)``, must be the
+    label (or a label's number) of an item a block shows in that heading's section,
+    up to the next heading of its level or above. A number typed in the prose must
+    be one the content labels at all: the paper's numbering is a closed list.
+    Numbers inside code, math, fences and claim links are not typed words (a claim
+    link's text is held to its item's label where it is rewritten).
+    """
+    fences = scan_fences(markdown) if fences is None else fences
+    text = prose_of(markdown, fences)
+    text = INLINE.sub(lambda m: _blank(m.group(0)), text)
+    text = LINK.sub(lambda m: _blank(m.group(0)), text)
+    lines = text.split("\n")
+    known: set[str] = set().union(*(_numbers_of(i.label) for i in library))
+    headings = [(n, len(m.group(1))) for n, t in enumerate(lines, 1) if (m := _HEADING.match(t))]
+    shown = scan_blocks(markdown)
+    for n, words in enumerate(lines, 1):
+        for m in TYPED_NUMBER.finditer(words):
+            number = m.group(0)
+            level = next((lv for h, lv in headings if h == n), None)
+            if level is None:
+                if number not in known:
+                    raise RenderError(
+                        page,
+                        n,
+                        f"the words type the equation number {number}, which no item is labelled with; "
+                        "the paper's numbers are the labels of the content (write [](claim:ID) to print one)",
+                    )
+                continue
+            end = next((h for h, lv in headings if h > n and lv <= level), len(lines) + 1)
+            items = [library.items[i] for _, i, line in shown if n < line < end and i in library.items]
+            if not any(number in _numbers_of(i.label) for i in items):
+                labels = ", ".join(f"{i.id} {i.label}" for i in items if i.label) or "no numbered item"
+                raise RenderError(
+                    page,
+                    n,
+                    f"the heading types the equation number {number}, but its section "
+                    f"(lines {n}-{end - 1}) shows {labels}; a heading's number is the label of a claim it shows",
+                )
+
+
 def prepare_page(markdown: str, ctx: PageContext, fences: list[Fence] | None = None) -> str:
     """Apply the docs rule and rewrite claim links; the blocks stay fences for Markdown to hand over."""
     fences = scan_fences(markdown) if fences is None else fences
     check_prose(markdown, ctx.page, fences, ctx.classes, words=not ctx.generated)
+    if not ctx.generated:
+        check_typed_numbers(markdown, ctx.page, ctx.library, fences)
     inside = {n for f in fences for n in range(f.start, f.end + 1)}
     lines = markdown.split("\n")
     for n, text in enumerate(lines, start=1):
