@@ -317,6 +317,7 @@ def document() -> dict:
         cams = []
         for spec, cam in zip(pair.cameras, v["cameras"], strict=True):
             entry = {"quaternion": [_exact(R_(x)) for x in spec.quaternion], "width": spec.width, "height": spec.height}
+            entry["centred"] = spec.principal is None
             for key in ("R", "t", "K", "A", "K_pixels", "Q"):
                 entry[key] = _matrix(cam[key], _exact)
             entry["tvec"] = _matrix(-cam["R"] * cam["t"], _exact)
@@ -341,6 +342,11 @@ def document() -> dict:
         "conventions": {
             "constraint": "x2^T F x1 = 0, as OpenCV findFundamentalMat(pts1, pts2)",
             "F": "centred coordinates: F = [Q2 (t1 - t2)]x Q2 Q1^-1 with Q = K R",
+            "pixels": "x = N u + c_x, y = N v + c_y, with N the image width in pixels for both; A = (N, 0, c_x; 0, N, c_y; 0, 0, 1); "
+            "a centred sensor (centred: true) has c_x = (N - 1)/2, c_y = (H - 1)/2, H the height in pixels: OpenCV puts pixel "
+            "centres at integers",
+            "relative": "the relative pose from camera 1 to camera 2: R = R2 R1^T, t = R2 (t1 - t2); E = [t]x R, and F = det(K2) "
+            "K2^-T E K1^-1 (the site's F is det(K2) times the textbook form)",
             "F_pixels": "A2^-T F A1^-1, pixels x = N u + c_x, y = N v + c_y, rows downward (A maps centred coordinates to pixels); "
             "the site's formula applied to the pixel cameras, [P2_pixels (c1; 1)]x Q2_pixels Q1_pixels^-1, is det(A2) F_pixels",
             "camera": "quaternion (w, x, y, z), not normalised: R is the transpose of its rotation matrix, so R has rows i, j, k "

@@ -198,6 +198,12 @@ def test_the_file_states_the_conventions_this_test_checks():
         ("epipoles", "e2 = Q2 (t1 - t2)"),
         ("constraint", "x2^T F x1 = 0"),
         ("distances", "squared"),
+        ("pixels", "N the image width in pixels for both"),
+        ("pixels", "A = (N, 0, c_x; 0, N, c_y; 0, 0, 1)"),
+        ("pixels", "c_x = (N - 1)/2, c_y = (H - 1)/2"),
+        ("relative", "R = R2 R1^T, t = R2 (t1 - t2)"),
+        ("relative", "E = [t]x R"),
+        ("relative", "F = det(K2) K2^-T E K1^-1"),
     ):
         found.true(f"conventions.{key}", words in stated.get(key, ""), f"does not state {words!r}: {stated.get(key)!r}")
     found.close()
@@ -232,6 +238,41 @@ def test_cameras_are_built_as_the_conventions_state():
                 compare(found, at("K_pixels"), spec["K_pixels"], cam["A"] @ cam["K"], "K_pixels = A K")
                 expected_P = cam["K_pixels"] @ np.column_stack([R, cam["tvec"]])
                 compare(found, at("P_pixels"), spec["P_pixels"], expected_P, "K_pixels (R | tvec)")
+    found.close()
+
+
+def test_the_pixel_maps_follow_the_sensor_sizes():
+    """A = (N, 0, c_x; 0, N, c_y; 0, 0, 1), N the width; a centred sensor's c is ((N - 1)/2, (H - 1)/2)."""
+    found = Findings()
+    half = Fraction(1, 2)
+    for n, pair in enumerate(PAIRS):
+        with found.reading(where(n)):
+            for f, (cam, spec) in enumerate(zip(cameras(n), pair["cameras"], strict=True)):
+                at, A = where(n, "cameras", f, "A"), cam["A"]
+                N, H = Fraction(spec["width"]), Fraction(spec["height"])
+                c = (A[0, 2], A[1, 2])
+                expected = np.array([[N, 0, c[0]], [0, N, c[1]], [0, 0, 1]], dtype=object) * Fraction(1)
+                compare(found, at, spec["A"], expected, "A = (N, 0, c_x; 0, N, c_y; 0, 0, 1), N the width")
+                if spec["centred"] is True:
+                    found.equal(at + "[0][2]", c[0], (N - 1) / 2, "a centred sensor: c_x = (N - 1)/2")
+                    found.equal(at + "[1][2]", c[1], (H - 1) / 2, "a centred sensor: c_y = (H - 1)/2")
+                else:
+                    found.true(at, spec["centred"] is False, f"centred is {spec['centred']!r}, not true or false")
+                    inside = -half <= c[0] <= N - half and -half <= c[1] <= H - half
+                    found.true(at, inside and c != ((N - 1) / 2, (H - 1) / 2), f"an off-centre c = {c} on {N} x {H}")
+    found.close()
+
+
+def test_the_relative_pose_and_the_essential_matrix_give_the_published_F():
+    """R = R2 R1^T, t = R2 (t1 - t2), E = [t]x R: F = det(K2) K2^-T E K1^-1, exactly."""
+    found = Findings()
+    for n, pair in enumerate(PAIRS):
+        with found.reading(where(n)):
+            c1, c2 = cameras(n)
+            R, t = c2["R"] @ c1["R"].T, c2["R"] @ (c1["t"] - c2["t"])
+            E = cross_matrix(t) @ R
+            F = det3(c2["K"]) * inverse(c2["K"]).T @ E @ inverse(c1["K"])
+            compare(found, where(n, "F"), pair["F"], F, "det(K2) K2^-T [R2 (t1 - t2)]x R2 R1^T K1^-1")
     found.close()
 
 
