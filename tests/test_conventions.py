@@ -276,6 +276,32 @@ def test_the_relative_pose_and_the_essential_matrix_give_the_published_F():
     found.close()
 
 
+TABLE_SPAN = re.compile(r"`([^`]*=[^`]*)`")
+
+
+def test_the_implementers_table_types_only_the_conventions_the_file_states():
+    """Every formula of the page's conventions table is one the vectors' conventions state, which the tests above
+    check against every published number: a formula typed in the table alone is checked by nothing."""
+    page = ROOT / "docs" / "implementers.md"
+    stated = " ".join(" ".join(DOC["conventions"].values()).split())
+    lines = page.read_text(encoding="utf-8").splitlines()
+    start = lines.index("## The conventions at a glance")
+    found = Findings(file="docs/implementers.md")
+    for n, line in enumerate(lines[start:], start + 1):
+        if n > start + 2 and not line.startswith("|"):
+            break
+        answer = line.split("|")[2] if line.count("|") > 3 else ""
+        for m in TABLE_SPAN.finditer(answer):
+            formula = " ".join(m.group(1).split())
+            whole = re.compile(r"(?<![\w^/()\[\]-])" + re.escape(formula) + r"(?![\w^/()\[\]-])")  # not a part of one
+            found.true(
+                f"docs/implementers.md:{n}",
+                whole.search(stated) is not None,
+                f"the table types `{formula}`, which the conventions of {JSON.name} do not state",
+            )
+    found.close()
+
+
 def test_scene_points_project_through_the_published_cameras_to_the_published_pixels():
     found = Findings()
     for n, pair in enumerate(PAIRS):
