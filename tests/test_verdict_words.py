@@ -142,3 +142,43 @@ def test_a_badge_prints_the_table_word_whatever_the_strings_say(tmp_path):
     out, _ = render_page("```claim\ngood\n```\n\n```claim\nbad\n```\n", ctx)
     badges = re.findall(r'<span class="lp-badge lp-badge-(\w+)">([^<]*)</span>', out)
     assert badges == [("proved", "PROVED"), ("refuted", "REFUTED · as printed")], badges
+
+
+# -- issue 19, hole 33: a sentence that states a verdict is held to it, as the badge words are -----------
+
+
+@pytest.mark.parametrize(
+    ("key", "new", "what"),
+    [
+        (  # the hostile tester's: every refuted claim's drawer says it was proved
+            "checked_refuted",
+            "The checker proved it exactly, in {seconds} s; the point shown above is only an illustration.",
+            "is printed for the verdict REFUTED but does not say so",
+        ),
+        (
+            "checked_refuted",
+            "The checker refuted it in {seconds} s, but the statement holds in general.",
+            "is printed for the verdict REFUTED but says 'holds', which states the verdict PROVED",
+        ),
+        (
+            "checked",
+            "The checker found a counterexample in {seconds} s.",
+            "is printed for the verdict PROVED but does not say so",
+        ),
+        (
+            "checked_by",
+            "The checker proved it by {method} in {seconds} s, though the case remains undecided.",
+            "says 'undecided', which states the verdict UNKNOWN",
+        ),
+    ],
+)
+def test_soundness_verdict_words_a_sentence_that_states_another_verdict_is_located(tmp_path, key, new, what):
+    def edit(text):
+        old = next(t for t in text.splitlines() if t.startswith(f"{key}:"))
+        return text.replace(old, f'{key}: "{new}"'), key
+
+    path, line = planted_strings(tmp_path, edit)
+    with pytest.raises(PluginError) as info:
+        load_strings(path)
+    message = str(info.value)
+    assert f"en.yml:{line}: " in message and what in message, message

@@ -30,6 +30,7 @@ Examples
 from __future__ import annotations
 
 import ast
+import re
 import unicodedata
 from collections.abc import Mapping
 from pathlib import Path
@@ -38,7 +39,9 @@ from .verdict import Verdict
 
 __all__ = [
     "KEYS",
+    "SENTENCES_OF",
     "STRINGS_OF",
+    "VERBS",
     "WORDS",
     "VerdictWordsError",
     "bare",
@@ -74,6 +77,23 @@ WORDS: dict[str, dict[str, str]] = {
 STRINGS_OF: dict[str, tuple[str, ...]] = {
     "cat_proved": ("proved",),
     "cat_printed": ("refuted", "as_printed"),
+}
+
+#: Strings that say what the checker decided, and the verdict each is printed for: each must say that verdict
+#: (one of its VERBS) and no other (none of another verdict's), so an edit of the prose cannot contradict a badge.
+SENTENCES_OF: dict[str, str] = {
+    "checked": "proved",
+    "checked_by": "proved",
+    "checked_refuted": "refuted",
+}
+
+#: By language, the word stems that state each verdict in a sentence: a word of the sentence that starts with one.
+VERBS: dict[str, dict[str, tuple[str, ...]]] = {
+    "en": {
+        "proved": ("prov", "proof", "hold", "true", "verif", "confirm", "establish", "valid", "correct", "right"),
+        "refuted": ("refut", "disprov", "false", "fail", "wrong", "counterexampl", "incorrect", "invalid", "untrue"),
+        "unknown": ("undecid", "unknown", "undetermin", "inconclusiv", "unsettl", "open"),
+    },
 }
 
 SOURCE = Path(__file__)
@@ -192,6 +212,8 @@ def check_strings(strings: Mapping[str, object], path: str, lines: Mapping[str, 
                     f"the string {key!r} is {text!r}; it names a verdict and must read {want!r}",
                 )
             continue
+        if key in SENTENCES_OF:
+            _check_sentence(key, text, SENTENCES_OF[key], path, lines.get(key, 0), language)
         for k, w in table.items():
             if k != "as_printed" and w in text:
                 raise VerdictWordsError(
@@ -199,3 +221,34 @@ def check_strings(strings: Mapping[str, object], path: str, lines: Mapping[str, 
                     lines.get(key, 0),
                     f"the string {key!r} holds {w!r}, the badge word of {KEYS[k]}: words may not pass for a badge",
                 )
+
+
+def _stated(text: str, stems: tuple[str, ...]) -> list[str]:
+    """Return the words of ``text`` (case folded) that start with one of ``stems``."""
+    words = re.findall(r"[^\W\d_]+", unicodedata.normalize("NFKC", text).casefold())
+    return [w for w in words if w.startswith(stems)]
+
+
+def _check_sentence(key: str, text: str, verdict: str, path: str, line: int, language: str) -> None:
+    """Refuse a sentence printed for ``verdict`` that does not say it, or says another verdict."""
+    verbs = VERBS.get(language)
+    if verbs is None:
+        raise VerdictWordsError(
+            path, line, f"no verdict verbs for the language {language!r} (litproof.verdict_words.VERBS)"
+        )
+    if not _stated(text, verbs[verdict]):
+        raise VerdictWordsError(
+            path,
+            line,
+            f"the string {key!r} is printed for {KEYS[verdict]} but does not say so ({text!r}); "
+            f"say it with one of {', '.join(verbs[verdict])}...",
+        )
+    for other, stems in verbs.items():
+        said = _stated(text, stems) if other != verdict else []
+        if said:
+            raise VerdictWordsError(
+                path,
+                line,
+                f"the string {key!r} is printed for {KEYS[verdict]} but says {said[0]!r}, which states "
+                f"{KEYS[other]}: a sentence may not contradict the badge beside it",
+            )
