@@ -39,7 +39,7 @@ LAYERS: list[set[str]] = [
     {"litproof.errata", "litproof.ledger"},
     {"litproof.graph"},
     {"litproof.generated"},
-    {"litproof.pdf", "litproof.words", "litproof.scaffold"},
+    {"litproof.pdf", "litproof.words", "litproof.scaffold", "litproof.sitecheck"},
     {"litproof.cli", "litproof.pytest_plugin", "litproof.mkdocs_plugin"},
     {"litproof", "litproof.__main__", "litproof.decide"},
 ]

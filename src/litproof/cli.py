@@ -39,6 +39,12 @@ def _parser() -> argparse.ArgumentParser:
     pdf.add_argument("--site", type=Path, default=Path("site"), help="the built site")
     pdf.add_argument("--out", type=Path, default=Path("build/notes.pdf"), help="where to write the PDF")
     pdf.add_argument(
+        "--report",
+        type=Path,
+        default=Path("build/report.json"),
+        help="the report the site was built with; every badge of the site is compared with it before printing",
+    )
+    pdf.add_argument(
         "--chromium",
         default=None,
         help="the browser to print with (default: $LITPROOF_CHROMIUM, else chromium-headless-shell, else chromium)",
@@ -68,10 +74,18 @@ def _pdf(args: argparse.Namespace) -> int:
     import shutil
 
     from .pdf import build_pdf, load_chapters
+    from .sitecheck import site_problems
     from .words import load_strings
 
     _, config = load_chapters(args.config, args.site)
     options = config["plugins"]["litproof"].config
+    wrong = site_problems(args.site, args.report, options.language)
+    if wrong:
+        for line in wrong[:20]:
+            print(f"litproof: {line}", file=sys.stderr)
+        more = f" ({len(wrong) - 20} more)" if len(wrong) > 20 else ""
+        print(f"litproof pdf: {args.site} disagrees with {args.report}{more}; rebuild it: make site", file=sys.stderr)
+        return 2
     strings = load_strings(options.strings, options.language)
     remember = Settings.load(Path.cwd(), config_file=args.config).pdf_pages
     result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium, remember=remember)
