@@ -207,3 +207,69 @@ def test_named_leaves_survive_sympy_rebuilds():
     assert m.func(*m.args) == m and paper_latex(MatMul(m, m).doit()) == r"\mathbf{M}^{2}"
     assert target_of(components(m)) == m and target_of(Symbol("plain")) is None
     assert target_of(components(Matrix([[1], [2]]))) == ImmutableMatrix([[1], [2]])  # held immutable: it is hashed
+
+
+# -- issue 19, hole 40: every operation prints its operands where they stand ------------------------------
+
+
+def _operation_cases():
+    from sympy import symbols
+
+    from litproof.algebra import (
+        Adj,
+        IndexMatrix,
+        Inversions,
+        InversionsBy,
+        JacobianRank,
+        PermutationSum,
+        Rank,
+        Triple,
+    )
+
+    p, n, u = vector("op", r"\mathbf{p}"), vector("on", r"\mathbf{n}"), vector("ou", r"\bar{\mathbf{u}}")
+    M = matrix("oM", r"\mathbf{M}")
+    x, y = scalar("ox", "x"), scalar("oy", "y")
+    i, j, k = symbols("i j k", integer=True)
+    theta = Symbol(r"\theta")
+    # operation: (expression, its TeX written by hand: each operand in its own place, none alike)
+    return {
+        Cross: (Cross(p, n), r"\mathbf{p} \times \mathbf{n}"),
+        Dot: (Dot(p, n), r"\mathbf{p} \cdot \mathbf{n}"),
+        Skew: (Skew(p), r"\left[\mathbf{p}\right]_\times"),
+        HStack: (HStack(M, p), r"\left(\mathbf{M} \mid \mathbf{p}\right)"),
+        VStack: (VStack(p, 1), r"\begin{pmatrix} \mathbf{p} \\ 1 \end{pmatrix}"),
+        Shape: (Shape(M), r"\mathbf{M}"),
+        Dims: (Dims(3, 4), r"\mathbb{R}^{3 \times 4}"),
+        Triple: (Triple(p, n, u), r"\left(\mathbf{p}, \mathbf{n}, \bar{\mathbf{u}}\right)"),
+        Adj: (Adj(M), r"\operatorname{adj} \mathbf{M}"),
+        Rank: (Rank(M), r"\operatorname{rank} \mathbf{M}"),
+        JacobianRank: (
+            JacobianRank(VStack(x * y, y), (x, y), (1, 2), theta),
+            r"\operatorname{rank} \left.\frac{\partial\, \begin{pmatrix} x y \\ y \end{pmatrix}}"
+            r"{\partial \theta}\right|_{\theta_0}",
+        ),
+        Inversions: (Inversions(i, j, k), "N(i, j, k)"),
+        InversionsBy: (InversionsBy(i, j, k), "N_{i}(j, k)"),
+        PermutationSum: (PermutationSum(i - j, (i, j)), r"\sum_{(i j)} \left(i - j\right)"),
+        IndexMatrix: (IndexMatrix(LeviCivita(i, j, k) * j, i, k), r"\left(j e_{ijk}\right)_{ik}"),
+    }
+
+
+def test_soundness_every_operation_prints_its_operands_in_their_places():
+    import inspect
+
+    from litproof.algebra import OPERATIONS
+
+    cases = _operation_cases()
+    concrete = [c for c in OPERATIONS if not c.__name__.startswith("_")]
+    untested = [c.__name__ for c in concrete if c not in cases]
+    assert not untested, f"operations of litproof.algebra with no printing case here: {untested}"
+    wrong = []
+    for op, (expr, tex) in cases.items():
+        got = paper_latex(expr)
+        if got != tex:
+            line = inspect.getsourcelines(op._latex)[1] if "_latex" in vars(op) else inspect.getsourcelines(op)[1]
+            wrong.append(
+                f"src/litproof/algebra.py:{line} ({op.__name__}._latex): prints {got!r}, the paper writes {tex!r}"
+            )
+    assert not wrong, "\n".join(wrong)
