@@ -114,3 +114,41 @@ def test_the_walk_sees_a_planted_upward_import(tmp_path):
         assert "layer 1) imports litproof.checker" in str(info.value)
     finally:
         globals()["SRC"] = saved
+
+
+# -- issue 19, hole 54: the content imports litproof itself, never one of its modules ---------------------
+
+ROOT = SRC.parent
+CONTENT_FILES = sorted((ROOT / CONTENT).rglob("*.py")) + sorted((SRC / "litproof" / "template").rglob("*.py-tpl"))
+
+
+def content_imports(path: Path) -> list[str]:
+    """Return what ``path`` imports from litproof other than the package itself, each at its file:line."""
+    bad = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        names = [a.name for a in node.names] if isinstance(node, ast.Import) else []
+        if isinstance(node, ast.ImportFrom):
+            names = [node.module or ""] if not node.level else []
+        for name in names:
+            if name.startswith("litproof."):
+                bad.append(
+                    f"{path.relative_to(ROOT)}:{node.lineno}: the content imports {name}, a module of the engine; "
+                    "import from litproof itself (from litproof import ...), whose names are the public API"
+                )
+    return bad
+
+
+@pytest.mark.parametrize("path", CONTENT_FILES, ids=lambda p: p.name)
+def test_the_content_imports_only_the_package(path):
+    bad = content_imports(path)
+    assert not bad, "\n".join(bad)
+
+
+def test_soundness_a_content_import_of_an_engine_module_is_located(tmp_path):
+    chapter = tmp_path / "ch.py"
+    chapter.write_text("from litproof import Chapter\nfrom litproof.algebra import Cross\nimport litproof.items\n")
+    globals()["ROOT"], saved = tmp_path, ROOT
+    try:
+        assert [line.split(": ")[0] for line in content_imports(chapter)] == ["ch.py:2", "ch.py:3"]
+    finally:
+        globals()["ROOT"] = saved
