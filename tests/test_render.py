@@ -213,3 +213,34 @@ def test_values_print_as_maths_never_as_python():
     assert _group_entries(Library([ch]), {names[0]: "1", names[1]: "2", names[2]: "3"}) == [
         (r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")
     ]
+
+
+# -- issue 19, hole 56: every badge and mark a page renders says its item's verdict -----------------------
+
+
+def test_soundness_every_badge_and_mark_says_its_verdict(tmp_path):
+    """Proved, refuted as printed, refuted on purpose (a witness), unknown, a definition and a derivation's
+    steps: each block's badge class and word, and each step's mark, are compared with the run's verdicts."""
+    from litproof.render import anchor
+    from litproof.sitecheck import html_problems
+
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("wa", "a"), x + y, name="a_def")
+    ch.claim("good", eq(a, y + x), name="a_comm")
+    ch.claim("printed", eq(a, 2 * x), name="a_wrong", as_printed=True, corrects="good")
+    ch.claim("witness", eq(a, 3 * x), name="a_witness", expect="REFUTED")
+    ch.claim("open", eq(a / (x - x + y), (x + y) / y), name="a_open", expect="UNKNOWN")
+    ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="commute")], name="a_chain")
+    steps = [Step(x + y, by=("def-a",)), Step(2 * x + y, rule="a slip")]
+    ch.derivation("slip", a, steps, name="a_slip", as_printed=True, corrects="chain")
+    lib = Library([ch])
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    ids = ["def-a", "good", "printed", "witness", "open", "chain", "slip"]
+    assert {results[i].verdict.value for i in ids} == {"DEFINED", "PROVED", "REFUTED", "UNKNOWN"}
+    page = "# T\n\n" + "".join(f"```claim\n{i}\n```\n\n" for i in ids)
+    html, _ = render_page(page, PageContext(lib, results, STRINGS, "page.md"))
+    verdicts = {anchor(i): r.verdict for i, r in results.items()}
+    entries = {anchor(i): {"id": i, "as_printed": lib[i.split("/")[0]].as_printed} for i in results}
+    assert html.count("lp-badge lp-badge-") == len(ids) and html.count("lp-mark lp-mark-") == 4
+    problems = html_problems(html, "page.md", verdicts, entries)
+    assert not problems, "\n".join(problems)

@@ -23,7 +23,7 @@ from .render import anchor
 from .verdict import Verdict
 from .verdict_words import WORDS, bare, key_of, word
 
-__all__ = ["site_problems"]
+__all__ = ["html_problems", "site_problems"]
 
 _ITEM = re.compile(r'<div class="lp-item lp-(?P<kind>[\w-]+) lp-status-(?P<status>\w+)" id="(?P<anchor>[^"]+)"')
 _BADGE = re.compile(r'<span class="lp-badge lp-badge-(?P<cls>\w+)">(?P<word>[^<]*)</span>')
@@ -43,7 +43,16 @@ def _verdicts(report: Path) -> tuple[dict[str, Verdict], dict[str, dict[str, Any
 def _page_problems(
     page: Path, where: str, verdicts: dict[str, Verdict], entries: dict[str, Any], language: str
 ) -> list[str]:
-    text = page.read_text(encoding="utf-8")
+    return html_problems(page.read_text(encoding="utf-8"), where, verdicts, entries, language)
+
+
+def html_problems(
+    text: str, where: str, verdicts: dict[str, Verdict], entries: dict[str, Any], language: str = "en"
+) -> list[str]:
+    """Return each badge, status and step mark of one page's HTML that the verdicts contradict, at ``where``:line.
+
+    ``verdicts`` and ``entries`` are keyed by page anchor; an entry has the item's ``id`` and ``as_printed``.
+    """
     out = []
     items = list(_ITEM.finditer(text))
     for n, m in enumerate(items):
