@@ -293,15 +293,17 @@ def test_soundness_docs_rule_relation_in_an_included_file(tmp_path):
         check_snippets(page, tmp_path)
 
 
-def test_mathjax_is_asked_once_per_fragment_and_version(tmp_path):
+def test_mathjax_is_asked_once_per_fragment_and_process(tmp_path):
     cache = tmp_path / "texclass.json"
     first = TexClasses(default_classes().node_modules, cache)
     assert first.relations(["a \\asymp b", "\\mathbf{K}"]) == [[("\\asymp", "≍")], []]
     assert first.relation_chars("a≤b") == {"≤"}
+    assert first.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and first.started == 1
     first.close()
-    again = TexClasses(default_classes().node_modules, cache)
+    again = TexClasses(default_classes().node_modules, cache)  # a cached answer is confirmed before it is used
     assert again.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and again.relation_chars("≤") == {"≤"}
-    assert again.started == 0, "a cached fragment started MathJax"
+    assert again.started == 1 and again.rejected == []
+    again.close()
     data = json.loads(cache.read_text(encoding="utf-8"))
     cache.write_text(json.dumps(data | {"engine": "another MathJax"}), encoding="utf-8")
     other = TexClasses(default_classes().node_modules, cache)
@@ -402,3 +404,41 @@ def test_every_chapter_types_only_numbers_its_claims_carry():
             check_typed_numbers(page.read_text(encoding="utf-8"), page.name, library)
         except RenderError as exc:
             pytest.fail(str(exc))
+
+
+# -- issue 19, hole 41: the class cache is confirmed, never trusted ----------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("forge", "fragment", "what"),
+    [
+        (  # the hostile tester's: '=' is no relation, and the fragment has none
+            lambda data: (
+                data["chars"].update({"=": False})
+                or data["fragments"].update({"\\det \\mathbf{R}_f = 2": {"rel": [], "words": []}})
+            ),
+            "\\det \\mathbf{R}_f = 2",
+            "inline math states a relation ('=', TeX class REL",
+        ),
+        (  # mine: words set as text, forged away
+            lambda data: data["fragments"].update({"a \\text{ equal to } b": {"rel": [], "words": []}}),
+            "a \\text{ equal to } b",
+            "inline math sets words as text",
+        ),
+    ],
+)
+def test_soundness_docs_rule_a_forged_class_cache_hides_nothing(tmp_path, forge, fragment, what):
+    cache = tmp_path / "texclass.json"
+    first = TexClasses(default_classes().node_modules, cache)
+    first.relations([fragment])
+    first.relation_chars("=a")
+    first.close()
+    data = json.loads(cache.read_text(encoding="utf-8"))
+    forge(data)
+    cache.write_text(json.dumps(data), encoding="utf-8")
+    forged = TexClasses(default_classes().node_modules, cache)
+    with pytest.raises(RenderError) as info:
+        check_prose(f"# T\n\nthe matrix has ${fragment}$ here.\n", "page.md", classes=forged)
+    assert str(info.value).startswith("page.md:3: ") and what in str(info.value), str(info.value)
+    assert any(entry[0] == fragment for entry in forged.rejected), forged.rejected
+    forged.close()

@@ -406,6 +406,14 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if bad:
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
+        for what, cached, now in self.classes.rejected:
+            log.warning(
+                "litproof: %s: the TeX class cache said %r of %r, MathJax says %r; its answer was dropped",
+                self.classes.cache,
+                cached,
+                what,
+                now,
+            )
         self.classes.save()
 
     def on_shutdown(self) -> None:

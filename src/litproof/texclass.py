@@ -12,8 +12,12 @@ defined in the fragment, a character of the operator dictionary such as ``⩽``.
 It also says which single characters are relations as math, for the words
 around the fragments.
 
-Answers are kept in a JSON file keyed by the script and MathJax's version, so a
-build whose fragments were all seen before starts no node process.
+Answers are kept in a JSON file keyed by the script and MathJax's version, but
+an answer read from it is never used unconfirmed: each process asks MathJax
+again, once, for every fragment and character it needs (about 1 s for every
+fragment of the notes), and a cached answer MathJax contradicts is recorded in
+:attr:`TexClasses.rejected` (the plugin reports it). A forged entry ("``=`` is
+no relation") can therefore not hide a relation from the docs rule.
 
 Examples
 --------
@@ -63,6 +67,11 @@ class TexClasses:
         self._fragments: dict[str, Any] = {}
         self._chars: dict[str, bool] = {}
         self._dirty = False
+        #: what this process has asked MathJax itself; an answer read from the cache is re-asked before it is used
+        self._confirmed: set[str] = set()
+        self._confirmed_chars: set[str] = set()
+        #: the cached answers MathJax contradicted in this process: (what, the cache's answer, MathJax's)
+        self.rejected: list[tuple[str, Any, Any]] = []
         self._load()
 
     def _engine(self) -> str:
@@ -119,12 +128,17 @@ class TexClasses:
         a ``\text``), ``text`` the character it sets (empty for ``\mathrel{x}``).
         """
         fragments = list(fragments)
-        todo = [f for f in dict.fromkeys(fragments) if f not in self._fragments]
+        todo = [f for f in dict.fromkeys(fragments) if f not in self._confirmed]
         if todo:
             for tex, reply in zip(todo, self._ask([{"tex": f} for f in todo]), strict=True):
-                self._fragments[tex] = (
+                answer = (
                     {"error": reply["error"]} if "error" in reply else {"rel": reply["rel"], "words": reply["words"]}
                 )
+                cached = self._fragments.get(tex)
+                if cached is not None and cached != answer:
+                    self.rejected.append((tex, cached, answer))
+                self._fragments[tex] = answer
+                self._confirmed.add(tex)
             self.save()
         out = []
         for tex in fragments:
@@ -146,10 +160,14 @@ class TexClasses:
 
     def relation_chars(self, text: str) -> set[str]:
         """Return the characters of ``text`` that MathJax sets as a relation when each stands alone as math."""
-        todo = "".join(c for c in dict.fromkeys(text) if c not in self._chars)
+        todo = "".join(c for c in dict.fromkeys(text) if c not in self._confirmed_chars)
         if todo:
             rel = self._ask([{"chars": todo}])[0]["rel"]
-            self._chars.update({c: c in rel for c in todo})
+            for c in todo:
+                if c in self._chars and self._chars[c] != (c in rel):
+                    self.rejected.append((c, self._chars[c], c in rel))
+                self._chars[c] = c in rel
+            self._confirmed_chars.update(todo)
             self.save()
         return {c for c in text if self._chars[c]}
 
