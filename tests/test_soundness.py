@@ -944,6 +944,36 @@ STATUS_FAULTS = {
 }
 
 
+DEPARTED = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y, z = symbols("x y z", real=True)
+    c = Chapter("ch")
+    c.claim("sq", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square")
+    c.claim("sq-diff", eq((x - y) ** 2, x**2 - 2*x*y + y**2), name="square_of_difference")
+    c.claim("other", eq((z + 1) ** 2, z**2 + 2*z + 1), name="square_plus_one")
+    c.departure("dep-sq", title="Both squares", printed=None, used=None, why="The paper writes one.", uses=USES)
+"""
+
+
+@pytest.mark.parametrize(
+    ("uses", "message"),
+    [
+        ('("sq", "sq-diff")', None),
+        ('("sq", "other")', r"ch\.py:9: dep-sq uses sq \(.*ch\.py:6\), which shares no symbol, number or dependency"),
+        ('("sq", "sq-diff", "other")', r"ch\.py:9: dep-sq uses other \(.*ch\.py:8\)"),
+    ],
+)
+def test_soundness_a_departure_that_names_an_unrelated_claim_fails_make_verify(tmp_path, cli, uses, message):
+    package = "departed_" + re.sub(r"\W", "_", uses)
+    write_package(tmp_path, {f"{package}/__init__.py": "", f"{package}/ch.py": DEPARTED.replace("USES", uses)})
+    status, out, err = cli(tmp_path, package)
+    if message is None:
+        assert status == 0, out + err
+    else:
+        assert status == 1 and re.search(rf"{package}/{message}", err), out + err
+
+
 @pytest.mark.parametrize("fault", STATUS_FAULTS)
 def test_soundness_a_row_status_the_verdicts_contradict_fails_make_verify(tmp_path, cli, fault):
     """A row marked checked names only what holds (a witness refuted on purpose aside): said after the run."""

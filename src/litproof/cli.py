@@ -163,9 +163,12 @@ def _finish(
 
 def _status_problems(package: str, library: Library, results: dict[str, Result]) -> list[str]:
     """Return the reading table's rows whose status this run's verdicts contradict (none without a table)."""
-    from .numbering import package_verdict_problems
+    from .numbering import departure_problems, package_verdict_problems
 
-    return package_verdict_problems(package, library.items, {id: r.verdict.value for id, r in results.items()})
+    verdicts = {id: r.verdict.value for id, r in results.items()}
+    return departure_problems(library.items, library.direct_dependencies) + package_verdict_problems(
+        package, library.items, verdicts
+    )
 
 
 if __name__ == "__main__":

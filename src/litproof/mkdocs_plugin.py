@@ -45,7 +45,7 @@ from .generated import add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
 from .ledger import used_by
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
-from .numbering import package_verdict_problems
+from .numbering import departure_problems, package_verdict_problems
 from .pages import (
     add_search_entries,
     break_names_at_underscores,
@@ -263,7 +263,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
         verdicts = {id: r.verdict.value for id, r in self.results.items()}
-        contradicted = package_verdict_problems(self.config.package, self.library.items, verdicts)
+        contradicted = departure_problems(self.library.items, self.library.direct_dependencies)
+        contradicted += package_verdict_problems(self.config.package, self.library.items, verdicts)
         if contradicted:
             raise PluginError("litproof: " + "\n".join(contradicted))
         self.renderer = getattr(self, "renderer", None) or MathRenderer(

@@ -45,6 +45,7 @@ __all__ = [
     "LABEL_GRAMMAR",
     "READING_FILE",
     "Label",
+    "departure_problems",
     "label_problems",
     "package_verdict_problems",
     "parse_label",
@@ -319,3 +320,67 @@ def package_verdict_problems(package: str, items: dict[str, Any], verdicts: dict
     except ValueError:
         name = str(table)
     return verdict_problems(items, reading_rows(table), verdicts, name)
+
+
+def _leaves(item: Any) -> set[Any]:
+    """Return the free symbols of what ``item`` states: its statement, expression, steps, printed and used forms."""
+    out: set[Any] = set()
+    for attr in ("statement", "expr", "printed", "used", "start", "symbol"):
+        value = getattr(item, attr, None)
+        for part in (getattr(value, "lhs", None), getattr(value, "rhs", None), value):
+            out |= set(getattr(part, "free_symbols", ()) or ())
+    for step in getattr(item, "steps", ()) or ():
+        out |= set(getattr(step.expr, "free_symbols", ()) or ())
+    return out
+
+
+def departure_problems(items: dict[str, Any], dependencies: Any) -> list[str]:
+    """Return each id of a departure's ``uses`` that is about something else, at the departure's file and line.
+
+    The items a departure names must be about the statement it departs from. Of
+    its uses that state something symbolic, each must share a symbol with the
+    departure's printed or used form, or be related to another such use: share a
+    symbol with it, carry a label of the same number, or depend on it (or it on
+    this one) through ``dependencies(id)``, the ids an item uses directly. A
+    departure with one symbolic use, or whose uses state numbers only, is not
+    judged. ``items`` maps ids to items; departures are those whose ``kind`` is
+    ``departure``.
+    """
+
+    def closure(id: str) -> set[str]:
+        seen: set[str] = set()
+        todo = [id]
+        while todo:
+            for d in dependencies(items[todo.pop()]):
+                if d not in seen and d in items:
+                    seen.add(d)
+                    todo.append(d)
+        return seen
+
+    def number(id: str) -> str | None:
+        label = parse_label(items[id].label) if items[id].label else None
+        return label.number if label else None
+
+    out = []
+    for dep in (i for i in items.values() if getattr(i, "kind", "") == "departure"):
+        own = _leaves(dep)
+        symbolic = {u: _leaves(items[u]) for u in dep.uses if u in items and _leaves(items[u])}
+        if len(symbolic) < 2:
+            continue
+        for u, leaves in symbolic.items():
+            if leaves & own:
+                continue
+            related = [
+                v
+                for v, theirs in symbolic.items()
+                if v != u
+                and (leaves & theirs or (number(u) and number(u) == number(v)) or u in closure(v) or v in closure(u))
+            ]
+            if not related:
+                others = ", ".join(v for v in symbolic if v != u)
+                out.append(
+                    f"{dep.source}: {dep.id} uses {u} ({items[u].source}), which shares no symbol, number or "
+                    f"dependency with its other uses ({others}): a departure names the items about the statement "
+                    "it departs from"
+                )
+    return out
