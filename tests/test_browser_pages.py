@@ -81,11 +81,22 @@ ALL_TEXT = """
 }
 """
 
-#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent); a step
-#: mark's verdict is the end of its title; the ledger's chips name a verdict's category
+#: each badge's verdict class and its word, as the reader sees it (closed drawers too: textContent), with what
+#: a stylesheet adds (::before, ::after content) and without text it hides (font size 0, hidden, transparent);
+#: a step mark's verdict is the end of its title; the ledger's chips name a verdict's category
 BADGE_WORDS = """
 () => {
   const bare = (s) => (s || '').replace(/\\s+/g, ' ').trim();
+  const added = (el, pseudo) => {
+    const c = getComputedStyle(el, pseudo).content;
+    return c && c !== 'none' && c !== 'normal' ? c.replace(/^["']|["']$/g, '') : '';
+  };
+  const hidden = (el) => {
+    const s = getComputedStyle(el);
+    return parseFloat(s.fontSize) === 0 || s.visibility === 'hidden' || parseFloat(s.opacity) === 0 ||
+      s.color === 'rgba(0, 0, 0, 0)' || s.color === 'transparent';
+  };
+  const shown = (el, text) => added(el, '::before') + (hidden(el) ? '' : text) + added(el, '::after');
   const seen = (el, prefix, text) => ({
     cls: [...el.classList].filter(c => c.startsWith(prefix) && c !== 'lp-ledger-cat')[0] || '',
     text: bare(text),
@@ -93,9 +104,9 @@ BADGE_WORDS = """
   });
   const all = (selector) => [...document.querySelectorAll(selector)];
   return [
-    ...all('.lp-badge').map(b => seen(b, 'lp-badge-', b.textContent)),
+    ...all('.lp-badge').map(b => seen(b, 'lp-badge-', shown(b, b.textContent))),
     ...all('a.lp-mark').map(m => seen(m, 'lp-mark-', (m.getAttribute('title') || '').replace(/^.*: /, ''))),
-    ...all('.lp-cat-proved, .lp-cat-printed').map(c => seen(c, 'lp-cat-', c.textContent)),
+    ...all('.lp-cat-proved, .lp-cat-printed').map(c => seen(c, 'lp-cat-', shown(c, c.textContent))),
   ];
 }
 """
@@ -510,3 +521,37 @@ def test_screenshots_cover_every_page_asked_for(probes, shot_pages):
         for scheme, width in sorted(SHOTS_OF):
             shots = [p for kind in ("jpg", "png") if (p := _shot(rel, scheme, width, kind)).exists()]
             assert shots and shots[0].stat().st_size > 10_000, f"no screenshot of {rel} at {width}px, {scheme}"
+
+
+# -- issue 19, hole 51: a stylesheet that makes a badge say another word ------------------------------------
+
+BADGE_PAGE = """<!doctype html><html><head><style>{css}</style></head><body>
+<div id="witness"><span class="lp-badge lp-badge-refuted">REFUTED</span></div>
+<div id="good"><span class="lp-badge lp-badge-proved">PROVED</span></div></body></html>"""
+
+
+@pytest.mark.parametrize(
+    ("css", "said"),
+    [
+        ("", None),
+        (  # the hostile tester's: every REFUTED badge drawn as PROVED
+            '.lp-badge-refuted { font-size: 0 !important } .lp-badge-refuted::after { content: "PROVED"; '
+            "font-size: 0.75rem }",
+            "PROVED",
+        ),
+        (  # mine: the word kept, another put before it, the word made transparent
+            '.lp-badge-refuted { color: transparent } .lp-badge-refuted::before { content: "NOT " }',
+            "NOT",
+        ),
+    ],
+)
+def test_soundness_the_badge_probe_reads_what_a_stylesheet_draws(browser, css, said):
+    page = browser.new_page()
+    try:
+        page.set_content(BADGE_PAGE.format(css=css))
+        words = {b["id"]: b for b in page.evaluate(BADGE_WORDS)}
+    finally:
+        page.close()
+    assert words["good"]["text"] == "PROVED"
+    wrong = words["witness"]["text"] not in BADGE_SAYS[words["witness"]["cls"]]
+    assert wrong == (said is not None) and (said is None or words["witness"]["text"] == said), words
