@@ -58,7 +58,7 @@ from pathlib import Path
 
 from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose, atan, cos
 
-from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, ge, gt, le, matrix, ne, scalar, vector
+from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, ge, gt, le, matrix, ne, paper_latex, scalar, vector
 
 chapter = Chapter("pinhole")
 c = chapter
@@ -307,6 +307,16 @@ FIGURE_POINT = {
 }
 
 
+#: the definitions whose vectors Figure 1 draws from the centre, each labelled with its own symbol
+FIGURE_FRAME = ("def-frame-i", "def-frame-j", "def-frame-k")
+
+
+def figure_1_labels():
+    """Return the TeX of each frame vector, the centre, the scene point and the image, printed from their symbols."""
+    frame = [paper_latex(chapter.items[d].symbol) for d in FIGURE_FRAME]
+    return frame, paper_latex(t), paper_latex(s), f"({paper_latex(ut)}, {paper_latex(vt)})"
+
+
 def figure_1_values():
     """Return the concrete frame, centre, point and image of Figure 1, computed from the definitions."""
     library = Library([chapter])
@@ -322,7 +332,7 @@ def figure_1_values():
     def value(x):
         return library.evaluate(x, at=point)
 
-    frame = [value(x).ravel() for x in (i, j, k)]
+    frame = [value(chapter.items[d].symbol).ravel() for d in FIGURE_FRAME]
     centre, scene = value(t).ravel(), value(s).ravel()
     image = centre + value(l) * frame[2] + value(ut) * frame[0] + value(vt) * frame[1]
     return frame, centre, scene, image, float(value(l)), (float(value(ue * N)), float(value(ve * H)))
@@ -372,11 +382,12 @@ def draw_figure_1(path: Path) -> None:
 
     for axis, name, off in zip(np.eye(3), "xyz", ((-8, -10), (10, -8), (0, 10)), strict=True):
         label(axis * 1.05, name, off, "0.35")
-    for axis, name, colour, off in zip((fi, fj, fk), ("i", "j", "k"), frame_colours, ((-2, 12), (14, -4), (6, -14)), strict=True):
-        label(centre + axis, rf"$\mathbf{{{name}}}_f$", off, colour)
-    label(centre, r"$\mathbf{t}_f$", (-16, -4))
-    label(scene, r"$\mathbf{s}_p$", (-4, 16))
-    label(image, r"$(\tilde u_{fp}, \tilde v_{fp})$", (34, 16), "tab:purple")
+    frame_tex, centre_tex, scene_tex, image_tex = figure_1_labels()  # each printed from the symbol it names
+    for axis, tex, colour, off in zip((fi, fj, fk), frame_tex, frame_colours, ((-2, 12), (14, -4), (6, -14)), strict=True):
+        label(centre + axis, f"${tex}$", off, colour)
+    label(centre, f"${centre_tex}$", (-16, -4))
+    label(scene, f"${scene_tex}$", (-4, 16))
+    label(image, f"${image_tex}$", (34, 16), "tab:purple")
     bottom = min(corners, key=lambda p: proj3d.proj_transform(*p, ax.get_proj())[1])
     label(bottom, "image plane", (30, -6), "tab:purple")
     # crop to what is drawn, the projected points and the labels, so the picture fills its frame
