@@ -26,6 +26,7 @@ LAYERS: list[set[str]] = [
         "litproof.decide.rings",
         "litproof.decide.substitute",
         "litproof.numbering",
+        "litproof.coverage",
     },
     {"litproof.items"},
     {"litproof.verdict", "litproof.decide.expand", "litproof.decide.limits"},

@@ -894,6 +894,25 @@ BOOK_FAULTS = {
         'name="u_eq_g_mul_ratio_of_projections", label="(1)", expect="REFUTED"',
         r"ch1_pinhole\.py:\d+: eq-1-u carries the paper's label \(1\) but expect='REFUTED'",
     ),
+    "(22) for two columns of F": (  # issue 19, hole 48: an index range narrower than the matrix it indexes
+        "ch4_second_method.py",
+        "ranges=[(j, 1, 3), (l, 1, 3)]",
+        "ranges=[(j, 1, 3), (l, 1, 2)]",
+        r"ch4_second_method\.py:\d+: eq-22: l runs from 1 to 2 in its ranges, but it indexes F__c\[j, l\], an entry of "
+        r"a 3 x 3 MatrixSymbol",
+    ),
+    "(23a) for two columns of [p]x": (
+        "ch4_second_method.py",
+        "ranges=[(j, 1, 3), (k, 1, 3)],\n)\nc.claim(",
+        "ranges=[(j, 1, 3), (k, 1, 2)],\n)\nc.claim(",
+        r"ch4_second_method\.py:\d+: eq-23-skew: k runs from 1 to 2 in its ranges",
+    ),
+    "dep-cramer-condition uses eq-5": (  # hole 30
+        "ch3_first_method.py",
+        '"cramer-fails-of-witness", "cramer-pair-13")',
+        '"cramer-fails-of-witness", "eq-5")',
+        r"ch3_first_method\.py:\d+: dep-cramer-condition uses eq-5 \(.*ch1_pinhole\.py:\d+\), which shares no symbol",
+    ),
     "eq-21 as printed corrects eq-22": (
         "ch4_second_method.py",
         'corrects="eq-21"',
@@ -971,7 +990,7 @@ def test_soundness_a_departure_that_names_an_unrelated_claim_fails_make_verify(t
     if message is None:
         assert status == 0, out + err
     else:
-        assert status == 1 and re.search(rf"{package}/{message}", err), out + err
+        assert status == 2 and re.search(rf"{package}/{message}", err), out + err
 
 
 @pytest.mark.parametrize("fault", STATUS_FAULTS)

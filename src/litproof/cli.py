@@ -112,6 +112,10 @@ def main(argv: list[str] | None = None) -> int:
     except LibraryError as exc:
         print(f"litproof: the content breaks the library's rules:\n{exc}", file=sys.stderr)
         return 2
+    problems = _content_problems(library)
+    if problems:
+        print("litproof: the content breaks the library's rules:\n" + "\n".join(problems), file=sys.stderr)
+        return 2
     verifier = settings.verifier(library)
     start = time.perf_counter()
     only = args.only
@@ -163,12 +167,17 @@ def _finish(
 
 def _status_problems(package: str, library: Library, results: dict[str, Result]) -> list[str]:
     """Return the reading table's rows whose status this run's verdicts contradict (none without a table)."""
-    from .numbering import departure_problems, package_verdict_problems
+    from .numbering import package_verdict_problems
 
-    verdicts = {id: r.verdict.value for id, r in results.items()}
-    return departure_problems(library.items, library.direct_dependencies) + package_verdict_problems(
-        package, library.items, verdicts
-    )
+    return package_verdict_problems(package, library.items, {id: r.verdict.value for id, r in results.items()})
+
+
+def _content_problems(library: Library) -> list[str]:
+    """Return what is wrong with the content before anything is checked: ranges, departures."""
+    from .coverage import coverage_problems
+    from .numbering import departure_problems
+
+    return coverage_problems(library) + departure_problems(library.items, library.direct_dependencies)
 
 
 if __name__ == "__main__":

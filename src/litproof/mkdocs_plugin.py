@@ -40,6 +40,7 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
+from .coverage import coverage_problems
 from .errata import render_block as _errata_blocks  # noqa: F401 - importing it registers its blocks with the renderer
 from .generated import add_nav, generated_files
 from .items import Claim, Derivation, Figure, Item, Library
@@ -263,7 +264,8 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
         verdicts = {id: r.verdict.value for id, r in self.results.items()}
-        contradicted = departure_problems(self.library.items, self.library.direct_dependencies)
+        contradicted = coverage_problems(self.library)
+        contradicted += departure_problems(self.library.items, self.library.direct_dependencies)
         contradicted += package_verdict_problems(self.config.package, self.library.items, verdicts)
         if contradicted:
             raise PluginError("litproof: " + "\n".join(contradicted))
