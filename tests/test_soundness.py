@@ -1198,3 +1198,29 @@ def test_soundness_a_derivation_with_one_failing_step_is_not_counted_proved(tmp_
     steps = [results[f"d/step-{n}"].verdict for n in (1, 2, 3)]
     assert steps == [Verdict.PROVED, Verdict.REFUTED, Verdict.PROVED]
     assert results["d"].verdict is Verdict.REFUTED, f"derivation d ({lib['d'].source}) is {results['d'].verdict.value}"
+
+
+# -- issue 19, hole 38: a cached refutation is re-confirmed down to the values the page prints ------------
+
+
+@pytest.mark.parametrize(
+    ("field", "forged", "says"),
+    [
+        ("lhs_value", "1/4", "the cached left side at the counterexample is 1/4"),  # the hostile tester's kind
+        ("rhs_value", "2", "the cached right side at the counterexample is 2"),  # mine: the other side
+    ],
+)
+def test_soundness_cache_a_refuted_entry_with_other_printed_values_is_rechecked(tmp_path, field, forged, says):
+    lib = lib_of(false_claim)
+    first = Verifier(lib, cache_dir=tmp_path).run()["false"]
+    assert first.verdict is Verdict.REFUTED and first.lhs_value is not None
+    entries = [(p, json.loads(p.read_text())) for p in tmp_path.rglob("*.json")]
+    entry = next(p for p, d in entries if isinstance(d, dict) and d.get("result", {}).get("id") == "false")
+    data = json.loads(entry.read_text())
+    assert data["result"][field] != forged
+    data["result"][field] = forged
+    entry.write_text(json.dumps(data))
+    again = Verifier(lib, cache_dir=tmp_path).run()["false"]
+    assert again.verdict is Verdict.REFUTED and not again.cached
+    assert getattr(again, field) == getattr(first, field)  # checked afresh: the page prints the true values
+    assert again.cache_rejected and says in again.cache_rejected, again.cache_rejected

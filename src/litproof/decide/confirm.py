@@ -9,11 +9,14 @@ milliseconds; it decides nothing (None is no proof).
 from __future__ import annotations
 
 import random
+from typing import Any
 
 import numpy as np
 from sympy import (
     Rational,
     Symbol,
+    SympifyError,
+    sympify,
 )
 
 from ..model import Claim
@@ -148,11 +151,41 @@ def reconfirm(  # noqa: C901 - PROVED and REFUTED, walked or not, each confirmed
             if not hypotheses_hold(scope, at):
                 return "the cached counterexample does not satisfy the hypotheses"
             exact = {x: Rational(result.counterexample[x.name]) for x in at}
-            refuted = not numeric_holds(claim.statement.op, sides_at(scope, exact, random.Random(0)))
-            return None if refuted else "the cached counterexample does not refute the claim"
+            sides = sides_at(scope, exact, random.Random(0))
+            refuted = not numeric_holds(claim.statement.op, sides)
+            if not refuted:
+                return "the cached counterexample does not refute the claim"
+            return _printed_values_problem(result, sides(False))
     except (TypeError, ValueError, ZeroDivisionError, KeyError, np.linalg.LinAlgError) as exc:
         return f"the numeric evaluator could not re-confirm it: {type(exc).__name__}: {exc}"
     return f"a cached {result.verdict.value} is never served"
+
+
+def _printed_values_problem(result: Result, sides: tuple[Any, Any]) -> str | None:
+    """Return why the values the page prints at the counterexample are not the sides there, or None.
+
+    The drawer prints ``lhs_value`` and ``rhs_value`` from the entry; each is
+    compared with the numeric evaluator's side at the same point (float64,
+    relative 1e-9), so an entry cannot show other values than its point gives.
+    """
+    for name, stored, side in (("left", result.lhs_value, sides[0]), ("right", result.rhs_value, sides[1])):
+        if stored is None:
+            continue
+        try:
+            value = sympify(stored)
+            if not (getattr(value, "is_Matrix", False) or getattr(value, "is_number", False)):
+                continue  # a size (Dims) or another value with no number to compare: not judged here
+            shown = np.array(value.tolist() if hasattr(value, "tolist") else value, dtype=float)
+            computed = np.asarray(side, dtype=float)
+            same = shown.size == computed.size and np.allclose(shown.ravel(), computed.ravel(), rtol=1e-9, atol=1e-12)
+        except (TypeError, ValueError, SympifyError) as exc:
+            return f"the cached {name} side's value {stored!r} cannot be read ({type(exc).__name__})"
+        if not same:
+            return (
+                f"the cached {name} side at the counterexample is {stored}, but the numeric evaluator finds "
+                f"{computed.ravel().tolist() if computed.size > 1 else float(computed)} there"
+            )
+    return None
 
 
 def _reconfirm_by_falsifier(scope: Scope, rng: random.Random) -> str | None:
