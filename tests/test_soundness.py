@@ -1224,3 +1224,28 @@ def test_soundness_cache_a_refuted_entry_with_other_printed_values_is_rechecked(
     assert again.verdict is Verdict.REFUTED and not again.cached
     assert getattr(again, field) == getattr(first, field)  # checked afresh: the page prints the true values
     assert again.cache_rejected and says in again.cache_rejected, again.cache_rejected
+
+
+# -- issue 19, hole 7: a step that unfolds a definition it names cites that definition ----------------------
+
+
+@pytest.mark.parametrize(
+    ("cites", "warned"),
+    [
+        (("def-a",), False),
+        (("def-b",), True),  # b := 2 a reaches a, but the step names a, not b (the hostile tester's kind)
+        (("def-b", "def-a"), False),
+    ],
+)
+def test_soundness_a_citation_that_only_reaches_the_definition_unfolded_is_a_warning(cites, warned):
+    def build(ch):
+        a = ch.define("def-a", scalar("ca"), x + y, name="a_def")
+        ch.define("def-b", scalar("cb"), 2 * a, name="b_def")
+        ch.derivation("d", 3 * a, [Step(3 * x + 3 * y, by=cites)], name="three_a")
+
+    lib = lib_of(build)
+    step = lib["d"].step_claims()[0]
+    result = check_claim(lib, step)
+    assert result.verdict is Verdict.PROVED
+    said = [w for w in result.warnings if "unfolds def-a, which it names, but cites def-b" in w]
+    assert bool(said) == warned, result.warnings

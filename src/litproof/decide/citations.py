@@ -39,6 +39,7 @@ __all__ = [
     "citation_closure",
     "direct_dependencies",
     "expanded_definitions",
+    "indirect_citations",
     "inherited_hypotheses",
     "leaves",
     "narrowed",
@@ -205,13 +206,49 @@ def opaque_for(book: Book, claim: Claim) -> tuple[Basic, ...]:
 
 
 def unneeded_citations(book: Book, claim: Claim) -> list[str]:
-    """Return a warning for each citation that reaches no definition the step expands."""
+    """Return a warning for each citation that reaches no definition the step expands, or reaches one indirectly.
+
+    The second kind (:func:`indirect_citations`): a step that unfolds a symbol it
+    names must cite that symbol's definition, not one that merely reaches it.
+    """
     used = {d.id for d in expanded_definitions(book, claim, frozenset(claim.keep))}
-    return [
+    unneeded = [
         f"{claim.id} cites {cited}, which the check did not need"
         for cited in claim.cites or ()
         if not (citation_closure(book, [cited], about=claim) & used)
     ]
+    return unneeded + indirect_citations(book, claim)
+
+
+def indirect_citations(book: Book, claim: Claim) -> list[str]:
+    """Return a warning for each definition a step unfolds that it reaches only through another cited definition.
+
+    A definition whose symbol the step names (in its sides, hypotheses or
+    substitutions) and expands must be cited itself, or be granted by a cited
+    claim; citing a definition the step does not name, which happens to be
+    written in terms of it, would print "by (13b)" for a step that is (13).
+    """
+    if not claim.cites:
+        return []
+    named = {leaf for e in expressions_of(claim) for leaf in leaves(e)}
+    lemmas = [c for c in claim.cites if not isinstance(book.items[c], Definition)]
+    granted = citation_closure(book, lemmas, about=claim) if lemmas else set()
+    out = []
+    for definition in expanded_definitions(book, claim, frozenset(claim.keep)):
+        if definition.symbol not in named or definition.id in claim.cites or definition.id in granted:
+            continue
+        cited = [d for d in (book.items[c] for c in claim.cites) if isinstance(d, Definition)]
+        via = [
+            d.id
+            for d in cited
+            if d.symbol not in named and definition.id in citation_closure(book, [d.id], about=claim)
+        ]
+        if via:
+            out.append(
+                f"{claim.id} unfolds {definition.id}, which it names, but cites {', '.join(via)}, which it does "
+                f"not name and which only reaches {definition.id}; cite {definition.id}"
+            )
+    return out
 
 
 @dataclass(frozen=True, eq=False)
