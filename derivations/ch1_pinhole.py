@@ -15,7 +15,8 @@ Main definitions
 * def-g, def-u, def-v-printed   the dimensionless quantities under (1), as printed
 * def-v, def-alpha   v in pixel heights and the aspect ratio the notes use (departures);
   def-alpha-printed  the printed aspect ratio
-* def-tau, def-cos-fov   tan and cos of the horizontal field of view theta_f
+* def-tau, def-tau-v, def-cos-fov   tan of the half fields of view theta_f, phi_f; cos theta_f
+* def-u-grid  the horizontal image coordinate on a sheared pixel grid
 * def-lambda (2), def-K (3), def-R (3), def-ubar (4), def-S (4),
   def-P, def-M, def-Q, def-q (6)
 
@@ -26,12 +27,18 @@ Main statements
 * rotation-det           det_rotation_eq_one : det R_f = 1
 * eq-1-u, eq-1-v         the projection (1), as printed, for pixels of any shape
 * eq-1-v-general         v_fp = alpha g_f (j . d)/(k . d): (1) for v in pixel heights
-* range-u-*, range-v-*   u, v lie in [-1/2, 1/2] on the sensor
+* range-u-*              1/2 -+ u = g_f (tan(theta_f/2) -+ (i . d)/(k . d)): u in [-1/2, 1/2] exactly in the field of view
+* range-v-upper, range-v-lower   1/2 -+ v = g_f (tan(theta_f/2) -+ alpha (j . d)/(k . d)): v, in pixel heights, in
+                         [-1/2, 1/2] exactly where alpha times the vertical tangent is within tan(theta_f/2)
+* range-vhat-*           the printed v lies in [-1/2, 1/2] exactly within the *horizontal* half-angle;
+                         at the top edge its margin is (width - height)/(2 width) (range-vhat-top-edge)
+* range-v-as-printed     REFUTED: the printed v, over the image width, in [-1/2, 1/2] for every point on the sensor;
+                         false on a sensor taller than wide
 * range-g-as-printed     REFUTED: g_f <= 1/2 fails for ordinary lenses
 * cos-fov-is-cosine      cos(2 atan tau) is the half-angle form of cos theta_f
 * g-positive             g_f > 0
 * g-half-sign, g-half-weight-pos   1/2 - g_f = -cos theta_f * (positive weight): g_f <= 1/2 iff theta_f >= pi/2
-* g-le-half-of-wide      g_f <= 1/2 when tan(theta_f/2) >= 1
+* g-of-fov               g_f = 1 / (2 tan(theta_f/2))
 * eq-2-u, eq-2-v, eq-2-v-as-printed   (2); the printed second line REFUTED (aspect ratio inverted)
 * aspect-ratio-reciprocal  the printed ratio is the reciprocal of the one used
 * KR-rows, KR-product    K_f R_f = (g i, alpha g j, k)^T, stated and derived
@@ -41,6 +48,7 @@ Main statements
 * line-depth             the point at mu on the line has depth mu lambda: (8) covers a line, not a ray
 * dep-*                  departures from the print, shown in the errata chapter
 * principal-point        the optical axis images to the origin
+* grid-cells, grid-K-sheared, grid-K-rectangular   on a grid sheared by sigma, K gains -sigma g; (3) is sigma = 0
 
 Notation
 --------
@@ -58,7 +66,7 @@ from pathlib import Path
 
 from sympy import Determinant, ImmutableMatrix, Integer, MatMul, Rational, Transpose, atan, cos
 
-from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, ge, gt, le, matrix, ne, paper_latex, scalar, vector
+from litproof import Chapter, Cross, Dims, Dot, HStack, Library, Shape, Step, VStack, eq, free_components, gt, le, matrix, ne, paper_latex, scalar, vector
 
 chapter = Chapter("pinhole")
 c = chapter
@@ -141,19 +149,40 @@ c.departure(
     uses=("def-v-printed", "def-v", "eq-1-v", "eq-1-v-general", "eq-2-v"),
 )
 
-c.claim("range-u-upper", le(u, Rational(1, 2)), name="u_le_half_of_on_sensor", hypotheses=[le(ut, ue * N / 2)], keep=[ut])
-c.claim("range-u-lower", ge(u, -Rational(1, 2)), name="u_ge_neg_half_of_on_sensor", hypotheses=[ge(ut, -ue * N / 2)], keep=[ut])
-c.claim("range-v-upper", le(v, Rational(1, 2)), name="v_le_half_of_on_sensor", hypotheses=[le(vt, ve * H / 2), le(H, N)], keep=[vt])
-c.claim("range-v-lower", ge(v, -Rational(1, 2)), name="v_ge_neg_half_of_on_sensor", hypotheses=[ge(vt, -ve * H / 2), le(H, N)], keep=[vt])
-c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", as_printed=True, corrects="g-half-sign")
 tau = c.define("def-tau", scalar("tau_f", r"\left(\tan\frac{\theta_f}{2}\right)"), ue * N / (2 * l), name="tan_half_fov_eq_half_width_over_focal")
+tau_v = c.define("def-tau-v", scalar("tau_v_f", r"\left(\tan\frac{\phi_f}{2}\right)"), ve * H / (2 * l), name="tan_half_vertical_fov_eq_half_height_over_focal")
+# the point's direction in the camera: horizontal and vertical tangents of its angle to the optical axis
+across, up = Dot(i, d) / depth, Dot(j, d) / depth
+c.claim("range-u-upper", eq(Rational(1, 2) - u, g * (tau - across)), name="half_sub_u_eq_g_mul_tan_margin")
+c.claim("range-u-lower", eq(u + Rational(1, 2), g * (tau + across)), name="u_add_half_eq_g_mul_tan_margin")
+c.claim("range-v-upper", eq(Rational(1, 2) - v, g * (tau - alpha * up)), name="half_sub_v_eq_g_mul_tan_margin")
+c.claim("range-v-lower", eq(v + Rational(1, 2), g * (tau + alpha * up)), name="v_add_half_eq_g_mul_tan_margin")
+c.claim("range-vhat-upper", eq(Rational(1, 2) - v_printed, g * (tau - up)), name="half_sub_v_printed_eq_g_mul_tan_margin")
+c.claim("range-vhat-lower", eq(v_printed + Rational(1, 2), g * (tau + up)), name="v_printed_add_half_eq_g_mul_tan_margin")
+# at the sensor's top edge the vertical tangent is tan(phi_f/2): the margin left to the printed v
+c.claim(
+    "range-vhat-top-edge",
+    eq(g * (tau - tau_v), (ue * N - ve * H) / (2 * ue * N)),
+    name="g_mul_sub_tan_half_fovs_eq_width_sub_height_over_twice_width",
+)
+c.claim(
+    "range-v-as-printed",
+    le(v_printed, Rational(1, 2)),
+    name="v_printed_le_half_of_in_view",
+    hypotheses=[le(vt, ve * H / 2)],
+    keep=[vt],
+    as_printed=True,
+    corrects="range-vhat-upper",
+    doc="The vertical coordinate, divided by the image width, lies in [-1/2, 1/2] for every point on the sensor",
+)
+c.claim("range-g-as-printed", le(g, Rational(1, 2)), name="g_le_half", as_printed=True, corrects="g-half-sign", doc="The dimensionless focal length lies in [-1/2, 1/2]")
 cos_fov = c.define("def-cos-fov", scalar("cos_theta_f", r"\cos\theta_f"), (1 - tau**2) / (1 + tau**2), name="cos_fov_by_half_angle")
 c.claim("cos-fov-is-cosine", eq(cos(2 * atan(tau)), cos_fov), name="cos_two_atan_half_tan_eq_cos_fov")
 fov_weight = (1 + tau**2) / (2 * tau * (1 + tau))
 c.claim("g-half-sign", eq(Rational(1, 2) - g, -cos_fov * fov_weight), name="half_sub_g_eq_neg_cos_fov_mul_weight")
 c.claim("g-half-weight-pos", gt(fov_weight, 0), name="fov_weight_pos")
 c.claim("g-positive", gt(g, 0), name="g_pos")
-c.claim("g-le-half-of-wide", le(g, Rational(1, 2)), name="g_le_half_of_fov_ge_right_angle", hypotheses=[ge(tau, 1)])
+c.claim("g-of-fov", eq(g, 1 / (2 * tau)), name="g_eq_inv_two_tan_half_fov")
 
 # -- (2): the projection with the depth lambda --------------------------------
 
@@ -167,6 +196,7 @@ c.claim(
     label="(2a), as printed",
     as_printed=True,
     corrects="eq-2-v",
+    doc="The second line of (2), with the printed v and aspect ratio",
 )
 c.departure(
     "dep-aspect-ratio",
@@ -231,7 +261,15 @@ c.derivation(
 c.claim("shape-P", eq(Shape(P), Dims(3, 4)), name="pose_matrix_is_three_by_four", label="(6e)")
 c.claim("shape-M", eq(Shape(M), Dims(3, 4)), name="camera_matrix_is_three_by_four", label="(6f)")
 c.claim("shape-Q", eq(Shape(Q), Dims(3, 3)), name="left_block_is_three_by_three", label="(6g)")
-c.claim("shape-Q-as-printed", eq(Shape(Q), Dims(3, 4)), name="left_block_is_three_by_four", label="(6g), as printed", as_printed=True, corrects="shape-Q")
+c.claim(
+    "shape-Q-as-printed",
+    eq(Shape(Q), Dims(3, 4)),
+    name="left_block_is_three_by_four",
+    label="(6g), as printed",
+    as_printed=True,
+    corrects="shape-Q",
+    doc="The size of the block Q_f, on the line of M_f",
+)
 c.claim("shape-q", eq(Shape(q), Dims(3, 1)), name="last_column_is_a_three_vector", label="(6h)")
 c.claim("eq-7", eq(lam * ubar, MatMul(M, S)), name="lambda_ubar_eq_camera_matrix_mul_point", label="(7)")
 
@@ -262,14 +300,27 @@ c.departure(
 c.departure(
     "dep-scene-point-bar",
     title="A bar on the scene point",
-    printed="From (9) to (12) the scene point carries a bar, where (1)-(6) wrote it without one.",
+    printed="In (9), (10) and (11) the scene point carries a bar, where (1)-(6) wrote it without one.",
     used="One symbol for the scene point throughout, without a bar.",
     why=(
         "The paper's bars do not mark one kind of vector: the image vector of (4) is homogeneous, while the last column of (6) "
         "and the vector of (15) are ordinary three-vectors. A new mark on the same point reads as a new object, so the notes keep the symbol of (1)."
     ),
     section="fundamental",
-    uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2", "eq-12"),
+    uses=("eq-9", "eq-10-1", "eq-10-2", "eq-11-1", "eq-11-2"),
+)
+
+c.departure(
+    "dep-barrel-wording",
+    title="'Spherical' distortion, of the 'barrel' kind",
+    printed="The last paragraph of the section: (7) assumes no 'spherical' distortion of the lens, with 'barrel' in parentheses.",
+    used="No radial distortion, of which barrel distortion is one kind: straight lines away from the centre of the image bow outwards.",
+    why=(
+        "Spherical aberration is another defect of a lens: it blurs the image rather than bending it. The paper's example, "
+        "barrel distortion, shows that radial distortion is meant; the pinhole page keeps the paper's words and says so."
+    ),
+    section="editorial",
+    uses=("principal-point",),
 )
 
 # -- (9): the split form ------------------------------------------------------
@@ -295,6 +346,29 @@ c.claim(
     where={s: t + mu * k},
     hypotheses=[ne(mu)],
 )
+
+# -- the stated assumptions: the rectangular pixel grid ------------------------
+# A grid whose rows are sheared: one step along a row is (ue, 0) on the image plane, one step to the next row
+# is (sigma ve, ve); sigma is the cotangent of the angle between the grid's axes, 0 for a rectangular grid.
+
+shear = c.variable("var-shear", scalar("sigma_f", r"\sigma_f"), name="grid_shear")
+u_grid = c.define("def-u-grid", scalar("u_grid", r"u^{\sigma}_{fp}"), (ut - shear * vt) / (ue * N), name="u_on_sheared_grid")
+c.claim(
+    "grid-cells",
+    eq(
+        u_grid * N * ImmutableMatrix([ue, 0]) + v * N * ImmutableMatrix([shear * ve, ve]),
+        ImmutableMatrix([ut, vt]),
+    ),
+    name="grid_steps_reach_metric_point",
+)
+K_sheared = ImmutableMatrix([[g, -shear * g, 0], [0, alpha * g, 0], [0, 0, 1]])
+c.claim(
+    "grid-K-sheared",
+    eq(lam * ImmutableMatrix([u_grid, v, 1]), MatMul(K_sheared, R, d)),
+    name="lambda_grid_image_eq_sheared_calibration_mul_camera_point",
+    hypotheses=[in_front],
+)
+c.claim("grid-K-rectangular", eq(K_sheared, K), name="sheared_calibration_eq_calibration_of_rectangular", where={shear: Integer(0)})
 
 
 # -- Figure 1 -----------------------------------------------------------------

@@ -20,7 +20,7 @@ Main statements
 * coincident-image, eq-17-fails-of-coincident   t_1 = t_2: (17) fails for every scene point
 * eq-18, eq-19             the constraint in the two-camera notation
 * eq-20                    its component form, derivation
-* eq-21, eq-21-shape, eq-21-as-printed   u_2^T F u_1 = 0; the printed product REFUTED (it needs a row)
+* eq-21, eq-21-shape       u_2^T F u_1 = 0, a 1 x 1 product; printed without the transpose (dep-eq-21-transpose)
 * eq-22                    F_jl = -sum_ik e_ijk (p_21)_i (H_12)_kl
 * eq-23-skew, eq-23        [p_21]_x by the Levi-Civita symbol, and F written out
 * det-F-eq-zero            det F = 0
@@ -71,7 +71,15 @@ c.derivation(
     name="dot_normal_eq_neg_triple",
     label="(16a)",
 )
-c.claim("eq-16-as-printed", eq(Dot(p, normal), Triple(p, n, u)), name="dot_normal_eq_triple", label="(16a), as printed", as_printed=True, corrects="eq-16-triple")
+c.claim(
+    "eq-16-as-printed",
+    eq(Dot(p, normal), Triple(p, n, u)),
+    name="dot_normal_eq_triple",
+    label="(16a), as printed",
+    as_printed=True,
+    corrects="eq-16-triple",
+    doc="The order of the factors in the triple product of (16)",
+)
 c.claim("triple-eq-det", eq(Triple(p, n, u), Determinant(HStack(p, n, u))), name="triple_eq_det", label="(16b)")
 
 # -- (17): when the method fails -----------------------------------------------
@@ -101,11 +109,13 @@ c.claim(
     where=SHARED_CENTRE,
     hypotheses=invertible,
 )
+#: ... and camera 2's own image of the point, by the camera equation (5), lambda u = Q (s - t), at that centre
+SHARED_CENTRE_IMAGE = {**SHARED_CENTRE, u2: MatMul(Q2, s - SHARED_CENTRE[t2]) / lam2}
 c.claim(
     "eq-17-fails-of-coincident",
     eq(Cross(u2, n2), ZeroMatrix(3, 1)),
     name="image_cross_n_eq_zero_of_coincident_centres",
-    where={u2: (lam1 / lam2) * MatMul(Q2, Inverse(Q1), u1)},
+    where=SHARED_CENTRE_IMAGE,
     hypotheses=[*invertible, ne(lam2)],
 )
 
@@ -128,7 +138,7 @@ c.derivation(
     -Dot(p21, Cross(u2, Hu1)),
     [
         Step(-four, rule="write the cross product and the matrix-vector product in components"),
-        Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over i and k"),
+        Step(Sum(m(U2[j], F_entry, U1[l]), (j, 1, 3), (l, 1, 3)), rule="gather the sums over $i$ and $k$"),
         Step(Sum(m(U2[j], Fc[j, l], U1[l]), (j, 1, 3), (l, 1, 3)), by=("eq-22",)),
     ],
     name="constraint_in_components_eq_bilinear_form",
@@ -144,7 +154,31 @@ c.departure(
 )
 c.claim("eq-21", eq(MatMul(Transpose(u2), F, u1), ZeroMatrix(1, 1)), name="epipolar_constraint", label="(21)", where=SEEN, hypotheses=invertible)
 c.claim("eq-21-shape", eq(Shape(MatMul(Transpose(u2), F, u1)), Dims(1, 1)), name="epipolar_form_is_a_number")
-c.claim("eq-21-as-printed", eq(Shape(u2), Dims(1, 3)), name="image_is_a_row", label="(21), as printed", as_printed=True, corrects="eq-21")
+c.departure(
+    "dep-eq-21-transpose",
+    title="The missing transpose in (21)",
+    printed=(
+        r"(21) prints the product $\vec{u}_{2p} \mathbf{F} \vec{u}_{1p}$, set to zero, with arrows on the image "
+        "vectors: the second image vector, a column, stands left of F with no transpose."
+    ),
+    used="The transpose of the second image on the left: a row, times F, times the first image, a 1 x 1 product.",
+    why=(
+        "The image vectors are columns (4); a column times a 3 x 3 matrix is not defined. The printed form is not a "
+        "false statement but no statement at all, so it is a departure, as is the same slip in (24)."
+    ),
+    uses=("eq-21", "eq-21-shape", "eq-20"),
+)
+c.departure(
+    "dep-p21-accents",
+    title="Three faces of one vector",
+    printed=(
+        r"The vector of (13) is printed bold, $\mathbf{p}_{21}$, in (13) and (14), with an arrow, $\vec{p}_{21}$, "
+        r"in (18) and (19), and bold with a bar, $\bar{\mathbf{p}}_{21}$, in the cross-product matrix of (23)."
+    ),
+    used="One symbol, bold without a bar, as (13) defines it, throughout.",
+    why="It is one vector, the image in the second camera of the first camera's centre, defined once in (13); a new accent would suggest a new quantity.",
+    uses=("def-p21", "eq-14", "eq-18", "eq-19", "def-F"),
+)
 c.claim("eq-22", eq(Fc[j, l], F_entry), name="fundamental_entry_eq_levi_civita_sum", label="(22)", ranges=[(j, 1, 3), (l, 1, 3)])
 c.claim(
     "eq-23-skew",

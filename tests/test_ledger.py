@@ -93,6 +93,30 @@ def test_category_refuses_a_verdict_that_is_not_as_expected():
     assert category({**entry, "expected": "REFUTED", "as_printed": True}) == "printed"
 
 
+def test_a_departure_has_its_own_colour_and_its_chapter(tmp_path):
+    """A departure is recorded (DEFINED, as expected): not 'not as expected', and it names its chapter's page."""
+    ch = Chapter("t")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def")
+    ch.claim("good", eq(a, y + x), name="a_comm")
+    ch.departure("dep-t", title="A slip", printed="the word ray", used="line", why="because", uses=("good",))
+    lib = Library([ch])
+    report = write_report(
+        lib, Verifier(lib, cache_dir=tmp_path).run(), tmp_path / "r.json", 0.1, shown={"good": "t.md"}
+    )
+    entry = next(e for e in report["items"] if e["id"] == "dep-t")
+    assert category(entry) == "departure"
+    page = ledger_markdown(report, _ledger(report))
+    row = re.search(r'<tr id="ledger-dep-t" data-chapter="([^"]*)" data-category="([a-z]+)".*?</tr>', page)
+    assert row.group(1) == "t.md" and row.group(2) == "departure"
+    assert f'lp-cat-departure">{STRINGS["cat_departure"]}<' in row.group(0)
+    assert 'href="../t/">The chapter</a>' in row.group(0).split('data-label="' + STRINGS["shown_on"] + '"')[1]
+    assert STRINGS["cat_other"] not in row.group(0)
+    # a departure that somehow failed its expectation is still 'not as expected'
+    assert category({**entry, "verdict": "ERROR"}) == "other"
+    css = (ROOT / "src" / "litproof" / "assets" / "litproof.css").read_text(encoding="utf-8")
+    assert css.count(".lp-cat-departure") == 2  # light and dark
+
+
 def test_claim_block_prints_used_by_links_only_to_shown_items(book):
     lib, results, report = book
     ctx = PageContext(
@@ -160,3 +184,26 @@ def test_the_ledger_reads_blocks_with_the_renderers_reader_at_any_depth():
     out: dict[str, str] = {}
     _block_meanings(pages, out)
     assert out == {"var-x": "the first meaning", "eq-1": "a family", "eq-2": "a family"}
+
+
+def test_used_by_names_each_user_once_and_a_printed_statement_as_an_aside(tmp_path):
+    from litproof.verify import Verifier
+
+    ch = Chapter("u")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def", label="(1)")
+    ch.claim("good", eq(a, y + x), name="a_comm", label="(2)")
+    ch.claim("printed", eq(a, 2 * x), name="a_wrong", as_printed=True, corrects="good", label="(2), as printed")
+    lib = Library([ch])
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    users = {"def-a": ["good", "printed"]}
+    ctx = PageContext(
+        lib, results, STRINGS, "u.md", anchors=dict.fromkeys(users["def-a"] + ["def-a"], ""), used_by=users
+    )
+    out, _ = render_page("```claim\ndef-a\n```\n", ctx)
+    line = re.search(r'<p class="lp-used-by">(.*?)</p>', out).group(1)
+    # one entry, "(2) (as printed)", where the old line read "(2), (2), as printed"
+    assert line == f'{STRINGS["used_by"]} <a href="#good">(2)</a> (<a href="#printed">as printed</a>)', line
+    # shown without the statement it corrects, a printed statement keeps its number, with no comma after it
+    alone = PageContext(lib, results, STRINGS, "u.md", anchors={"printed": "", "def-a": ""}, used_by=users)
+    out, _ = render_page("```claim\ndef-a\n```\n", alone)
+    assert f'{STRINGS["used_by"]} <a href="#printed">(2) as printed</a></p>' in out

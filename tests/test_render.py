@@ -71,14 +71,14 @@ def test_a_block_opens_with_its_statement_and_its_verdict_is_a_quiet_mark_that_l
         inner = block.group(1)
         # the statement first, then the mark: a permalink whose title names the id and the code name, and
         # whose only text is the verdict's word (hidden from sight by the style sheet, read by a screen reader)
-        assert inner.startswith('<div class="arithmatex">'), inner[:80]
+        assert inner.startswith('<div class="arithmatex"'), inner[:80]
         mark = re.search(r'<a class="lp-verdict lp-verdict-(\w+)" href="#([^"]+)" title="([^"]+)">(.*?)</a>', inner)
         assert mark is not None and mark.group(1) == kind and mark.group(2) == id, inner[:300]
         assert mark.group(3).startswith(f"{id} · ")
         assert re.sub(r"<[^>]+>", "", mark.group(4)) == word
         assert "lp-head" not in inner and '<code class="lp-name">' not in inner.split("<details")[0]
     # the drawer's first line names the block by its id, as a permalink
-    drawer = '<summary>Proof</summary><p class="lp-ident"><a class="lp-anchor" href="#good">good</a></p>'
+    drawer = f'<summary>{STRINGS["proof"]}</summary><p class="lp-ident"><a class="lp-anchor" href="#good">good</a></p>'
     assert drawer in out
 
 
@@ -242,6 +242,20 @@ def test_values_print_as_maths_never_as_python():
     assert _group_entries(Library([ch]), {names[0]: "1", names[1]: "2", names[2]: "3"}) == [
         (r"\mathbf{v}", r"\left(\begin{matrix}1\\2\\3\end{matrix}\right)")
     ]
+
+
+def test_a_reason_prints_its_symbols_as_maths_and_states_no_relation(tmp_path):
+    ch = Chapter("r")
+    a = ch.define("def-a", scalar("ra", "a"), x + y, name="a_def")
+    ch.derivation("chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="swap $x$ and $y$")], name="a_chain")
+    ch.derivation("bad-chain", a, [Step(x + y, by=("def-a",)), Step(y + x, rule="3 - 1 = 2")], name="a_bad_chain")
+    lib = Library([ch])
+    ctx = PageContext(lib, Verifier(lib, cache_dir=tmp_path).run(), STRINGS, "page.md")
+    out, _ = render_page("```claim\nchain\n```\n", ctx)
+    why = out.split('<div class="lp-why">')[2]
+    assert why.startswith('swap <span class="arithmatex">\\(x\\)</span> and <span class="arithmatex">\\(y\\)</span>')
+    with pytest.raises(RenderError, match=r"reason of step 2 of bad-chain \(tests/test_render.py:\d+\).*'='"):
+        render_page("```claim\nbad-chain\n```\n", ctx)
 
 
 # -- issue 19, hole 56: every badge and mark a page renders says its item's verdict -----------------------

@@ -12,13 +12,13 @@ import shutil
 from pathlib import Path
 
 import pytest
-from test_mkdocs_plugin import _site
+from test_mkdocs_plugin import MD_IN_HTML, WORDS, _site
 
 from litproof.sitecheck import site_problems
 
 pytestmark = pytest.mark.site  # each test reads one tiny site, built once
 
-PAGE = "# Tiny\n\n```claim\ngood\n```\n"
+PAGE = "# Tiny\n\n```claim\ngood\n```\n" + WORDS  # a numbered claim is argued in words beside its block
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +27,7 @@ def built(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("sitecheck")
     with pytest.MonkeyPatch.context() as monkeypatch:
         monkeypatch.chdir(root)
-        assert _site(root, PAGE, monkeypatch) is None
+        assert _site(root, PAGE, monkeypatch, markdown_extensions=MD_IN_HTML) is None
     return root
 
 

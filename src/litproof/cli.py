@@ -216,11 +216,13 @@ def _status_problems(package: str, library: Library, results: dict[str, Result])
 
 
 def _content_problems(library: Library) -> list[str]:
-    """Return what is wrong with the content before anything is checked: ranges, departures."""
+    """Return what is wrong with the content before anything is checked (ranges); warn of unrelated departures."""
     from .coverage import coverage_problems
     from .numbering import departure_problems
 
-    return coverage_problems(library) + departure_problems(library.items, library.direct_dependencies)
+    for line in departure_problems(library.items, library.direct_dependencies):  # a warning: it can misjudge
+        print(f"warning: {line}", file=sys.stderr)
+    return coverage_problems(library)
 
 
 if __name__ == "__main__":

@@ -45,7 +45,7 @@ from .errata import renderers
 from .generated import add_nav, generated_files
 from .ledger import used_by
 from .library import Library
-from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math
+from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math, speech_words
 from .model import Claim, Derivation, Figure, Item, LibraryError
 from .numbering import departure_problems, package_verdict_problems
 from .pages import (
@@ -64,7 +64,9 @@ from .render import (
     anchor,
     check_prose,
     check_words,
+    check_words_beside,
     format_fence,
+    place_words,
     prepare_page,
     prose_of,
     render_page,
@@ -147,6 +149,9 @@ class LitproofConfig(Config):
 
     timeout = opt.Type((int, float), default=20.0)
     """The time limit per claim, in seconds; read by :class:`~litproof.settings.Settings`."""
+
+    proof_words = opt.Type(bool, default=True)
+    """Refuse a page that shows a derivation, or a claim with a paper number, without a proof in words beside it."""
 
 
 def load_strings(path: str | None, language: str = "en", classes: TexClasses | None = None) -> dict[str, str]:
@@ -270,8 +275,9 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
         verdicts = {id: r.verdict.value for id, r in self.results.items()}
+        for line in departure_problems(self.library.items, self.library.direct_dependencies):
+            log.info("litproof: %s", line)  # as make verify, a warning: relatedness is judged, not decided
         contradicted = coverage_problems(self.library)
-        contradicted += departure_problems(self.library.items, self.library.direct_dependencies)
         contradicted += package_verdict_problems(self.config.package, self.library.items, verdicts)
         if contradicted:
             raise PluginError("litproof: " + "\n".join(contradicted))
@@ -279,6 +285,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.root / self.config.node_modules,
             cache=self.root / self.config.cache_dir / "math.json",
             locale=self.config.speech_locale,
+            words=speech_words(self.strings),
         )
         self.search_entries: list[dict[str, str]] = []
         self.figures: dict[str, Path] = {}
@@ -350,6 +357,7 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         self._page_ctx, self._fences = ctx, scan_fences(markdown)
         try:
             check_snippets(markdown, self.root, self.classes)
+            self._markdown = markdown
             return prepare_page(markdown, ctx, self._fences)
         except RenderError as exc:
             raise PluginError(f"litproof: {exc}") from exc
@@ -363,6 +371,10 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         except RenderError as exc:
             raise FenceError(f"litproof: {exc}") from exc
 
+    def _number_words(self, number: str) -> str:
+        """Say an equation number at the end of a formula's name: ``equation 2c, as printed``."""
+        return self.strings["speech_number"].format(number=number)
+
     def on_page_content(self, html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
         """MkDocs ``page_content`` event: refuse blocks Markdown did not render; formulas become SVG."""
         lost = unrendered(self._fences, html)
@@ -372,12 +384,20 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
                 f"litproof: {page.file.src_uri}:{f.start}: this {f.kind} block was not rendered; "
                 "Markdown read it as code (indent it as its container requires, or do not indent it)"
             )
+        try:  # once the blocks are rendered: each proof in words beside its item, then into its block
+            if page.file.generated_by is None:
+                check_words_beside(
+                    self._markdown, page.file.src_uri, self.library, self._fences, self.config.proof_words
+                )
+            html = place_words(html, page.file.src_uri, self._lead)
+        except RenderError as exc:
+            raise PluginError(f"litproof: {exc}") from exc
         # blocks are stashed HTML, unseen by MkDocs' anchor scan
         present = getattr(page, "present_anchor_ids", None)
         if present is not None:
             present |= set(re.findall(r'\bid="([^"]+)"', html))
         try:
-            html = replace_math(html, self.renderer.render_many, self.renderer.glyphs)
+            html = replace_math(html, self.renderer.render_many, self.renderer.glyphs, self._number_words)
         except MathError as exc:
             raise PluginError(f"litproof: {page.file.src_uri}:{self._tex_line(page, exc.tex)}: {exc}") from exc
         html = unique_code_ids(break_names_at_underscores(figure_alt_in_words(unique_heading_ids(html, page.toc))))
@@ -432,6 +452,11 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
             self.renderer.close()
 
     # -- helpers -------------------------------------------------------------
+
+    def _lead(self, id: str) -> str:
+        """Return the words that open the proof in words of ``id``: "Proof.", or "Why it fails." as printed."""
+        item = self.library.items.get(id)
+        return self.strings["words_refuted" if item is not None and item.as_printed else "words_proved"]
 
     def _draw(self, id: str) -> Path:
         """Draw figure ``id`` once per content change, into the cache."""
