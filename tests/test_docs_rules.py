@@ -293,15 +293,17 @@ def test_soundness_docs_rule_relation_in_an_included_file(tmp_path):
         check_snippets(page, tmp_path)
 
 
-def test_mathjax_is_asked_once_per_fragment_and_version(tmp_path):
+def test_mathjax_is_asked_once_per_fragment_and_process(tmp_path):
     cache = tmp_path / "texclass.json"
     first = TexClasses(default_classes().node_modules, cache)
     assert first.relations(["a \\asymp b", "\\mathbf{K}"]) == [[("\\asymp", "≍")], []]
     assert first.relation_chars("a≤b") == {"≤"}
+    assert first.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and first.started == 1
     first.close()
-    again = TexClasses(default_classes().node_modules, cache)
+    again = TexClasses(default_classes().node_modules, cache)  # a cached answer is confirmed before it is used
     assert again.relations(["a \\asymp b"]) == [[("\\asymp", "≍")]] and again.relation_chars("≤") == {"≤"}
-    assert again.started == 0, "a cached fragment started MathJax"
+    assert again.started == 1 and again.rejected == []
+    again.close()
     data = json.loads(cache.read_text(encoding="utf-8"))
     cache.write_text(json.dumps(data | {"engine": "another MathJax"}), encoding="utf-8")
     other = TexClasses(default_classes().node_modules, cache)
@@ -335,3 +337,108 @@ def test_soundness_docs_rule_make_site_reads_the_strings_the_nav_and_included_fi
         error = _site(tmp_path, "# Tiny\n", monkeypatch, files={"en.yml": strings}, plugin=plugin)
         want = f"en.yml:{line}: 'refuted' is a verdict word"
     assert error is not None and want in error, error
+
+
+# -- issue 19, hole 27: words set as text inside inline math (a relation said in words) ---------------
+
+
+@pytest.mark.parametrize(
+    "fragment",
+    [
+        "\\det \\mathbf{R}_f \\text{ equal to } 2",  # the hostile's
+        "\\det \\mathbf{R}_f \\mbox{ is } 2",
+        "\\det \\mathbf{R}_f \\textrm{ equals } 2",
+        "g_f \\hbox{ at most } 1/2",
+        "a \\textit{ exceeds } b",
+    ],
+)
+def test_soundness_docs_rule_words_set_as_text_in_inline_math(ctx, fragment):
+    located(ctx, f"# T\n\nthe matrix has ${fragment}$ here.\n", 3, "inline math sets words as text")
+
+
+def test_words_in_math_are_what_mathjax_sets_as_text():
+    words = default_classes().words(["a \\text{ equal to } b", "\\mathbf{K}_f", "\\text{ }", "a \\mbox{ is } b"])
+    said = [[" ".join(text.split()) for _, text in found] for found in words]  # MathJax sets the spaces as U+00A0
+    assert said == [["equal to"], [], [], ["is"]]
+
+
+# -- issue 19, hole 29: an equation number typed in a heading or the prose ------------------------------
+
+NUMBERED_PAGE = (
+    "# T\n\n## Commuting: eq. {head}\n\nThe sum {prose} commutes.\n\n```claim\neq-1-u\n```\n\n## Next\n\nText.\n"
+)
+
+
+def test_typed_numbers_that_are_the_labels_pass(ctx):
+    render_page(NUMBERED_PAGE.format(head="(1)", prose="of (5)"), ctx)
+
+
+@pytest.mark.parametrize(
+    ("head", "prose", "line", "what"),
+    [
+        (
+            "(5)",
+            "of (1)",
+            3,
+            "the heading types the equation number (5), but its section (lines 3-10) shows eq-1-u (1)",
+        ),
+        ("(1)", "of (6)", 5, "the words type the equation number (6), which no item is labelled with"),
+    ],
+)
+def test_soundness_docs_rule_a_typed_equation_number_off_its_claim(ctx, head, prose, line, what):
+    located(ctx, NUMBERED_PAGE.format(head=head, prose=prose), line, what)
+
+
+def test_soundness_docs_rule_a_heading_number_of_the_next_section(ctx):
+    page = "# T\n\n## Commuting (5)\n\n```claim\neq-1-u\n```\n\n## Chain\n\n```claim\nchain\n```\n"
+    located(ctx, page, 3, "the heading types the equation number (5), but its section (lines 3-8) shows eq-1-u (1)")
+
+
+def test_every_chapter_types_only_numbers_its_claims_carry():
+    from litproof.render import check_typed_numbers
+    from litproof.settings import Settings
+
+    library = Settings.load(DOCS.parent).library()
+    for page in chapters():
+        try:
+            check_typed_numbers(page.read_text(encoding="utf-8"), page.name, library)
+        except RenderError as exc:
+            pytest.fail(str(exc))
+
+
+# -- issue 19, hole 41: the class cache is confirmed, never trusted ----------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("forge", "fragment", "what"),
+    [
+        (  # the hostile tester's: '=' is no relation, and the fragment has none
+            lambda data: (
+                data["chars"].update({"=": False})
+                or data["fragments"].update({"\\det \\mathbf{R}_f = 2": {"rel": [], "words": []}})
+            ),
+            "\\det \\mathbf{R}_f = 2",
+            "inline math states a relation ('=', TeX class REL",
+        ),
+        (  # mine: words set as text, forged away
+            lambda data: data["fragments"].update({"a \\text{ equal to } b": {"rel": [], "words": []}}),
+            "a \\text{ equal to } b",
+            "inline math sets words as text",
+        ),
+    ],
+)
+def test_soundness_docs_rule_a_forged_class_cache_hides_nothing(tmp_path, forge, fragment, what):
+    cache = tmp_path / "texclass.json"
+    first = TexClasses(default_classes().node_modules, cache)
+    first.relations([fragment])
+    first.relation_chars("=a")
+    first.close()
+    data = json.loads(cache.read_text(encoding="utf-8"))
+    forge(data)
+    cache.write_text(json.dumps(data), encoding="utf-8")
+    forged = TexClasses(default_classes().node_modules, cache)
+    with pytest.raises(RenderError) as info:
+        check_prose(f"# T\n\nthe matrix has ${fragment}$ here.\n", "page.md", classes=forged)
+    assert str(info.value).startswith("page.md:3: ") and what in str(info.value), str(info.value)
+    assert any(entry[0] == fragment for entry in forged.rejected), forged.rejected
+    forged.close()
