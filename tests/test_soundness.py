@@ -989,12 +989,21 @@ STATUS_FAULTS = {
 DEPARTED = """
     from sympy import symbols
     from litproof import Chapter, eq
-    x, y, z = symbols("x y z", real=True)
+    x, y = symbols("x y", real=True)
     c = Chapter("ch")
     c.claim("sq", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square")
     c.claim("sq-diff", eq((x - y) ** 2, x**2 - 2*x*y + y**2), name="square_of_difference")
-    c.claim("other", eq((z + 1) ** 2, z**2 + 2*z + 1), name="square_plus_one")
     c.departure("dep-sq", title="Both squares", printed=None, used=None, why="The paper writes one.", uses=USES)
+"""
+
+#: another chapter's claim, about something else: a departure's uses from its own chapter are about its part of the
+#: paper; one from elsewhere must share a symbol, a number or a dependency with the others
+ELSEWHERE = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    z = symbols("z", real=True)
+    c = Chapter("ch2")
+    c.claim("other", eq((z + 1) ** 2, z**2 + 2*z + 1), name="square_plus_one")
 """
 
 
@@ -1002,16 +1011,20 @@ DEPARTED = """
     ("uses", "message"),
     [
         ('("sq", "sq-diff")', None),
-        ('("sq", "other")', r"ch\.py:9: dep-sq uses sq \(.*ch\.py:6\), which shares no symbol, number or dependency"),
-        ('("sq", "sq-diff", "other")', r"ch\.py:9: dep-sq uses other \(.*ch\.py:8\)"),
+        (
+            '("sq", "other")',
+            r"ch\.py:8: dep-sq uses other \(.*ch2\.py:6\), which shares no symbol, number or dependency",
+        ),
+        ('("sq", "sq-diff", "other")', r"ch\.py:8: dep-sq uses other \(.*ch2\.py:6\)"),
     ],
 )
 def test_soundness_a_departure_that_names_an_unrelated_claim_fails_make_verify(tmp_path, cli, uses, message):
     package = "departed_" + re.sub(r"\W", "_", uses)
-    write_package(tmp_path, {f"{package}/__init__.py": "", f"{package}/ch.py": DEPARTED.replace("USES", uses)})
+    files = {f"{package}/__init__.py": "", f"{package}/ch.py": DEPARTED.replace("USES", uses)}
+    write_package(tmp_path, {**files, f"{package}/ch2.py": ELSEWHERE})
     status, out, err = cli(tmp_path, package)
     if message is None:
-        assert status == 0, out + err
+        assert status == 0 and "shares no symbol" not in err, out + err
     else:
         assert status == 0 and re.search(rf"warning: .*{package}/{message}", err), out + err
 

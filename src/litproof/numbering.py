@@ -339,9 +339,10 @@ def departure_problems(items: dict[str, Any], dependencies: Any) -> list[str]:
 
     The items a departure names must be about the statement it departs from. Of
     its uses that state something symbolic, each must share a symbol with the
-    departure's printed or used form, or be related to another such use: share a
-    symbol with it, carry a label of the same number, or depend on it (or it on
-    this one) through ``dependencies(id)``, the ids an item uses directly. A
+    departure's printed or used form, be registered in the departure's own chapter
+    module (the part of the paper it departs in), or be related to another such
+    use: share a symbol with it, carry a label of the same number, or depend on it
+    (or it on this one) through ``dependencies(id)``, the ids an item uses directly. A
     departure with one symbolic use, or whose uses state numbers only, is not
     judged. ``items`` maps ids to items; departures are those whose ``kind`` is
     ``departure``.
@@ -367,8 +368,9 @@ def departure_problems(items: dict[str, Any], dependencies: Any) -> list[str]:
         symbolic = {u: _leaves(items[u]) for u in dep.uses if u in items and _leaves(items[u])}
         if len(symbolic) < 2:
             continue
+        home = str(dep.source).rsplit(":", 1)[0]
         for u, leaves in symbolic.items():
-            if leaves & own:
+            if leaves & own or str(items[u].source).rsplit(":", 1)[0] == home:
                 continue
             related = [
                 v
