@@ -851,6 +851,18 @@ NUMBERING_FAULTS = {
         'as_printed=True, corrects="eq-1"',
         r"ch\.py:9: eq-2-printed corrects eq-1, but no row of .*reading\.yaml names both",
     ),
+    "a paper label on a claim refuted on purpose": (
+        "ch.py",
+        'name="square_of_difference", label="(1a)"',
+        'name="square_of_difference", label="(1a)", expect="REFUTED"',
+        r"ch\.py:7: eq-1-diff carries the paper's label \(1a\) but expect='REFUTED'",
+    ),
+    "a paper label on a claim expected unknown": (
+        "ch.py",
+        'label="(1)"',
+        'label="(1)", expect="UNKNOWN"',
+        r"ch\.py:6: eq-1 carries the paper's label \(1\) but expect='UNKNOWN'",
+    ),
     "a row whose eq is not a number": (
         "reading.yaml",
         'eq: "(2)"',
@@ -905,6 +917,25 @@ BOOK_FAULTS = {
         "  ids: [eq-8]\n",
         r"reading\.yaml:\d+: the row for \(7\) names no item labelled \(7\): eq-8",
     ),
+    "(1) refuted on purpose": (
+        "ch1_pinhole.py",
+        'name="u_eq_g_mul_ratio_of_projections", label="(1)"',
+        'name="u_eq_g_mul_ratio_of_projections", label="(1)", expect="REFUTED"',
+        r"ch1_pinhole\.py:\d+: eq-1-u carries the paper's label \(1\) but expect='REFUTED'",
+    ),
+    "(22) for two columns of F": (  # issue 19, hole 48: an index range narrower than the matrix it indexes
+        "ch4_second_method.py",
+        "ranges=[(j, 1, 3), (l, 1, 3)]",
+        "ranges=[(j, 1, 3), (l, 1, 2)]",
+        r"ch4_second_method\.py:\d+: eq-22: l runs from 1 to 2 in its ranges, but it indexes F__c\[j, l\], an entry of "
+        r"a 3 x 3 MatrixSymbol",
+    ),
+    "(23a) for two columns of [p]x": (
+        "ch4_second_method.py",
+        "ranges=[(j, 1, 3), (k, 1, 3)],\n)\nc.claim(",
+        "ranges=[(j, 1, 3), (k, 1, 2)],\n)\nc.claim(",
+        r"ch4_second_method\.py:\d+: eq-23-skew: k runs from 1 to 2 in its ranges",
+    ),
     "eq-16 as printed corrects eq-22": (
         "ch4_second_method.py",
         'corrects="eq-16-triple"',
@@ -929,6 +960,92 @@ def test_soundness_a_numbering_fault_planted_in_the_notes_stops_make_verify(tmp_
     status, out, err = cli(tmp_path, package)
     assert status == 2, out + err
     assert re.search(rf"{package}/{message}", err), err
+
+
+STATUS_FAULTS = {
+    # fault: (file, old, new, the located message, or None where the table is right)
+    "a corrected row marked checked": (
+        "reading.yaml",
+        "  ids: [eq-2-printed, eq-2]\n  status: corrected",
+        "  ids: [eq-2-printed, eq-2]\n  status: checked",
+        r"reading\.yaml:7: the row at 'eq\. \(2\)' has status checked, but eq-2-printed, labelled \(2\), as printed, "
+        r"\(.*ch\.py:9\) is REFUTED",
+    ),
+    "a checked row names a refuted statement": (
+        "reading.yaml",
+        "ids: [eq-1, eq-1-diff]",
+        "ids: [eq-1, eq-1-diff, eq-2-printed]",
+        r"reading\.yaml:1: the row at 'eq\. \(1\)' has status checked, but eq-2-printed",
+    ),
+    "a witness refuted on purpose in a checked row": (
+        "ch.py",
+        'c.claim("eq-2",',
+        'c.claim("witness", eq(x + y, x), name="witness", expect="REFUTED")\nc.claim("eq-2",',
+        None,
+    ),
+}
+
+
+DEPARTED = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    x, y = symbols("x y", real=True)
+    c = Chapter("ch")
+    c.claim("sq", eq((x + y) ** 2, x**2 + 2*x*y + y**2), name="square")
+    c.claim("sq-diff", eq((x - y) ** 2, x**2 - 2*x*y + y**2), name="square_of_difference")
+    c.departure("dep-sq", title="Both squares", printed=None, used=None, why="The paper writes one.", uses=USES)
+"""
+
+#: another chapter's claim, about something else: a departure's uses from its own chapter are about its part of the
+#: paper; one from elsewhere must share a symbol, a number or a dependency with the others
+ELSEWHERE = """
+    from sympy import symbols
+    from litproof import Chapter, eq
+    z = symbols("z", real=True)
+    c = Chapter("ch2")
+    c.claim("other", eq((z + 1) ** 2, z**2 + 2*z + 1), name="square_plus_one")
+"""
+
+
+@pytest.mark.parametrize(
+    ("uses", "message"),
+    [
+        ('("sq", "sq-diff")', None),
+        (
+            '("sq", "other")',
+            r"ch\.py:8: dep-sq uses other \(.*ch2\.py:6\), which shares no symbol, number or dependency",
+        ),
+        ('("sq", "sq-diff", "other")', r"ch\.py:8: dep-sq uses other \(.*ch2\.py:6\)"),
+    ],
+)
+def test_soundness_a_departure_that_names_an_unrelated_claim_fails_make_verify(tmp_path, cli, uses, message):
+    package = "departed_" + re.sub(r"\W", "_", uses)
+    files = {f"{package}/__init__.py": "", f"{package}/ch.py": DEPARTED.replace("USES", uses)}
+    write_package(tmp_path, {**files, f"{package}/ch2.py": ELSEWHERE})
+    status, out, err = cli(tmp_path, package)
+    if message is None:
+        assert status == 0 and "shares no symbol" not in err, out + err
+    else:
+        assert status == 0 and re.search(rf"warning: .*{package}/{message}", err), out + err
+
+
+@pytest.mark.parametrize("fault", STATUS_FAULTS)
+def test_soundness_a_row_status_the_verdicts_contradict_fails_make_verify(tmp_path, cli, fault):
+    """A row marked checked names only what holds (a witness refuted on purpose aside): said after the run."""
+    files = {"ch.py": textwrap.dedent(NUMBERED), "reading.yaml": textwrap.dedent(TABLE).lstrip("\n")}
+    where, old, new, message = STATUS_FAULTS[fault]
+    if where == "ch.py":
+        files["reading.yaml"] = files["reading.yaml"].replace("[eq-1, eq-1-diff]", "[eq-1, eq-1-diff, witness]")
+    assert old in files[where]
+    files[where] = files[where].replace(old, new)
+    package = "status_" + re.sub(r"\W", "_", fault)
+    write_package(tmp_path, {f"{package}/__init__.py": "", **{f"{package}/{k}": v for k, v in files.items()}})
+    status, out, err = cli(tmp_path, package)
+    if message is None:
+        assert status == 0, out + err
+    else:
+        assert status == 1, out + err
+        assert re.search(rf"{package}/{message}", err), err
 
 
 # -- 12. the cache says what it rejected -------------------------------------------------------------
@@ -1032,3 +1149,110 @@ def test_soundness_the_notes_print_the_assumptions_their_proofs_use():
     assert "No hypotheses were needed" not in drawer
     for tex in (r"l_f &gt; 0", r"N &gt; 0", r"\tilde{u}^{e}_f &gt; 0"):
         assert tex in drawer, (tex, drawer)
+
+
+# -- issue 19, hole 16: a derivation is PROVED only when every one of its steps is ---------------------
+
+STEP_VERDICTS = (Verdict.PROVED, Verdict.REFUTED, Verdict.UNKNOWN, Verdict.ERROR)
+
+
+def _combined(verdicts):
+    """The rule, written from the README, not from verdict.aggregate: ERROR wins, then PROVED
+    only if all steps are PROVED, then REFUTED if any step is, else UNKNOWN (no steps: UNKNOWN)."""
+    if Verdict.ERROR in verdicts:
+        return Verdict.ERROR
+    if verdicts and all(v is Verdict.PROVED for v in verdicts):
+        return Verdict.PROVED
+    if Verdict.REFUTED in verdicts:
+        return Verdict.REFUTED
+    return Verdict.UNKNOWN
+
+
+def test_soundness_a_derivation_is_proved_only_when_every_step_is():
+    import inspect
+    import itertools
+
+    from litproof.verdict import Result, aggregate
+
+    def build(ch):
+        a = ch.define("def-a", scalar("ag"), x + y, name="a_def")
+        ch.derivation("d", 2 * a, [Step(2 * x + 2 * y, by=("def-a",))], name="two_a")
+
+    item = lib_of(build)["d"]
+    where = f"{Path(inspect.getsourcefile(aggregate)).relative_to(ROOT)}:{inspect.getsourcelines(aggregate)[1]}"
+    wrong = []
+    for n in range(0, 4):
+        for mix in itertools.product(STEP_VERDICTS, repeat=n):
+            steps = [Result(id=f"d/step-{k}", verdict=v) for k, v in enumerate(mix, 1)]
+            got = aggregate(item, steps).verdict
+            if got is not _combined(list(mix)):
+                wrong.append(f"steps {[v.value for v in mix]}: {got.value}, expected {_combined(list(mix)).value}")
+    assert not wrong, f"{where} (aggregate) combines steps wrongly:\n  " + "\n  ".join(wrong)
+
+
+def test_soundness_a_derivation_with_one_failing_step_is_not_counted_proved(tmp_path):
+    def build(ch):
+        a = ch.define("def-a", scalar("ah"), x + y, name="a_def")
+        ch.derivation(
+            "d",
+            2 * a,
+            [Step(2 * x + 2 * y, by=("def-a",)), Step(2 * x + 3 * y, rule="a slip"), Step(2 * x + 3 * y, rule="same")],
+            name="two_a",
+        )
+
+    lib = lib_of(build)
+    results = Verifier(lib, cache_dir=tmp_path).run()
+    steps = [results[f"d/step-{n}"].verdict for n in (1, 2, 3)]
+    assert steps == [Verdict.PROVED, Verdict.REFUTED, Verdict.PROVED]
+    assert results["d"].verdict is Verdict.REFUTED, f"derivation d ({lib['d'].source}) is {results['d'].verdict.value}"
+
+
+# -- issue 19, hole 38: a cached refutation is re-confirmed down to the values the page prints ------------
+
+
+@pytest.mark.parametrize(
+    ("field", "forged", "says"),
+    [
+        ("lhs_value", "1/4", "the cached left side at the counterexample is 1/4"),  # the hostile tester's kind
+        ("rhs_value", "2", "the cached right side at the counterexample is 2"),  # mine: the other side
+    ],
+)
+def test_soundness_cache_a_refuted_entry_with_other_printed_values_is_rechecked(tmp_path, field, forged, says):
+    lib = lib_of(false_claim)
+    first = Verifier(lib, cache_dir=tmp_path).run()["false"]
+    assert first.verdict is Verdict.REFUTED and first.lhs_value is not None
+    entries = [(p, json.loads(p.read_text())) for p in tmp_path.rglob("*.json")]
+    entry = next(p for p, d in entries if isinstance(d, dict) and d.get("result", {}).get("id") == "false")
+    data = json.loads(entry.read_text())
+    assert data["result"][field] != forged
+    data["result"][field] = forged
+    entry.write_text(json.dumps(data))
+    again = Verifier(lib, cache_dir=tmp_path).run()["false"]
+    assert again.verdict is Verdict.REFUTED and not again.cached
+    assert getattr(again, field) == getattr(first, field)  # checked afresh: the page prints the true values
+    assert again.cache_rejected and says in again.cache_rejected, again.cache_rejected
+
+
+# -- issue 19, hole 7: a step that unfolds a definition it names cites that definition ----------------------
+
+
+@pytest.mark.parametrize(
+    ("cites", "warned"),
+    [
+        (("def-a",), False),
+        (("def-b",), True),  # b := 2 a reaches a, but the step names a, not b (the hostile tester's kind)
+        (("def-b", "def-a"), False),
+    ],
+)
+def test_soundness_a_citation_that_only_reaches_the_definition_unfolded_is_a_warning(cites, warned):
+    def build(ch):
+        a = ch.define("def-a", scalar("ca"), x + y, name="a_def")
+        ch.define("def-b", scalar("cb"), 2 * a, name="b_def")
+        ch.derivation("d", 3 * a, [Step(3 * x + 3 * y, by=cites)], name="three_a")
+
+    lib = lib_of(build)
+    step = lib["d"].step_claims()[0]
+    result = check_claim(lib, step)
+    assert result.verdict is Verdict.PROVED
+    said = [w for w in result.warnings if "unfolds def-a, which it names, but cites def-b" in w]
+    assert bool(said) == warned, result.warnings

@@ -8,8 +8,10 @@ import sys
 import time
 from pathlib import Path
 
+from .library import Library
 from .model import LibraryError
 from .settings import Settings
+from .verdict import Result
 from .verify import failures, progress_bar, summary_table, write_report
 
 __all__ = ["main"]
@@ -43,6 +45,12 @@ def _parser() -> argparse.ArgumentParser:
     pdf.add_argument("--site", type=Path, default=Path("site"), help="the built site")
     pdf.add_argument("--out", type=Path, default=Path("build/notes.pdf"), help="where to write the PDF")
     pdf.add_argument(
+        "--report",
+        type=Path,
+        default=Path("build/report.json"),
+        help="the report the site was built with; every badge of the site is compared with it before printing",
+    )
+    pdf.add_argument(
         "--chromium",
         default=None,
         help="the browser to print with (default: $LITPROOF_CHROMIUM, else chromium-headless-shell, else chromium)",
@@ -72,10 +80,18 @@ def _pdf(args: argparse.Namespace) -> int:
     import shutil
 
     from .pdf import build_pdf, load_chapters
+    from .sitecheck import site_problems
     from .words import load_strings
 
     _, config = load_chapters(args.config, args.site)
     options = config["plugins"]["litproof"].config
+    wrong = site_problems(args.site, args.report, options.language)
+    if wrong:
+        for line in wrong[:20]:
+            print(f"litproof: {line}", file=sys.stderr)
+        more = f" ({len(wrong) - 20} more)" if len(wrong) > 20 else ""
+        print(f"litproof pdf: {args.site} disagrees with {args.report}{more}; rebuild it: make site", file=sys.stderr)
+        return 2
     strings = load_strings(options.strings, options.language)
     remember = Settings.load(Path.cwd(), config_file=args.config).pdf_pages
     result = build_pdf(args.config, args.site, args.out, strings, chromium=args.chromium, remember=remember)
@@ -139,6 +155,10 @@ def _verify(args: argparse.Namespace) -> int:
         samples=args.samples,
     )
     library = settings.library()
+    problems = _content_problems(library)
+    if problems:
+        print("litproof: the content breaks the library's rules:\n" + "\n".join(problems), file=sys.stderr)
+        return 2
     verifier = settings.verifier(library)
     start = time.perf_counter()
     only = args.only
@@ -167,10 +187,42 @@ def _verify(args: argparse.Namespace) -> int:
     seconds = time.perf_counter() - start
     if not only:
         write_report(library, results, args.report, seconds)
+    return _finish(args, settings.package, library, results, only, seconds)
+
+
+def _finish(
+    args: argparse.Namespace,
+    package: str,
+    library: Library,
+    results: dict[str, Result],
+    only: list[str] | None,
+    seconds: float,
+) -> int:
+    """Print the summary and the reading table's contradicted rows; return the exit status."""
     print(summary_table(library, results, seconds))
     if not only:
         print(f"report: {args.report}")
-    return 1 if failures(library, results) else 0
+    rows = [] if only else _status_problems(package, library, results)
+    for line in rows:
+        print(f"litproof: {line}", file=sys.stderr)
+    return 1 if failures(library, results) or rows else 0
+
+
+def _status_problems(package: str, library: Library, results: dict[str, Result]) -> list[str]:
+    """Return the reading table's rows whose status this run's verdicts contradict (none without a table)."""
+    from .numbering import package_verdict_problems
+
+    return package_verdict_problems(package, library.items, {id: r.verdict.value for id, r in results.items()})
+
+
+def _content_problems(library: Library) -> list[str]:
+    """Return what is wrong with the content before anything is checked (ranges); warn of unrelated departures."""
+    from .coverage import coverage_problems
+    from .numbering import departure_problems
+
+    for line in departure_problems(library.items, library.direct_dependencies):  # a warning: it can misjudge
+        print(f"warning: {line}", file=sys.stderr)
+    return coverage_problems(library)
 
 
 if __name__ == "__main__":

@@ -40,12 +40,14 @@ from mkdocs.structure.files import File
 from mkdocs.utils import get_relative_url
 from pymdownx.superfences import SuperFencesException
 
+from .coverage import coverage_problems
 from .errata import renderers
 from .generated import add_nav, generated_files
 from .ledger import used_by
 from .library import Library
 from .mathjax import MathError, MathRenderer, drop_speech_text, replace_math, speech_words
 from .model import Claim, Derivation, Figure, Item, LibraryError
+from .numbering import departure_problems, package_verdict_problems
 from .pages import (
     add_search_entries,
     break_names_at_underscores,
@@ -272,6 +274,13 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         start = time.perf_counter()
         self.results = verifier.run()
         self.verify_seconds = time.perf_counter() - start
+        verdicts = {id: r.verdict.value for id, r in self.results.items()}
+        for line in departure_problems(self.library.items, self.library.direct_dependencies):
+            log.info("litproof: %s", line)  # as make verify, a warning: relatedness is judged, not decided
+        contradicted = coverage_problems(self.library)
+        contradicted += package_verdict_problems(self.config.package, self.library.items, verdicts)
+        if contradicted:
+            raise PluginError("litproof: " + "\n".join(contradicted))
         self.renderer = getattr(self, "renderer", None) or MathRenderer(
             self.root / self.config.node_modules,
             cache=self.root / self.config.cache_dir / "math.json",
@@ -427,6 +436,14 @@ class LitproofPlugin(BasePlugin[LitproofConfig]):
         if bad:
             log.info("litproof: %d items are not as expected: %s", len(bad), ", ".join(r.id for r in bad))
         self.renderer.close()
+        for what, cached, now in self.classes.rejected:
+            log.warning(
+                "litproof: %s: the TeX class cache said %r of %r, MathJax says %r; its answer was dropped",
+                self.classes.cache,
+                cached,
+                what,
+                now,
+            )
         self.classes.save()
 
     def on_shutdown(self) -> None:
