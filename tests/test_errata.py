@@ -26,6 +26,7 @@ from litproof import Chapter, Library, Verdict, eq, scalar
 from litproof.checker import expected_verdict
 from litproof.errata import (
     ERRATA_KEY,
+    _statement,
     editorial_misquotes,
     entry_anchor,
     errata_items,
@@ -34,8 +35,9 @@ from litproof.errata import (
     reading_problems,
     renderers,
     section_of,
+    shown_relations,
 )
-from litproof.model import Claim, Definition, Departure
+from litproof.model import Claim, Definition, Departure, Derivation
 from litproof.pagecheck import placeholder_results
 from litproof.render import PageContext, RenderError, render_page, scan_blocks
 from litproof.words import load_strings
@@ -390,3 +392,61 @@ def test_an_editorial_row_without_its_line_is_caught(tmp_path):
     table.write_text('- at: "Abstract"\n  line: [0]\n  printed: "В данной работе."\n  correct: "x"\n', encoding="utf-8")
     with pytest.raises(ValueError, match=r"row 1 \(Abstract\): 'line' is a line number or a list of them"):
         load_editorial(table)
+
+
+def shown_beside_proved(library: Library) -> list[str]:
+    """Check every statement the errata chapter prints beside a correction's PROVED mark; return the failures.
+
+    A claim shown as a correction is its own checked statement. A derivation is shown by the lines
+    of ``shown_lines``; each line's relation (with the derivation's hypotheses, and its factor nonzero)
+    is checked here as a claim of its own, so a chain shown as ``first = last`` when a step multiplied
+    by a factor (not what was checked, and false in general) fails, with its counterexample.
+    """
+    from dataclasses import replace as dc_replace
+
+    from litproof.checker import check_claim
+
+    failures = []
+    for item in errata_items(library):
+        if isinstance(item, Departure) or not isinstance(library[item.corrects], Derivation):
+            continue
+        fixed = library[item.corrects]
+        for n, (relation, extra) in enumerate(shown_relations(fixed), start=1):
+            claim = Claim(
+                id=f"{fixed.id}/shown-{n}",
+                name=f"{fixed.name}_shown_{n}",
+                chapter=fixed.chapter,
+                source=fixed.source,
+                statement=relation,
+                hypotheses=fixed.hypotheses + extra,
+                where=fixed.where,
+                ranges=fixed.ranges,
+            )
+            result = check_claim(library, dc_replace(claim, cites=None), seed=0)
+            if result.verdict is not Verdict.PROVED:
+                failures.append(
+                    f"{item.id}: line {n} shown for {fixed.id} ({fixed.source.relative}:{fixed.source.line}) "
+                    f"beside PROVED is {result.verdict.value}: {result.message} {result.counterexample or ''}"
+                )
+    return failures
+
+
+def test_every_formula_shown_beside_a_proved_correction_is_checked():
+    assert shown_beside_proved(LIBRARY) == []
+    out = errata_html(LIBRARY, ERRATA_PAGE)
+    for item in errata_items(LIBRARY):
+        if not isinstance(item, Departure):
+            start = out.index('class="lp-errata-corrected"', out.index(f'id="{entry_anchor(item.id)}"'))
+            assert _statement(LIBRARY[item.corrects]) in out[start : out.find("</div>", start + 30) + 6], item.id
+
+
+def test_a_first_equals_last_shown_for_a_chain_with_a_factor_is_caught(monkeypatch):
+    import litproof.errata as errata
+
+    def first_last(item):  # the old display: a chain collapsed to its first and last expressions
+        return [(item.start, "=", item.steps[-1].expr, None)]
+
+    monkeypatch.setattr(errata, "shown_lines", first_last)
+    failures = shown_beside_proved(LIBRARY)
+    assert any(f.startswith("first-method-det-as-printed: line 1 shown for first-method") for f in failures), failures
+    assert all("REFUTED" in f for f in failures if "first-method" in f), failures

@@ -54,6 +54,8 @@ __all__ = [
     "reading_problems",
     "render_block",
     "section_of",
+    "shown_lines",
+    "shown_relations",
 ]
 
 #: the key under which a page's anchors hold the errata page (a pseudo-id: never a real item id)
@@ -120,16 +122,62 @@ def _formula(value: Any, display: bool = True) -> str:
     return f"<p>{_inline_markdown(str(value))}</p>"
 
 
+def shown_lines(item: Derivation) -> list[tuple[Basic | None, str, Basic, Basic | None]]:
+    """Return the lines the errata chapter prints for a derivation: ``(left, op, right, factor)``.
+
+    ``left`` is None where a line goes on from the right side of the line above; ``factor`` is the
+    nonzero factor the line multiplies by, if any. A chain whose steps all say ``=`` and none has a
+    factor is shown by its first and last expressions, a consequence of its checked steps. Any other
+    chain is shown whole, a step with a factor on a line of its own, ``factor * previous = ...``, as
+    on the chapter page: there ``start = last`` is not what was checked (and can be false).
+    """
+    from sympy import Mul
+
+    if all(s.factor is None and s.op == "=" for s in item.steps):
+        return [(item.start, "=", item.steps[-1].expr, None)]
+    lines: list[tuple[Basic | None, str, Basic, Basic | None]] = []
+    previous = item.start
+    for n, step in enumerate(item.steps):
+        if step.factor is not None:
+            left: Basic | None = Mul(step.factor, previous, evaluate=False)
+        else:
+            left = item.start if n == 0 else None
+        lines.append((left, step.op, step.expr, step.factor))
+        previous = step.expr
+    return lines
+
+
+def shown_relations(item: Derivation) -> list[tuple[Relation, tuple[Relation, ...]]]:
+    """Return what :func:`shown_lines` asserts: one ``(relation, extra hypotheses)`` per printed line.
+
+    A line without a left side goes on from the line above; a line with a factor holds where the
+    factor is nonzero. Each is a statement the checker can decide (tests/test_errata.py does).
+    """
+    from sympy import S
+
+    out: list[tuple[Relation, tuple[Relation, ...]]] = []
+    previous: Basic = item.start
+    for left, op, right, factor in shown_lines(item):
+        extra = (Relation(factor, "!=", S.Zero),) if factor is not None else ()
+        out.append((Relation(previous if left is None else left, op, right), extra))
+        previous = right
+    return out
+
+
 def _statement(item: Item) -> str:
-    """Return the displayed statement of a claim, a derivation (its start and conclusion) or a definition."""
+    """Return the displayed statement of a claim, a derivation (see :func:`shown_lines`) or a definition."""
     from .render import RELATIONS, _math, _relation
 
     if isinstance(item, Claim):
         return _math(_relation(item.statement), display=True)
     if isinstance(item, Derivation):
-        ops = {s.op for s in item.steps}
-        op = RELATIONS[ops.pop()] if len(ops) == 1 else r"\Rightarrow"
-        return _math(f"{paper_latex(item.start)} {op} {paper_latex(item.steps[-1].expr)}", display=True)
+        rows = [
+            f"{paper_latex(left) if left is not None else ''} &{RELATIONS[op]} {paper_latex(right)}"
+            for left, op, right, _ in shown_lines(item)
+        ]
+        if len(rows) == 1:
+            return _math(rows[0].replace(" &", " ", 1), display=True)
+        return _math(r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}", display=True)
     if isinstance(item, Definition) and item.expr is not None:
         return _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}", display=True)
     return ""
