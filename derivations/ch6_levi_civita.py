@@ -541,8 +541,8 @@ c.departure(
 )
 c.departure(
     "dep-a1-source",
-    title="The source of the quoted definition",
-    printed="The definition of the determinant is quoted as a fragment of reference 3.",
+    title="The source of the quoted passage",
+    printed="The passage on permutations that ends in the full expansion (a.1) is quoted as a fragment of reference 3.",
     used="Reference 6, Beklemishev's course of analytic geometry and linear algebra, cited in the sentence before.",
     why="Reference 3 is the report on the uncertainty of the fundamental matrix; the quoted text on permutations and inversions is a linear-algebra textbook's.",
     uses=("a1-rows-n3", "inv-example"),

@@ -200,7 +200,7 @@
   line: 234
   printed: "В частном случае тензора 3-го ранга, можно сформулировать правило … Для ранга выше 3, это правило НЕ применимо."
   correct: "No comma between the circumstance and the verb: «В частном случае тензора 3-го ранга можно сформулировать правило», «Для ранга выше 3 это правило неприменимо»."
-- at: "App. A §1, before (a.1), and in the quoted definition"
+- at: "App. A §1, before (a.1), and in the quoted passage"
   line: [242, 244, 246]
   printed: "полученных вычеркиванием строк и столбцов [6] либо через элементы матрицы … Например из чисел … Например при … Итак общее число"
   correct: "«[6], либо через элементы»: a comma before the second «либо»; «Например,», «Итак,»: the opening words are set off."
