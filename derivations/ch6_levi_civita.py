@@ -559,8 +559,8 @@ c.departure(
     "dep-a2-component-letter",
     title="The component letter under (a.2)",
     printed="Under (a.2): the i_n-th component of the k-th column.",
-    used="The i-th component of the k-th column.",
-    why="The component index is the summation letter of that column, not the last index i_n.",
+    used="The i_k-th component of the k-th column, as in the factor a_k i_k of (a.2).",
+    why="The component index is that column's own summation letter i_k; the last index i_n belongs to the n-th column only.",
     uses=("a2-cols-n3",),
 )
 c.departure(
