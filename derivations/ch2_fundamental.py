@@ -121,12 +121,21 @@ c.claim(
     hypotheses=invertible,
 )
 c.departure(
-    "dep-n-bar",
-    title="A bar on the carried image",
-    printed="(13) names the vector without a bar; (14) and (15) write it with one.",
-    used="One symbol, with a bar, throughout.",
-    why="It is one vector: the first image carried into the second camera, with a minus sign.",
-    uses=("def-n", "eq-14"),
+    "dep-image-accents",
+    title="The accents of the image vectors",
+    printed=(
+        r"The image vector is bold with a bar, $\bar{\mathbf{u}}$, in (4), (10)–(14), the first method's (15) "
+        r"and (24); with an arrow, $\vec{u}$, in the second method's (15) and (16) and in (18), (19) and (21); "
+        r"bare bold, $\mathbf{u}_{2p}$, in (17), beside $\vec{u}_{1p}$. The carried image is bare bold, "
+        r"$\mathbf{n}_{2p}$, in (13) and (17), with a bar in (14) and the first method's (15), and with an arrow in "
+        r"the second method's (15), (16) and (18)."
+    ),
+    used="One symbol each, bold with a bar, throughout.",
+    why=(
+        "Each is one vector, the accent changing with the section, not with the quantity: the homogeneous image "
+        "of (4), and the first image carried into the second camera with a minus sign, defined once in (13)."
+    ),
+    uses=("def-ubar", "def-n", "eq-14", "eq-15-components", "eq-16", "eq-17", "eq-18", "eq-21", "eq-24"),
 )
 
 # -- "one equation remains" ---------------------------------------------------

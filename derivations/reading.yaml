@@ -213,8 +213,8 @@
   status: checked
 - at: "§2, eqs. (13)–(14)"
   section: fundamental
-  says: "The carried image is written without a bar in (13) and with one in (14)."
-  ids: [dep-n-bar]
+  says: "The carried image is written without a bar in (13) and with one in (14); later sections write it, and the image vectors, with arrows or bare bold."
+  ids: [dep-image-accents]
   status: departure
 - at: "§2, eq. (14)"
   section: fundamental
