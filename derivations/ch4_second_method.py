@@ -127,6 +127,17 @@ c.claim("eq-19", eq(-Dot(p21, Cross(u2, Hu1)), 0), name="neg_p21_dot_image_cross
 # -- (20)-(23): components and the fundamental matrix ------------------------------
 
 F = c.define("def-F", matrix("F", r"\mathbf{F}", component="F"), MatMul(Skew(p21), H), name="fundamental_eq_skew_mul_homography", label="(23)")
+c.departure(
+    "dep-F-two-meanings",
+    title="One letter for two things",
+    printed=(r"$F$ is the number of images in §1 (the index $f$ runs from 1 to $F$) and the fundamental matrix $\mathbf{F}$ from (21) on."),
+    used=r"$\mathbf{F}$ is the fundamental matrix only; the notes need no count of images.",
+    why=(
+        "Every claim concerns one camera, or the pair of cameras 1 and 2, so the number of images is never used; "
+        "the letter keeps the meaning the paper gives it from (21) to the end."
+    ),
+    uses=("def-F", "var-t"),
+)
 
 i, j, k, l = symbols("i j k l", integer=True)
 P, U1, U2, Hc, Fc = components(p21), components(u1), components(u2), components(H), components(F)

@@ -23,7 +23,7 @@
   says: "There are images numbered f = 1, …, F from cameras at unknown centres $\\mathbf{t}_f$, and scene points numbered p = 1, …, P at $\\mathbf{s}_p$; their metric image coordinates lie on the front image plane."
   ids: [var-s, var-t, def-u-metric, def-v-metric]
   status: checked
-  why: "One camera and one point are enough to state every claim. The letter F is reused later for the fundamental matrix; the notes never need the number of images."
+  why: "One camera and one point are enough to state every claim. The letter F is reused later for the fundamental matrix (a departure after (21)); the notes never need the number of images."
 - at: "§1, before (1)"
   section: pinhole
   says: "The projection follows from similar triangles, see Figure 2."
@@ -336,6 +336,11 @@
   section: second-method
   says: "The second image stands on the left of F without a transpose."
   ids: [dep-eq-21-transpose, eq-21]
+  status: departure
+- at: "§4, after (21)"
+  section: second-method
+  says: "F is the fundamental matrix, the letter that counted the images in §1."
+  ids: [dep-F-two-meanings, def-F]
   status: departure
 - at: "§4, eq. (22)"
   section: second-method
