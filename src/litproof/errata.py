@@ -171,12 +171,18 @@ def _statement(item: Item) -> str:
     if isinstance(item, Claim):
         return _math(_relation(item.statement), display=True)
     if isinstance(item, Derivation):
-        rows = [
-            f"{paper_latex(left) if left is not None else ''} &{RELATIONS[op]} {paper_latex(right)}"
-            for left, op, right, _ in shown_lines(item)
-        ]
-        if len(rows) == 1:
-            return _math(rows[0].replace(" &", " ", 1), display=True)
+        from .render import _width
+
+        lines = shown_lines(item)
+        if len(lines) == 1:
+            left, op, right, _ = lines[0]
+            return _math(f"{paper_latex(left)} {RELATIONS[op]} {paper_latex(right)}", display=True)
+        rows = []
+        for left, op, right, _ in lines:
+            lhs, rhs = (paper_latex(left) if left is not None else ""), paper_latex(right)
+            # a long left side stands on its own line, as on the chapter page
+            lead = f"& {lhs} \\\\ " if lhs and _width(lhs) + _width(rhs) > 40 else lhs
+            rows.append(f"{lead} &{RELATIONS[op]} {rhs}")
         return _math(r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}", display=True)
     if isinstance(item, Definition) and item.expr is not None:
         return _math(f"{paper_latex(item.symbol)} := {paper_latex(item.expr)}", display=True)
@@ -240,7 +246,9 @@ def _printed_entry(ctx: PageContext, item: Item, line: int) -> str:
         f"{_statement(fixed)}{_conditions(ctx, fixed)}</div>"
     )
     used = _used_in(ctx, [item.id, fixed.id, *_users(ctx.library, [fixed.id])])
-    return _entry_shell(item, f'<div class="lp-errata-pair">{printed}{corrected}</div>{used}')
+    # a correction shown as a whole chain is too wide for half the column: the two sides stack
+    wide = " lp-errata-wide" if isinstance(fixed, Derivation) and len(shown_lines(fixed)) > 1 else ""
+    return _entry_shell(item, f'<div class="lp-errata-pair{wide}">{printed}{corrected}</div>{used}')
 
 
 def _departure_entry(ctx: PageContext, item: Departure, line: int) -> str:
