@@ -135,7 +135,7 @@ c.departure(
         "Each is one vector, the accent changing with the section, not with the quantity: the homogeneous image "
         "of (4), and the first image carried into the second camera with a minus sign, defined once in (13)."
     ),
-    uses=("def-ubar", "def-n", "eq-14", "eq-15-components", "eq-16", "eq-17", "eq-18", "eq-21", "eq-24"),
+    uses=("def-n", "eq-14", "eq-15-components", "eq-16", "eq-17", "eq-18", "eq-21", "eq-24"),
 )
 
 # -- "one equation remains" ---------------------------------------------------

@@ -136,7 +136,7 @@ c.departure(
         "Every claim concerns one camera, or the pair of cameras 1 and 2, so the number of images is never used; "
         "the letter keeps the meaning the paper gives it from (21) to the end."
     ),
-    uses=("def-F", "var-t"),
+    uses=("def-F", "eq-21"),
 )
 
 i, j, k, l = symbols("i j k l", integer=True)
