@@ -541,8 +541,8 @@ c.departure(
 )
 c.departure(
     "dep-a1-source",
-    title="The source of the quoted definition",
-    printed="The definition of the determinant is quoted as a fragment of reference 3.",
+    title="The source of the quoted passage",
+    printed="The passage on permutations that ends in the full expansion (a.1) is quoted as a fragment of reference 3.",
     used="Reference 6, Beklemishev's course of analytic geometry and linear algebra, cited in the sentence before.",
     why="Reference 3 is the report on the uncertainty of the fundamental matrix; the quoted text on permutations and inversions is a linear-algebra textbook's.",
     uses=("a1-rows-n3", "inv-example"),
@@ -559,8 +559,8 @@ c.departure(
     "dep-a2-component-letter",
     title="The component letter under (a.2)",
     printed="Under (a.2): the i_n-th component of the k-th column.",
-    used="The i-th component of the k-th column.",
-    why="The component index is the summation letter of that column, not the last index i_n.",
+    used="The i_k-th component of the k-th column, as in the factor a_k i_k of (a.2).",
+    why="The component index is that column's own summation letter i_k; the last index i_n belongs to the n-th column only.",
     uses=("a2-cols-n3",),
 )
 c.departure(
