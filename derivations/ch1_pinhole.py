@@ -294,7 +294,7 @@ c.departure(
     title="The figure of the similar triangles",
     printed="Before (1): the similar triangles are referred to Figure 2.",
     used="Figure 1, the setup of the camera, which is where the triangles are.",
-    why="The paper has one figure in this section; these notes' Figure 2 (epipolar lines) is their own.",
+    why="The paper has one figure in all, «Рис. 1»; these notes' Figure 2 (epipolar lines) is their own.",
     uses=("fig-1", "def-u-metric", "def-v-metric"),
 )
 c.departure(

@@ -161,6 +161,10 @@
   correct: "ранг, равный двум (не превышающий двух; очевидно, что …): the number is missing, and the parenthesis runs on into the next clause."
 - at: "App. A §5, after (a.15)"
   line: 342
+  printed: "имеет нулевой детерминант, и ранг равный двум"
+  correct: "имеет нулевой детерминант и ранг, равный двум: a single «и» joining the two objects of «имеет» takes no comma before it (the comma belongs after «ранг», before the participle)."
+- at: "App. A §5, after (a.15)"
+  line: 342
   printed: "образованная из компонент вектора … антисимметричная, при транспонировании меняет знак"
   correct: "Матрица …, образованная из компонент вектора …, антисимметричная, при транспонировании меняет знак: a comma closes the participial phrase. The full form «антисимметричная» as a predicate is correct Russian (the short «антисимметрична» would only be more bookish)."
 
