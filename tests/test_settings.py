@@ -151,6 +151,24 @@ def test_an_unknown_id_on_the_command_line_and_on_a_page_gets_did_you_mean(tmp_p
     assert status == 1 and err == ["litproof: docs/index.md:6: unknown id 'god'; did you mean good?"], err
 
 
+def test_the_page_check_refuses_a_numbered_claim_without_its_proof_in_words(tmp_path, monkeypatch, capsys):
+    numbered = CONTENT.replace('name="square_of_successor"', 'name="square_of_successor", label="(1)"')
+    assert numbered != CONTENT
+    page = "# Demo\n\nText.\n\n```claim\ngood\n```\n"
+    status, err = newcomer(
+        tmp_path, monkeypatch, capsys, {**project(chapter=numbered), "docs/index.md": page}, verb="pages"
+    )
+    assert status == 1 and len(err) == 1 and err[0].startswith("litproof: docs/index.md:6: ") and "good" in err[0], err
+    words = (
+        '\n<div class="lp-words" data-for="good" markdown>\n'
+        "Expand the square: the middle term is twice the product.\n</div>\n"
+    )
+    status, err = newcomer(
+        tmp_path, monkeypatch, capsys, {**project(chapter=numbered), "docs/index.md": page + words}, verb="pages"
+    )
+    assert status == 0 and err == [], err
+
+
 def test_a_missing_attribute_of_litproof_suggests_the_nearest_export():
     import pytest
 

@@ -121,7 +121,12 @@ def _pages(args: argparse.Namespace) -> int:
         return 1
     docs = Path(str(site.get("docs_dir", "docs")))
     problems = check_pages(
-        library, strings, docs, str(site.get("exclude_docs") or ""), str(options.get("language", "en"))
+        library,
+        strings,
+        docs,
+        str(site.get("exclude_docs") or ""),
+        str(options.get("language", "en")),
+        proof_words=bool(options.get("proof_words", True)),
     )
     for problem in problems:
         print(f"litproof: {problem}", file=sys.stderr)

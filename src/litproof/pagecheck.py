@@ -9,7 +9,9 @@ the site uses, errata blocks included. Nothing is checked: each item is given
 the verdict it must have, so the page check needs no proof cache and no
 checker. What it finds is a list of located lines, ``page:line: message``: an
 unknown id (with "did you mean"), a claim shown in a vocabulary block, a link
-to a step a derivation does not have, a word of the docs rule. MkDocs' own
+to a step a derivation does not have, a word of the docs rule, and a proof in
+words that is missing or misplaced (:func:`litproof.render.check_words_beside`,
+as the plugin checks it). MkDocs' own
 checks (the nav, links between pages, anchors) stay with ``make site``.
 """
 
@@ -23,7 +25,7 @@ from typing import Any
 from .errata import renderers
 from .library import Library
 from .model import Derivation, Figure
-from .render import STRING_KEYS, PageContext, RenderError, render_page, scan_blocks
+from .render import STRING_KEYS, PageContext, RenderError, check_words_beside, render_page, scan_blocks
 from .verdict import Result, expected_verdict
 
 __all__ = ["check_pages", "page_files", "placeholder_results"]
@@ -59,9 +61,17 @@ def _url(page: str) -> str:
 
 
 def check_pages(
-    library: Library, strings: dict[str, Any], docs: Path, exclude: str = "", language: str = "en"
+    library: Library,
+    strings: dict[str, Any],
+    docs: Path,
+    exclude: str = "",
+    language: str = "en",
+    proof_words: bool = True,
 ) -> list[str]:
-    """Return every problem the pages below ``docs`` have, each one located line (``docs/page.md:12: ...``)."""
+    """Return every problem the pages below ``docs`` have, each one located line (``docs/page.md:12: ...``).
+
+    ``proof_words`` is the plugin's option of that name: whether a labelled statement must have its words.
+    """
     missing = [k for k in STRING_KEYS if k not in strings]
     if missing:
         return [f"{docs}: the strings lack {', '.join(missing)}; add them"]
@@ -95,6 +105,7 @@ def check_pages(
         )
         try:
             render_page(text, ctx)
+            check_words_beside(text, f"{docs.name}/{page}", library, required=proof_words)
         except RenderError as exc:
             problems.append(str(exc))
         except (KeyError, ValueError, TypeError) as exc:  # a block the renderer could not read: still located
