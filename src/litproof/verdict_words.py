@@ -3,8 +3,9 @@
 Explanation
 -----------
 A badge says what the checker computed: PROVED, REFUTED, ... The word comes
-from :data:`WORDS` and from nowhere else: the strings file (``docs/strings/en.yml``)
-may not define these keys at all (:func:`check_strings` names the file and line
+from :data:`WORDS` and from nowhere else: no strings file (the packaged defaults,
+``litproof/strings/en.yml``, nor a project's own, ``docs/strings/en.yml``)
+may define these keys at all (:func:`check_strings` names the file and line
 of one that does), so no edit of the prose can make a refuted claim's badge
 say PROVED. The table itself is checked by :func:`check_table`, which the
 build runs: in every language each word must read as its own verdict and as no

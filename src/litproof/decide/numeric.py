@@ -127,7 +127,7 @@ class NumericEvaluator:
 
     def __init__(
         self,
-        library: Any,  # a Library (items.py sits above this module): only its ``definitions`` are read
+        library: Any,  # a Library (library.py sits above this module): only its ``definitions`` are read
         point: dict[Symbol, float],
         overrides: dict[Basic, Basic] | None = None,
         rng: random.Random | None = None,
